@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.23)
+project(tdflutter VERSION 0.1.0
+        DESCRIPTION "Header-only time-domain flutter analysis of supersonic cascades (ADI Euler)"
+        LANGUAGES CXX)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+option(TDFLUTTER_BUILD_TESTS   "Build the test suite"        ${PROJECT_IS_TOP_LEVEL})
+option(TDFLUTTER_BUILD_SAMPLES "Build the sample programs"   ${PROJECT_IS_TOP_LEVEL})
+option(TDFLUTTER_BUILD_BENCH   "Build the benchmarks"        ${PROJECT_IS_TOP_LEVEL})
+option(TDFLUTTER_BUILD_RENDER  "Build the OSMesa/OpenCV renderer (optional)" ${PROJECT_IS_TOP_LEVEL})
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# ---- the library: header-only INTERFACE target ------------------------------------------------
+add_library(tdflutter INTERFACE)
+add_library(tdflutter::tdflutter ALIAS tdflutter)
+target_include_directories(tdflutter INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(tdflutter INTERFACE cxx_std_20)
+target_link_libraries(tdflutter INTERFACE Eigen3::Eigen)
+
+install(TARGETS tdflutter EXPORT tdflutterTargets)
+install(DIRECTORY include/tdflutter DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT tdflutterTargets NAMESPACE tdflutter::
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/tdflutter)
+configure_package_config_file(cmake/tdflutterConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/tdflutterConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/tdflutter)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/tdflutterConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${PROJECT_BINARY_DIR}/tdflutterConfig.cmake ${PROJECT_BINARY_DIR}/tdflutterConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/tdflutter)
+
+# ---- flags for this project's own programs (never put on the library target) -----------------
+add_library(tdflutter_build_flags INTERFACE)
+target_compile_options(tdflutter_build_flags INTERFACE -Wall -Wextra -Wpedantic)
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native TDFLUTTER_HAS_MARCH_NATIVE)
+  if(TDFLUTTER_HAS_MARCH_NATIVE)
+    # GCC 12 reports -W(maybe-)uninitialized inside its own avx512fintrin.h (_mm512_undefined_*)
+    # once Eigen's AVX-512 kernels are inlined: a known false positive of that header, so these
+    # two warnings are off only in native builds; debug and sanitizer builds keep them.
+    target_compile_options(tdflutter_build_flags INTERFACE -march=native -Wno-maybe-uninitialized -Wno-uninitialized)
+  endif()
+endif()
+
+if(TDFLUTTER_BUILD_SAMPLES)
+  add_subdirectory(samples)
+endif()
+if(TDFLUTTER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TDFLUTTER_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(TDFLUTTER_BUILD_RENDER)
+  add_subdirectory(render)
+endif()

@@ -1,0 +1,7 @@
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+  message(STATUS "tdflutter: benchmarks disabled (needs Google Benchmark: apt-get install libbenchmark-dev)")
+  return()
+endif()
+add_executable(bench_step bench_step.cpp)
+target_link_libraries(bench_step PRIVATE tdflutter::tdflutter tdflutter_build_flags benchmark::benchmark)

@@ -1,0 +1,101 @@
+// Cost of one time step per grid point, for both sweep policies, on the paper's grid size and
+// around it; and the flux kernel beside a hand-written loop. Counters: "us_per_point_step" and
+// "cray_ratio" = (CRAY Y-MP: 2.11e-5 s per step per point, paper p. 8) / ours.
+#include <benchmark/benchmark.h>
+
+#include <numbers>
+#include <vector>
+
+#include <tdflutter/tdflutter.hpp>
+
+namespace {
+
+using namespace tdflutter;
+using state = conserved<2>;
+constexpr double cray_seconds_per_point_step = 2.11e-5;
+
+/// A cascade-passage-like channel, 1 chord long and 0.311 high, whose interior deforms as a
+/// pitching blade's grid would: the full unsteady step (grid motion, metrics, GCL, residual with
+/// dissipation, both sweeps, boundary conditions).
+struct deforming_channel {
+  Eigen::Vector2d operator()(double x0, double y0, double tau) const {
+    const double b = std::sin(std::numbers::pi * x0) * std::sin(std::numbers::pi * y0 / 0.311);
+    return {x0 - 0.003 * b * std::sin(tau), y0 + 0.01 * b * std::sin(tau)};
+  }
+};
+
+auto channel_conditions(const state& inflow) {
+  return bc::bc_set{bc::supersonic_inflow<state>(inflow, {{bc::side::i_min}}), bc::supersonic_outflow({{bc::side::i_max}}),
+                    bc::slip_wall({{bc::side::j_min}, {bc::side::j_max}})};
+}
+
+template <class Sweep>
+void unsteady_step(benchmark::State& st) {
+  const int ni = static_cast<int>(st.range(0)), nj = static_cast<int>(st.range(1));
+  const ideal_gas gas{1.4};
+  const state inflow = to_conserved(inlet_state(2.61, 0.0, gas), gas);
+  using moving = motion::prescribed<deforming_channel>;
+  using conditions = decltype(channel_conditions(inflow));
+  euler_solver<flux::euler<2>, adi::beam_warming<Sweep>, conditions, moving> solver(
+      grid::rectangle(ni, nj, 0.0, 1.0, 0.0, 0.311), flux::euler<2>{gas}, channel_conditions(inflow), {},
+      moving{deforming_channel{}});
+  solver.initialize(inflow);
+  for (auto _ : st) benchmark::DoNotOptimize(solver.advance(0.01));
+  const double points = static_cast<double>(ni) * nj;
+  st.SetItemsProcessed(st.iterations() * static_cast<int64_t>(points));
+  st.counters["us_per_point_step"] = benchmark::Counter(points * 1e-6, benchmark::Counter::kIsIterationInvariantRate |
+                                                                           benchmark::Counter::kInvert);
+  st.counters["cray_ratio"] =
+      benchmark::Counter(points * cray_seconds_per_point_step, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void grid_sizes(benchmark::internal::Benchmark* b) {
+  for (const auto& [ni, nj] : {std::pair{100, 11}, {199, 22}, {400, 44}, {800, 88}}) b->Args({ni, nj});
+  b->Unit(benchmark::kMillisecond);
+}
+
+BENCHMARK(unsteady_step<adi::block_tridiagonal>)->Apply(grid_sizes);
+BENCHMARK(unsteady_step<adi::diagonal_pentadiagonal>)->Apply(grid_sizes);
+
+/// The templated flux kernel over a line of states ...
+void flux_kernel(benchmark::State& st) {
+  const flux::euler<2> f{ideal_gas{1.4}};
+  const std::size_t n = 4096;
+  std::vector<state> q(n, to_conserved(inlet_state(2.61, 0.5, f.gas), f.gas)), out(n);
+  std::vector<flux::face<2>> faces(n, flux::face<2>{Eigen::Vector2d(0.01, -0.002), 0.001});
+  for (auto _ : st) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = f.flux(q[k], faces[k]);
+    benchmark::DoNotOptimize(out.data());
+  }
+  st.SetItemsProcessed(st.iterations() * static_cast<int64_t>(n));
+}
+BENCHMARK(flux_kernel);
+
+/// ... beside the same arithmetic written out by hand on raw arrays.
+void flux_raw_loop(benchmark::State& st) {
+  const std::size_t n = 4096;
+  const double g1 = 0.4;
+  const state q0 = to_conserved(inlet_state(2.61, 0.5, ideal_gas{1.4}), ideal_gas{1.4});
+  std::vector<double> q(4 * n), out(4 * n), kx(n, 0.01), ky(n, -0.002), kt(n, 0.001);
+  for (std::size_t k = 0; k < n; ++k)
+    for (int c = 0; c < 4; ++c) q[4 * k + c] = q0[c];
+  for (auto _ : st) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const double* s = &q[4 * k];
+      double* r = &out[4 * k];
+      const double p = g1 * (s[3] - 0.5 * (s[1] * s[1] + s[2] * s[2]) / s[0]);
+      const double u = kt[k] + (kx[k] * s[1] + ky[k] * s[2]) / s[0];
+      r[0] = s[0] * u;
+      r[1] = s[1] * u + kx[k] * p;
+      r[2] = s[2] * u + ky[k] * p;
+      r[3] = (s[3] + p) * u - kt[k] * p;
+    }
+    benchmark::DoNotOptimize(out.data());
+  }
+  st.SetItemsProcessed(st.iterations() * static_cast<int64_t>(n));
+}
+BENCHMARK(flux_raw_loop);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,97 @@
+#pragma once
+/// \file diagonal_pentadiagonal.hpp  Pulliam–Chaussee (1981) diagonalized ADI sweep: scalar
+///                                   pentadiagonal systems in characteristic variables.
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <vector>
+
+#include "tdflutter/adi/implicit_system.hpp"
+#include "tdflutter/adi/pentadiagonal.hpp"
+
+namespace tdflutter::adi {
+
+/// Sweep policy (model of `sweep_policy`). With Â = T_ξ Λ_ξ T_ξ⁻¹ and the eigenvector matrices
+/// frozen along a line, the factored operator becomes
+///   T_ξ [I + s δ_ξ Λ_ξ − s ∇D_ξ] T_ξ⁻¹ T_η [I + s δ_η Λ_η − s ∇D_η] T_η⁻¹,
+/// i.e. nvars decoupled scalar systems per line. The dissipation is scalar, commutes with T,
+/// and is carried implicitly with the same second and fourth differences as the explicit
+/// side, which makes each system pentadiagonal. The steady state is that of the block scheme;
+/// time accuracy is first order (the diagonalization error is O(Δτ)).
+struct diagonal_pentadiagonal {
+  template <class Flux>
+  class solver {
+   public:
+    static constexpr int n = Flux::nvars;
+    using state_type = typename Flux::state_type;
+    using array_type = Eigen::Array<double, n, 1>;
+
+    void resize(int ni, int nj) {
+      const auto m = static_cast<std::size_t>(std::max(ni, nj));
+      lambda_.resize(m);
+      a_.resize(m);
+      b_.resize(m);
+      c_.resize(m);
+      d_.resize(m);
+      e_.resize(m);
+      r_.resize(m);
+    }
+
+    void solve(const implicit_system<Flux>& sys, structured_field<state_type>& rhs) {
+      const auto& g = sys.grid;
+      const int ni = g.ni(), nj = g.nj();
+      for (int j = 1; j < nj - 1; ++j)
+        for (int i = 1; i < ni - 1; ++i)
+          rhs(i, j) = (sys.flux.left_eigenvectors(sys.q(i, j), g.xi_face(i, j)) * rhs(i, j)).eval();
+      for (int j = 1; j < nj - 1; ++j) solve_line(sys, rhs, line{ni * j, 1, ni}, sys.second_xi, sys.fourth_xi, true);
+      for (int j = 1; j < nj - 1; ++j)
+        for (int i = 1; i < ni - 1; ++i) {
+          const state_type w = sys.flux.right_eigenvectors(sys.q(i, j), g.xi_face(i, j)) * rhs(i, j);
+          rhs(i, j).noalias() = sys.flux.left_eigenvectors(sys.q(i, j), g.eta_face(i, j)) * w;
+        }
+      for (int i = 1; i < ni - 1; ++i) solve_line(sys, rhs, line{i, ni, nj}, sys.second_eta, sys.fourth_eta, false);
+      for (int j = 1; j < nj - 1; ++j)
+        for (int i = 1; i < ni - 1; ++i)
+          rhs(i, j) = (sys.flux.right_eigenvectors(sys.q(i, j), g.eta_face(i, j)) * rhs(i, j)).eval();
+    }
+
+   private:
+    void solve_line(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, const line& l,
+                    const structured_field<double>& second, const structured_field<double>& fourth, bool xi) {
+      const auto& g = sys.grid;
+      const int ni = g.ni();
+      for (int k = 0; k < l.length; ++k) {
+        const int idx = l.at(k);
+        const int i = idx % ni, j = idx / ni;
+        lambda_[k] = sys.flux.eigenvalues(sys.q[idx], xi ? g.xi_face(i, j) : g.eta_face(i, j)).array();
+      }
+      const int unknowns = l.length - 2;
+      for (int r = 0; r < unknowns; ++r) {
+        const int k = r + 1;
+        const int idx = l.at(k);
+        const double s = sys.scale[idx];
+        const double c2m = second[l.at(k - 1)], c2p = second[idx];
+        const double c4m = fourth[l.at(k - 1)], c4p = fourth[idx];
+        double a = s * c4m;
+        double c = 1.0 + s * (c2p + c2m + 3.0 * c4p + 3.0 * c4m);
+        double e = s * c4p;
+        // Ghost nodes beyond the boundary are linear extrapolations (as on the explicit side);
+        // with Δq = 0 on the boundary, Δq_ghost = −Δq_first-interior: fold it into the diagonal.
+        if (r == 0) { c -= a; a = 0.0; }
+        if (r == unknowns - 1) { c -= e; e = 0.0; }
+        a_[r] = array_type::Constant(a);
+        b_[r] = -0.5 * s * lambda_[k - 1] - s * (c2m + c4p + 3.0 * c4m);
+        c_[r] = array_type::Constant(c);
+        d_[r] = 0.5 * s * lambda_[k + 1] - s * (c2p + 3.0 * c4p + c4m);
+        e_[r] = array_type::Constant(e);
+        r_[r] = rhs[idx].array();
+      }
+      solve_pentadiagonal(unknowns, a_.data(), b_.data(), c_.data(), d_.data(), e_.data(), r_.data());
+      for (int r = 0; r < unknowns; ++r) rhs[l.at(r + 1)] = r_[r].matrix();
+    }
+
+    std::vector<array_type> lambda_, a_, b_, c_, d_, e_, r_;
+  };
+};
+
+}  // namespace tdflutter::adi

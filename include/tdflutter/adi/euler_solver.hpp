@@ -1,0 +1,331 @@
+#pragma once
+/// \file euler_solver.hpp  Unsteady 2-D Euler equations in strong conservation form on a moving
+///                         curvilinear grid (paper eqs. 6–10), advanced by approximate factorization.
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "tdflutter/adi/beam_warming.hpp"
+#include "tdflutter/adi/implicit_system.hpp"
+#include "tdflutter/adi/numerics.hpp"
+#include "tdflutter/core/concepts.hpp"
+#include "tdflutter/core/error.hpp"
+#include "tdflutter/core/structured_field.hpp"
+#include "tdflutter/grid/curvilinear_grid.hpp"
+#include "tdflutter/motion/stationary.hpp"
+
+namespace tdflutter {
+
+/// Result of a steady-state run.
+struct steady_convergence {
+  long iterations = 0;
+  double initial_residual = 0.0;
+  double final_residual = 0.0;
+  [[nodiscard]] double orders_dropped() const { return std::log10(initial_residual / final_residual); }
+};
+
+/// Finite-difference Euler solver on one structured grid.
+///
+/// Spatial operator at an interior node (second-order central, plus dissipation):
+///   R = ½(F̂_{i+1} − F̂_{i−1}) + ½(Ĝ_{j+1} − Ĝ_{j−1}) − ∇_ξ d_ξ − ∇_η d_η − V S,
+/// with F̂, Ĝ the flux policy's fluxes through the node's metric-weighted ξ and η faces
+/// (including grid speed), d the scalar dissipation of flux::scalar_dissipation and S an
+/// optional source (manufactured solutions). Time: (a₀Vⁿ⁺¹qⁿ⁺¹ + a₁Vⁿqⁿ + a₂Vⁿ⁻¹qⁿ⁻¹)/Δτ + R(qⁿ⁺¹) = 0,
+/// linearized and factored as in adi::beam_warming, optionally Newton-iterated.
+///
+/// Geometric conservation: on a moving grid the node volumes V are not taken from the new
+/// positions but advanced by the discrete GCL
+///   a₀Vⁿ⁺¹ + a₁Vⁿ + a₂Vⁿ⁻¹ = −Δτ [½(ξ̂_t,i+1 − ξ̂_t,i−1) + ½(η̂_t,j+1 − η̂_t,j−1)],
+/// with grid velocities x_τ = (a₀xⁿ⁺¹ + a₁xⁿ + a₂xⁿ⁻¹)/Δτ (Thomas & Lombard 1979). A uniform flow
+/// then has a zero update on any moving, deforming grid; V differs from the geometric 1/J by the
+/// time-truncation error only.
+///
+/// \tparam Flux model of `flux_policy` with dim == 2
+/// \tparam Scheme an adi::beam_warming<Sweep, TimeScheme>
+/// \tparam Conditions a bc::bc_set (model of `boundary_condition`)
+/// \tparam Motion model of `mesh_motion`
+template <class Flux, class Scheme, class Conditions, class Motion = motion::stationary>
+class euler_solver {
+  static_assert(flux_policy<Flux>, "euler_solver: Flux must model tdflutter::flux_policy");
+  static_assert(Flux::dim == 2, "euler_solver: the solver is two-dimensional (Flux::dim == 2)");
+  static_assert(mesh_motion<Motion>, "euler_solver: Motion must model tdflutter::mesh_motion");
+  static_assert(dissipation_policy<typename Scheme::dissipation_type, Flux>,
+                "euler_solver: Scheme::dissipation_type must model tdflutter::dissipation_policy");
+  static_assert(sweep_policy<typename Scheme::sweep_type, Flux>,
+                "euler_solver: Scheme::sweep_type must model tdflutter::sweep_policy");
+  static_assert(time_scheme<typename Scheme::time_scheme>, "euler_solver: Scheme::time_scheme must model tdflutter::time_scheme");
+
+ public:
+  using flux_type = Flux;
+  using state_type = typename Flux::state_type;
+  using sweep_solver = typename Scheme::sweep_type::template solver<Flux>;
+  using time_scheme_type = typename Scheme::time_scheme;
+  using dissipation_type = typename Scheme::dissipation_type;
+
+  euler_solver(grid::curvilinear_grid g, Flux flux, Conditions conditions, adi::numerics num = {}, Motion motion = {})
+      : grid_(std::move(g)), flux_(std::move(flux)), conditions_(std::move(conditions)), numerics_(num),
+        motion_(std::move(motion)) {
+    numerics_.validate();
+    grid_.check_positive_volume();
+    conditions_.validate(grid_, flux_);
+    motion_.attach(grid_);
+    const int ni = grid_.ni(), nj = grid_.nj();
+    for (auto* f : {&q_, &q_n_, &q_nm1_, &rhs_, &residual_, &flux_xi_, &flux_eta_}) f->resize(ni, nj, state_type::Zero());
+    for (auto* f : {&pressure_, &lambda_xi_, &lambda_eta_, &scale_, &second_xi_, &fourth_xi_, &second_eta_,
+                    &fourth_eta_, &volume_, &volume_n_, &volume_nm1_})
+      f->resize(ni, nj, 0.0);
+    for (std::size_t k = 0; k < volume_.size(); ++k) volume_[k] = grid_.volume().data()[k];
+    volume_n_ = volume_;
+    volume_nm1_ = volume_;
+    x_n_ = x_nm1_ = grid_.x();
+    y_n_ = y_nm1_ = grid_.y();
+    sensor_.resize(static_cast<std::size_t>(std::max(ni, nj)));
+    sweep_.resize(ni, nj);
+  }
+
+  /// Sets every node to `uniform`, then applies the boundary conditions.
+  void initialize(const state_type& uniform) {
+    q_.fill(uniform);
+    finish_initialization();
+  }
+  /// Sets node (i, j) to state_at(x, y), then applies the boundary conditions.
+  template <class F>
+  void initialize_with(F&& state_at) {
+    for (int j = 0; j < grid_.nj(); ++j)
+      for (int i = 0; i < grid_.ni(); ++i) q_(i, j) = state_at(grid_.x()(i, j), grid_.y()(i, j));
+    finish_initialization();
+  }
+
+  /// A source S(x, y) per unit volume added to the equations (q_τ + F_x + G_y = S); set once.
+  void set_source(structured_field<state_type> source) {
+    if (source.ni() != grid_.ni() || source.nj() != grid_.nj())
+      throw invalid_input("euler_solver::set_source: source field size differs from the grid");
+    source_ = std::move(source);
+  }
+
+  /// One steady-state iteration with local time steps (Euler implicit in pseudo-time).
+  /// Returns the L2 norm of the density residual R_ρ/V over the interior before the update.
+  double iterate() {
+    compute_spatial_residual();
+    const double norm = residual_norm();
+    const int ni = grid_.ni(), nj = grid_.nj();
+    for (int j = 1; j < nj - 1; ++j)
+      for (int i = 1; i < ni - 1; ++i) {
+        const double v = volume_(i, j);
+        const double dt = numerics_.cfl * v / (lambda_xi_(i, j) + lambda_eta_(i, j));
+        scale_(i, j) = dt / v;
+        rhs_(i, j) = -scale_(i, j) * residual_(i, j);
+      }
+    solve_and_update();
+    ++iteration_;
+    return norm;
+  }
+
+  /// Iterates until the density residual dropped by `orders` decades or `max_iterations`.
+  steady_convergence converge(long max_iterations, double orders) {
+    steady_convergence result;
+    for (long n = 0; n < max_iterations; ++n) {
+      const double r = iterate();
+      if (n == 0) result.initial_residual = r;
+      result.final_residual = r;
+      result.iterations = n + 1;
+      if (!(std::isfinite(r))) diverged("residual is not finite");
+      if (r <= result.initial_residual * std::pow(10.0, -orders) || r == 0.0) break;
+    }
+    return result;
+  }
+
+  /// One physical time step of size dtau: moves the grid (if the motion policy moves it),
+  /// updates metrics and GCL volumes, then solves for qⁿ⁺¹ with the configured sub-iterations.
+  /// Returns max|Δq| of the last sub-iteration.
+  double advance(double dtau) {
+    if (!(dtau > 0.0)) throw invalid_input("euler_solver::advance: dtau must be > 0");
+    const auto a = time_scheme_type::coefficients(step_);
+    const int ni = grid_.ni(), nj = grid_.nj();
+    if constexpr (Motion::moves) move_grid(dtau, a);
+    q_nm1_ = q_n_;
+    q_n_ = q_;
+    double change = 0.0;
+    for (int m = 0; m < numerics_.subiterations; ++m) {
+      compute_spatial_residual();
+      for (int j = 1; j < nj - 1; ++j)
+        for (int i = 1; i < ni - 1; ++i) {
+          const double v = volume_(i, j);
+          scale_(i, j) = dtau / (a.a0 * v);
+          rhs_(i, j) = -(dtau * residual_(i, j) + a.a0 * v * q_(i, j) + a.a1 * volume_n_(i, j) * q_n_(i, j) +
+                         a.a2 * volume_nm1_(i, j) * q_nm1_(i, j)) /
+                       (a.a0 * v);
+        }
+      change = solve_and_update();
+      if (change < numerics_.subiteration_tolerance) break;
+    }
+    tau_ += dtau;
+    ++step_;
+    return change;
+  }
+
+  [[nodiscard]] const grid::curvilinear_grid& grid() const { return grid_; }
+  [[nodiscard]] const Flux& flux() const { return flux_; }
+  [[nodiscard]] const structured_field<state_type>& state() const { return q_; }
+  [[nodiscard]] structured_field<state_type>& state() { return q_; }
+  /// Node volumes Vⁿ⁺¹ used in the time derivative (GCL-advanced on moving grids).
+  [[nodiscard]] const structured_field<double>& volume() const { return volume_; }
+  [[nodiscard]] double pressure(int i, int j) const { return flux_.pressure(q_(i, j)); }
+  [[nodiscard]] double tau() const { return tau_; }
+  [[nodiscard]] long steps() const { return step_; }
+  [[nodiscard]] const adi::numerics& numerics() const { return numerics_; }
+  [[nodiscard]] Conditions& conditions() { return conditions_; }
+
+ private:
+  void finish_initialization() {
+    conditions_.apply(q_, grid_, flux_);
+    q_n_ = q_;
+    q_nm1_ = q_;
+  }
+
+  void move_grid(double dtau, const adi::time_coefficients& a) {
+    x_nm1_ = x_n_;
+    y_nm1_ = y_n_;
+    x_n_ = grid_.x();
+    y_n_ = grid_.y();
+    motion_.displace(grid_, tau_ + dtau);
+    grid_.x_velocity() = (a.a0 * grid_.x() + a.a1 * x_n_ + a.a2 * x_nm1_) / dtau;
+    grid_.y_velocity() = (a.a0 * grid_.y() + a.a1 * y_n_ + a.a2 * y_nm1_) / dtau;
+    grid_.update_metrics();
+    volume_nm1_ = volume_n_;
+    volume_n_ = volume_;
+    const auto& xt = grid_.xi_t();
+    const auto& et = grid_.eta_t();
+    for (int j = 1; j < grid_.nj() - 1; ++j)
+      for (int i = 1; i < grid_.ni() - 1; ++i) {
+        const double divergence = 0.5 * (xt(i + 1, j) - xt(i - 1, j)) + 0.5 * (et(i, j + 1) - et(i, j - 1));
+        volume_(i, j) = (-a.a1 * volume_n_(i, j) - a.a2 * volume_nm1_(i, j) - dtau * divergence) / a.a0;
+        if (!(volume_(i, j) > 0.0)) {
+          std::ostringstream m;
+          m << "euler_solver: the moving grid folded: GCL volume " << volume_(i, j) << " at node (" << i << ", " << j
+            << ") at tau = " << tau_ + dtau;
+          throw divergence_error(m.str());
+        }
+      }
+  }
+
+  /// R at interior nodes; also leaves p, spectral radii and face dissipation coefficients.
+  void compute_spatial_residual() {
+    const int ni = grid_.ni(), nj = grid_.nj();
+    const auto& g = grid_;
+    for (int j = 0; j < nj; ++j)
+      for (int i = 0; i < ni; ++i) {
+        const state_type& q = q_(i, j);
+        const auto fx = g.xi_face(i, j);
+        const auto fe = g.eta_face(i, j);
+        pressure_(i, j) = flux_.pressure(q);
+        flux_xi_(i, j) = flux_.flux(q, fx);
+        flux_eta_(i, j) = flux_.flux(q, fe);
+        lambda_xi_(i, j) = flux_.spectral_radius(q, fx);
+        lambda_eta_(i, j) = flux_.spectral_radius(q, fe);
+      }
+    for (int j = 1; j < nj - 1; ++j)
+      for (int i = 1; i < ni - 1; ++i)
+        residual_(i, j) = 0.5 * (flux_xi_(i + 1, j) - flux_xi_(i - 1, j) + flux_eta_(i, j + 1) - flux_eta_(i, j - 1));
+    for (int j = 1; j < nj - 1; ++j) add_line_dissipation(adi::line{ni * j, 1, ni}, lambda_xi_, second_xi_, fourth_xi_, true);
+    for (int i = 1; i < ni - 1; ++i) add_line_dissipation(adi::line{i, ni, nj}, lambda_eta_, second_eta_, fourth_eta_, false);
+    if (source_.size() != 0)
+      for (int j = 1; j < nj - 1; ++j)
+        for (int i = 1; i < ni - 1; ++i) residual_(i, j) -= volume_(i, j) * source_(i, j);
+  }
+
+  /// Adds −∇d along one grid line, interior nodes only; stores λ̄ε₂, λ̄ε₄ per face.
+  void add_line_dissipation(const adi::line& l, const structured_field<double>& lambda, structured_field<double>& second,
+                            structured_field<double>& fourth, bool xi) {
+    const int n = l.length;
+    const auto& d = numerics_.dissipation;
+    for (int k = 1; k < n - 1; ++k)
+      sensor_[k] = d.pressure_sensor(pressure_[l.at(k - 1)], pressure_[l.at(k)], pressure_[l.at(k + 1)]);
+    sensor_[0] = sensor_[1];
+    sensor_[n - 1] = sensor_[n - 2];
+    for (int f = 0; f < n - 1; ++f) {
+      const int i0 = l.at(f), i1 = l.at(f + 1);
+      // Beyond the boundary the state is extrapolated linearly (third difference → second).
+      const state_type qm = f > 0 ? q_[l.at(f - 1)] : state_type(2.0 * q_[i0] - q_[i1]);
+      const state_type q2 = f + 2 < n ? q_[l.at(f + 2)] : state_type(2.0 * q_[i1] - q_[i0]);
+      const auto [eps2, eps4] =
+          d.face_coefficients(sensor_[std::max(f - 1, 0)], sensor_[f], sensor_[f + 1], sensor_[std::min(f + 2, n - 1)]);
+      const int ni = grid_.ni();
+      const auto face0 = xi ? grid_.xi_face(i0 % ni, i0 / ni) : grid_.eta_face(i0 % ni, i0 / ni);
+      const auto face1 = xi ? grid_.xi_face(i1 % ni, i1 / ni) : grid_.eta_face(i1 % ni, i1 / ni);
+      const flux::face_stencil<Flux> stencil{qm, q_[i0], q_[i1], q2, face0, face1, 0.5 * (lambda[i0] + lambda[i1]), eps2, eps4};
+      const auto face_d = dissipation_type::apply(flux_, d, stencil);
+      second[i0] = face_d.implicit_second;
+      fourth[i0] = face_d.implicit_fourth;
+      const state_type& flux_d = face_d.flux;
+      if (f >= 1) residual_[i0] -= flux_d;
+      if (f + 1 <= n - 2) residual_[i1] += flux_d;
+    }
+  }
+
+  [[nodiscard]] double residual_norm() const {
+    double sum = 0.0;
+    const int ni = grid_.ni(), nj = grid_.nj();
+    for (int j = 1; j < nj - 1; ++j)
+      for (int i = 1; i < ni - 1; ++i) {
+        const double r = residual_(i, j)[0] / volume_(i, j);
+        sum += r * r;
+      }
+    return std::sqrt(sum / ((ni - 2.0) * (nj - 2.0)));
+  }
+
+  /// Sweeps, adds Δq at interior nodes (checking ρ > 0, p > 0), applies boundary conditions.
+  double solve_and_update() {
+    const adi::implicit_system<Flux> sys{flux_,      grid_,       q_,          scale_,
+                                         second_xi_, fourth_xi_,  second_eta_, fourth_eta_,
+                                         numerics_.dissipation.implicit_second};
+    sweep_.solve(sys, rhs_);
+    double change = 0.0;
+    const int ni = grid_.ni(), nj = grid_.nj();
+    for (int j = 1; j < nj - 1; ++j)
+      for (int i = 1; i < ni - 1; ++i) {
+        state_type& q = q_(i, j);
+        q += rhs_(i, j);
+        change = std::max(change, rhs_(i, j).cwiseAbs().maxCoeff());
+        if (!(q[0] > 0.0 && flux_.pressure(q) > 0.0)) unphysical(i, j);
+      }
+    conditions_.apply(q_, grid_, flux_);
+    return change;
+  }
+
+  [[noreturn]] void unphysical(int i, int j) const {
+    std::ostringstream m;
+    m << "euler_solver diverged at step " << step_ << " (iteration " << iteration_ << "), tau = " << tau_
+      << ", node (i, j) = (" << i << ", " << j << "), x = " << grid_.x()(i, j) << ", y = " << grid_.y()(i, j)
+      << ": rho = " << q_(i, j)[0] << ", p = " << flux_.pressure(q_(i, j));
+    throw divergence_error(m.str());
+  }
+  [[noreturn]] void diverged(const char* what) const {
+    std::ostringstream m;
+    m << "euler_solver diverged at iteration " << iteration_ << ": " << what;
+    throw divergence_error(m.str());
+  }
+
+  grid::curvilinear_grid grid_;
+  Flux flux_;
+  Conditions conditions_;
+  adi::numerics numerics_;
+  Motion motion_;
+  sweep_solver sweep_;
+
+  structured_field<state_type> q_, q_n_, q_nm1_, rhs_, residual_, flux_xi_, flux_eta_, source_;
+  structured_field<double> pressure_, lambda_xi_, lambda_eta_, scale_;
+  structured_field<double> second_xi_, fourth_xi_, second_eta_, fourth_eta_;
+  structured_field<double> volume_, volume_n_, volume_nm1_;
+  Eigen::ArrayXXd x_n_, y_n_, x_nm1_, y_nm1_;
+  std::vector<double> sensor_;
+  double tau_ = 0.0;
+  long step_ = 0;
+  long iteration_ = 0;
+};
+
+}  // namespace tdflutter

@@ -1,0 +1,36 @@
+#pragma once
+/// \file implicit_system.hpp  What an ADI sweep needs to know about the current iterate.
+
+#include "tdflutter/core/structured_field.hpp"
+#include "tdflutter/grid/curvilinear_grid.hpp"
+
+namespace tdflutter::adi {
+
+/// The factored operator [I + s δ_ξ(Â·) − s ∇_ξ D_ξ][I + s δ_η(B̂·) − s ∇_η D_η] of one
+/// iterate, in the form the sweeps read: the state q at every node, the grid (metrics), the
+/// per-node scaling s = Δτ/(a₀ V) and the face dissipation coefficients λ̄ε₂, λ̄ε₄ (face i+½
+/// stored at node i for ξ, face j+½ at node j for η). Boundary nodes carry Δq = 0: boundary
+/// conditions are applied explicitly after each update (the paper's treatment).
+template <class Flux>
+struct implicit_system {
+  using state_type = typename Flux::state_type;
+  const Flux& flux;
+  const grid::curvilinear_grid& grid;
+  const structured_field<state_type>& q;
+  const structured_field<double>& scale;
+  const structured_field<double>& second_xi;
+  const structured_field<double>& fourth_xi;
+  const structured_field<double>& second_eta;
+  const structured_field<double>& fourth_eta;
+  double implicit_second;  ///< multiplier of λ̄ε₄ in a tridiagonal implicit operator
+};
+
+/// Index helpers so one line routine serves ξ-lines (stride 1) and η-lines (stride ni).
+struct line {
+  int first;   ///< flat index of node 0 of the line
+  int stride;  ///< flat-index step between consecutive nodes
+  int length;  ///< nodes on the line, boundary nodes included
+  [[nodiscard]] int at(int k) const { return first + stride * k; }
+};
+
+}  // namespace tdflutter::adi

@@ -1,0 +1,128 @@
+#pragma once
+/// \file curvilinear_grid.hpp  A body-fitted 2-D structured grid, its metrics (paper eqs. 9–10)
+///                             and its grid velocities.
+
+#include <Eigen/Core>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "tdflutter/core/error.hpp"
+#include "tdflutter/flux/face.hpp"
+
+namespace tdflutter::grid {
+
+/// Node positions x(i, j), y(i, j) (i along ξ, j along η, i fastest in memory), the node
+/// velocities (x_τ, y_τ), and the volume-weighted metrics at every node:
+///   ξ̂_x = ξ_x/J = y_η,  ξ̂_y = ξ_y/J = −x_η,  η̂_x = −y_ξ,  η̂_y = x_ξ,      (eq. 10)
+///   1/J = x_ξ y_η − x_η y_ξ,                                                  (eq. 9)
+///   ξ̂_t = −(x_τ ξ̂_x + y_τ ξ̂_y),  η̂_t = −(x_τ η̂_x + y_τ η̂_y).
+/// Derivatives are second-order central differences, second-order one-sided on the edges.
+/// With these, δ_ξ δ_η = δ_η δ_ξ at every interior node, so the metric identities
+/// δ_ξ ξ̂_x + δ_η η̂_x = 0 hold to round-off there: a uniform flow has zero residual on any grid.
+class curvilinear_grid {
+ public:
+  curvilinear_grid() = default;
+  curvilinear_grid(Eigen::ArrayXXd x, Eigen::ArrayXXd y) : x_(std::move(x)), y_(std::move(y)) {
+    if (x_.rows() != y_.rows() || x_.cols() != y_.cols())
+      throw invalid_input("curvilinear_grid: x is " + shape(x_) + " but y is " + shape(y_));
+    if (x_.rows() < 3 || x_.cols() < 3)
+      throw invalid_input("curvilinear_grid: need at least 3 x 3 nodes, got " + shape(x_));
+    if (!x_.allFinite() || !y_.allFinite())
+      throw invalid_input("curvilinear_grid: node coordinates contain NaN or Inf");
+    const auto n = [&] { return Eigen::ArrayXXd::Zero(x_.rows(), x_.cols()); };
+    x_dot_ = n();
+    y_dot_ = n();
+    xi_x_ = n(); xi_y_ = n(); xi_t_ = n(); eta_x_ = n(); eta_y_ = n(); eta_t_ = n(); volume_ = n();
+    update_metrics();
+    check_positive_volume();
+  }
+
+  [[nodiscard]] int ni() const { return static_cast<int>(x_.rows()); }
+  [[nodiscard]] int nj() const { return static_cast<int>(x_.cols()); }
+  [[nodiscard]] int size() const { return ni() * nj(); }
+
+  [[nodiscard]] const Eigen::ArrayXXd& x() const { return x_; }
+  [[nodiscard]] const Eigen::ArrayXXd& y() const { return y_; }
+  /// Mutable positions, for mesh-motion policies; call update_metrics() afterwards.
+  Eigen::ArrayXXd& x() { return x_; }
+  Eigen::ArrayXXd& y() { return y_; }
+  [[nodiscard]] const Eigen::ArrayXXd& x_velocity() const { return x_dot_; }
+  [[nodiscard]] const Eigen::ArrayXXd& y_velocity() const { return y_dot_; }
+  Eigen::ArrayXXd& x_velocity() { return x_dot_; }
+  Eigen::ArrayXXd& y_velocity() { return y_dot_; }
+
+  [[nodiscard]] const Eigen::ArrayXXd& xi_x() const { return xi_x_; }
+  [[nodiscard]] const Eigen::ArrayXXd& xi_y() const { return xi_y_; }
+  [[nodiscard]] const Eigen::ArrayXXd& xi_t() const { return xi_t_; }
+  [[nodiscard]] const Eigen::ArrayXXd& eta_x() const { return eta_x_; }
+  [[nodiscard]] const Eigen::ArrayXXd& eta_y() const { return eta_y_; }
+  [[nodiscard]] const Eigen::ArrayXXd& eta_t() const { return eta_t_; }
+  /// Geometric node volume 1/J of the current positions.
+  [[nodiscard]] const Eigen::ArrayXXd& volume() const { return volume_; }
+
+  [[nodiscard]] flux::face<2> xi_face(int i, int j) const {
+    return {Eigen::Vector2d(xi_x_(i, j), xi_y_(i, j)), xi_t_(i, j)};
+  }
+  [[nodiscard]] flux::face<2> eta_face(int i, int j) const {
+    return {Eigen::Vector2d(eta_x_(i, j), eta_y_(i, j)), eta_t_(i, j)};
+  }
+
+  /// Recomputes ξ̂_x … 1/J from the current positions and ξ̂_t, η̂_t from the current velocities.
+  void update_metrics() {
+    const int n_i = ni(), n_j = nj();
+    for (int j = 0; j < n_j; ++j)
+      for (int i = 0; i < n_i; ++i) {
+        const double x_xi = d_xi(x_, i, j), y_xi = d_xi(y_, i, j);
+        const double x_eta = d_eta(x_, i, j), y_eta = d_eta(y_, i, j);
+        xi_x_(i, j) = y_eta;
+        xi_y_(i, j) = -x_eta;
+        eta_x_(i, j) = -y_xi;
+        eta_y_(i, j) = x_xi;
+        volume_(i, j) = x_xi * y_eta - x_eta * y_xi;
+      }
+    update_time_metrics();
+  }
+
+  /// ξ̂_t, η̂_t from the node velocities and the current spatial metrics.
+  void update_time_metrics() {
+    xi_t_ = -(x_dot_ * xi_x_ + y_dot_ * xi_y_);
+    eta_t_ = -(x_dot_ * eta_x_ + y_dot_ * eta_y_);
+  }
+
+  /// Throws invalid_input naming the first node whose 1/J is not positive (folded or
+  /// left-handed grid: ξ, η must form a right-handed system).
+  void check_positive_volume() const {
+    for (int j = 0; j < nj(); ++j)
+      for (int i = 0; i < ni(); ++i)
+        if (!(volume_(i, j) > 0.0)) {
+          std::ostringstream m;
+          m << "curvilinear_grid: cell Jacobian 1/J = " << volume_(i, j) << " <= 0 at node (i, j) = ("
+            << i << ", " << j << "), x = " << x_(i, j) << ", y = " << y_(i, j)
+            << ": the grid folds there or (xi, eta) is left-handed";
+          throw invalid_input(m.str());
+        }
+  }
+
+ private:
+  [[nodiscard]] double d_xi(const Eigen::ArrayXXd& f, int i, int j) const {
+    const int n = ni();
+    if (i == 0) return 0.5 * (-3.0 * f(0, j) + 4.0 * f(1, j) - f(2, j));
+    if (i == n - 1) return 0.5 * (3.0 * f(n - 1, j) - 4.0 * f(n - 2, j) + f(n - 3, j));
+    return 0.5 * (f(i + 1, j) - f(i - 1, j));
+  }
+  [[nodiscard]] double d_eta(const Eigen::ArrayXXd& f, int i, int j) const {
+    const int n = nj();
+    if (j == 0) return 0.5 * (-3.0 * f(i, 0) + 4.0 * f(i, 1) - f(i, 2));
+    if (j == n - 1) return 0.5 * (3.0 * f(i, n - 1) - 4.0 * f(i, n - 2) + f(i, n - 3));
+    return 0.5 * (f(i, j + 1) - f(i, j - 1));
+  }
+  static std::string shape(const Eigen::ArrayXXd& a) {
+    return std::to_string(a.rows()) + " x " + std::to_string(a.cols());
+  }
+
+  Eigen::ArrayXXd x_, y_, x_dot_, y_dot_;
+  Eigen::ArrayXXd xi_x_, xi_y_, xi_t_, eta_x_, eta_y_, eta_t_, volume_;
+};
+
+}  // namespace tdflutter::grid

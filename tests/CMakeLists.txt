@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per module keeps the build short on two cores; each test is a ctest test.
+function(tdflutter_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE tdflutter::tdflutter tdflutter_build_flags GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+tdflutter_test(test_flux flux/test_euler.cpp flux/test_dissipation.cpp flux/test_boundary_conditions.cpp)
+tdflutter_test(test_grid grid/test_metrics.cpp)
+tdflutter_test(test_adi adi/test_line_solvers.cpp adi/test_freestream.cpp)
+tdflutter_test(test_allocation adi/test_no_allocation.cpp)
+tdflutter_test(test_verification verification/test_gas_dynamics.cpp verification/test_corner_flows.cpp
+               verification/test_order_of_accuracy.cpp)
+
+add_subdirectory(compile)
+
+# A consumer project built against the *installed* package (find_package(tdflutter CONFIG)).
+add_test(NAME downstream_find_package
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
+                 -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
+set_tests_properties(downstream_find_package PROPERTIES TIMEOUT 300)

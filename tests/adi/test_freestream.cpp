@@ -1,0 +1,82 @@
+// Freestream preservation on distorted grids, fixed and moving/deforming, for every sweep and
+// time scheme: the metric identities and the discrete GCL make a uniform flow exact.
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include <tdflutter/tdflutter.hpp>
+
+namespace {
+
+using namespace tdflutter;
+using state = conserved<2>;
+
+/// Interior nodes oscillate by up to 3 % of the box; the edges stay put.
+struct deforming_box {
+  Eigen::Vector2d operator()(double x0, double y0, double tau) const {
+    const double bubble = std::sin(std::numbers::pi * x0 / 2.0) * std::sin(std::numbers::pi * y0);
+    const double s = std::sin(2.0 * std::numbers::pi * tau) , c = std::cos(3.0 * std::numbers::pi * tau);
+    return {x0 + 0.06 * bubble * s * std::cos(2.0 * x0), y0 + 0.03 * bubble * c * std::sin(3.0 * y0)};
+  }
+};
+
+template <class Scheme, class Motion>
+double freestream_error(Motion motion, int steps) {
+  const ideal_gas gas{1.4};
+  const state inflow = to_conserved(inlet_state(2.61, 28.0 * std::numbers::pi / 180.0, gas), gas);
+  bc::bc_set conditions{bc::supersonic_inflow<state>(inflow, {{bc::side::i_min}}),
+                        bc::supersonic_outflow({{bc::side::i_max}, {bc::side::j_min}, {bc::side::j_max}})};
+  auto g = grid::smoothly_distorted(grid::rectangle(41, 31, 0.0, 2.0, 0.0, 1.0), 0.04, 9);
+  adi::numerics numerics;
+  numerics.subiterations = 2;
+  euler_solver<flux::euler<2>, Scheme, decltype(conditions), Motion> solver(g, flux::euler<2>{gas}, conditions, numerics,
+                                                                            motion);
+  solver.initialize(inflow);
+  double worst = 0.0;
+  for (int n = 0; n < steps; ++n) {
+    solver.advance(0.02);
+    for (const auto& q : solver.state()) worst = std::max(worst, (q - inflow).cwiseAbs().maxCoeff());
+  }
+  return worst;
+}
+
+template <class T>
+class freestream : public ::testing::Test {};
+using schemes = ::testing::Types<adi::beam_warming<adi::block_tridiagonal, adi::euler_implicit>,
+                                 adi::beam_warming<adi::block_tridiagonal, adi::bdf2>,
+                                 adi::beam_warming<adi::diagonal_pentadiagonal, adi::euler_implicit>,
+                                 adi::beam_warming<adi::diagonal_pentadiagonal, adi::bdf2, flux::matrix_dissipation>,
+                                 adi::beam_warming<adi::block_tridiagonal, adi::euler_implicit, flux::scalar_dissipation>>;
+TYPED_TEST_SUITE(freestream, schemes);
+
+TYPED_TEST(freestream, is_preserved_on_a_fixed_distorted_grid) {
+  EXPECT_LE(freestream_error<TypeParam>(motion::stationary{}, 200), 1e-12);
+}
+
+TYPED_TEST(freestream, is_preserved_on_a_moving_deforming_grid) {
+  EXPECT_LE(freestream_error<TypeParam>(motion::prescribed{deforming_box{}}, 200), 1e-12);
+}
+
+TEST(freestream, gcl_volumes_stay_close_to_the_geometric_ones) {
+  // V from the discrete GCL differs from the geometric 1/J by the time-truncation error only.
+  const ideal_gas gas{1.4};
+  const state inflow = to_conserved(inlet_state(2.0, 0.0, gas), gas);
+  bc::bc_set conditions{bc::supersonic_inflow<state>(inflow, {{bc::side::i_min}}),
+                        bc::supersonic_outflow({{bc::side::i_max}, {bc::side::j_min}, {bc::side::j_max}})};
+  auto g = grid::rectangle(41, 31, 0.0, 2.0, 0.0, 1.0);
+  using moving = motion::prescribed<deforming_box>;
+  euler_solver<flux::euler<2>, adi::beam_warming<adi::block_tridiagonal, adi::bdf2>, decltype(conditions), moving> solver(
+      g, flux::euler<2>{gas}, conditions, {}, moving{deforming_box{}});
+  solver.initialize(inflow);
+  double worst = 0.0;
+  for (int n = 0; n < 100; ++n) {
+    solver.advance(0.01);
+    for (int j = 1; j < 30; ++j)
+      for (int i = 1; i < 40; ++i)
+        worst = std::max(worst, std::abs(solver.volume()(i, j) / solver.grid().volume()(i, j) - 1.0));
+  }
+  EXPECT_LE(worst, 1e-3) << "relative drift of the GCL volumes over one cycle";
+  EXPECT_GT(worst, 0.0) << "the grid did move";
+}
+
+}  // namespace

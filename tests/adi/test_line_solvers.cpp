@@ -1,0 +1,66 @@
+// Line solvers against a dense Eigen LU solve.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <random>
+#include <vector>
+
+#include <tdflutter/adi/block_thomas.hpp>
+#include <tdflutter/adi/pentadiagonal.hpp>
+
+namespace {
+
+using namespace tdflutter;
+
+TEST(pentadiagonal, matches_a_dense_solve) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const int n : {1, 2, 3, 5, 40}) {
+    std::vector<double> a(n), b(n), c(n), d(n), e(n), r(n);
+    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n, n);
+    Eigen::VectorXd rhs(n);
+    for (int k = 0; k < n; ++k) {
+      a[k] = u(rng); b[k] = u(rng); d[k] = u(rng); e[k] = u(rng);
+      c[k] = 5.0 + u(rng);  // diagonally dominant, as the ADI factors are
+      r[k] = rhs[k] = u(rng);
+      if (k >= 2) m(k, k - 2) = a[k];
+      if (k >= 1) m(k, k - 1) = b[k];
+      m(k, k) = c[k];
+      if (k + 1 < n) m(k, k + 1) = d[k];
+      if (k + 2 < n) m(k, k + 2) = e[k];
+    }
+    const Eigen::VectorXd exact = m.partialPivLu().solve(rhs);
+    adi::solve_pentadiagonal(n, a.data(), b.data(), c.data(), d.data(), e.data(), r.data());
+    for (int k = 0; k < n; ++k) EXPECT_NEAR(r[k], exact[k], 1e-13) << "n = " << n << ", row " << k;
+  }
+}
+
+TEST(block_tridiagonal, matches_a_dense_solve) {
+  constexpr int nb = 4;
+  using block = Eigen::Matrix<double, nb, nb>;
+  using vec = Eigen::Matrix<double, nb, 1>;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const auto random_block = [&] { return block::NullaryExpr([&] { return u(rng); }).eval(); };
+  for (const int n : {1, 2, 17}) {
+    std::vector<block> lower(n), diag(n), upper(n);
+    std::vector<vec> r(n);
+    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(nb * n, nb * n);
+    Eigen::VectorXd rhs(nb * n);
+    for (int k = 0; k < n; ++k) {
+      lower[k] = random_block();
+      upper[k] = random_block();
+      diag[k] = random_block() + 6.0 * block::Identity();
+      r[k] = vec::NullaryExpr([&] { return u(rng); });
+      rhs.segment<nb>(nb * k) = r[k];
+      if (k > 0) m.block<nb, nb>(nb * k, nb * (k - 1)) = lower[k];
+      m.block<nb, nb>(nb * k, nb * k) = diag[k];
+      if (k + 1 < n) m.block<nb, nb>(nb * k, nb * (k + 1)) = upper[k];
+    }
+    const Eigen::VectorXd exact = m.partialPivLu().solve(rhs);
+    adi::solve_block_tridiagonal<nb>(n, lower.data(), diag.data(), upper.data(), r.data());
+    for (int k = 0; k < n; ++k) EXPECT_LE((r[k] - exact.segment<nb>(nb * k)).norm(), 1e-13) << "n = " << n;
+  }
+}
+
+}  // namespace

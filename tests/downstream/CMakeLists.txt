@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.23)
+project(tdflutter_consumer LANGUAGES CXX)
+find_package(tdflutter 0.1 CONFIG REQUIRED)
+add_executable(consumer consumer.cpp)
+target_link_libraries(consumer PRIVATE tdflutter::tdflutter)
