@@ -2,6 +2,7 @@
 // time scheme: the metric identities and the discrete GCL make a uniform flow exact.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <numbers>
 
 #include <tdflutter/tdflutter.hpp>
@@ -75,6 +76,7 @@ TEST(freestream, gcl_volumes_stay_close_to_the_geometric_ones) {
       for (int i = 1; i < 40; ++i)
         worst = std::max(worst, std::abs(solver.volume()(i, j) / solver.grid().volume()(i, j) - 1.0));
   }
+  std::printf("largest |V_gcl / V_geometric - 1| over one cycle: %.3g\n", worst);
   EXPECT_LE(worst, 1e-3) << "relative drift of the GCL volumes over one cycle";
   EXPECT_GT(worst, 0.0) << "the grid did move";
 }

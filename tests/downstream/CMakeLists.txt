@@ -1,5 +1,10 @@
 cmake_minimum_required(VERSION 3.23)
 project(tdflutter_consumer LANGUAGES CXX)
-find_package(tdflutter 0.1 CONFIG REQUIRED)
+# Two ways a user brings tdflutter in: the installed package, or its source tree.
+if(TDFLUTTER_SOURCE_DIR)
+  add_subdirectory(${TDFLUTTER_SOURCE_DIR} tdflutter)
+else()
+  find_package(tdflutter 0.1 CONFIG REQUIRED)
+endif()
 add_executable(consumer consumer.cpp)
 target_link_libraries(consumer PRIVATE tdflutter::tdflutter)

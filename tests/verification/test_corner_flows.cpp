@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <ostream>
+#include <string>
 
 #include "corner_cases.hpp"
 
@@ -15,6 +17,7 @@ constexpr int ni = 161, nj = 81;  // Δx = Δy/1.6 near the wall; the shock cros
 struct ramp_case {
   double mach, turn_deg;
   double max_normal_width;  ///< cells across the shock (5 %–95 % of the jump)
+  friend void PrintTo(const ramp_case& c, std::ostream* os) { *os << "M " << c.mach << ", " << c.turn_deg << " deg"; }
 };
 
 class compression_corner : public ::testing::TestWithParam<ramp_case> {};
@@ -45,8 +48,10 @@ INSTANTIATE_TEST_SUITE_P(exact, compression_corner,
                          ::testing::Values(ramp_case{2.61, 5.0, 5.5}, ramp_case{2.61, 10.0, 4.0},
                                            ramp_case{2.0, 10.0, 4.0}),
                          [](const auto& info) {
-                           return "M" + std::to_string(static_cast<int>(info.param.mach * 100)) + "_deg" +
-                                  std::to_string(static_cast<int>(info.param.turn_deg));
+                           char name[32];
+                           std::snprintf(name, sizeof name, "M%03d_deg%02d", static_cast<int>(info.param.mach * 100),
+                                         static_cast<int>(info.param.turn_deg));
+                           return std::string(name);
                          });
 
 TEST(expansion_corner, matches_prandtl_meyer) {
