@@ -38,20 +38,18 @@ struct block_tridiagonal {
     void solve(const implicit_system<Flux>& sys, structured_field<state_type>& rhs) {
       const int ni = sys.grid.ni(), nj = sys.grid.nj();
       for (int j = 1; j < nj - 1; ++j)
-        solve_line(sys, rhs, line{ni * j, 1, ni}, sys.second_xi, sys.fourth_xi, true);
+        solve_line(sys, rhs, line::xi_line(sys.grid, j));
       for (int i = 1; i < ni - 1; ++i)
-        solve_line(sys, rhs, line{i, ni, nj}, sys.second_eta, sys.fourth_eta, false);
+        solve_line(sys, rhs, line::eta_line(sys.grid, i));
     }
 
    private:
-    void solve_line(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, const line& l,
-                    const structured_field<double>& second, const structured_field<double>& fourth, bool xi) {
-      const auto& g = sys.grid;
-      const int ni = g.ni();
+    void solve_line(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, const line& l) {
+      const auto& second = second_difference(sys, l);
+      const auto& fourth = fourth_difference(sys, l);
       for (int k = 0; k < l.length; ++k) {
         const int idx = l.at(k);
-        const int i = idx % ni, j = idx / ni;
-        jacobian_[k] = sys.flux.jacobian(sys.q[idx], xi ? g.xi_face(i, j) : g.eta_face(i, j));
+        jacobian_[k] = sys.flux.jacobian(sys.q[idx], l.face(sys.grid, k));
       }
       const int unknowns = l.length - 2;
       for (int r = 0; r < unknowns; ++r) {

@@ -43,27 +43,25 @@ struct diagonal_pentadiagonal {
       for (int j = 1; j < nj - 1; ++j)
         for (int i = 1; i < ni - 1; ++i)
           rhs(i, j) = (sys.flux.left_eigenvectors(sys.q(i, j), g.xi_face(i, j)) * rhs(i, j)).eval();
-      for (int j = 1; j < nj - 1; ++j) solve_line(sys, rhs, line{ni * j, 1, ni}, sys.second_xi, sys.fourth_xi, true);
+      for (int j = 1; j < nj - 1; ++j) solve_line(sys, rhs, line::xi_line(sys.grid, j));
       for (int j = 1; j < nj - 1; ++j)
         for (int i = 1; i < ni - 1; ++i) {
           const state_type w = sys.flux.right_eigenvectors(sys.q(i, j), g.xi_face(i, j)) * rhs(i, j);
           rhs(i, j).noalias() = sys.flux.left_eigenvectors(sys.q(i, j), g.eta_face(i, j)) * w;
         }
-      for (int i = 1; i < ni - 1; ++i) solve_line(sys, rhs, line{i, ni, nj}, sys.second_eta, sys.fourth_eta, false);
+      for (int i = 1; i < ni - 1; ++i) solve_line(sys, rhs, line::eta_line(sys.grid, i));
       for (int j = 1; j < nj - 1; ++j)
         for (int i = 1; i < ni - 1; ++i)
           rhs(i, j) = (sys.flux.right_eigenvectors(sys.q(i, j), g.eta_face(i, j)) * rhs(i, j)).eval();
     }
 
    private:
-    void solve_line(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, const line& l,
-                    const structured_field<double>& second, const structured_field<double>& fourth, bool xi) {
-      const auto& g = sys.grid;
-      const int ni = g.ni();
+    void solve_line(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, const line& l) {
+      const auto& second = second_difference(sys, l);
+      const auto& fourth = fourth_difference(sys, l);
       for (int k = 0; k < l.length; ++k) {
         const int idx = l.at(k);
-        const int i = idx % ni, j = idx / ni;
-        lambda_[k] = sys.flux.eigenvalues(sys.q[idx], xi ? g.xi_face(i, j) : g.eta_face(i, j)).array();
+        lambda_[k] = sys.flux.eigenvalues(sys.q[idx], l.face(sys.grid, k)).array();
       }
       const int unknowns = l.length - 2;
       for (int r = 0; r < unknowns; ++r) {

@@ -231,8 +231,8 @@ class euler_solver {
     for (int j = 1; j < nj - 1; ++j)
       for (int i = 1; i < ni - 1; ++i)
         residual_(i, j) = 0.5 * (flux_xi_(i + 1, j) - flux_xi_(i - 1, j) + flux_eta_(i, j + 1) - flux_eta_(i, j - 1));
-    for (int j = 1; j < nj - 1; ++j) add_line_dissipation(adi::line{ni * j, 1, ni}, lambda_xi_, second_xi_, fourth_xi_, true);
-    for (int i = 1; i < ni - 1; ++i) add_line_dissipation(adi::line{i, ni, nj}, lambda_eta_, second_eta_, fourth_eta_, false);
+    for (int j = 1; j < nj - 1; ++j) add_line_dissipation(adi::line::xi_line(grid_, j), lambda_xi_, second_xi_, fourth_xi_);
+    for (int i = 1; i < ni - 1; ++i) add_line_dissipation(adi::line::eta_line(grid_, i), lambda_eta_, second_eta_, fourth_eta_);
     if (source_.size() != 0)
       for (int j = 1; j < nj - 1; ++j)
         for (int i = 1; i < ni - 1; ++i) residual_(i, j) -= volume_(i, j) * source_(i, j);
@@ -240,7 +240,7 @@ class euler_solver {
 
   /// Adds −∇d along one grid line, interior nodes only; stores λ̄ε₂, λ̄ε₄ per face.
   void add_line_dissipation(const adi::line& l, const structured_field<double>& lambda, structured_field<double>& second,
-                            structured_field<double>& fourth, bool xi) {
+                            structured_field<double>& fourth) {
     const int n = l.length;
     const auto& d = numerics_.dissipation;
     for (int k = 1; k < n - 1; ++k)
@@ -254,9 +254,7 @@ class euler_solver {
       const state_type q2 = f + 2 < n ? q_[l.at(f + 2)] : state_type(2.0 * q_[i1] - q_[i0]);
       const auto [eps2, eps4] =
           d.face_coefficients(sensor_[std::max(f - 1, 0)], sensor_[f], sensor_[f + 1], sensor_[std::min(f + 2, n - 1)]);
-      const int ni = grid_.ni();
-      const auto face0 = xi ? grid_.xi_face(i0 % ni, i0 / ni) : grid_.eta_face(i0 % ni, i0 / ni);
-      const auto face1 = xi ? grid_.xi_face(i1 % ni, i1 / ni) : grid_.eta_face(i1 % ni, i1 / ni);
+      const auto face0 = l.face(grid_, f), face1 = l.face(grid_, f + 1);
       const flux::face_stencil<Flux> stencil{qm, q_[i0], q_[i1], q2, face0, face1, 0.5 * (lambda[i0] + lambda[i1]), eps2, eps4};
       const auto face_d = dissipation_type::apply(flux_, d, stencil);
       second[i0] = face_d.implicit_second;

@@ -25,12 +25,33 @@ struct implicit_system {
   double implicit_second;  ///< multiplier of λ̄ε₄ in a tridiagonal implicit operator
 };
 
-/// Index helpers so one line routine serves ξ-lines (stride 1) and η-lines (stride ni).
+enum class direction { xi, eta };
+
+/// One grid line, so that one routine serves ξ-lines (stride 1) and η-lines (stride ni).
 struct line {
+  direction along;
   int first;   ///< flat index of node 0 of the line
   int stride;  ///< flat-index step between consecutive nodes
   int length;  ///< nodes on the line, boundary nodes included
+
+  [[nodiscard]] static line xi_line(const grid::curvilinear_grid& g, int j) { return {direction::xi, g.ni() * j, 1, g.ni()}; }
+  [[nodiscard]] static line eta_line(const grid::curvilinear_grid& g, int i) { return {direction::eta, i, g.ni(), g.nj()}; }
   [[nodiscard]] int at(int k) const { return first + stride * k; }
+  /// The metric-weighted face of node k in the line's own direction.
+  [[nodiscard]] flux::face<2> face(const grid::curvilinear_grid& g, int k) const {
+    const int idx = at(k), i = idx % g.ni(), j = idx / g.ni();
+    return along == direction::xi ? g.xi_face(i, j) : g.eta_face(i, j);
+  }
 };
+
+/// The face dissipation coefficients of the system in a line's direction.
+template <class Flux>
+[[nodiscard]] const structured_field<double>& second_difference(const implicit_system<Flux>& s, const line& l) {
+  return l.along == direction::xi ? s.second_xi : s.second_eta;
+}
+template <class Flux>
+[[nodiscard]] const structured_field<double>& fourth_difference(const implicit_system<Flux>& s, const line& l) {
+  return l.along == direction::xi ? s.fourth_xi : s.fourth_eta;
+}
 
 }  // namespace tdflutter::adi
