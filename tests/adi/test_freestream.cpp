@@ -59,7 +59,7 @@ TYPED_TEST(freestream, is_preserved_on_a_moving_deforming_grid) {
 }
 
 TEST(freestream, gcl_volumes_stay_close_to_the_geometric_ones) {
-  // V from the discrete GCL differs from the geometric 1/J by the time-truncation error only.
+  // V from the discrete GCL differs from the geometric 1/J by truncation error (space and time).
   const ideal_gas gas{1.4};
   const state inflow = to_conserved(inlet_state(2.0, 0.0, gas), gas);
   bc::bc_set conditions{bc::supersonic_inflow<state>(inflow, {{bc::side::i_min}}),

@@ -41,8 +41,9 @@ struct steady_convergence {
 /// positions but advanced by the discrete GCL
 ///   a₀Vⁿ⁺¹ + a₁Vⁿ + a₂Vⁿ⁻¹ = −Δτ [½(ξ̂_t,i+1 − ξ̂_t,i−1) + ½(η̂_t,j+1 − η̂_t,j−1)],
 /// with grid velocities x_τ = (a₀xⁿ⁺¹ + a₁xⁿ + a₂xⁿ⁻¹)/Δτ (Thomas & Lombard 1979). A uniform flow
-/// then has a zero update on any moving, deforming grid; V differs from the geometric 1/J by the
-/// time-truncation error only.
+/// then has a zero update on any moving, deforming grid. V differs from the geometric 1/J of the
+/// new positions by truncation error in space and time (central differences have no discrete
+/// product rule), 5e-4 relative after one cycle of a 3 % deformation in the tests.
 ///
 /// \tparam Flux model of `flux_policy` with dim == 2
 /// \tparam Scheme an adi::beam_warming<Sweep, TimeScheme>
