@@ -64,14 +64,21 @@ struct face_stencil {
   double eps2, eps4;  ///< from dissipation_coefficients::face_coefficients
 };
 
+/// ε₂Δq − ε₄Δ³q of a stencil, the third difference written as differences of neighbours so
+/// that it is exactly zero for a uniform state in floating point.
+template <class Flux>
+[[nodiscard]] typename Flux::state_type jst_difference(const face_stencil<Flux>& s) {
+  const typename Flux::state_type d = s.q_1 - s.q_0;
+  return s.eps2 * d - s.eps4 * ((s.q_2 - s.q_1) - 2.0 * d + (s.q_0 - s.q_m));
+}
+
 /// Scalar JST dissipation (model of `dissipation_policy`): M = λ̄. Cheapest; every wave is
 /// damped at the rate of the fastest one.
 struct scalar_dissipation {
   template <class Flux>
   [[nodiscard]] static face_dissipation<typename Flux::state_type> apply(const Flux&, const dissipation_coefficients&,
                                                                          const face_stencil<Flux>& s) {
-    const auto third = s.q_2 - 3.0 * s.q_1 + 3.0 * s.q_0 - s.q_m;
-    return {s.lambda_bar * (s.eps2 * (s.q_1 - s.q_0) - s.eps4 * third), s.lambda_bar * s.eps2, s.lambda_bar * s.eps4};
+    return {s.lambda_bar * jst_difference(s), s.lambda_bar * s.eps2, s.lambda_bar * s.eps4};
   }
 };
 
@@ -106,8 +113,7 @@ struct matrix_dissipation {
                                                                          const face_stencil<Flux>& s) {
     const auto [q, f] = detail::face_average(s);
     const auto lambda = detail::limited_abs_eigenvalues(flux, c, q, f, s.lambda_bar);
-    const typename Flux::state_type difference = s.eps2 * (s.q_1 - s.q_0) - s.eps4 * (s.q_2 - 3.0 * s.q_1 + 3.0 * s.q_0 - s.q_m);
-    const typename Flux::state_type w = lambda.cwiseProduct(flux.left_eigenvectors(q, f) * difference);
+    const typename Flux::state_type w = lambda.cwiseProduct(flux.left_eigenvectors(q, f) * jst_difference(s));
     return {flux.right_eigenvectors(q, f) * w, s.lambda_bar * s.eps2, s.lambda_bar * s.eps4};
   }
 };
