@@ -179,7 +179,6 @@ class euler_solver {
   [[nodiscard]] double tau() const { return tau_; }
   [[nodiscard]] long steps() const { return step_; }
   [[nodiscard]] const adi::numerics& numerics() const { return numerics_; }
-  [[nodiscard]] Conditions& conditions() { return conditions_; }
 
  private:
   void finish_initialization() {

@@ -38,11 +38,9 @@ struct euler : finite_difference_jacobian<euler<Dim>> {
   explicit euler(ideal_gas g) : gas(g) { gas.validate(); }
 
   [[nodiscard]] double pressure(const state_type& q) const {
-    return (gas.gamma - 1.0) * (q[Dim + 1] - 0.5 * q.template segment<Dim>(1).squaredNorm() / q[0]);
+    return gas.pressure(q[Dim + 1], 0.5 * q.template segment<Dim>(1).squaredNorm() / q[0]);
   }
-  [[nodiscard]] double sound_speed(const state_type& q) const {
-    return std::sqrt(gas.gamma * pressure(q) / q[0]);
-  }
+  [[nodiscard]] double sound_speed(const state_type& q) const { return gas.sound_speed(q[0], pressure(q)); }
   [[nodiscard]] double contravariant_velocity(const state_type& q, const face_type& f) const {
     return f.speed + f.normal.dot(q.template segment<Dim>(1)) / q[0];
   }

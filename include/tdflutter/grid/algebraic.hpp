@@ -58,12 +58,6 @@ struct corner_geometry {
   return {std::move(x), std::move(y)};
 }
 
-/// Index of the corner node of a grid made by corner().
-[[nodiscard]] inline int corner_index(int ni, const corner_geometry& g) {
-  const double dx = (g.upstream + g.downstream) / (ni - 1);
-  return static_cast<int>(std::lround(g.upstream / dx));
-}
-
 /// Moves interior nodes by a smooth random field: a sum of three sine modes with random phases,
 /// bounded by `amplitude` times the grid's extent in x and y. Edges stay where they are;
 /// amplitudes up to about 0.05 keep the Jacobian positive (checked by the constructor).

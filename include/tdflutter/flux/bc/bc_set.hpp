@@ -26,8 +26,6 @@ class bc_set {
     std::apply([&](const auto&... c) { (c.apply(q, g, flux), ...); }, conditions_);
   }
 
-  [[nodiscard]] auto& conditions() { return conditions_; }
-
  private:
   std::tuple<Conditions...> conditions_;
 };
