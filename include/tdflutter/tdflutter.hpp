@@ -36,3 +36,5 @@
 #include "tdflutter/adi/time_scheme.hpp"
 
 #include "tdflutter/analysis/gas_dynamics.hpp"
+
+#include "tdflutter/cascade/interblade_phase.hpp"
