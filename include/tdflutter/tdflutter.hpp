@@ -20,8 +20,13 @@
 #include "tdflutter/flux/euler.hpp"
 #include "tdflutter/flux/face.hpp"
 
+#include "tdflutter/grid/airfoil.hpp"
 #include "tdflutter/grid/algebraic.hpp"
+#include "tdflutter/grid/c_grid.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
+#include "tdflutter/grid/quality.hpp"
+
+#include "tdflutter/io/grid_files.hpp"
 
 #include "tdflutter/motion/prescribed.hpp"
 #include "tdflutter/motion/stationary.hpp"

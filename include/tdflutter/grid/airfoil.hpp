@@ -1,0 +1,195 @@
+#pragma once
+/// \file airfoil.hpp  Blade sections: the paper's flat plate with rounded edges and a
+///                    parameterized thin supersonic section (cambered biconvex with round edges).
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "tdflutter/core/error.hpp"
+
+namespace tdflutter::grid {
+
+/// A blade section of unit chord in its own frame: leading edge at (0, 0), trailing edge at
+/// (1, 0), upper surface towards +y.
+///
+/// - `flat_plate`: constant thickness t with semicircular leading and trailing edges of radius
+///   t/2 (the paper rounded its 0.5 % plate "to aid in the generation of the C-grid").
+/// - `biconvex`: half-thickness 2t·x(1 − x) (peak t at mid-chord), leading and trailing edges
+///   replaced by circles of the given radii tangent to it, on a parabolic camber line
+///   y_c = 4·camber·x(1 − x); rescaled to unit chord. The SSTF sections of NASA TM-88908 are not
+///   available here; this is a *representative* thin supersonic section with the paper's
+///   "about 5 percent" thickness, and every parameter is a case parameter.
+struct airfoil_section {
+  enum class shape { flat_plate, biconvex };
+  shape kind = shape::flat_plate;
+  double thickness = 0.005;            ///< t/c
+  double camber = 0.0;                 ///< maximum camber / c (biconvex only)
+  double leading_edge_radius = 0.002;  ///< / c (biconvex only; the flat plate's is t/2)
+  double trailing_edge_radius = 0.001; ///< / c (biconvex only)
+
+  static airfoil_section flat_plate(double t) { return {shape::flat_plate, t, 0.0, 0.5 * t, 0.5 * t}; }
+  static airfoil_section biconvex(double t, double camber, double r_le, double r_te) {
+    return {shape::biconvex, t, camber, r_le, r_te};
+  }
+
+  void validate() const {
+    if (!(thickness > 0.0 && thickness <= 0.2))
+      throw invalid_input("airfoil: thickness t/c = " + std::to_string(thickness) + " must be in (0, 0.2]");
+    if (kind == shape::biconvex) {
+      if (!(std::abs(camber) <= 0.1)) throw invalid_input("airfoil: |camber| = " + std::to_string(camber) + " must be <= 0.1");
+      for (const double r : {leading_edge_radius, trailing_edge_radius})
+        if (!(r > 0.0 && r < thickness))
+          throw invalid_input("airfoil: edge radius " + std::to_string(r) + " must be in (0, t)");
+    }
+  }
+};
+
+namespace detail {
+
+/// Closed contour of a section as a dense polyline: trailing edge → lower surface → leading
+/// edge → upper surface → trailing edge, with the index of the leading-edge point.
+struct dense_contour {
+  std::vector<Eigen::Vector2d> points;
+  int leading_edge = 0;
+};
+
+/// Half-thickness of the biconvex law and its slope.
+inline double biconvex_half(double t, double x) { return 2.0 * t * x * (1.0 - x); }
+inline double biconvex_slope(double t, double x) { return 2.0 * t * (1.0 - 2.0 * x); }
+
+/// A circle of radius r tangent to h(x) near the edge at x = 0: returns the tangent abscissa
+/// and the centre (on y = 0). For h = 2tx(1 − x): ρ(x) = √(h² + (h h')²) grows from 0, solve ρ = r.
+inline std::pair<double, double> edge_circle(double t, double r) {
+  double lo = 0.0, hi = 0.5;
+  for (int k = 0; k < 200; ++k) {
+    const double x = 0.5 * (lo + hi);
+    const double h = biconvex_half(t, x), hp = biconvex_slope(t, x);
+    (std::hypot(h, h * hp) < r ? lo : hi) = x;
+  }
+  const double x = 0.5 * (lo + hi);
+  return {x, x + biconvex_half(t, x) * biconvex_slope(t, x)};
+}
+
+/// Upper half-thickness profile (x, h) from leading to trailing edge, densely sampled.
+inline std::vector<Eigen::Vector2d> half_profile_unscaled(const airfoil_section& s, int samples, double& length) {
+  length = 1.0;
+  std::vector<Eigen::Vector2d> p;
+  const auto arc = [&](double cx, double r, double from, double to) {  // angles measured from +x
+    for (int k = 0; k < samples / 4; ++k) {
+      const double a = from + (to - from) * k / (samples / 4.0);
+      p.emplace_back(cx + r * std::cos(a), r * std::sin(a));
+    }
+  };
+  if (s.kind == airfoil_section::shape::flat_plate) {
+    const double r = 0.5 * s.thickness;
+    arc(r, r, std::numbers::pi, 0.5 * std::numbers::pi);
+    for (int k = 0; k < samples; ++k) p.emplace_back(r + (1.0 - 2.0 * r) * k / samples, r);
+    arc(1.0 - r, r, 0.5 * std::numbers::pi, 0.0);
+    p.emplace_back(1.0, 0.0);
+    return p;
+  }
+  const auto [x_le, c_le] = edge_circle(s.thickness, s.leading_edge_radius);
+  const auto [x_te_mirror, c_te_mirror] = edge_circle(s.thickness, s.trailing_edge_radius);
+  const double x_te = 1.0 - x_te_mirror, c_te = 1.0 - c_te_mirror;
+  const double r_le = s.leading_edge_radius, r_te = s.trailing_edge_radius;
+  const double a_le = std::atan2(biconvex_half(s.thickness, x_le), x_le - c_le);
+  const double a_te = std::atan2(biconvex_half(s.thickness, x_te), x_te - c_te);
+  arc(c_le, r_le, std::numbers::pi, a_le);
+  for (int k = 0; k < samples; ++k) {
+    const double x = x_le + (x_te - x_le) * k / samples;
+    p.emplace_back(x, biconvex_half(s.thickness, x));
+  }
+  arc(c_te, r_te, a_te, 0.0);
+  p.emplace_back(c_te + r_te, 0.0);
+  // Rescale so that the rounded section spans exactly 0 … 1.
+  const double x0 = c_le - r_le;
+  length = c_te + r_te - x0;
+  for (auto& q : p) q = (q - Eigen::Vector2d(x0, 0.0)) / length;
+  return p;
+}
+
+/// The profile scaled to unit chord with the requested t and radii after scaling: rounding the
+/// edges shortens the biconvex chord by a few per cent, so t and the radii are pre-scaled by
+/// that length (two fixed-point passes make them exact to ~1e-6).
+inline std::vector<Eigen::Vector2d> half_profile(const airfoil_section& s, int samples) {
+  double length = 1.0;
+  auto scaled = s;
+  auto p = half_profile_unscaled(scaled, samples, length);
+  for (int pass = 0; pass < 3 && s.kind == airfoil_section::shape::biconvex; ++pass) {
+    scaled.thickness = s.thickness * length;
+    scaled.leading_edge_radius = s.leading_edge_radius * length;
+    scaled.trailing_edge_radius = s.trailing_edge_radius * length;
+    double next = 1.0;
+    p = half_profile_unscaled(scaled, samples, next);
+    if (std::abs(next - length) < 1e-12) break;
+    length = next;
+  }
+  return p;
+}
+
+inline dense_contour contour(const airfoil_section& s, int samples) {
+  const auto half = half_profile(s, samples);
+  const auto camber_line = [&](double x) { return 4.0 * s.camber * x * (1.0 - x); };
+  const auto camber_slope = [&](double x) { return 4.0 * s.camber * (1.0 - 2.0 * x); };
+  const auto surface = [&](const Eigen::Vector2d& xh, double side) {
+    const double x = xh[0], h = side * xh[1];
+    const double theta = std::atan(camber_slope(x));
+    return Eigen::Vector2d(x - h * std::sin(theta), camber_line(x) + h * std::cos(theta));
+  };
+  dense_contour c;
+  for (auto it = half.rbegin(); it != half.rend(); ++it) c.points.push_back(surface(*it, -1.0));  // TE → LE, lower
+  c.leading_edge = static_cast<int>(c.points.size()) - 1;
+  for (std::size_t k = 1; k < half.size(); ++k) c.points.push_back(surface(half[k], 1.0));        // LE → TE, upper
+  return c;
+}
+
+/// Cumulative arc length of a polyline.
+inline std::vector<double> arc_length(const std::vector<Eigen::Vector2d>& p) {
+  std::vector<double> s(p.size(), 0.0);
+  for (std::size_t k = 1; k < p.size(); ++k) s[k] = s[k - 1] + (p[k] - p[k - 1]).norm();
+  return s;
+}
+
+/// Point at arc length t along a polyline with cumulative lengths s.
+inline Eigen::Vector2d at_arc_length(const std::vector<Eigen::Vector2d>& p, const std::vector<double>& s, double t) {
+  const auto it = std::upper_bound(s.begin(), s.end(), t);
+  const auto k = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(it - s.begin(), 1, static_cast<std::ptrdiff_t>(s.size()) - 1));
+  const double w = (t - s[k - 1]) / std::max(s[k] - s[k - 1], 1e-300);
+  return p[k - 1] + std::clamp(w, 0.0, 1.0) * (p[k] - p[k - 1]);
+}
+
+}  // namespace detail
+
+/// Two-sided clustering on [0, 1]: u ↦ (1 − w)u + w(1 − cos πu)/2, fine at both ends for w → 1.
+[[nodiscard]] inline double cluster_both_ends(double u, double w) {
+  return (1.0 - w) * u + w * 0.5 * (1.0 - std::cos(std::numbers::pi * u));
+}
+
+/// The section's surface as `points` nodes from the trailing edge along the lower surface to the
+/// leading edge and back along the upper surface to the trailing edge (first = last = TE),
+/// clustered towards both edges of each side by `clustering` ∈ [0, 1]. `points` must be odd so
+/// the leading edge is a node (index points/2).
+[[nodiscard]] inline std::vector<Eigen::Vector2d> surface_points(const airfoil_section& s, int points, double clustering = 0.9) {
+  s.validate();
+  if (points < 9 || points % 2 == 0)
+    throw invalid_input("surface_points: need an odd number of points >= 9, got " + std::to_string(points));
+  const auto c = detail::contour(s, 4000);
+  const auto len = detail::arc_length(c.points);
+  const double s_le = len[static_cast<std::size_t>(c.leading_edge)], s_total = len.back();
+  const int half = points / 2;
+  std::vector<Eigen::Vector2d> out(static_cast<std::size_t>(points));
+  for (int k = 0; k <= half; ++k) {
+    const double u = cluster_both_ends(static_cast<double>(k) / half, clustering);
+    out[static_cast<std::size_t>(k)] = detail::at_arc_length(c.points, len, u * s_le);
+    out[static_cast<std::size_t>(points - 1 - k)] = detail::at_arc_length(c.points, len, s_total - u * (s_total - s_le));
+  }
+  out.front() = out.back() = c.points.front();
+  out[static_cast<std::size_t>(half)] = c.points[static_cast<std::size_t>(c.leading_edge)];
+  return out;
+}
+
+}  // namespace tdflutter::grid

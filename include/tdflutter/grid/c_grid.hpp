@@ -1,0 +1,196 @@
+#pragma once
+/// \file c_grid.hpp  C-grid about one blade of a cascade whose outer boundary is the two
+///                   mid-passage periodic lines, the inlet and the exit (paper, "Grids"; fig. 2).
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "tdflutter/core/error.hpp"
+#include "tdflutter/grid/airfoil.hpp"
+#include "tdflutter/grid/curvilinear_grid.hpp"
+
+namespace tdflutter::grid {
+
+/// Parameters of a cascade C-grid (x axial, y tangential, chord 1, leading edge at the origin).
+struct c_grid_options {
+  int ni = 199;                 ///< nodes along ξ: exit → lower wake → airfoil → upper wake → exit
+  int nj = 22;                  ///< nodes along η: airfoil/wake (j = 0) → outer boundary
+  double gap = 0.311;           ///< g/c, blade spacing along y
+  double stagger_deg = 28.0;    ///< chord angle from the axial direction
+  double inlet_distance = 1.0;  ///< axial distance of the inlet plane upstream of the leading edge
+  double exit_distance = 1.0;   ///< axial distance of the exit plane downstream of the trailing edge
+  int wake_points = 0;          ///< nodes on each wake cut, trailing edge excluded (0: ni/6)
+  double wall_spacing = 0.04;   ///< first η-spacing at the wall / the local wall-to-outer distance
+  double surface_clustering = 0.9;  ///< edge clustering of the surface nodes (airfoil.hpp)
+  double fan_fraction = 0.25;   ///< front part of each surface whose η-lines fan out to the inlet
+
+  void validate() const {
+    const auto bad = [](const std::string& what) { throw invalid_input("c_grid: " + what); };
+    if (ni < 31 || nj < 5) bad("need ni >= 31 and nj >= 5, got " + std::to_string(ni) + " x " + std::to_string(nj));
+    if (!(gap > 0.0)) bad("gap g/c = " + std::to_string(gap) + " must be > 0");
+    if (!(std::abs(stagger_deg) < 80.0)) bad("stagger " + std::to_string(stagger_deg) + " deg must be within (-80, 80)");
+    if (!(inlet_distance > 0.0 && exit_distance > 0.0)) bad("inlet and exit distances must be > 0");
+    if (!(wall_spacing > 0.0 && wall_spacing < 1.0 / (nj - 1))) bad("wall_spacing must be in (0, 1/(nj-1))");
+    if (!(fan_fraction > 0.0 && fan_fraction < 1.0)) bad("fan_fraction must be in (0, 1)");
+  }
+};
+
+/// Index ranges of a cascade C-grid along ξ, for boundary conditions.
+struct c_grid_layout {
+  int ni = 0, nj = 0;
+  int wake_points = 0;     ///< i = 0 … wake_points−1 lower wake, mirrored at the top of the range
+  int trailing_edge_lower = 0, leading_edge = 0, trailing_edge_upper = 0;
+  int inlet_first = 0, inlet_last = 0;  ///< outer-boundary nodes j = nj−1 on the inlet plane
+  [[nodiscard]] int mirror(int i) const { return ni - 1 - i; }  ///< the node across the wake cut / periodic pair
+};
+
+/// A cascade C-grid and its layout.
+struct cascade_c_grid {
+  curvilinear_grid grid;
+  c_grid_layout layout;
+};
+
+namespace detail {
+
+/// Geometric stretching of n+1 nodes on [0, 1] with the first interval `first` (bisection on
+/// the ratio); first ≥ 1/n gives uniform spacing.
+inline std::vector<double> stretched(int n, double first) {
+  std::vector<double> s(static_cast<std::size_t>(n) + 1);
+  double ratio = 1.0;
+  if (first < 1.0 / n) {
+    double lo = 1.0, hi = 2.0;
+    while (first * (std::pow(hi, n) - 1.0) / (hi - 1.0) < 1.0) hi *= 2.0;
+    for (int k = 0; k < 200; ++k) {
+      const double r = 0.5 * (lo + hi);
+      (first * (std::pow(r, n) - 1.0) / (r - 1.0) < 1.0 ? lo : hi) = r;
+    }
+    ratio = 0.5 * (lo + hi);
+  }
+  double h = ratio == 1.0 ? 1.0 / n : first, x = 0.0;
+  for (int k = 0; k <= n; ++k) {
+    s[static_cast<std::size_t>(k)] = std::min(x, 1.0);
+    x += h;
+    h *= ratio;
+  }
+  s.back() = 1.0;
+  return s;
+}
+
+}  // namespace detail
+
+/// Builds the C-grid about the blade at (0, 0) of a cascade with the given section.
+///
+/// j = 0: lower wake cut (exit → trailing edge), the airfoil (trailing edge → lower surface →
+/// leading edge → upper surface → trailing edge), upper wake cut (trailing edge → exit); the two
+/// wake cuts coincide node for node (i ↔ ni−1−i). j = nj−1: the lower periodic line (exit →
+/// inlet), the inlet segment, the upper periodic line (inlet → exit). The periodic lines are the
+/// chord line extended, shifted by ∓g/2 in y, and the upper one is the lower one translated by
+/// g node for node (i ↔ ni−1−i), so stacked grids meet exactly. Over the wakes and the aft
+/// airfoil, η-lines are vertical; the front `fan_fraction` of each surface fans out to the
+/// inlet. The interior is algebraic: straight η-lines from the wall to the outer boundary with
+/// geometric clustering at the wall. The elliptic (GRAPE-style Poisson) smoothing the cascade
+/// issue asks for is not here yet: Gauss–Seidel on the Poisson system with control functions
+/// taken from this grid folded cells next to the trailing and leading edges, whose ξ-spacing
+/// is 60 times finer than the η-spacing there (README, "Cascade grids").
+[[nodiscard]] inline cascade_c_grid make_c_grid(const airfoil_section& section, const c_grid_options& o) {
+  o.validate();
+  const double theta = o.stagger_deg * std::numbers::pi / 180.0;
+  const Eigen::Vector2d chord(std::cos(theta), std::sin(theta));
+  const double tan_theta = std::tan(theta);
+  const int nw = o.wake_points > 0 ? o.wake_points : o.ni / 6;
+  const int ns = o.ni - 2 * nw;  // surface nodes, TE counted at both ends
+  if (ns < 9 || ns % 2 == 0)
+    throw invalid_input("c_grid: ni - 2 * wake_points = " + std::to_string(ns) + " surface nodes must be odd and >= 9");
+  // Blade surface in the cascade frame: rotate the section by the stagger.
+  auto surface = surface_points(section, ns, o.surface_clustering);
+  for (auto& p : surface) p = Eigen::Vector2d(p[0] * chord[0] - p[1] * chord[1], p[0] * chord[1] + p[1] * chord[0]);
+  const Eigen::Vector2d te = surface.front();
+  const double x_in = -o.inlet_distance, x_out = te[0] + o.exit_distance;
+
+  c_grid_layout layout;
+  layout.ni = o.ni;
+  layout.nj = o.nj;
+  layout.wake_points = nw;
+  layout.trailing_edge_lower = nw;
+  layout.leading_edge = nw + ns / 2;
+  layout.trailing_edge_upper = nw + ns - 1;
+
+  std::vector<Eigen::Vector2d> inner(static_cast<std::size_t>(o.ni)), outer(static_cast<std::size_t>(o.ni));
+  const auto lower_line = [&](double x) { return Eigen::Vector2d(x, x * tan_theta - 0.5 * o.gap); };
+  // Wake cut along the chord direction, spacing growing from the trailing-edge surface spacing.
+  const double te_spacing = (surface[1] - surface[0]).norm();
+  const double wake_length = (x_out - te[0]) / chord[0];
+  const auto ws = detail::stretched(nw, te_spacing / wake_length);
+  for (int k = 0; k < nw; ++k) {
+    const Eigen::Vector2d p = te + chord * (wake_length * ws[static_cast<std::size_t>(nw - k)]);
+    inner[static_cast<std::size_t>(k)] = inner[static_cast<std::size_t>(o.ni - 1 - k)] = p;
+    outer[static_cast<std::size_t>(k)] = lower_line(p[0]);
+    outer[static_cast<std::size_t>(o.ni - 1 - k)] = lower_line(p[0]) + Eigen::Vector2d(0.0, o.gap);
+  }
+  for (int k = 0; k < ns; ++k) inner[static_cast<std::size_t>(nw + k)] = surface[static_cast<std::size_t>(k)];
+  // Outer nodes of the surface: vertical over the aft part; the front part of each side fans
+  // over the arc (periodic line → inlet → periodic line) in proportion to its surface arc length.
+  const int half = ns / 2;
+  std::vector<double> side_arc(static_cast<std::size_t>(half) + 1, 0.0);  // lower side, from the LE
+  for (int k = 1; k <= half; ++k)
+    side_arc[static_cast<std::size_t>(k)] =
+        side_arc[static_cast<std::size_t>(k - 1)] +
+        (surface[static_cast<std::size_t>(half - k)] - surface[static_cast<std::size_t>(half - k + 1)]).norm();
+  const double fan_arc = o.fan_fraction * side_arc.back();
+  int fan = 1;
+  while (fan < half && side_arc[static_cast<std::size_t>(fan)] < fan_arc) ++fan;  // nodes LE±fan start the fan
+  layout.inlet_first = layout.leading_edge;
+  layout.inlet_last = layout.leading_edge;
+  for (int side = 0; side < 2; ++side) {
+    const double sign = side == 0 ? -1.0 : 1.0;  // lower, upper
+    const int i_edge = layout.leading_edge + (side == 0 ? -fan : fan);
+    const double x_edge = inner[static_cast<std::size_t>(i_edge)][0];
+    const Eigen::Vector2d start = lower_line(x_edge) + Eigen::Vector2d(0.0, side == 0 ? 0.0 : o.gap);
+    const Eigen::Vector2d corner = lower_line(x_in) + Eigen::Vector2d(0.0, side == 0 ? 0.0 : o.gap);
+    const Eigen::Vector2d middle = lower_line(x_in) + Eigen::Vector2d(0.0, 0.5 * o.gap);
+    const double along = (start - corner).norm(), up = (corner - middle).norm();
+    for (int k = 0; k <= fan; ++k) {
+      const int i = layout.leading_edge + static_cast<int>(sign) * k;
+      const double f = 1.0 - side_arc[static_cast<std::size_t>(k)] / side_arc[static_cast<std::size_t>(fan)];
+      const double t = f * (along + up);  // distance from `start` along start → corner → middle
+      outer[static_cast<std::size_t>(i)] = t <= along ? Eigen::Vector2d(start + (corner - start) * (t / along))
+                                                      : Eigen::Vector2d(corner + (middle - corner) * ((t - along) / up));
+      if (t > along) {
+        layout.inlet_first = std::min(layout.inlet_first, i);
+        layout.inlet_last = std::max(layout.inlet_last, i);
+      }
+    }
+    for (int k = fan + 1; k < half; ++k) {
+      const int i = layout.leading_edge + static_cast<int>(sign) * k;
+      outer[static_cast<std::size_t>(i)] = lower_line(inner[static_cast<std::size_t>(i)][0]) +
+                                           Eigen::Vector2d(0.0, side == 0 ? 0.0 : o.gap);
+    }
+  }
+  for (const int i : {layout.trailing_edge_lower, layout.trailing_edge_upper})
+    outer[static_cast<std::size_t>(i)] = lower_line(te[0]) + Eigen::Vector2d(0.0, i == layout.trailing_edge_upper ? o.gap : 0.0);
+  // Periodic pairs must match exactly: the upper line is the lower one moved by g.
+  for (int i = 0; i < o.ni / 2; ++i)
+    if (i < layout.inlet_first || i > layout.inlet_last)
+      outer[static_cast<std::size_t>(o.ni - 1 - i)] = outer[static_cast<std::size_t>(i)] + Eigen::Vector2d(0.0, o.gap);
+
+  // Algebraic interior: straight lines inner → outer with wall clustering. (Hermite curves
+  // leaving the wall along its normal were tried: with the tight leading-edge clustering they
+  // crossed next to the leading-edge cap; orthogonality waits for the elliptic smoother.)
+  const auto eta = detail::stretched(o.nj - 1, o.wall_spacing);
+  Eigen::ArrayXXd x(o.ni, o.nj), y(o.ni, o.nj);
+  for (int i = 0; i < o.ni; ++i)
+    for (int j = 0; j < o.nj; ++j) {
+      const auto& a = inner[static_cast<std::size_t>(i)];
+      const auto& b = outer[static_cast<std::size_t>(i)];
+      const Eigen::Vector2d p = j == 0 ? a : j == o.nj - 1 ? b : Eigen::Vector2d(a + eta[static_cast<std::size_t>(j)] * (b - a));
+      x(i, j) = p[0];
+      y(i, j) = p[1];
+    }
+  return {curvilinear_grid(std::move(x), std::move(y)), layout};
+}
+
+}  // namespace tdflutter::grid
