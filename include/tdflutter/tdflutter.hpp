@@ -16,6 +16,7 @@
 #include "tdflutter/flux/bc/slip_wall.hpp"
 #include "tdflutter/flux/bc/supersonic_inflow.hpp"
 #include "tdflutter/flux/bc/supersonic_outflow.hpp"
+#include "tdflutter/flux/bc/wake_cut.hpp"
 #include "tdflutter/flux/dissipation.hpp"
 #include "tdflutter/flux/euler.hpp"
 #include "tdflutter/flux/face.hpp"
@@ -43,3 +44,6 @@
 #include "tdflutter/analysis/gas_dynamics.hpp"
 
 #include "tdflutter/cascade/interblade_phase.hpp"
+#include "tdflutter/cascade/paper_cases.hpp"
+#include "tdflutter/cascade/passage_grid.hpp"
+#include "tdflutter/cascade/passage_group.hpp"

@@ -108,6 +108,17 @@ class euler_solver {
     source_ = std::move(source);
   }
 
+  /// Marks interior node (i, j) as set from outside the scheme (a ghost line filled by an
+  /// interface exchange, an inlet node held by a boundary condition): its right-hand side is
+  /// zero, so the factored operator sees Δq = 0 there and a converged iteration has R = 0 at
+  /// every other node; it is neither updated nor counted in the residual norm.
+  void hold(int i, int j) {
+    if (i < 0 || j < 0 || i >= grid_.ni() || j >= grid_.nj()) throw invalid_input("euler_solver::hold: node outside the grid");
+    if (held_.size() == 0) held_.resize(grid_.ni(), grid_.nj(), 0);
+    held_(i, j) = 1;
+  }
+  [[nodiscard]] bool held(int i, int j) const { return held_.size() != 0 && held_(i, j) != 0; }
+
   /// One steady-state iteration with local time steps (Euler implicit in pseudo-time).
   /// Returns the L2 norm of the density residual R_ρ/V over the interior before the update.
   double iterate() {
@@ -119,7 +130,7 @@ class euler_solver {
         const double v = volume_(i, j);
         const double dt = numerics_.cfl * v / (lambda_xi_(i, j) + lambda_eta_(i, j));
         scale_(i, j) = dt / v;
-        rhs_(i, j) = -scale_(i, j) * residual_(i, j);
+        rhs_(i, j) = held(i, j) ? state_type::Zero().eval() : (-scale_(i, j) * residual_(i, j)).eval();
       }
     solve_and_update();
     ++iteration_;
@@ -157,9 +168,11 @@ class euler_solver {
         for (int i = 1; i < ni - 1; ++i) {
           const double v = volume_(i, j);
           scale_(i, j) = dtau / (a.a0 * v);
-          rhs_(i, j) = -(dtau * residual_(i, j) + a.a0 * v * q_(i, j) + a.a1 * volume_n_(i, j) * q_n_(i, j) +
-                         a.a2 * volume_nm1_(i, j) * q_nm1_(i, j)) /
-                       (a.a0 * v);
+          rhs_(i, j) = held(i, j) ? state_type::Zero().eval()
+                                  : ((dtau * residual_(i, j) + a.a0 * v * q_(i, j) + a.a1 * volume_n_(i, j) * q_n_(i, j) +
+                                      a.a2 * volume_nm1_(i, j) * q_nm1_(i, j)) /
+                                     (-a.a0 * v))
+                                        .eval();
         }
       change = solve_and_update();
       if (change < numerics_.subiteration_tolerance) break;
@@ -175,6 +188,8 @@ class euler_solver {
   [[nodiscard]] structured_field<state_type>& state() { return q_; }
   /// Node volumes Vⁿ⁺¹ used in the time derivative (GCL-advanced on moving grids).
   [[nodiscard]] const structured_field<double>& volume() const { return volume_; }
+  /// The spatial residual R of the last iterate()/advance() at interior nodes.
+  [[nodiscard]] const structured_field<state_type>& residual() const { return residual_; }
   [[nodiscard]] double pressure(int i, int j) const { return flux_.pressure(q_(i, j)); }
   [[nodiscard]] double tau() const { return tau_; }
   [[nodiscard]] long steps() const { return step_; }
@@ -267,13 +282,16 @@ class euler_solver {
 
   [[nodiscard]] double residual_norm() const {
     double sum = 0.0;
+    long count = 0;
     const int ni = grid_.ni(), nj = grid_.nj();
     for (int j = 1; j < nj - 1; ++j)
       for (int i = 1; i < ni - 1; ++i) {
+        if (held(i, j)) continue;
         const double r = residual_(i, j)[0] / volume_(i, j);
         sum += r * r;
+        ++count;
       }
-    return std::sqrt(sum / ((ni - 2.0) * (nj - 2.0)));
+    return std::sqrt(sum / static_cast<double>(std::max(count, 1L)));
   }
 
   /// Sweeps, adds Δq at interior nodes (checking ρ > 0, p > 0), applies boundary conditions.
@@ -286,6 +304,7 @@ class euler_solver {
     const int ni = grid_.ni(), nj = grid_.nj();
     for (int j = 1; j < nj - 1; ++j)
       for (int i = 1; i < ni - 1; ++i) {
+        if (held(i, j)) continue;
         state_type& q = q_(i, j);
         q += rhs_(i, j);
         change = std::max(change, rhs_(i, j).cwiseAbs().maxCoeff());
@@ -320,6 +339,7 @@ class euler_solver {
   structured_field<double> second_xi_, fourth_xi_, second_eta_, fourth_eta_;
   structured_field<double> volume_, volume_n_, volume_nm1_;
   Eigen::ArrayXXd x_n_, y_n_, x_nm1_, y_nm1_;
+  structured_field<unsigned char> held_;
   std::vector<double> sensor_;
   double tau_ = 0.0;
   long step_ = 0;

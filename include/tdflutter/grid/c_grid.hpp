@@ -26,7 +26,7 @@ struct c_grid_options {
   int wake_points = 0;          ///< nodes on each wake cut, trailing edge excluded (0: ni/6)
   double wall_spacing = 0.04;   ///< first η-spacing at the wall / the local wall-to-outer distance
   double surface_clustering = 0.9;  ///< edge clustering of the surface nodes (airfoil.hpp)
-  double fan_fraction = 0.25;   ///< front part of each surface whose η-lines fan out to the inlet
+  double fan_fraction = 0.1;    ///< front part of each surface whose η-lines fan out to the inlet
 
   void validate() const {
     const auto bad = [](const std::string& what) { throw invalid_input("c_grid: " + what); };
@@ -45,6 +45,10 @@ struct c_grid_layout {
   int wake_points = 0;     ///< i = 0 … wake_points−1 lower wake, mirrored at the top of the range
   int trailing_edge_lower = 0, leading_edge = 0, trailing_edge_upper = 0;
   int inlet_first = 0, inlet_last = 0;  ///< outer-boundary nodes j = nj−1 on the inlet plane
+  int fan_first = 0, fan_last = 0;      ///< outer nodes whose η-lines fan out from the front of the
+                                        ///< airfoil: the inlet plane and the periodic lines upstream
+                                        ///< of x_fan (see passage_group)
+  double fan_end_x = 0.0;               ///< largest x of the fan's periodic outer nodes
   [[nodiscard]] int mirror(int i) const { return ni - 1 - i; }  ///< the node across the wake cut / periodic pair
 };
 
@@ -145,10 +149,13 @@ inline std::vector<double> stretched(int n, double first) {
   while (fan < half && side_arc[static_cast<std::size_t>(fan)] < fan_arc) ++fan;  // nodes LE±fan start the fan
   layout.inlet_first = layout.leading_edge;
   layout.inlet_last = layout.leading_edge;
+  layout.fan_first = layout.leading_edge - fan;
+  layout.fan_last = layout.leading_edge + fan;
   for (int side = 0; side < 2; ++side) {
     const double sign = side == 0 ? -1.0 : 1.0;  // lower, upper
     const int i_edge = layout.leading_edge + (side == 0 ? -fan : fan);
     const double x_edge = inner[static_cast<std::size_t>(i_edge)][0];
+    layout.fan_end_x = std::max(layout.fan_end_x, x_edge);
     const Eigen::Vector2d start = lower_line(x_edge) + Eigen::Vector2d(0.0, side == 0 ? 0.0 : o.gap);
     const Eigen::Vector2d corner = lower_line(x_in) + Eigen::Vector2d(0.0, side == 0 ? 0.0 : o.gap);
     const Eigen::Vector2d middle = lower_line(x_in) + Eigen::Vector2d(0.0, 0.5 * o.gap);
