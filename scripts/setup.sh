@@ -3,7 +3,7 @@
 # runs once, and not at all when everything is present (repeat runs stay fast).
 set -euo pipefail
 
-packages=(g++ make cmake pkg-config libeigen3-dev libgtest-dev libbenchmark-dev)
+packages=(g++ make cmake pkg-config libeigen3-dev libgtest-dev libbenchmark-dev libtomlplusplus-dev)
 
 missing=()
 for p in "${packages[@]}"; do

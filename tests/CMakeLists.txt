@@ -23,3 +23,20 @@ add_test(NAME downstream_find_package
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
                  -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
 set_tests_properties(downstream_find_package PROPERTIES TIMEOUT 300)
+
+# The steady_cascade sample: a reduced case runs and writes its files; bad case files are
+# refused with the file, line and key named (exit status 2).
+if(TARGET steady_cascade)
+  add_test(NAME samples.steady_cascade.runs
+           COMMAND steady_cascade ${CMAKE_CURRENT_SOURCE_DIR}/cases/small.toml --output ${CMAKE_CURRENT_BINARY_DIR}/steady_small)
+  set_tests_properties(samples.steady_cascade.runs PROPERTIES PASS_REGULAR_EXPRESSION "converged 8.[0-9]+ orders.*wrote")
+  set(expect_unknown_key "unknown_key.toml:3: unknown key 'flow.mahc'")
+  set(expect_wrong_type "wrong_type.toml:3: key 'grid.ni' has the wrong type")
+  set(expect_subsonic "subsonic.toml: flow.mach = 0.9[0-9]* must be > 1")
+  set(expect_bad_gap "bad_gap.toml: c_grid: gap g/c = -0.3[0-9]* must be > 0")
+  foreach(bad IN ITEMS unknown_key wrong_type subsonic bad_gap)
+    add_test(NAME samples.steady_cascade.rejects_${bad}
+             COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:steady_cascade> -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/${bad}.toml
+                     "-DEXPECT=${expect_${bad}}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_exit_2.cmake)
+  endforeach()
+endif()
