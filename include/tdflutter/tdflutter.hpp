@@ -31,6 +31,7 @@
 
 #include "tdflutter/motion/prescribed.hpp"
 #include "tdflutter/motion/stationary.hpp"
+#include "tdflutter/motion/weighted_deformation.hpp"
 
 #include "tdflutter/adi/beam_warming.hpp"
 #include "tdflutter/adi/block_thomas.hpp"
