@@ -42,8 +42,10 @@
 #include "tdflutter/adi/pentadiagonal.hpp"
 #include "tdflutter/adi/time_scheme.hpp"
 
+#include "tdflutter/analysis/fourier.hpp"
 #include "tdflutter/analysis/gas_dynamics.hpp"
 
+#include "tdflutter/cascade/blade_loads.hpp"
 #include "tdflutter/cascade/interblade_phase.hpp"
 #include "tdflutter/cascade/paper_cases.hpp"
 #include "tdflutter/cascade/passage_grid.hpp"
