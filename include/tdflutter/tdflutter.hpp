@@ -48,5 +48,6 @@
 #include "tdflutter/cascade/blade_loads.hpp"
 #include "tdflutter/cascade/interblade_phase.hpp"
 #include "tdflutter/cascade/paper_cases.hpp"
+#include "tdflutter/cascade/passage_motion.hpp"
 #include "tdflutter/cascade/passage_grid.hpp"
 #include "tdflutter/cascade/passage_group.hpp"

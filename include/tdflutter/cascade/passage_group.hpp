@@ -72,6 +72,12 @@ class passage_group {
 
   passage_group(const passage_grid& p, int grids, Flux flux, const state_type& inflow, adi::numerics numerics = {},
                 bool solid_blades = true)
+      : passage_group(p, grids, std::move(flux), inflow, numerics, solid_blades, [](int) { return Motion{}; }) {}
+
+  /// With a mesh-motion policy per passage: motion_for(k) → Motion of passage k.
+  template <class MotionFor>
+  passage_group(const passage_grid& p, int grids, Flux flux, const state_type& inflow, adi::numerics numerics,
+                bool solid_blades, MotionFor&& motion_for)
       : layout_(p.layout), gap_(p.gap) {
     if (grids < 1) throw invalid_input("passage_group: the group needs at least one grid, got " + std::to_string(grids));
     if (numerics.subiterations != 1)
@@ -88,7 +94,7 @@ class passage_group {
                                              bc::prescribed_state<state_type>(inflow, solid_blades ? none : blade),
                                              bc::wake_cut(l.wake_points),
                                              inlet_lines<state_type>(inflow, l.fan_first, l.fan_last, p.interface_line())},
-                             numerics);
+                             numerics, motion_for(k));
     // Ghost line nj and the held fan nodes of the interface line are set by exchange() and the
     // inlet condition, not by the scheme.
     for (auto& s : passages_)
@@ -144,6 +150,13 @@ class passage_group {
           ++count;
         }
     return std::sqrt(sum / static_cast<double>(count));
+  }
+
+  /// One physical time step of every passage (grids moved by their motion policies), then the
+  /// interface exchange: the neighbours' values of one time level feed the next step.
+  void advance(double dtau) {
+    for (const int k : order_) passages_[static_cast<std::size_t>(k)].advance(dtau);
+    exchange();
   }
 
   steady_convergence converge(long max_iterations, double orders) {
