@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <tdflutter/tdflutter.hpp>
+#include <tdflutter/cascade/passage_motion.hpp>
 
 namespace {
 
@@ -56,6 +57,31 @@ void grid_sizes(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(unsteady_step<adi::block_tridiagonal>)->Apply(grid_sizes);
 BENCHMARK(unsteady_step<adi::diagonal_pentadiagonal>)->Apply(grid_sizes);
+
+/// A two-blade flat-plate group at σ = 180°, 199 × 22 per blade (plus 2 ghost lines), pitching
+/// at k_b = 1: one group step is both passages' full unsteady steps and the interface exchange.
+void pitching_group_step(benchmark::State& st) {
+  using motion_type = cascade::passage_motion<cascade::harmonic_pitch>;
+  const auto c = cascade::flat_plate_case();
+  const auto passage = cascade::make_passage_grid(grid::make_c_grid(c.section, c.grid), c.grid.gap);
+  const ideal_gas gas{1.4};
+  const state inflow = to_conserved(inlet_state(c.inlet_mach, c.inlet_angle_deg * std::numbers::pi / 180.0, gas), gas);
+  const motion::pitch_about rigid{motion::elastic_axis(0.3, c.grid.stagger_deg * std::numbers::pi / 180.0)};
+  const double omega = 2.0 * 1.0 * c.inlet_mach;
+  const auto pitch = [&](int k) { return cascade::harmonic_pitch{std::numbers::pi / 180.0, omega, k * std::numbers::pi}; };
+  cascade::passage_group<flux::euler<2>, adi::beam_warming<>, motion_type> group(
+      passage, 2, flux::euler<2>{gas}, inflow, {}, true,
+      [&](int k) { return motion_type(passage, rigid, pitch(k), pitch(1 - k), pitch(1 - k)); });
+  group.initialize(inflow);
+  for (auto _ : st) group.advance(2.0 * std::numbers::pi / omega / 400.0);
+  const double points = 2.0 * passage.grid.size();
+  st.SetItemsProcessed(st.iterations() * static_cast<int64_t>(points));
+  st.counters["us_per_point_step"] = benchmark::Counter(points * 1e-6, benchmark::Counter::kIsIterationInvariantRate |
+                                                                           benchmark::Counter::kInvert);
+  st.counters["cray_ratio"] =
+      benchmark::Counter(points * cray_seconds_per_point_step, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(pitching_group_step)->Unit(benchmark::kMillisecond);
 
 /// The templated flux kernel over a line of states ...
 void flux_kernel(benchmark::State& st) {
