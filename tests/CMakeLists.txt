@@ -41,3 +41,16 @@ if(TARGET steady_cascade)
                      "-DEXPECT=${expect_${bad}}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_exit_2.cmake)
   endforeach()
 endif()
+
+if(TARGET forced_pitching)
+  # σ = 180° on a reduced grid: periodic within the cycle cap, Im{c_m} > 0 (the paper's fig. 6
+  # has the flat plate unstable at σ = 180°, k_b = 1), and the same coefficient for both blades.
+  add_test(NAME samples.forced_pitching.runs
+           COMMAND forced_pitching ${CMAKE_CURRENT_SOURCE_DIR}/cases/small_flat_plate.toml --sigma 180 --kb 1.0
+                   --steps-per-cycle 100 --max-cycles 6 --output ${CMAKE_CURRENT_BINARY_DIR}/forced_small)
+  set_tests_properties(samples.forced_pitching.runs PROPERTIES
+                       PASS_REGULAR_EXPRESSION "periodic after [0-9]+ cycles.*blade 0: Re\\{c_m\\} = [-+0-9.]+, Im\\{c_m\\} = \\+[0-9.]+ per radian  \\(unstable\\)")
+  add_test(NAME samples.forced_pitching.rejects_a_phase_that_does_not_close
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:forced_pitching> "-DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/small_flat_plate.toml;--sigma;7.3;--kb;1"
+                   "-DEXPECT=sigma = 7.3 deg does not close within N = 44" -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_exit_2.cmake)
+endif()

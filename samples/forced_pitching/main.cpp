@@ -1,0 +1,181 @@
+// samples/forced_pitching — the blades of a cascade pitch harmonically at one interblade phase
+// angle σ and reduced frequency k_b; the moment settles to a periodic history whose first
+// harmonic per radian is the frequency-domain aerodynamic coefficient (paper, "Procedure for
+// aeroelastic analysis"). Im{c_m} > 0 means the flow feeds the pitching motion (unstable).
+//
+//   forced_pitching CASE.toml --sigma DEG --kb K [--amplitude DEG] [--steps-per-cycle N]
+//                   [--max-cycles N] [--elastic-axis X] [--output DIR]
+//
+// Conventions: blade k's motion is α_k = α₀ + α₁ sin(ωτ + kσ) (blade k leads blade 0 by kσ),
+// α nose-up positive, ω = 2 k_b M₁ in τ = t a₁/c; c_m about the elastic axis per ½ρ₁V₁²c²,
+// nose-up positive; c_m/α₁ ≈ Re sin(ωτ + kσ) + Im cos(ωτ + kσ) over the last cycle.
+
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <tdflutter/cascade/passage_motion.hpp>
+#include <tdflutter/tdflutter.hpp>
+
+#include "../common/case_file.hpp"
+
+namespace {
+
+using namespace tdflutter;
+using state = conserved<2>;
+using motion_type = cascade::passage_motion<cascade::harmonic_pitch>;
+using group_type = cascade::passage_group<flux::euler<2>, adi::beam_warming<>, motion_type>;
+constexpr double degree = std::numbers::pi / 180.0;
+
+struct options {
+  std::string case_file;
+  double sigma_deg = 180.0, kb = 1.0, amplitude_deg = 1.0, elastic_axis = -1.0;
+  int steps_per_cycle = 400, max_cycles = 12;
+  std::string output;
+};
+
+[[noreturn]] void usage(const std::string& why) {
+  std::fprintf(stderr, "forced_pitching: %s\nusage: forced_pitching CASE.toml --sigma DEG --kb K [--amplitude DEG] "
+               "[--steps-per-cycle N>=20] [--max-cycles N>=2] [--elastic-axis X in (0,1)] [--output DIR]\n", why.c_str());
+  std::exit(2);
+}
+
+double number(const std::string& key, const char* text) {
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !std::isfinite(v)) usage(key + ": '" + text + "' is not a number");
+  return v;
+}
+
+options parse(int argc, char** argv) {
+  if (argc < 2) usage("missing case file");
+  options o;
+  o.case_file = argv[1];
+  for (int k = 2; k < argc; k += 2) {
+    const std::string key = argv[k];
+    if (k + 1 >= argc) usage(key + ": missing value");
+    const char* v = argv[k + 1];
+    if (key == "--sigma") o.sigma_deg = number(key, v);
+    else if (key == "--kb") o.kb = number(key, v);
+    else if (key == "--amplitude") o.amplitude_deg = number(key, v);
+    else if (key == "--steps-per-cycle") o.steps_per_cycle = static_cast<int>(number(key, v));
+    else if (key == "--max-cycles") o.max_cycles = static_cast<int>(number(key, v));
+    else if (key == "--elastic-axis") o.elastic_axis = number(key, v);
+    else if (key == "--output") o.output = v;
+    else usage("unknown option '" + key + "'");
+  }
+  if (!(o.kb > 0.0)) usage("--kb must be > 0");
+  if (!(o.amplitude_deg > 0.0 && o.amplitude_deg <= 5.0)) usage("--amplitude must be in (0, 5] degrees");
+  if (o.steps_per_cycle < 20) usage("--steps-per-cycle must be >= 20");
+  if (o.max_cycles < 2) usage("--max-cycles must be >= 2");
+  if (o.elastic_axis != -1.0 && !(o.elastic_axis > 0.0 && o.elastic_axis < 1.0)) usage("--elastic-axis must be in (0, 1)");
+  return o;
+}
+
+int run(const options& o, const samples::case_file& cf) {
+  const auto& c = cf.cascade;
+  const ideal_gas gas{cf.gamma};
+  const int grids = cascade::grids_per_group(o.sigma_deg, c.blades);
+  const double ea = o.elastic_axis > 0.0 ? o.elastic_axis
+                                         : (c.section.kind == grid::airfoil_section::shape::flat_plate ? 0.3 : 0.5);
+  const double omega = 2.0 * o.kb * c.inlet_mach, dtau = 2.0 * std::numbers::pi / omega / o.steps_per_cycle;
+  std::printf("%s: sigma = %.1f deg (NGG = %d), k_b = %.3f (omega = %.4f), alpha1 = %.2f deg about x'/c = %.2f, "
+              "%d steps per cycle\n", c.name.c_str(), o.sigma_deg, grids, o.kb, omega, o.amplitude_deg, ea, o.steps_per_cycle);
+
+  // Grid and group: one passage grid, NGG copies, each deforming with its blade's phase.
+  const auto passage = cascade::make_passage_grid(grid::make_c_grid(c.section, c.grid), c.grid.gap);
+  const state inflow = to_conserved(inlet_state(c.inlet_mach, c.inlet_angle_deg * degree, gas), gas);
+  const motion::pitch_about rigid{motion::elastic_axis(ea, c.grid.stagger_deg * degree)};
+  const auto pitch = [&](int k) {
+    return cascade::harmonic_pitch{o.amplitude_deg * degree, omega, cascade::blade_phase(k, o.sigma_deg * degree)};
+  };
+  group_type group(passage, grids, flux::euler<2>{gas}, inflow, {}, true, [&](int k) {
+    return motion_type(passage, rigid, pitch(k), pitch((k + grids - 1) % grids), pitch((k + 1) % grids));
+  });
+
+  // Start from the converged steady flow (the paper's forced motion starts from the mean flow).
+  group.initialize(inflow);
+  const auto steady = group.converge(cf.steady.max_iterations, cf.steady.orders);
+  std::printf("steady start: %.1f orders in %ld iterations\n", steady.orders_dropped(), steady.iterations);
+
+  const std::filesystem::path out =
+      o.output.empty() ? std::filesystem::path(cf.steady.output_directory) / "forced" : std::filesystem::path(o.output);
+  std::filesystem::create_directories(out);
+  std::ofstream history(out / "cm_history.csv");
+  history << "# " << c.name << "; alpha_k = alpha0 + alpha1 sin(omega tau + k sigma), nose-up positive; cm about x'/c = "
+          << ea << ", nose-up positive, per 0.5 rho1 V1^2 c^2\ntau";
+  for (int k = 0; k < grids; ++k) history << ",alpha_" << k << "_deg,cm_" << k;
+  history << '\n';
+
+  const auto moment = [&](int k) {
+    const auto& s = group.passage(k);
+    return cascade::integrate_loads(s.grid(), group.layout(), [&](int i, int j) { return s.pressure(i, j); }, 1.0 / gas.gamma,
+                                    c.inlet_mach, c.inlet_angle_deg * degree, rigid.elastic_axis)
+        .cm;
+  };
+  std::vector<std::vector<double>> cycle(static_cast<std::size_t>(grids), std::vector<double>(static_cast<std::size_t>(o.steps_per_cycle)));
+  std::vector<std::complex<double>> previous(static_cast<std::size_t>(grids)), current(previous);
+  const auto start = std::chrono::steady_clock::now();
+  int cycles = 0;
+  bool periodic = false;
+  for (; cycles < o.max_cycles && !periodic; ++cycles) {
+    for (int n = 0; n < o.steps_per_cycle; ++n) {
+      group.advance(dtau);
+      history << group.passage(0).tau();
+      for (int k = 0; k < grids; ++k) {
+        cycle[static_cast<std::size_t>(k)][static_cast<std::size_t>(n)] = moment(k);
+        history << ',' << pitch(k)(group.passage(0).tau()) / degree << ',' << cycle[static_cast<std::size_t>(k)][static_cast<std::size_t>(n)];
+      }
+      history << '\n';
+    }
+    const double tau0 = group.passage(0).tau() - (o.steps_per_cycle - 1) * dtau;
+    double change = 0.0;
+    for (int k = 0; k < grids; ++k) {
+      const auto h = analysis::first_harmonic(cycle[static_cast<std::size_t>(k)], tau0, omega, pitch(k).phase);
+      current[static_cast<std::size_t>(k)] = h.first / (o.amplitude_deg * degree);
+      change = std::max(change, std::abs(current[static_cast<std::size_t>(k)] - previous[static_cast<std::size_t>(k)]) /
+                                    std::abs(current[static_cast<std::size_t>(k)]));
+    }
+    std::printf("  cycle %2d: blade 0 c_m/alpha1 = %+.5f %+.5fi  (change %.3f %%)\n", cycles + 1, current[0].real(),
+                current[0].imag(), 100.0 * change);
+    periodic = cycles > 0 && change < 0.005;
+    previous = current;
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("%s after %d cycles (%.1f s, %.2f s per cycle)\n", periodic ? "periodic" : "NOT periodic (cycle cap reached)",
+              cycles, seconds, seconds / cycles);
+  for (int k = 0; k < grids; ++k)
+    std::printf("blade %d: Re{c_m} = %+.5f, Im{c_m} = %+.5f per radian%s\n", k, current[static_cast<std::size_t>(k)].real(),
+                current[static_cast<std::size_t>(k)].imag(), current[static_cast<std::size_t>(k)].imag() > 0 ? "  (unstable)" : "");
+  std::printf("wrote %s\n", (out / "cm_history.csv").string().c_str());
+  return periodic ? 0 : 3;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const options o = parse(argc, argv);
+  samples::case_file cf;
+  try {
+    cf = samples::read_case_file(o.case_file);
+  } catch (const samples::case_file_error& e) {
+    std::fprintf(stderr, "forced_pitching: %s\n", e.what());
+    return 2;
+  }
+  try {
+    return run(o, cf);
+  } catch (const invalid_input& e) {
+    std::fprintf(stderr, "forced_pitching: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "forced_pitching: %s\n", e.what());
+    return 1;
+  }
+}
