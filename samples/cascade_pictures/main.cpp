@@ -34,7 +34,7 @@ void draw_grid(const cascade::cascade_case& c, const std::filesystem::path& file
   const auto g = grid::make_c_grid(c.section, c.grid);
   const double x_min = g.grid.x().minCoeff(), x_max = g.grid.x().maxCoeff();
   const double y_min = g.grid.y().minCoeff() - c.grid.gap, y_max = g.grid.y().maxCoeff() + c.grid.gap;
-  const int width = 1600, margin = 30;
+  const int width = 1100, margin = 25;
   const int height = static_cast<int>((width - 2 * margin) * (y_max - y_min) / (x_max - x_min)) + 2 * margin;
   const frame f{x_min, x_max, y_min, y_max, width, height, margin};
   cv::Mat image(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
