@@ -40,6 +40,7 @@
 #include "tdflutter/adi/euler_solver.hpp"
 #include "tdflutter/adi/numerics.hpp"
 #include "tdflutter/adi/pentadiagonal.hpp"
+#include "tdflutter/adi/steady_convergence.hpp"
 #include "tdflutter/adi/time_scheme.hpp"
 
 #include "tdflutter/analysis/fourier.hpp"

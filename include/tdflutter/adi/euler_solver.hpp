@@ -12,6 +12,7 @@
 #include "tdflutter/adi/beam_warming.hpp"
 #include "tdflutter/adi/implicit_system.hpp"
 #include "tdflutter/adi/numerics.hpp"
+#include "tdflutter/adi/steady_convergence.hpp"
 #include "tdflutter/core/concepts.hpp"
 #include "tdflutter/core/error.hpp"
 #include "tdflutter/core/structured_field.hpp"
@@ -19,14 +20,6 @@
 #include "tdflutter/motion/stationary.hpp"
 
 namespace tdflutter {
-
-/// Result of a steady-state run.
-struct steady_convergence {
-  long iterations = 0;
-  double initial_residual = 0.0;
-  double final_residual = 0.0;
-  [[nodiscard]] double orders_dropped() const { return std::log10(initial_residual / final_residual); }
-};
 
 /// Finite-difference Euler solver on one structured grid.
 ///
@@ -139,16 +132,7 @@ class euler_solver {
 
   /// Iterates until the density residual dropped by `orders` decades or `max_iterations`.
   steady_convergence converge(long max_iterations, double orders) {
-    steady_convergence result;
-    for (long n = 0; n < max_iterations; ++n) {
-      const double r = iterate();
-      if (n == 0) result.initial_residual = r;
-      result.final_residual = r;
-      result.iterations = n + 1;
-      if (!(std::isfinite(r))) diverged("residual is not finite");
-      if (r <= result.initial_residual * std::pow(10.0, -orders) || r == 0.0) break;
-    }
-    return result;
+    return converge_steady([this] { return iterate(); }, max_iterations, orders, "euler_solver");
   }
 
   /// One physical time step of size dtau: moves the grid (if the motion policy moves it),
@@ -319,11 +303,6 @@ class euler_solver {
     m << "euler_solver diverged at step " << step_ << " (iteration " << iteration_ << "), tau = " << tau_
       << ", node (i, j) = (" << i << ", " << j << "), x = " << grid_.x()(i, j) << ", y = " << grid_.y()(i, j)
       << ": rho = " << q_(i, j)[0] << ", p = " << flux_.pressure(q_(i, j));
-    throw divergence_error(m.str());
-  }
-  [[noreturn]] void diverged(const char* what) const {
-    std::ostringstream m;
-    m << "euler_solver diverged at iteration " << iteration_ << ": " << what;
     throw divergence_error(m.str());
   }
 

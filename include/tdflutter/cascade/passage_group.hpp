@@ -160,16 +160,7 @@ class passage_group {
   }
 
   steady_convergence converge(long max_iterations, double orders) {
-    steady_convergence result;
-    for (long n = 0; n < max_iterations; ++n) {
-      const double r = iterate();
-      if (n == 0) result.initial_residual = r;
-      result.final_residual = r;
-      result.iterations = n + 1;
-      if (!std::isfinite(r)) throw divergence_error("passage_group: residual is not finite at iteration " + std::to_string(n));
-      if (r <= result.initial_residual * std::pow(10.0, -orders) || r == 0.0) break;
-    }
-    return result;
+    return converge_steady([this] { return iterate(); }, max_iterations, orders, "passage_group");
   }
 
   /// Ghost lines of every passage from its neighbours' interior lines (same time level).
