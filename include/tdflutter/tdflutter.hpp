@@ -47,6 +47,7 @@
 #include "tdflutter/analysis/gas_dynamics.hpp"
 
 #include "tdflutter/cascade/blade_loads.hpp"
+#include "tdflutter/cascade/forced_pitching.hpp"
 #include "tdflutter/cascade/interblade_phase.hpp"
 #include "tdflutter/cascade/paper_cases.hpp"
 #include "tdflutter/cascade/passage_motion.hpp"

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include <tdflutter/cascade/passage_motion.hpp>
+#include <tdflutter/cascade/forced_pitching.hpp>
 #include <tdflutter/tdflutter.hpp>
 
 #include "../common/case_file.hpp"
@@ -29,9 +29,6 @@
 namespace {
 
 using namespace tdflutter;
-using state = conserved<2>;
-using motion_type = cascade::passage_motion<cascade::harmonic_pitch>;
-using group_type = cascade::passage_group<flux::euler<2>, adi::beam_warming<>, motion_type>;
 constexpr double degree = std::numbers::pi / 180.0;
 
 struct options {
@@ -82,26 +79,20 @@ options parse(int argc, char** argv) {
 int run(const options& o, const samples::case_file& cf) {
   const auto& c = cf.cascade;
   const ideal_gas gas{cf.gamma};
-  const int grids = cascade::grids_per_group(o.sigma_deg, c.blades);
   const double ea = o.elastic_axis > 0.0 ? o.elastic_axis
                                          : (c.section.kind == grid::airfoil_section::shape::flat_plate ? 0.3 : 0.5);
-  const double omega = 2.0 * o.kb * c.inlet_mach, dtau = 2.0 * std::numbers::pi / omega / o.steps_per_cycle;
+  // The set-up: one passage grid, NGG copies, each deforming with its blade's phase.
+  const cascade::forced_pitching forced(c, o.sigma_deg, o.kb, o.amplitude_deg, ea, gas);
+  const int grids = forced.grids_per_group();
+  const double omega = forced.omega(), dtau = 2.0 * std::numbers::pi / omega / o.steps_per_cycle;
   std::printf("%s: sigma = %.1f deg (NGG = %d), k_b = %.3f (omega = %.4f), alpha1 = %.2f deg about x'/c = %.2f, "
               "%d steps per cycle\n", c.name.c_str(), o.sigma_deg, grids, o.kb, omega, o.amplitude_deg, ea, o.steps_per_cycle);
 
-  // Grid and group: one passage grid, NGG copies, each deforming with its blade's phase.
-  const auto passage = cascade::make_passage_grid(grid::make_c_grid(c.section, c.grid), c.grid.gap);
-  const state inflow = to_conserved(inlet_state(c.inlet_mach, c.inlet_angle_deg * degree, gas), gas);
-  const motion::pitch_about rigid{motion::elastic_axis(ea, c.grid.stagger_deg * degree)};
-  const auto pitch = [&](int k) {
-    return cascade::harmonic_pitch{o.amplitude_deg * degree, omega, cascade::blade_phase(k, o.sigma_deg * degree)};
-  };
-  group_type group(passage, grids, flux::euler<2>{gas}, inflow, {}, true, [&](int k) {
-    return motion_type(passage, rigid, pitch(k), pitch((k + grids - 1) % grids), pitch((k + 1) % grids));
-  });
+  auto group = forced.make_group();
+  const auto pitch = [&](int k) { return forced.pitch(k); };
 
   // Start from the converged steady flow (the paper's forced motion starts from the mean flow).
-  group.initialize(inflow);
+  group.initialize(forced.inflow());
   const auto steady = group.converge(cf.steady.max_iterations, cf.steady.orders);
   std::printf("steady start: %.1f orders in %ld iterations\n", steady.orders_dropped(), steady.iterations);
 
@@ -114,12 +105,7 @@ int run(const options& o, const samples::case_file& cf) {
   for (int k = 0; k < grids; ++k) history << ",alpha_" << k << "_deg,cm_" << k;
   history << '\n';
 
-  const auto moment = [&](int k) {
-    const auto& s = group.passage(k);
-    return cascade::integrate_loads(s.grid(), group.layout(), [&](int i, int j) { return s.pressure(i, j); }, 1.0 / gas.gamma,
-                                    c.inlet_mach, c.inlet_angle_deg * degree, rigid.elastic_axis)
-        .cm;
-  };
+  const auto moment = [&](int k) { return forced.moment(group, k); };
   std::vector<std::vector<double>> cycle(static_cast<std::size_t>(grids), std::vector<double>(static_cast<std::size_t>(o.steps_per_cycle)));
   std::vector<std::complex<double>> previous(static_cast<std::size_t>(grids)), current(previous);
   const auto start = std::chrono::steady_clock::now();

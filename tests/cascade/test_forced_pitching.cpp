@@ -8,81 +8,52 @@
 #include <vector>
 
 #include <tdflutter/tdflutter.hpp>
-#include <tdflutter/cascade/passage_motion.hpp>
+#include <tdflutter/cascade/forced_pitching.hpp>
 
 namespace {
 
 using namespace tdflutter;
-using state = conserved<2>;
-using motion_type = cascade::passage_motion<cascade::harmonic_pitch>;
-using group = cascade::passage_group<flux::euler<2>, adi::beam_warming<>, motion_type>;
-constexpr double degree = std::numbers::pi / 180.0;
 
-struct pitching_run {
-  cascade::cascade_case c = cascade::flat_plate_case();
-  cascade::passage_grid passage;
-  state inflow;
-  motion::pitch_about rigid;
-  double omega = 0.0;
-};
-
-pitching_run make_run(double reduced_frequency) {
-  pitching_run r;
-  r.c.grid.ni = 101;
-  r.c.grid.nj = 14;
-  const auto g = grid::make_c_grid(r.c.section, r.c.grid);
-  r.passage = cascade::make_passage_grid(g, r.c.grid.gap);
-  const ideal_gas gas{1.4};
-  r.inflow = to_conserved(inlet_state(r.c.inlet_mach, r.c.inlet_angle_deg * degree, gas), gas);
-  r.rigid = {motion::elastic_axis(0.3, r.c.grid.stagger_deg * degree)};
-  r.omega = 2.0 * reduced_frequency * r.c.inlet_mach;  // k_b = ωb/V₁ → ω in τ units
-  return r;
-}
-
-group make_group(const pitching_run& r, int grids, double sigma_deg, double amplitude_deg, bool solid) {
-  const auto pitch = [&](int k) {
-    return cascade::harmonic_pitch{amplitude_deg * degree, r.omega, cascade::blade_phase(k, sigma_deg * degree)};
-  };
-  return group(r.passage, grids, flux::euler<2>{ideal_gas{1.4}}, r.inflow, {}, solid, [&](int k) {
-    return motion_type(r.passage, r.rigid, pitch(k), pitch((k + grids - 1) % grids), pitch((k + 1) % grids));
-  });
-}
-
-double moment(const group& g, int k, const pitching_run& r) {
-  const auto& s = g.passage(k);
-  return cascade::integrate_loads(s.grid(), g.layout(), [&](int i, int j) { return s.pressure(i, j); }, 1.0 / 1.4,
-                                  r.c.inlet_mach, r.c.inlet_angle_deg * degree, r.rigid.elastic_axis)
-      .cm;
+cascade::forced_pitching make_run(double sigma_deg, double amplitude_deg) {
+  auto c = cascade::flat_plate_case();
+  c.grid.ni = 101;
+  c.grid.nj = 14;
+  return {c, sigma_deg, 1.0, amplitude_deg, 0.3};
 }
 
 TEST(forced_pitching, a_uniform_flow_stays_uniform_on_a_pitching_group) {
-  const auto r = make_run(1.0);
-  auto g = make_group(r, 2, 180.0, 2.0, /*solid=*/false);
-  g.initialize(r.inflow);
-  const double dtau = 2.0 * std::numbers::pi / r.omega / 40.0;
+  const auto r = make_run(180.0, 2.0);
+  auto g = r.make_group(2, /*solid_blades=*/false);
+  g.initialize(r.inflow());
+  const double dtau = 2.0 * std::numbers::pi / r.omega() / 40.0;
   double worst = 0.0;
   for (int n = 0; n < 60; ++n) {
     g.advance(dtau);
     for (int k = 0; k < 2; ++k)
-      for (const auto& q : g.passage(k).state()) worst = std::max(worst, (q - r.inflow).cwiseAbs().maxCoeff());
+      for (const auto& q : g.passage(k).state()) worst = std::max(worst, (q - r.inflow()).cwiseAbs().maxCoeff());
   }
   EXPECT_LE(worst, 1e-12);
 }
 
+TEST(forced_pitching, a_group_must_be_a_multiple_of_ngg) {
+  const auto r = make_run(90.0, 1.0);
+  EXPECT_EQ(r.grids_per_group(), 4);
+  EXPECT_THROW((void)r.make_group(6), invalid_input);
+}
+
 TEST(forced_pitching, sigma_180_gives_the_same_loads_on_two_and_four_grids) {
-  const auto r = make_run(1.0);
-  auto two = make_group(r, 2, 180.0, 1.0, true);
-  auto four = make_group(r, 4, 180.0, 1.0, true);
-  two.initialize(r.inflow);
-  four.initialize(r.inflow);
-  const double dtau = 2.0 * std::numbers::pi / r.omega / 40.0;
+  const auto r = make_run(180.0, 1.0);
+  auto two = r.make_group(2), four = r.make_group(4);
+  two.initialize(r.inflow());
+  four.initialize(r.inflow());
+  const double dtau = 2.0 * std::numbers::pi / r.omega() / 40.0;
   double worst = 0.0, largest = 0.0;
   for (int n = 0; n < 80; ++n) {  // two cycles from a uniform start
     two.advance(dtau);
     four.advance(dtau);
     for (int k = 0; k < 4; ++k) {
-      worst = std::max(worst, std::abs(moment(four, k, r) - moment(two, k % 2, r)));
-      largest = std::max(largest, std::abs(moment(two, k % 2, r)));
+      worst = std::max(worst, std::abs(r.moment(four, k) - r.moment(two, k % 2)));
+      largest = std::max(largest, std::abs(r.moment(two, k % 2)));
     }
   }
   std::printf("sigma = 180 deg: max |cm(4 grids) - cm(2 grids)| = %.3g (cm up to %.3g)\n", worst, largest);
