@@ -24,6 +24,8 @@
 #include <tdflutter/cascade/forced_pitching.hpp>
 #include <tdflutter/tdflutter.hpp>
 
+#include "../common/arguments.hpp"
+
 #include "../common/case_file.hpp"
 
 namespace {
@@ -44,12 +46,7 @@ struct options {
   std::exit(2);
 }
 
-double number(const std::string& key, const char* text) {
-  char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !std::isfinite(v)) usage(key + ": '" + text + "' is not a number");
-  return v;
-}
+double number(const std::string& key, const char* text) { return samples::parse_number(key, text, usage); }
 
 options parse(int argc, char** argv) {
   if (argc < 2) usage("missing case file");

@@ -15,6 +15,8 @@
 #include <tdflutter/analysis/corner_flow.hpp>
 #include <tdflutter/tdflutter.hpp>
 
+#include "../common/arguments.hpp"
+
 namespace {
 
 using namespace tdflutter;
@@ -34,12 +36,7 @@ struct options {
   std::exit(2);
 }
 
-double number(const std::string& key, const char* text) {
-  char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !std::isfinite(v)) usage_error(key + ": '" + text + "' is not a number");
-  return v;
-}
+double number(const std::string& key, const char* text) { return samples::parse_number(key, text, usage_error); }
 
 options parse(int argc, char** argv) {
   options o;
