@@ -81,7 +81,7 @@ int run(const options& o, const samples::case_file& cf) {
   // The set-up: one passage grid, NGG copies, each deforming with its blade's phase.
   const cascade::forced_pitching forced(c, o.sigma_deg, o.kb, o.amplitude_deg, ea, gas);
   const int grids = forced.grids_per_group();
-  const double omega = forced.omega(), dtau = 2.0 * std::numbers::pi / omega / o.steps_per_cycle;
+  const double omega = forced.omega();
   std::printf("%s: sigma = %.1f deg (NGG = %d), k_b = %.3f (omega = %.4f), alpha1 = %.2f deg about x'/c = %.2f, "
               "%d steps per cycle\n", c.name.c_str(), o.sigma_deg, grids, o.kb, omega, o.amplitude_deg, ea, o.steps_per_cycle);
 
@@ -102,43 +102,25 @@ int run(const options& o, const samples::case_file& cf) {
   for (int k = 0; k < grids; ++k) history << ",alpha_" << k << "_deg,cm_" << k;
   history << '\n';
 
-  const auto moment = [&](int k) { return forced.moment(group, k); };
-  std::vector<std::vector<double>> cycle(static_cast<std::size_t>(grids), std::vector<double>(static_cast<std::size_t>(o.steps_per_cycle)));
-  std::vector<std::complex<double>> previous(static_cast<std::size_t>(grids)), current(previous);
   const auto start = std::chrono::steady_clock::now();
-  int cycles = 0;
-  bool periodic = false;
-  for (; cycles < o.max_cycles && !periodic; ++cycles) {
-    for (int n = 0; n < o.steps_per_cycle; ++n) {
-      group.advance(dtau);
-      history << group.passage(0).tau();
-      for (int k = 0; k < grids; ++k) {
-        cycle[static_cast<std::size_t>(k)][static_cast<std::size_t>(n)] = moment(k);
-        history << ',' << pitch(k)(group.passage(0).tau()) / degree << ',' << cycle[static_cast<std::size_t>(k)][static_cast<std::size_t>(n)];
-      }
-      history << '\n';
-    }
-    const double tau0 = group.passage(0).tau() - (o.steps_per_cycle - 1) * dtau;
-    double change = 0.0;
-    for (int k = 0; k < grids; ++k) {
-      const auto h = analysis::first_harmonic(cycle[static_cast<std::size_t>(k)], tau0, omega, pitch(k).phase);
-      current[static_cast<std::size_t>(k)] = h.first / (o.amplitude_deg * degree);
-      change = std::max(change, std::abs(current[static_cast<std::size_t>(k)] - previous[static_cast<std::size_t>(k)]) /
-                                    std::abs(current[static_cast<std::size_t>(k)]));
-    }
-    std::printf("  cycle %2d: blade 0 c_m/alpha1 = %+.5f %+.5fi  (change %.3f %%)\n", cycles + 1, current[0].real(),
-                current[0].imag(), 100.0 * change);
-    periodic = cycles > 0 && change < 0.005;
-    previous = current;
-  }
+  const auto response = cascade::run_to_periodic(forced, group, o.steps_per_cycle, o.max_cycles, 0.005,
+                                                 [&](const cascade::forced_group& g, int step, int cycle) {
+    const double tau = g.passage(0).tau();
+    history << tau;
+    for (int k = 0; k < grids; ++k) history << ',' << pitch(k)(tau) / degree << ',' << forced.moment(g, k);
+    history << '\n';
+    if (step + 1 == o.steps_per_cycle) std::printf("  cycle %2d done\n", cycle + 1);
+  });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%s after %d cycles (%.1f s, %.2f s per cycle)\n", periodic ? "periodic" : "NOT periodic (cycle cap reached)",
-              cycles, seconds, seconds / cycles);
-  for (int k = 0; k < grids; ++k)
-    std::printf("blade %d: Re{c_m} = %+.5f, Im{c_m} = %+.5f per radian%s\n", k, current[static_cast<std::size_t>(k)].real(),
-                current[static_cast<std::size_t>(k)].imag(), current[static_cast<std::size_t>(k)].imag() > 0 ? "  (unstable)" : "");
+  std::printf("%s after %d cycles (%.1f s, %.2f s per cycle)\n",
+              response.periodic ? "periodic" : "NOT periodic (cycle cap reached)", response.cycles, seconds,
+              seconds / response.cycles);
+  for (int k = 0; k < grids; ++k) {
+    const auto& m = response.moment[static_cast<std::size_t>(k)];
+    std::printf("blade %d: Re{c_m} = %+.5f, Im{c_m} = %+.5f per radian%s\n", k, m.real(), m.imag(), m.imag() > 0 ? "  (unstable)" : "");
+  }
   std::printf("wrote %s\n", (out / "cm_history.csv").string().c_str());
-  return periodic ? 0 : 3;
+  return response.periodic ? 0 : 3;
 }
 
 }  // namespace

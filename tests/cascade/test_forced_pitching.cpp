@@ -62,3 +62,36 @@ TEST(forced_pitching, sigma_180_gives_the_same_loads_on_two_and_four_grids) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(forced_pitching, becomes_periodic_and_every_blade_sees_the_same_coefficient_relative_to_its_motion) {
+  const auto r = make_run(180.0, 1.0);
+  auto g = r.make_group();
+  g.initialize(r.inflow());
+  (void)g.converge(5000, 8.0);
+  const auto response = cascade::run_to_periodic(r, g, 60, 8, 0.005, [](const auto&, int, int) {});
+  std::printf("sigma = 180, k_b = 1, 101 x 14, 60 steps/cycle: periodic after %d cycles, cm/alpha1 = %.5f %+.5fi\n",
+              response.cycles, response.moment[0].real(), response.moment[0].imag());
+  EXPECT_TRUE(response.periodic);
+  EXPECT_LE(response.cycles, 5);
+  EXPECT_GT(response.moment[0].imag(), 0.0) << "the paper's flat plate is unstable at sigma = 180 deg, k_b = 1";
+  EXPECT_LE(std::abs(response.moment[1] - response.moment[0]), 1e-3 * std::abs(response.moment[0]));
+}
+
+TEST(forced_pitching, sigma_0_on_one_and_two_grids_is_the_same_flow) {
+  const auto r = make_run(0.0, 1.0);
+  auto one = r.make_group(1), two = r.make_group(2);
+  one.initialize(r.inflow());
+  two.initialize(r.inflow());
+  const double dtau = 2.0 * std::numbers::pi / r.omega() / 40.0;
+  double worst = 0.0;
+  for (int n = 0; n < 40; ++n) {
+    one.advance(dtau);
+    two.advance(dtau);
+    worst = std::max({worst, std::abs(r.moment(two, 0) - r.moment(one, 0)), std::abs(r.moment(two, 1) - r.moment(one, 0))});
+  }
+  EXPECT_LE(worst, 1e-12);
+}
+
+}  // namespace

@@ -4,8 +4,12 @@
 ///                            samples and tests.
 
 #include <cmath>
+#include <complex>
 #include <numbers>
 #include <string>
+#include <vector>
+
+#include "tdflutter/analysis/fourier.hpp"
 
 #include "tdflutter/adi/beam_warming.hpp"
 #include "tdflutter/cascade/blade_loads.hpp"
@@ -73,5 +77,48 @@ class forced_pitching {
   conserved<2> inflow_;
   motion::pitch_about rigid_;
 };
+
+/// The periodic state of a forced-pitching group.
+struct periodic_response {
+  std::vector<std::complex<double>> moment;  ///< per blade: c_m / α₁ = Re sin(ωτ + kσ) + Im cos(ωτ + kσ)
+  std::vector<double> mean_moment;           ///< per blade, over the last cycle
+  int cycles = 0;                            ///< cycles run
+  bool periodic = false;                     ///< the criterion was met within the cap
+};
+
+/// Runs whole cycles of `steps_per_cycle` steps until the first harmonic of every blade's c_m
+/// changes by less than `tolerance` (relative) between two consecutive cycles, or `max_cycles`.
+/// `observe(group, step_in_cycle, cycle)` is called after every step (histories, progress).
+template <class Observer>
+periodic_response run_to_periodic(const forced_pitching& f, forced_group& g, int steps_per_cycle, int max_cycles,
+                                  double tolerance, Observer&& observe) {
+  if (steps_per_cycle < 8 || max_cycles < 2)
+    throw invalid_input("run_to_periodic: need >= 8 steps per cycle and >= 2 cycles");
+  const int n = g.size();
+  const double dtau = 2.0 * std::numbers::pi / f.omega() / steps_per_cycle;
+  std::vector<std::vector<double>> cycle(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(steps_per_cycle)));
+  periodic_response r;
+  r.moment.assign(static_cast<std::size_t>(n), {0.0, 0.0});
+  r.mean_moment.assign(static_cast<std::size_t>(n), 0.0);
+  for (r.cycles = 0; r.cycles < max_cycles && !r.periodic;) {
+    for (int step = 0; step < steps_per_cycle; ++step) {
+      g.advance(dtau);
+      for (int k = 0; k < n; ++k) cycle[static_cast<std::size_t>(k)][static_cast<std::size_t>(step)] = f.moment(g, k);
+      observe(g, step, r.cycles);
+    }
+    ++r.cycles;
+    const double tau0 = g.passage(0).tau() - (steps_per_cycle - 1) * dtau;
+    double change = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const auto h = analysis::first_harmonic(cycle[static_cast<std::size_t>(k)], tau0, f.omega(), f.pitch(k).phase);
+      const std::complex<double> c = h.first / f.amplitude();
+      change = std::max(change, std::abs(c - r.moment[static_cast<std::size_t>(k)]) / std::max(std::abs(c), 1e-300));
+      r.moment[static_cast<std::size_t>(k)] = c;
+      r.mean_moment[static_cast<std::size_t>(k)] = h.mean;
+    }
+    r.periodic = r.cycles > 1 && change < tolerance;
+  }
+  return r;
+}
 
 }  // namespace tdflutter::cascade
