@@ -54,3 +54,13 @@ if(TARGET forced_pitching)
            COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:forced_pitching> "-DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/small_flat_plate.toml;--sigma;7.3;--kb;1"
                    "-DEXPECT=sigma = 7.3 deg does not close within N = 44" -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_exit_2.cmake)
 endif()
+
+if(TARGET frequency_domain)
+  # A reduced sweep (σ = 0, 90, 180, 270 at k_b = 1 and 1.5): the crossing is bracketed at the
+  # critical σ and found by regula falsi.
+  add_test(NAME samples.frequency_domain.runs
+           COMMAND frequency_domain ${CMAKE_CURRENT_SOURCE_DIR}/cases/small_flat_plate.toml --steps-per-cycle 60
+                   --sigma-step 90 --output ${CMAKE_CURRENT_BINARY_DIR}/frequency_domain_small)
+  set_tests_properties(samples.frequency_domain.runs PROPERTIES
+                       PASS_REGULAR_EXPRESSION "critical sigma = 180.0 deg.*zero crossing of Im\\{c_m\\} at sigma = 180.0 deg: k_b = 1\\.[0-9]+")
+endif()

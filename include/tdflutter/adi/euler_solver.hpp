@@ -86,6 +86,14 @@ class euler_solver {
     q_.fill(uniform);
     finish_initialization();
   }
+  /// Sets every node from a field of the grid's size (e.g. a converged solution), then applies
+  /// the boundary conditions.
+  void initialize(const structured_field<state_type>& q) {
+    if (q.ni() != grid_.ni() || q.nj() != grid_.nj())
+      throw invalid_input("euler_solver::initialize: the state field does not have the grid's size");
+    q_ = q;
+    finish_initialization();
+  }
   /// Sets node (i, j) to state_at(x, y), then applies the boundary conditions.
   template <class F>
   void initialize_with(F&& state_at) {

@@ -127,6 +127,11 @@ class passage_group {
     for (auto& s : passages_) s.initialize(uniform);
     exchange();
   }
+  /// Every passage from one passage's field (a steady solution, the same in every passage).
+  void initialize(const structured_field<state_type>& q) {
+    for (auto& s : passages_) s.initialize(q);
+    exchange();
+  }
 
   /// One steady iteration of every passage (local time steps), then the interface exchange.
   /// Returns the L2 density residual R_ρ/V over the group's own nodes (ghost lines and the
