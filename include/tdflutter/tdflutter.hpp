@@ -53,3 +53,6 @@
 #include "tdflutter/cascade/passage_motion.hpp"
 #include "tdflutter/cascade/passage_grid.hpp"
 #include "tdflutter/cascade/passage_group.hpp"
+
+#include "tdflutter/structure/newmark.hpp"
+#include "tdflutter/structure/typical_section.hpp"

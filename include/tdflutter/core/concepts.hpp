@@ -14,8 +14,14 @@
 /// | time_scheme          | T::order                                        | T::coefficients(step) → a₀, a₁, a₂ of the backward difference   |
 /// | dissipation_policy   | —                                               | D::apply(flux, coefficients, face_stencil) → explicit face flux |
 /// |                      |                                                 | d and the scalar implicit coefficients that go with it          |
+/// | structural_model     | S::dofs (N)                                     | s.mass(), s.damping(), s.stiffness(): N×N; s.forces(c_l, c_m):  |
+/// |                      |                                                 | generalized loads (N); S::pitch(x): the pitch coordinate of x   |
+/// | structural_integrator| I::stepper<N>(M, C, K, Δτ)                      | st.start(x, v, f) → state with a from the equation of motion;   |
+/// |                      |                                                 | st.step(state, fⁿ⁺¹) advances one Δτ                            |
 
+#include <Eigen/Core>
 #include <concepts>
+#include <utility>
 
 #include "tdflutter/adi/implicit_system.hpp"
 #include "tdflutter/adi/time_scheme.hpp"
@@ -70,6 +76,25 @@ template <class D, class Flux>
 concept dissipation_policy = requires(const Flux& f, const flux::dissipation_coefficients& c,
                                       const flux::face_stencil<Flux>& s) {
   { D::apply(f, c, s) } -> std::convertible_to<flux::face_dissipation<typename Flux::state_type>>;
+};
+
+template <class S>
+concept structural_model = requires(const S& s, const Eigen::Matrix<double, S::dofs, 1>& x) {
+  { S::dofs } -> std::convertible_to<int>;
+  { s.mass() } -> std::convertible_to<Eigen::Matrix<double, S::dofs, S::dofs>>;
+  { s.damping() } -> std::convertible_to<Eigen::Matrix<double, S::dofs, S::dofs>>;
+  { s.stiffness() } -> std::convertible_to<Eigen::Matrix<double, S::dofs, S::dofs>>;
+  { s.forces(0.0, 0.0) } -> std::convertible_to<Eigen::Matrix<double, S::dofs, 1>>;
+  { S::pitch(x) } -> std::convertible_to<double>;
+};
+
+template <class I, int N = 1>
+concept structural_integrator =
+    std::constructible_from<typename I::template stepper<N>, Eigen::Matrix<double, N, N>, Eigen::Matrix<double, N, N>,
+                            Eigen::Matrix<double, N, N>, double> &&
+    requires(const typename I::template stepper<N>& st, const Eigen::Matrix<double, N, 1>& f) {
+  { st.start(f, f, f) };
+  st.step(std::declval<decltype(st.start(f, f, f))&>(), f);
 };
 
 }  // namespace tdflutter
