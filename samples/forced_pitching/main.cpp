@@ -89,8 +89,8 @@ int run(const options& o, const samples::case_file& cf) {
   const auto pitch = [&](int k) { return forced.pitch(k); };
 
   // Start from the converged steady flow (the paper's forced motion starts from the mean flow).
-  group.initialize(forced.inflow());
-  const auto steady = group.converge(cf.steady.max_iterations, cf.steady.orders);
+  steady_convergence steady;
+  group.initialize(forced.steady_flow(cf.steady.max_iterations, cf.steady.orders, &steady));
   std::printf("steady start: %.1f orders in %ld iterations\n", steady.orders_dropped(), steady.iterations);
 
   const std::filesystem::path out =

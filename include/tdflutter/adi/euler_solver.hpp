@@ -67,6 +67,13 @@ class euler_solver {
     grid_.check_positive_volume();
     conditions_.validate(grid_, flux_);
     motion_.attach(grid_);
+    // The motion defines the grid at every τ, τ = 0 included: a blade that starts at phase kσ
+    // starts on its displaced grid (the paper's "grids at multiples of σ"), not on the mean one.
+    if constexpr (Motion::moves) {
+      motion_.displace(grid_, 0.0);
+      grid_.update_metrics();
+      grid_.check_positive_volume();
+    }
     const int ni = grid_.ni(), nj = grid_.nj();
     for (auto* f : {&q_, &q_n_, &q_nm1_, &rhs_, &residual_, &flux_xi_, &flux_eta_}) f->resize(ni, nj, state_type::Zero());
     for (auto* f : {&pressure_, &lambda_xi_, &lambda_eta_, &scale_, &second_xi_, &fourth_xi_, &second_eta_,

@@ -51,17 +51,37 @@ class forced_pitching {
 
   /// A group of `grids` passages (0: NGG; any multiple of NGG gives the same flow per blade).
   [[nodiscard]] forced_group make_group(int grids = 0, bool solid_blades = true) const {
+    return make_group_with<harmonic_pitch>(grids, solid_blades, [&](int k) { return pitch(k); });
+  }
+
+  /// The same group with any pitch law per blade: pitch_for(k) → Pitch (τ ↦ α − α₀).
+  template <class Pitch, class PitchFor>
+  [[nodiscard]] passage_group<flux::euler<2>, adi::beam_warming<>, passage_motion<Pitch>> make_group_with(
+      int grids, bool solid_blades, PitchFor&& pitch_for) const {
     const int n = grids > 0 ? grids : grids_;
     if (n % grids_ != 0)
       throw invalid_input("forced_pitching: a group of " + std::to_string(n) + " grids is not a multiple of NGG = " +
                           std::to_string(grids_));
-    return forced_group(passage_, n, flux::euler<2>{gas_}, inflow_, {}, solid_blades, [&](int k) {
-      return passage_motion<harmonic_pitch>(passage_, rigid_, pitch(k), pitch((k + n - 1) % n), pitch((k + 1) % n));
-    });
+    return passage_group<flux::euler<2>, adi::beam_warming<>, passage_motion<Pitch>>(
+        passage_, n, flux::euler<2>{gas_}, inflow_, {}, solid_blades, [&](int k) {
+          return passage_motion<Pitch>(passage_, rigid_, pitch_for(k), pitch_for((k + n - 1) % n), pitch_for((k + 1) % n));
+        });
+  }
+
+  /// The converged steady flow of one passage on the mean grid (every blade at α₀), the start
+  /// of the forced motion: max_iterations, orders as in converge_steady.
+  [[nodiscard]] structured_field<conserved<2>> steady_flow(long max_iterations, double orders,
+                                                          steady_convergence* report = nullptr) const {
+    passage_group<flux::euler<2>, adi::beam_warming<>> steady(passage_, 1, flux::euler<2>{gas_}, inflow_);
+    steady.initialize(inflow_);
+    const auto convergence = steady.converge(max_iterations, orders);
+    if (report != nullptr) *report = convergence;
+    return steady.passage(0).state();
   }
 
   /// c_m of blade k about the elastic axis (nose-up positive, per ½ρ₁V₁²c²) on its current grid.
-  [[nodiscard]] double moment(const forced_group& g, int k) const {
+  template <class Group>
+  [[nodiscard]] double moment(const Group& g, int k) const {
     const auto& s = g.passage(k);
     return integrate_loads(s.grid(), g.layout(), [&](int i, int j) { return s.pressure(i, j); }, 1.0 / gas_.gamma,
                            case_.inlet_mach, case_.inlet_angle_deg * std::numbers::pi / 180.0, rigid_.elastic_axis)
