@@ -73,6 +73,7 @@ void pitching_group_step(benchmark::State& st) {
       passage, 2, flux::euler<2>{gas}, inflow, {}, true,
       [&](int k) { return motion_type(passage, rigid, pitch(k), pitch(1 - k), pitch(1 - k)); });
   group.initialize(inflow);
+  group.set_threads(static_cast<int>(st.range(0)));
   for (auto _ : st) group.advance(2.0 * std::numbers::pi / omega / 400.0);
   const double points = 2.0 * passage.grid.size();
   st.SetItemsProcessed(st.iterations() * static_cast<int64_t>(points));
@@ -81,7 +82,8 @@ void pitching_group_step(benchmark::State& st) {
   st.counters["cray_ratio"] =
       benchmark::Counter(points * cray_seconds_per_point_step, benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(pitching_group_step)->Unit(benchmark::kMillisecond);
+// Argument: threads across the two passages (1: single thread; 2: one per passage).
+BENCHMARK(pitching_group_step)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// The templated flux kernel over a line of states ...
 void flux_kernel(benchmark::State& st) {

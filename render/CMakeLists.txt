@@ -1,12 +1,28 @@
-# The renderer (OSMesa + OpenCV) arrives with the render issue; its dependencies are optional:
-# the core library and everything else build without them.
+# tdflutter::render — off-screen animations (OSMesa) and plots/frames/video (OpenCV). Optional:
+# the core library does not need it. Header-only like the core; it carries the link flags.
 find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs videoio)
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
-  pkg_check_modules(OSMESA QUIET osmesa)
+  pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
 endif()
+
 if(NOT OpenCV_FOUND OR NOT OSMESA_FOUND)
-  message(STATUS "tdflutter: renderer disabled (needs OpenCV and OSMesa: apt-get install libopencv-dev libosmesa6-dev)")
+  set(missing "")
+  if(NOT OpenCV_FOUND)
+    string(APPEND missing " libopencv-dev")
+  endif()
+  if(NOT OSMESA_FOUND)
+    string(APPEND missing " libosmesa6-dev")
+  endif()
+  message(STATUS "tdflutter: render target disabled (needs:${missing}; scripts/setup.sh installs them)")
+  set(TDFLUTTER_HAS_RENDER OFF PARENT_SCOPE)
   return()
 endif()
-message(STATUS "tdflutter: OpenCV ${OpenCV_VERSION} and OSMesa ${OSMESA_VERSION} found; the renderer target comes with the render issue")
+
+add_library(tdflutter_render INTERFACE)
+add_library(tdflutter::render ALIAS tdflutter_render)
+target_include_directories(tdflutter_render INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_include_directories(tdflutter_render SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(tdflutter_render INTERFACE tdflutter::tdflutter ${OpenCV_LIBS} PkgConfig::OSMESA)
+set(TDFLUTTER_HAS_RENDER ON PARENT_SCOPE)
+message(STATUS "tdflutter: render target on (OpenCV ${OpenCV_VERSION}, OSMesa ${OSMESA_VERSION})")

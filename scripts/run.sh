@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# The main job: set up, build, run the main sample. Until the flutter analysis lands this is
-# the supersonic wedge: a 10° compression ramp and a 10° expansion corner at M = 2.61,
-# compared with the exact oblique-shock and Prandtl–Meyer relations.
+# The main job: set up, build, and run the flat-plate flutter analysis of NASA TM-105625
+# (frequency-domain sweep, time responses at V* = 0.6 and 1.0, automatic flutter search, plots,
+# animation, ParaView series) into out/flat_plate/flutter. Extra arguments go to the program,
+# e.g. `bash scripts/run.sh --no-frequency-domain`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-bash scripts/build.sh --target wedge
-./build/release/samples/wedge --mach 2.61 --deflection 10
-./build/release/samples/wedge --mach 2.61 --deflection -10
+bash scripts/build.sh --target flutter
+./build/release/samples/flutter cases/flat_plate.toml "$@"

@@ -19,6 +19,11 @@ tdflutter_test(test_allocation adi/test_no_allocation.cpp)
 tdflutter_test(test_verification verification/test_gas_dynamics.cpp verification/test_corner_flows.cpp
                verification/test_order_of_accuracy.cpp)
 
+if(TDFLUTTER_HAS_RENDER)
+  tdflutter_test(test_render render/test_render.cpp)
+  target_link_libraries(test_render PRIVATE tdflutter::render)
+endif()
+
 add_subdirectory(compile)
 
 # A consumer project built against the *installed* package (find_package(tdflutter CONFIG)).
@@ -65,4 +70,26 @@ if(TARGET frequency_domain)
                    --sigma-step 90 --output ${CMAKE_CURRENT_BINARY_DIR}/frequency_domain_small)
   set_tests_properties(samples.frequency_domain.runs PROPERTIES
                        PASS_REGULAR_EXPRESSION "critical sigma = 180.0 deg.*zero crossing of Im\\{c_m\\} at sigma = 180.0 deg: k_b = 1\\.[0-9]+")
+endif()
+
+if(TARGET flutter)
+  # The whole analysis on a reduced grid and time step: the two V* bracket zero damping, the
+  # search ends, and the plots, animation and ParaView series are written.
+  set(flutter_out ${CMAKE_CURRENT_BINARY_DIR}/flutter_small)
+  add_test(NAME samples.flutter.runs
+           COMMAND flutter ${CMAKE_CURRENT_SOURCE_DIR}/cases/small_flat_plate.toml --steps-per-cycle 60 --free-cycles 5
+                   --sigma-step 90 --output ${flutter_out})
+  set(flutter_expect "paper's method \\(linear between V\\* = 0.600 and 1.000\\): V\\*_F = 0\\.[0-9]+.*automatic search")
+  if(TDFLUTTER_HAS_RENDER)
+    string(APPEND flutter_expect ".*animation: [0-9]+ frames")
+  endif()
+  set_tests_properties(samples.flutter.runs PROPERTIES PASS_REGULAR_EXPRESSION "${flutter_expect}" TIMEOUT 300)
+  set(expect_bad_sigma "bad_sigma.toml: unsteady.sigma_deg: .*7.3")
+  set(expect_bad_coupling "bad_coupling.toml:3: unsteady.coupling = 'implicit' \\(allowed: sequential, extrapolated\\)")
+  set(expect_bad_speeds "bad_speeds.toml: flutter.reduced_speeds must be \\[V1, V2\\] with 0 < V1 < V2")
+  foreach(bad IN ITEMS bad_sigma bad_coupling bad_speeds)
+    add_test(NAME samples.flutter.rejects_${bad}
+             COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:flutter> -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/${bad}.toml
+                     "-DEXPECT=${expect_${bad}}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_exit_2.cmake)
+  endforeach()
 endif()

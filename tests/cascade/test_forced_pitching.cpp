@@ -95,3 +95,27 @@ TEST(forced_pitching, sigma_0_on_one_and_two_grids_is_the_same_flow) {
 }
 
 }  // namespace
+
+namespace {
+
+// Passages advance in parallel between exchanges; the result must not depend on the threads.
+TEST(forced_pitching, two_threads_give_bit_identical_loads_and_task_errors_reach_the_caller) {
+  const auto r = make_run(90.0, 1.0);
+  auto one = r.make_group(), two = r.make_group();
+  two.set_threads(2);
+  EXPECT_EQ(two.threads(), 2);
+  one.initialize(r.inflow());
+  two.initialize(r.inflow());
+  const double dtau = 2.0 * std::numbers::pi / r.omega() / 40.0;
+  double worst = 0.0;
+  for (int n = 0; n < 30; ++n) {
+    one.advance(dtau);
+    two.advance(dtau);
+    for (int k = 0; k < one.size(); ++k) worst = std::max(worst, std::abs(r.moment(two, k) - r.moment(one, k)));
+  }
+  EXPECT_EQ(worst, 0.0);
+  EXPECT_THROW(two.advance(-1.0), invalid_input) << "an exception thrown on a worker is rethrown by advance()";
+  EXPECT_THROW(two.set_threads(0), invalid_input);
+}
+
+}  // namespace

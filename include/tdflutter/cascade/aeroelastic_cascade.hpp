@@ -36,6 +36,7 @@ struct aeroelastic_settings {
   int grids = 0;                          ///< 0: NGG of σ
   load_coupling coupling = load_coupling::sequential;
   bool aerodynamic_loads = true;          ///< false: the structure alone (aero-off check)
+  int threads = 1;                        ///< threads across the group's passages (bit-identical)
 };
 
 /// NGG blades, each a `Structure` (a model of structural_model with one pitch degree of freedom)
@@ -69,6 +70,7 @@ class aeroelastic_cascade {
         })),
         dtau_(2.0 * std::numbers::pi / forced_.omega() / settings_.steps_per_cycle),
         stepper_(structure_.mass(), structure_.damping(), structure_.stiffness(), dtau_) {
+    group_.set_threads(settings_.threads);
     const auto n = static_cast<std::size_t>(group_.size());
     blades_.resize(n);
     moment_.assign(n, 0.0);
@@ -152,6 +154,7 @@ class aeroelastic_cascade {
     if (s.steps_per_cycle < 8) throw invalid_input("aeroelastic_cascade: steps_per_cycle must be >= 8");
     if (s.forced_cycles < 0) throw invalid_input("aeroelastic_cascade: forced_cycles must be >= 0");
     if (s.forced_reduced_frequency < 0.0) throw invalid_input("aeroelastic_cascade: the forced k_b must be >= 0");
+    if (s.threads < 1) throw invalid_input("aeroelastic_cascade: threads must be >= 1");
     return s;
   }
   static double forced_frequency(const aeroelastic_settings& s) {

@@ -8,7 +8,10 @@
 #include <string>
 #include <vector>
 
+#include <memory>
+
 #include "tdflutter/adi/euler_solver.hpp"
+#include "tdflutter/core/thread_team.hpp"
 #include "tdflutter/cascade/passage_grid.hpp"
 #include "tdflutter/flux/bc/bc_set.hpp"
 #include "tdflutter/flux/bc/prescribed_state.hpp"
@@ -123,6 +126,15 @@ class passage_group {
     order_ = std::move(order);
   }
 
+  /// Advance the passages on `threads` threads between exchanges (1: on the caller only). The
+  /// result is bit-identical for any thread count: passages only read each other's ghost lines,
+  /// which exchange() fills after all have finished.
+  void set_threads(int threads) {
+    if (threads < 1) throw invalid_input("passage_group::set_threads: need >= 1 thread, got " + std::to_string(threads));
+    team_ = threads > 1 ? std::make_shared<thread_team>(threads) : nullptr;
+  }
+  [[nodiscard]] int threads() const { return team_ ? team_->size() : 1; }
+
   void initialize(const state_type& uniform) {
     for (auto& s : passages_) s.initialize(uniform);
     exchange();
@@ -137,7 +149,8 @@ class passage_group {
   /// Returns the L2 density residual R_ρ/V over the group's own nodes (ghost lines and the
   /// held inlet nodes left out), before the update.
   double iterate() {
-    for (const int k : order_) passages_[static_cast<std::size_t>(k)].iterate();
+    auto task = [this](int n) { passages_[static_cast<std::size_t>(order_[static_cast<std::size_t>(n)])].iterate(); };
+    for_each_passage(task);
     exchange();
     return residual_norm();
   }
@@ -160,7 +173,8 @@ class passage_group {
   /// One physical time step of every passage (grids moved by their motion policies), then the
   /// interface exchange: the neighbours' values of one time level feed the next step.
   void advance(double dtau) {
-    for (const int k : order_) passages_[static_cast<std::size_t>(k)].advance(dtau);
+    auto task = [this, dtau](int n) { passages_[static_cast<std::size_t>(order_[static_cast<std::size_t>(n)])].advance(dtau); };
+    for_each_passage(task);
     exchange();
   }
 
@@ -186,6 +200,13 @@ class passage_group {
   }
 
  private:
+  template <class Task>
+  void for_each_passage(Task& task) {
+    if (team_) team_->run(size(), task);
+    else
+      for (int n = 0; n < size(); ++n) task(n);
+  }
+
   static void check_fan_is_undisturbed(const passage_grid& p, const Flux& flux, const state_type& inflow) {
     const double rho = inflow[0];
     const Eigen::Vector2d u(inflow[1] / rho, inflow[2] / rho);
@@ -212,6 +233,9 @@ class passage_group {
   double gap_;
   std::vector<solver_type> passages_;
   std::vector<int> order_;
+  // Shared so that a group stays copyable; a copy shares the team, which is safe as long as the
+  // copies are not advanced from different threads at the same time.
+  std::shared_ptr<thread_team> team_;
 };
 
 }  // namespace tdflutter::cascade

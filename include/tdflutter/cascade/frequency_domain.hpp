@@ -1,0 +1,73 @@
+#pragma once
+/// \file frequency_domain.hpp  The frequency-domain analysis from forced runs (paper figs. 6, 9b,
+///                             11): c_m per radian at (σ, k_b), and the k_b where Im{c_m} = 0.
+
+#include <complex>
+#include <functional>
+
+#include "tdflutter/cascade/forced_pitching.hpp"
+
+namespace tdflutter::cascade {
+
+struct forced_settings {
+  double amplitude_deg = 1.0;
+  double elastic_axis = 0.3;
+  int steps_per_cycle = 200;
+  int max_cycles = 8;
+  double tolerance = 0.005;  ///< first-harmonic change between cycles that counts as periodic
+};
+
+/// Blade 0's first harmonic of c_m per radian at one (σ, k_b).
+struct aero_coefficient {
+  double sigma_deg = 0.0;
+  double reduced_frequency = 0.0;
+  std::complex<double> cm;
+  int cycles = 0;
+  int grids = 0;
+  bool periodic = false;
+};
+
+/// One forced run from the steady flow `steady` (the same field in every passage).
+inline aero_coefficient forced_coefficient(const cascade_case& c, const forced_settings& s, double sigma_deg,
+                                           double reduced_frequency, const structured_field<conserved<2>>& steady,
+                                           ideal_gas gas = ideal_gas{1.4}) {
+  const forced_pitching f(c, sigma_deg, reduced_frequency, s.amplitude_deg, s.elastic_axis, gas);
+  auto g = f.make_group();
+  g.initialize(steady);
+  const auto r = run_to_periodic(f, g, s.steps_per_cycle, s.max_cycles, s.tolerance, [](const auto&, int, int) {});
+  return {sigma_deg, reduced_frequency, r.moment[0], r.cycles, g.size(), r.periodic};
+}
+
+/// The zero of Im{c_m}(k_b) at one σ between k_lo (Im > 0) and k_hi (Im < 0): the paper's linear
+/// interpolation, then regula falsi on further forced runs until |Im| < tolerance.
+struct reduced_frequency_crossing {
+  double linear = 0.0;   ///< the paper's method
+  double refined = 0.0;  ///< regula falsi
+  int runs = 0;
+  bool bracketed = false;
+};
+
+inline reduced_frequency_crossing find_crossing(const std::function<double(double)>& im_cm, double k_lo, double im_lo,
+                                                double k_hi, double im_hi, double tolerance = 1e-4, int max_runs = 8) {
+  reduced_frequency_crossing r;
+  r.bracketed = im_lo > 0.0 && im_hi < 0.0;
+  if (!r.bracketed) return r;
+  r.linear = k_lo + (k_hi - k_lo) * im_lo / (im_lo - im_hi);
+  double a = k_lo, fa = im_lo, b = k_hi, fb = im_hi, k = r.linear;
+  for (r.runs = 1; r.runs <= max_runs; ++r.runs) {
+    const double fk = im_cm(k);
+    if (std::abs(fk) < tolerance) break;
+    if ((fk > 0.0) == (fa > 0.0)) {
+      a = k;
+      fa = fk;
+    } else {
+      b = k;
+      fb = fk;
+    }
+    k = a + (b - a) * fa / (fa - fb);
+  }
+  r.refined = k;
+  return r;
+}
+
+}  // namespace tdflutter::cascade

@@ -1,0 +1,100 @@
+#pragma once
+/// \file thread_team.hpp  A small fork–join team of persistent threads: run(n, f) calls f(0 … n−1)
+///                        across the team and returns when all are done. Used to advance the
+///                        passages of a group in parallel between two interface exchanges.
+
+#include <atomic>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace tdflutter {
+
+/// `threads` − 1 workers plus the calling thread. Tasks are claimed from an atomic counter, so
+/// which thread runs which task varies, but each task's work is the same sequential code: results
+/// do not depend on the number of threads. run() allocates nothing; the first exception thrown by
+/// a task is rethrown by run() after every task has finished.
+class thread_team {
+ public:
+  explicit thread_team(int threads) {
+    for (int t = 1; t < threads; ++t) workers_.emplace_back([this] { work(); });
+  }
+  thread_team(const thread_team&) = delete;
+  thread_team& operator=(const thread_team&) = delete;
+  ~thread_team() {
+    {
+      std::lock_guard lock(mutex_);
+      stop_ = true;
+      ++generation_;
+    }
+    wake_.notify_all();
+    for (auto& w : workers_) w.join();
+  }
+
+  [[nodiscard]] int size() const { return static_cast<int>(workers_.size()) + 1; }
+
+  template <class F>
+  void run(int tasks, F& f) {
+    if (workers_.empty() || tasks < 2) {
+      for (int k = 0; k < tasks; ++k) f(k);
+      return;
+    }
+    {
+      std::lock_guard lock(mutex_);
+      invoke_ = [](void* context, int k) { (*static_cast<F*>(context))(k); };
+      context_ = &f;
+      tasks_ = tasks;
+      next_ = 0;
+      pending_ = tasks;
+      failure_ = nullptr;
+      ++generation_;
+    }
+    wake_.notify_all();
+    claim();
+    std::unique_lock lock(mutex_);
+    done_.wait(lock, [this] { return pending_ == 0; });
+    if (failure_) std::rethrow_exception(failure_);
+  }
+
+ private:
+  void claim() {
+    for (int k; (k = next_.fetch_add(1)) < tasks_;) {
+      try {
+        invoke_(context_, k);
+      } catch (...) {
+        std::lock_guard lock(mutex_);
+        if (!failure_) failure_ = std::current_exception();
+      }
+      std::lock_guard lock(mutex_);
+      if (--pending_ == 0) done_.notify_one();
+    }
+  }
+  void work() {
+    unsigned long seen = 0;
+    for (;;) {
+      {
+        std::unique_lock lock(mutex_);
+        wake_.wait(lock, [&] { return generation_ != seen; });
+        seen = generation_;
+        if (stop_) return;
+      }
+      claim();
+    }
+  }
+
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  unsigned long generation_ = 0;
+  bool stop_ = false;
+  void (*invoke_)(void*, int) = nullptr;
+  void* context_ = nullptr;
+  std::atomic<int> tasks_{0};
+  int pending_ = 0;
+  std::atomic<int> next_{0};
+  std::exception_ptr failure_;
+};
+
+}  // namespace tdflutter
