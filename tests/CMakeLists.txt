@@ -12,7 +12,7 @@ tdflutter_test(test_flux flux/test_euler.cpp flux/test_dissipation.cpp flux/test
 tdflutter_test(test_grid grid/test_metrics.cpp grid/test_airfoil.cpp grid/test_c_grid.cpp grid/test_weighted_deformation.cpp)
 tdflutter_test(test_cascade cascade/test_interblade_phase.cpp cascade/test_steady_cascade.cpp
                cascade/test_loads_and_harmonics.cpp cascade/test_forced_pitching.cpp)
-tdflutter_test(test_aeroelastic cascade/test_aeroelastic.cpp)
+tdflutter_test(test_aeroelastic cascade/test_aeroelastic.cpp cascade/test_restart.cpp)
 tdflutter_test(test_adi adi/test_line_solvers.cpp adi/test_freestream.cpp)
 tdflutter_test(test_structure structure/test_newmark.cpp structure/test_response.cpp)
 tdflutter_test(test_allocation adi/test_no_allocation.cpp)
@@ -72,6 +72,12 @@ if(TARGET frequency_domain)
                        PASS_REGULAR_EXPRESSION "critical sigma = 180.0 deg.*zero crossing of Im\\{c_m\\} at sigma = 180.0 deg: k_b = 1\\.[0-9]+")
 endif()
 
+find_package(tomlplusplus 3 QUIET)
+if(TARGET flutter AND tomlplusplus_FOUND)
+  tdflutter_test(test_case_file samples/test_case_file.cpp)
+  target_link_libraries(test_case_file PRIVATE tomlplusplus::tomlplusplus)
+  target_compile_definitions(test_case_file PRIVATE TDFLUTTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
 if(TARGET flutter)
   # The whole analysis on a reduced grid and time step: the two V* bracket zero damping, the
   # search ends, and the plots, animation and ParaView series are written.

@@ -4,6 +4,7 @@
 // the line and the key. (The `tdflutter` command line of the render/CLI issue takes this over.)
 
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -13,6 +14,7 @@
 #include <toml++/toml.h>
 
 #include <tdflutter/cascade/interblade_phase.hpp>
+#include <tdflutter/core/ideal_gas.hpp>
 #include <tdflutter/cascade/paper_cases.hpp>
 
 namespace samples {
@@ -376,6 +378,73 @@ inline case_file read_case_file(const std::filesystem::path& file, const std::ve
     throw case_file_error(file.string() + ": " + e.what());
   }
   return c;
+}
+
+/// The effective configuration (file + overrides + defaults) as a case file that reads back to
+/// the same case: every run folder gets one (`case.toml`), so a run can be repeated exactly.
+inline void write_case_file(const case_file& c, const std::filesystem::path& path) {
+  const auto& k = c.cascade;
+  const auto pair = [](const double (&v)[2]) { return toml::array{v[0], v[1]}; };
+  toml::table t{
+      {"name", k.name},
+      {"base", c.base},
+      {"flow", toml::table{{"mach", k.inlet_mach}, {"inlet_angle_deg", k.inlet_angle_deg}, {"gamma", c.gamma}}},
+      {"geometry",
+       toml::table{{"section", k.section.kind == tdflutter::grid::airfoil_section::shape::flat_plate ? "flat_plate" : "biconvex"},
+                   {"thickness", k.section.thickness},
+                   {"camber", k.section.camber},
+                   {"leading_edge_radius", k.section.leading_edge_radius},
+                   {"trailing_edge_radius", k.section.trailing_edge_radius},
+                   {"stagger_deg", k.grid.stagger_deg},
+                   {"gap", k.grid.gap},
+                   {"blades", k.blades},
+                   {"chord_inches", k.chord_inches}}},
+      {"grid", toml::table{{"ni", k.grid.ni},
+                           {"nj", k.grid.nj},
+                           {"inlet_distance", k.grid.inlet_distance},
+                           {"exit_distance", k.grid.exit_distance},
+                           {"wake_points", k.grid.wake_points},
+                           {"wall_spacing", k.grid.wall_spacing},
+                           {"surface_clustering", k.grid.surface_clustering},
+                           {"fan_fraction", k.grid.fan_fraction}}},
+      {"steady", toml::table{{"cfl", c.steady.cfl},
+                             {"max_iterations", c.steady.max_iterations},
+                             {"orders", c.steady.orders},
+                             {"output_directory", c.steady.output_directory}}},
+      {"structure", toml::table{{"mass_ratio", c.structure.mass_ratio},
+                                {"radius_of_gyration", c.structure.radius_of_gyration},
+                                {"damping_ratio", c.structure.damping_ratio},
+                                {"elastic_axis", c.structure.elastic_axis}}},
+      {"unsteady", toml::table{{"sigma_deg", c.unsteady.sigma_deg},
+                               {"amplitude_deg", c.unsteady.amplitude_deg},
+                               {"forced_reduced_frequency", c.unsteady.forced_reduced_frequency},
+                               {"steps_per_cycle", c.unsteady.steps_per_cycle},
+                               {"forced_cycles", c.unsteady.forced_cycles},
+                               {"free_cycles", c.unsteady.free_cycles},
+                               {"skip_cycles", c.unsteady.skip_cycles},
+                               {"coupling", c.unsteady.coupling}}},
+      {"frequency_domain", toml::table{{"reduced_frequencies", pair(c.frequency_domain.reduced_frequencies)},
+                                       {"sigma_step_deg", c.frequency_domain.sigma_step_deg},
+                                       {"steps_per_cycle", c.frequency_domain.steps_per_cycle},
+                                       {"max_cycles", c.frequency_domain.max_cycles},
+                                       {"enabled", c.frequency_domain.enabled}}},
+      {"flutter", toml::table{{"reduced_speeds", pair(c.flutter.reduced_speeds)},
+                              {"search", c.flutter.search},
+                              {"damping_tolerance", c.flutter.damping_tolerance},
+                              {"speed_tolerance", c.flutter.speed_tolerance},
+                              {"max_responses", c.flutter.max_responses}}},
+      {"render", toml::table{{"width", c.render.width},
+                             {"height", c.render.height},
+                             {"frames_per_cycle", c.render.frames_per_cycle},
+                             {"cycles", c.render.cycles},
+                             {"blades_shown", c.render.blades_shown},
+                             {"field", c.render.field},
+                             {"grid_lines", c.render.grid_lines},
+                             {"enabled", c.render.enabled}}},
+  };
+  std::ofstream out(path);
+  out << "# The effective configuration of this run (case file, --set overrides and defaults).\n" << t << '\n';
+  if (!out) throw case_file_error("cannot write " + path.string());
 }
 
 }  // namespace samples

@@ -13,6 +13,7 @@
 // on the thread count (each run is sequential and deterministic).
 
 #include <algorithm>
+#include <csignal>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -58,7 +59,16 @@ struct options {
   bool time_domain = true;             ///< false: stages 1, 2 and 4 only (the sweep)
   std::vector<double> reduced_speeds;  ///< overrides flutter.reduced_speeds (1 or more V*)
   std::vector<std::string> overrides;  ///< "table.key=value" applied to the case file
+  long checkpoint_every = -1;          ///< steps between response checkpoints (−1: one per forced cycle; 0: only on stop)
+  bool restart = false;                ///< continue responses from their checkpoints in the output folder
 };
+
+/// Set by SIGINT/SIGTERM: running responses write their checkpoint and stop.
+inline std::atomic<bool>& stop_requested() {
+  static std::atomic<bool> flag{false};
+  return flag;
+}
+extern "C" inline void request_stop(int) { stop_requested() = true; }
 
 /// The paper's numbers for its three cases (text of "Results and Discussion").
 struct paper_reference {
@@ -146,10 +156,20 @@ inline cascade::aeroelastic_settings settings_for(const samples::case_file& cf, 
   return s;
 }
 
-inline response_run run_response(const samples::case_file& cf, double v_star, const structured_field<conserved<2>>& steady,
-                          frame_list* frames, const fs::path& vtk_dir, std::vector<io::series_entry>* vtk_entries,
-                          int group_threads = 1) {
+inline response_run run_response(const samples::case_file& cf, const options& o, const fs::path& out, double v_star,
+                                 const structured_field<conserved<2>>& steady, frame_list* frames,
+                                 std::vector<io::series_entry>* vtk_entries, int group_threads = 1) {
+  const fs::path vtk_dir = out / "vtk";
   auto s = settings_for(cf, v_star);
+  char tag[32];
+  std::snprintf(tag, sizeof tag, "v%.4f", v_star);
+  cascade::response_checkpointing ck;
+  ck.file = out / "checkpoints" / (std::string("response_") + tag + ".ckpt");
+  ck.every_steps = o.checkpoint_every >= 0 ? o.checkpoint_every : s.steps_per_cycle;
+  ck.restart = o.restart;
+  ck.stop = &stop_requested();
+  ck.diverged_directory = out / (std::string("diverged_") + tag);
+  fs::create_directories(ck.file.parent_path());
   s.threads = group_threads;
   const int free_steps = cf.unsteady.free_cycles * s.steps_per_cycle;
   const long total = static_cast<long>(s.forced_cycles) * s.steps_per_cycle + free_steps;
@@ -208,8 +228,9 @@ inline response_run run_response(const samples::case_file& cf, double v_star, co
           }
         }
       },
-      cf.unsteady.skip_cycles, ideal_gas{cf.gamma});
+      cf.unsteady.skip_cycles, ideal_gas{cf.gamma}, ck);
   run.seconds = seconds_since(t0);
+  if (run.r.restarted_at >= 0) std::printf("      (V* = %.4f continued from its checkpoint at step %ld)\n", v_star, run.r.restarted_at);
   return run;
 }
 
@@ -252,6 +273,7 @@ inline int run(const options& o, samples::case_file cf) {
   const auto wall = std::chrono::steady_clock::now();
   const fs::path out = o.output.empty() ? fs::path(cf.steady.output_directory) / "flutter" : fs::path(o.output);
   fs::create_directories(out);
+  samples::write_case_file(cf, out / "case.toml");  // the effective configuration: reruns exactly
   const paper_reference paper = paper_for(cf.base);
   std::printf("%s: M1 = %.3f, beta = %.2f deg, stagger %.2f deg, g/c = %.3f, grid %d x %d; mu = %.1f, r_alpha = %.4f, "
               "zeta = %.3f, elastic axis x'/c = %.2f; sigma = %.1f deg, %d steps per cycle, %d threads\n",
@@ -404,8 +426,8 @@ inline int run(const options& o, samples::case_file cf) {
     fs::create_directories(vtk_dir);
     parallel_for(static_cast<int>(speeds.size()), threads, [&](int k) {
       const bool animated = k + 1 == static_cast<int>(speeds.size());
-      runs[static_cast<std::size_t>(k)] = run_response(cf, speeds[static_cast<std::size_t>(k)], steady,
-                                                       animated && cf.render.enabled ? &frames : nullptr, vtk_dir,
+      runs[static_cast<std::size_t>(k)] = run_response(cf, o, out, speeds[static_cast<std::size_t>(k)], steady,
+                                                       animated && cf.render.enabled ? &frames : nullptr,
                                                        animated ? &vtk_entries : nullptr,
                                                        std::max(1, threads / static_cast<int>(speeds.size())));
     });
@@ -415,6 +437,22 @@ inline int run(const options& o, samples::case_file cf) {
     char name[64];
     std::snprintf(name, sizeof name, "response_v%.4f.csv", rr.r.reduced_speed);
     write_response_csv(responses_dir / name, rr.r, c.name);
+    if (rr.r.diverged) {
+      // The rule for a diverged response: it counts as unstable at this V* only if the blade's
+      // pitch had grown to at least twice the forced amplitude (physical growth) and two free
+      // cycles could be analysed; any other failure is numerical and stops the analysis.
+      double largest = 0.0;
+      for (const auto& a : rr.r.alpha)
+        for (std::size_t n = static_cast<std::size_t>(rr.r.first_free_step); n < a.size(); ++n)
+          largest = std::max(largest, std::abs(a[n]) / degree);
+      std::printf("      V* = %.4f diverged: %s\n", rr.r.reduced_speed, rr.r.divergence.c_str());
+      if (rr.r.fit.empty() || largest < 2.0 * cf.unsteady.amplitude_deg)
+        throw divergence_error("the response at V* = " + std::to_string(rr.r.reduced_speed) +
+                               " failed without physical growth (max |alpha| = " + std::to_string(largest) +
+                               " deg): " + rr.r.divergence);
+      std::printf("      counted as unstable (max |alpha| grew to %.2f deg); damping from the fit before divergence\n",
+                  largest);
+    }
     for (std::size_t k = 0; k < rr.r.fit.size(); ++k)
       std::printf("      V* = %.4f blade %zu: zeta = %+.4e (fit), %+.4e (log decrement); omega/omega_alpha = %.4f; "
                   "mean %+.4f deg%s (%.1f s)\n",
@@ -426,7 +464,7 @@ inline int run(const options& o, samples::case_file cf) {
   int added = 0;
   const auto respond = [&](double v) {
     ++added;
-    auto rr = run_response(cf, v, steady, nullptr, vtk_dir, nullptr, threads);  // one run: threads across its passages
+    auto rr = run_response(cf, o, out, v, steady, nullptr, nullptr, threads);  // one run: threads across its passages
     report(rr);
     return rr.r.point();
   };
@@ -635,8 +673,13 @@ inline int main_with(const options& o, const char* program = "flutter") {
     std::fprintf(stderr, "%s: %s\n", program, e.what());
     return 2;
   }
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
   try {
     return run(o, cf);
+  } catch (const run_interrupted& e) {
+    std::fprintf(stderr, "%s: interrupted: %s; rerun with --restart to continue\n", program, e.what());
+    return 130;
   } catch (const invalid_input& e) {
     std::fprintf(stderr, "%s: %s: %s\n", program, o.case_file.c_str(), e.what());
     return 2;

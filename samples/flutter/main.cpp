@@ -3,6 +3,7 @@
 //
 //   flutter CASE.toml [--output DIR] [--steps-per-cycle N] [--free-cycles N] [--sigma-step DEG]
 //                     [--ni N --nj N] [--threads N] [--no-frequency-domain] [--no-search] [--no-render]
+//                     [--checkpoint-every STEPS] [--restart]
 
 #include <cstdio>
 #include <cstdlib>
@@ -18,7 +19,8 @@ using samples::flutter_analysis::options;
 [[noreturn]] void usage(const std::string& why) {
   std::fprintf(stderr,
                "flutter: %s\nusage: flutter CASE.toml [--output DIR] [--steps-per-cycle N>=20] [--free-cycles N] "
-               "[--sigma-step DEG] [--ni N --nj N] [--threads N] [--no-frequency-domain] [--no-search] [--no-render]\n",
+               "[--sigma-step DEG] [--ni N --nj N] [--threads N] [--no-frequency-domain] [--no-search] [--no-render] "
+               "[--checkpoint-every STEPS] [--restart]\n",
                why.c_str());
   std::exit(2);
 }
@@ -48,6 +50,8 @@ options parse(int argc, char** argv) {
     else if (key == "--no-frequency-domain") o.frequency_domain = false;
     else if (key == "--no-search") o.search = false;
     else if (key == "--no-render") o.render = false;
+    else if (key == "--restart") o.restart = true;
+    else if (key == "--checkpoint-every") o.checkpoint_every = integer(0);
     else usage("unknown option '" + key + "'");
   }
   if (o.sigma_step != 0.0 && !(o.sigma_step > 0.0 && o.sigma_step <= 180.0)) usage("--sigma-step must lie in (0, 180]");

@@ -138,6 +138,9 @@ int main(int argc, char** argv) {
   const auto analysis_flags = [&](CLI::App* s) {
     s->add_option("--threads", o.threads, "worker threads for independent runs (default: all cores)")->check(CLI::PositiveNumber);
     s->add_flag("!--no-render", o.render, "no plots or animation");
+    s->add_option("--checkpoint-every", o.checkpoint_every, "steps between response checkpoints (default: one per forced cycle)")
+        ->check(CLI::NonNegativeNumber);
+    s->add_flag("--restart", o.restart, "continue responses from their checkpoints in the output folder");
   };
   auto* grid_cmd = app.add_subcommand("grid", "build the C-grid, report its quality, write .vts and Plot3D");
   common(grid_cmd);

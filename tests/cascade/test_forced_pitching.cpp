@@ -119,3 +119,45 @@ TEST(forced_pitching, two_threads_give_bit_identical_loads_and_task_errors_reach
 }
 
 }  // namespace
+
+namespace {
+
+// Blade k leads blade 0 by kσ, so once periodic its c_m history is blade 0's shifted by kσ/ω;
+// and the work the flow does on each blade over the last cycle, ∮ c_m dα, is π α₁² Im{c_m}
+// (the energy method: only the first harmonic does work on a harmonic motion).
+TEST(forced_pitching, blade_k_is_blade_0_shifted_by_k_sigma_and_the_work_per_cycle_is_pi_alpha1_squared_im_cm) {
+  const auto r = make_run(90.0, 1.0);
+  auto g = r.make_group();
+  g.initialize(r.inflow());
+  (void)g.converge(5000, 8.0);
+  const int steps = 64;  // a multiple of 4: σ = 90° is a whole number of steps
+  std::vector<std::vector<double>> cm(4), alpha(4);
+  const auto response = cascade::run_to_periodic(r, g, steps, 8, 0.005, [&](const auto& group, int, int) {
+    for (int k = 0; k < 4; ++k) {
+      cm[static_cast<std::size_t>(k)].push_back(r.moment(group, k));
+      alpha[static_cast<std::size_t>(k)].push_back(r.pitch(k)(group.passage(0).tau()));
+    }
+  });
+  ASSERT_TRUE(response.periodic);
+  const std::size_t n = cm[0].size(), last = n - steps;
+  double shift_error = 0.0, scale = 0.0;
+  for (int k = 1; k < 4; ++k)
+    for (std::size_t m = last - steps; m < last; ++m) {  // the last but one cycle against the last
+      const std::size_t lead = m + static_cast<std::size_t>(k * steps / 4);
+      shift_error = std::max(shift_error, std::abs(cm[static_cast<std::size_t>(k)][m] - cm[0][lead]));
+      scale = std::max(scale, std::abs(cm[0][m]));
+    }
+  std::printf("sigma = 90: max |cm_k(tau) - cm_0(tau + k sigma/omega)| = %.3g (cm up to %.3g)\n", shift_error, scale);
+  EXPECT_LE(shift_error, 0.005 * scale);
+  for (int k = 0; k < 4; ++k) {
+    // ∮ c_m dα over the last cycle by the trapezoidal rule on the step values.
+    double work = 0.0;
+    const auto& a = alpha[static_cast<std::size_t>(k)];
+    const auto& c = cm[static_cast<std::size_t>(k)];
+    for (std::size_t m = last; m < n; ++m) work += 0.5 * (c[m] + c[m - 1]) * (a[m] - a[m - 1]);
+    const double energy = std::numbers::pi * r.amplitude() * r.amplitude() * response.moment[static_cast<std::size_t>(k)].imag();
+    EXPECT_NEAR(work, energy, 0.01 * std::abs(energy)) << "blade " << k;
+  }
+}
+
+}  // namespace

@@ -9,6 +9,8 @@
 #include <tdflutter/render/frame_sink.hpp>
 #include <tdflutter/render/plot.hpp>
 
+#include <opencv2/videoio.hpp>
+
 using namespace tdflutter;
 namespace fs = std::filesystem;
 
@@ -44,8 +46,67 @@ TEST(Render, NiceTicksAreRoundAndCoverTheRange) {
   EXPECT_TRUE(render::nice_ticks(1.0, 1.0).empty());
 }
 
+namespace {
+
+// A synthetic passage: a C-like grid around a thick lens-shaped "blade" along j = 0, value = x;
+// `lift` moves the blade and the inner grid lines up.
+render::passage_snapshot lens(double lift = 0.0) {
+  render::passage_snapshot p;
+  const int ni = 41, nj = 9;
+  p.x.resize(ni, nj);
+  p.y.resize(ni, nj);
+  p.value.resize(ni, nj);
+  for (int j = 0; j < nj; ++j)
+    for (int i = 0; i < ni; ++i) {
+      // i runs from the trailing edge along the lower side to the leading edge (x = 0) and back
+      // along the upper side, as on a C-grid; j from the blade outwards.
+      const double s = static_cast<double>(i) / (ni - 1), t = j / (nj - 1.0), x = std::abs(2.0 * s - 1.0);
+      p.x(i, j) = x;
+      p.y(i, j) = (s < 0.5 ? -1.0 : 1.0) * (0.06 + 0.3 * t) * std::sqrt(std::max(0.0, x * (1.0 - x)) + 0.01 * t) +
+                  (1.0 - t) * lift;
+      p.value(i, j) = p.x(i, j);
+    }
+  p.trailing_edge_lower = 0;
+  p.trailing_edge_upper = ni - 1;
+  return p;
+}
+
+}  // namespace
+
+TEST(Render, BladePixelsHaveTheBladeColourAndMovingBladesChangeOnlyNearThem) {
+  render::scene_settings s;
+  s.width = 400;
+  s.height = 240;
+  s.blades_shown = 1;
+  s.range = {-0.5, 1.5};
+  render::cascade_renderer r(s);
+  render::cascade_frame still, moved;
+  still.passages = {lens(0.0)};
+  moved.passages = {lens(0.03)};
+  const cv::Mat a = r.render(still), b = r.render(moved);
+  ASSERT_EQ(a.size(), cv::Size(400, 240));
+  // The blade's centre (x = 0.5, y = 0) in pixels: find the darkest grey pixels' centroid.
+  cv::Mat grey_blade;
+  cv::inRange(a, cv::Scalar(55, 55, 55), cv::Scalar(80, 80, 80), grey_blade);  // (0.25, 0.25, 0.27) × 255
+  const auto m = cv::moments(grey_blade, true);
+  ASSERT_GT(m.m00, 200.0) << "blade pixels present";
+  const cv::Point centre(static_cast<int>(m.m10 / m.m00), static_cast<int>(m.m01 / m.m00));
+  const auto c = a.at<cv::Vec3b>(centre);
+  EXPECT_NEAR(c[0], 0.27 * 255, 3);
+  EXPECT_NEAR(c[1], 0.25 * 255, 3);
+  EXPECT_NEAR(c[2], 0.25 * 255, 3);
+  // Frames differ where the blade moved and match far from it (the outer grid lines stay).
+  cv::Mat diff;
+  cv::absdiff(a, b, diff);
+  cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
+  EXPECT_GT(cv::countNonZero(diff(cv::Rect(centre.x - 20, centre.y - 20, 40, 40)) > 30), 20) << "changed at the blade";
+  // Away from the blade (the background above the grid, and the field near its outer lines,
+  // which stay) nothing changes beyond the shading's interpolation on moved triangles.
+  EXPECT_EQ(cv::countNonZero(diff(cv::Rect(0, 0, 340, 12))), 0) << "background unchanged";
+  EXPECT_EQ(cv::countNonZero(diff(cv::Rect(centre.x - 20, 20, 40, 15)) > 30), 0) << "field near the outer lines unchanged";
+}
+
 TEST(Render, CascadeFrameFillsBladesShadesTheFieldAndIsAntiAliased) {
-  // A synthetic passage: a rectangle grid around a "blade" along j = 0, value = x.
   render::passage_snapshot p;
   const int ni = 41, nj = 9;
   p.x.resize(ni, nj);
@@ -98,6 +159,14 @@ TEST(Render, PlotAndVideoFilesAreWritten) {
   p.save(dir / "plot.png");
   EXPECT_GT(fs::file_size(dir / "plot.png"), 5000u);
   EXPECT_THROW(p.add({"bad", {1.0}, {}, {}, render::line_style::solid, 1}), invalid_input);
+  // The series colour spans the plotted range: a sine over [0, 10) fills most of the height.
+  const cv::Mat image = p.draw(1000, 620);
+  cv::Mat mask;
+  const auto colour = render::series_colour(0);
+  cv::inRange(image, colour - cv::Scalar(40, 40, 40), colour + cv::Scalar(40, 40, 40), mask);
+  const cv::Rect box = cv::boundingRect(mask);
+  EXPECT_GT(box.height, 0.75 * (620 - 50 - 70)) << "y from -1 to 1 of a range padded by 5 %";
+  EXPECT_GT(box.width, 0.9 * (1000 - 95 - 25)) << "x over the whole axis";
   render::frame_sink sink(dir / "frames", "movie", 10.0);
   for (int n = 0; n < 10; ++n) sink.write(cv::Mat(72, 128, CV_8UC3, cv::Scalar(25 * n, 0, 255 - 25 * n)));
   sink.close();
@@ -106,4 +175,26 @@ TEST(Render, PlotAndVideoFilesAreWritten) {
   ASSERT_FALSE(sink.video().empty()) << "no video codec (mp4v or MJPG) could be opened";
   EXPECT_GT(fs::file_size(sink.video()), 1000u);
   std::printf("video codec: %s -> %s\n", sink.codec().c_str(), sink.video().string().c_str());
+  cv::VideoCapture video(sink.video().string());
+  ASSERT_TRUE(video.isOpened());
+  int frames = 0;
+  for (cv::Mat f; video.read(f);) ++frames;
+  EXPECT_EQ(frames, 10);
+}
+
+TEST(Render, BothCodecsOfTheFallbackWorkOnThisSystem) {
+  // Stock Debian 12 (OpenCV 4.6, FFmpeg backend): MP4/mp4v and AVI/MJPG both write and read back.
+  const fs::path dir = fs::temp_directory_path() / "tdflutter_codec_test";
+  fs::create_directories(dir);
+  for (const auto& [name, fourcc] : {std::pair{"a.mp4", "mp4v"}, std::pair{"a.avi", "MJPG"}}) {
+    cv::VideoWriter w((dir / name).string(), cv::VideoWriter::fourcc(fourcc[0], fourcc[1], fourcc[2], fourcc[3]), 10.0,
+                      cv::Size(64, 48));
+    ASSERT_TRUE(w.isOpened()) << fourcc;
+    for (int n = 0; n < 5; ++n) w.write(cv::Mat(48, 64, CV_8UC3, cv::Scalar(40 * n, 80, 120)));
+    w.release();
+    cv::VideoCapture r((dir / name).string());
+    int frames = 0;
+    for (cv::Mat f; r.read(f);) ++frames;
+    EXPECT_EQ(frames, 5) << fourcc;
+  }
 }

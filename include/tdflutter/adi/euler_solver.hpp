@@ -181,6 +181,33 @@ class euler_solver {
     return change;
   }
 
+  /// Everything a continued run depends on — q and positions at the three time levels, grid
+  /// velocities, GCL volumes, τ and the step counters — into a checkpoint writer (io/checkpoint).
+  /// Metrics and every work array are recomputed, so a loaded solver continues bit for bit.
+  template <class Writer>
+  void save(Writer& w) const {
+    for (const auto* f : {&q_, &q_n_, &q_nm1_}) w.field(*f);
+    for (const auto* f : {&volume_, &volume_n_, &volume_nm1_}) w.field(*f);
+    for (const auto* a : {&grid_.x(), &grid_.y(), &grid_.x_velocity(), &grid_.y_velocity(), &x_n_, &y_n_, &x_nm1_, &y_nm1_})
+      w.array(*a);
+    w.value(tau_), w.value(step_), w.value(iteration_);
+  }
+  template <class Reader>
+  void load(Reader& r) {
+    for (auto* f : {&q_, &q_n_, &q_nm1_}) r.field(*f);
+    for (auto* f : {&volume_, &volume_n_, &volume_nm1_}) r.field(*f);
+    for (auto* a : {&grid_.x(), &grid_.y(), &grid_.x_velocity(), &grid_.y_velocity(), &x_n_, &y_n_, &x_nm1_, &y_nm1_})
+      r.array(*a);
+    tau_ = r.template value<double>(), step_ = r.template value<long>(), iteration_ = r.template value<long>();
+    grid_.update_metrics();
+  }
+
+  /// The last completed time level (qⁿ and its node positions): what is left intact when an
+  /// update to n+1 fails, for writing the last good state.
+  [[nodiscard]] const structured_field<state_type>& previous_state() const { return q_n_; }
+  [[nodiscard]] const Eigen::ArrayXXd& previous_x() const { return x_n_; }
+  [[nodiscard]] const Eigen::ArrayXXd& previous_y() const { return y_n_; }
+
   [[nodiscard]] const grid::curvilinear_grid& grid() const { return grid_; }
   [[nodiscard]] const Flux& flux() const { return flux_; }
   [[nodiscard]] const structured_field<state_type>& state() const { return q_; }

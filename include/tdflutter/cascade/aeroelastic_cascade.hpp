@@ -94,7 +94,7 @@ class aeroelastic_cascade {
     if (schedule_->released())
       for (int k = 0; k < size(); ++k) {
         auto& b = blades_[static_cast<std::size_t>(k)];
-        stepper_.step(b, load(k));
+        stepper_.step(b, coupling_load(k));
         schedule_->set(k, Structure::pitch(b.x));
       }
     group_.advance(dtau_);
@@ -124,6 +124,38 @@ class aeroelastic_cascade {
     }
     schedule_->release();
     release_tau_ = tau;
+  }
+
+  /// The whole coupled state — the group's flow and grids, each blade's structure (x, v, a),
+  /// the loads of the last two levels, the schedule — for checkpoints; a loaded cascade (built
+  /// with the same case and settings) continues bit for bit.
+  template <class Writer>
+  void save(Writer& w) const {
+    group_.save(w);
+    w.value(static_cast<int>(schedule_->released())), w.value(release_tau_);
+    for (int k = 0; k < size(); ++k) {
+      const auto& b = blades_[static_cast<std::size_t>(k)];
+      for (const auto* v : {&b.x, &b.v, &b.a})
+        for (int d = 0; d < Structure::dofs; ++d) w.value((*v)[d]);
+      w.value(schedule_->free_value(k));
+    }
+    w.doubles(moment_), w.doubles(previous_moment_);
+  }
+  template <class Reader>
+  void load(Reader& r) {
+    group_.load(r);
+    const bool released = r.template value<int>() != 0;
+    release_tau_ = r.template value<double>();
+    for (int k = 0; k < size(); ++k) {
+      auto& b = blades_[static_cast<std::size_t>(k)];
+      for (auto* v : {&b.x, &b.v, &b.a})
+        for (int d = 0; d < Structure::dofs; ++d) (*v)[d] = r.template value<double>();
+      schedule_->set(k, r.template value<double>());
+    }
+    if (released) schedule_->release();
+    r.doubles(moment_), r.doubles(previous_moment_);
+    if (moment_.size() != static_cast<std::size_t>(size()) || previous_moment_.size() != moment_.size())
+      r.fail("the checkpoint's loads do not match this group");
   }
 
   [[nodiscard]] int size() const { return group_.size(); }
@@ -170,7 +202,7 @@ class aeroelastic_cascade {
   [[nodiscard]] typename stepper_type::vector forces(double c_m) const {
     return settings_.aerodynamic_loads ? structure_.forces(0.0, c_m) : stepper_type::vector::Zero().eval();
   }
-  [[nodiscard]] typename stepper_type::vector load(int k) const {
+  [[nodiscard]] typename stepper_type::vector coupling_load(int k) const {
     const auto b = static_cast<std::size_t>(k);
     const double c = settings_.coupling == load_coupling::sequential ? moment_[b] : 2.0 * moment_[b] - previous_moment_[b];
     return forces(c);

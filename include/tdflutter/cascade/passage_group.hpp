@@ -173,9 +173,28 @@ class passage_group {
   /// One physical time step of every passage (grids moved by their motion policies), then the
   /// interface exchange: the neighbours' values of one time level feed the next step.
   void advance(double dtau) {
-    auto task = [this, dtau](int n) { passages_[static_cast<std::size_t>(order_[static_cast<std::size_t>(n)])].advance(dtau); };
+    auto task = [this, dtau](int n) {
+      const int k = order_[static_cast<std::size_t>(n)];
+      try {
+        passages_[static_cast<std::size_t>(k)].advance(dtau);
+      } catch (const divergence_error& e) {
+        throw divergence_error("passage " + std::to_string(k) + " (blade " + std::to_string(k + 1) + "): " + e.what());
+      }
+    };
     for_each_passage(task);
     exchange();
+  }
+
+  /// Every passage's time-level state (euler_solver::save); ghost lines included.
+  template <class Writer>
+  void save(Writer& w) const {
+    w.value(size());
+    for (const auto& s : passages_) s.save(w);
+  }
+  template <class Reader>
+  void load(Reader& r) {
+    if (r.template value<int>() != size()) r.fail("the checkpoint's group has a different number of passages");
+    for (auto& s : passages_) s.load(r);
   }
 
   steady_convergence converge(long max_iterations, double orders) {

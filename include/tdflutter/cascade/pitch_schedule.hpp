@@ -32,6 +32,7 @@ class pitch_schedule {
   [[nodiscard]] bool released() const { return released_; }
   [[nodiscard]] int blades() const { return static_cast<int>(forced_.size()); }
 
+  [[nodiscard]] double free_value(int k) const { return free_[static_cast<std::size_t>(k)]; }
   void release() { released_ = true; }
   void set(int k, double alpha) { free_[static_cast<std::size_t>(k)] = alpha; }
 

@@ -20,4 +20,11 @@ class divergence_error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Thrown when a run was asked to stop (SIGINT/SIGTERM): its state was checkpointed first, and
+/// the message names the checkpoint to restart from.
+class run_interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace tdflutter
