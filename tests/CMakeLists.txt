@@ -99,3 +99,13 @@ if(TARGET flutter)
                      "-DEXPECT=${expect_${bad}}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_exit_2.cmake)
   endforeach()
 endif()
+
+if(TARGET tdflutter_cli)
+  # A response killed for real (SIGKILL) and one stopped by SIGTERM, each restarted from its
+  # checkpoint: the history must be byte-identical to an uninterrupted run's.
+  add_test(NAME reliability.kill_and_restart
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/kill_and_restart.sh $<TARGET_FILE:tdflutter_cli>
+                   ${PROJECT_SOURCE_DIR}/cases/flat_plate.toml ${CMAKE_CURRENT_BINARY_DIR}/kill_and_restart)
+  set_tests_properties(reliability.kill_and_restart PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
+                       PASS_REGULAR_EXPRESSION "SIGKILL: restarted run identical.*SIGTERM: restarted run identical")
+endif()

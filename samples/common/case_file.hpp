@@ -15,6 +15,7 @@
 
 #include <tdflutter/cascade/interblade_phase.hpp>
 #include <tdflutter/core/ideal_gas.hpp>
+#include <tdflutter/io/atomic_file.hpp>
 #include <tdflutter/cascade/paper_cases.hpp>
 
 namespace samples {
@@ -442,9 +443,9 @@ inline void write_case_file(const case_file& c, const std::filesystem::path& pat
                              {"grid_lines", c.render.grid_lines},
                              {"enabled", c.render.enabled}}},
   };
-  std::ofstream out(path);
+  tdflutter::io::atomic_ofstream out(path);
   out << "# The effective configuration of this run (case file, --set overrides and defaults).\n" << t << '\n';
-  if (!out) throw case_file_error("cannot write " + path.string());
+  out.commit();
 }
 
 }  // namespace samples

@@ -33,6 +33,7 @@
 #include <tdflutter/analysis/flutter.hpp>
 #include <tdflutter/cascade/frequency_domain.hpp>
 #include <tdflutter/cascade/time_response.hpp>
+#include <tdflutter/io/atomic_file.hpp>
 #include <tdflutter/io/grid_files.hpp>
 #include <tdflutter/io/time_series.hpp>
 
@@ -235,7 +236,7 @@ inline response_run run_response(const samples::case_file& cf, const options& o,
 }
 
 inline void write_response_csv(const fs::path& file, const cascade::time_response& r, const std::string& name) {
-  std::ofstream out(file);
+  io::atomic_ofstream out(file);
   out.precision(10);
   out << "# " << name << ", V* = " << r.reduced_speed << "; alpha_k in degrees from alpha0 (nose-up +), cm_k about the elastic "
       << "axis per 0.5 rho1 V1^2 c^2; forced until tau = " << r.release_tau << "\ntau,released";
@@ -246,7 +247,7 @@ inline void write_response_csv(const fs::path& file, const cascade::time_respons
     for (std::size_t k = 0; k < r.alpha.size(); ++k) out << ',' << r.alpha[k][n] / degree << ',' << r.moment[k][n];
     out << '\n';
   }
-  if (!out) throw invalid_input("writing '" + file.string() + "' failed");
+  out.commit();
 }
 
 inline std::string json_number(double v) {
@@ -291,7 +292,8 @@ inline int run(const options& o, samples::case_file cf) {
   const auto& layout = base.passage().layout;
   std::vector<double> cp_x_lower, cp_lower, cp_x_upper, cp_upper;
   {
-    std::ofstream csv(out / "steady_cp.csv");
+    io::atomic_ofstream csv(out / "steady_cp.csv");
+    csv.precision(12);
     csv << "# surface Cp = (p - p1)/(0.5 rho1 V1^2) of the steady flow; s: lower/upper surface\nx,y,cp,surface\n";
     const auto& g = base.passage().grid;
     for (int i = layout.trailing_edge_lower; i <= layout.trailing_edge_upper; ++i) {
@@ -304,6 +306,7 @@ inline int run(const options& o, samples::case_file cf) {
       (lower ? cp_x_lower : cp_x_upper).push_back(s);
       (lower ? cp_lower : cp_upper).push_back(cp);
     }
+    csv.commit();
   }
 
   {
@@ -401,12 +404,14 @@ inline int run(const options& o, samples::case_file cf) {
       time_sigma_crossing = crossing_at(cf.unsteady.sigma_deg, kb0, lo_at, kb1, hi_at);
       print_crossing(*time_sigma_crossing, cf.unsteady.sigma_deg);
     }
-    std::ofstream csv(out / "frequency_domain.csv");
+    io::atomic_ofstream csv(out / "frequency_domain.csv");
+    csv.precision(17);  // exact doubles
     csv << "# c_m per radian of pitch about x'/c = " << cf.structure.elastic_axis
         << " (nose-up +); Im > 0 unstable; blade k leads blade 0 by k sigma\nkb,sigma_deg,re_cm,im_cm,grids,cycles,periodic\n";
     for (const auto& p : sweep)
       csv << p.reduced_frequency << ',' << p.sigma_deg << ',' << p.cm.real() << ',' << p.cm.imag() << ',' << p.grids << ','
           << p.cycles << ',' << p.periodic << '\n';
+    csv.commit();
     std::printf("      %zu forced runs, %.1f s\n", sweep.size(), seconds_since(t0));
   }
 
@@ -518,7 +523,7 @@ inline int run(const options& o, samples::case_file cf) {
   // 4. Summary, plots, animation. The table compares like with like: the frequency-domain
   // k_b,F at the time domain's σ.
   const cascade::reduced_frequency_crossing& compared = time_sigma_crossing ? *time_sigma_crossing : crossing;
-  std::ofstream json(out / "summary.json");
+  io::atomic_ofstream json(out / "summary.json");
   json << "{\n  \"case\": \"" << c.name << "\",\n  \"grid\": [" << c.grid.ni << ", " << c.grid.nj << "],\n  \"sigma_deg\": "
        << cf.unsteady.sigma_deg << ",\n  \"steps_per_cycle\": " << cf.unsteady.steps_per_cycle << ",\n  \"responses\": [";
   for (std::size_t k = 0; k < points.size(); ++k)
@@ -540,7 +545,7 @@ inline int run(const options& o, samples::case_file cf) {
        << json_number(paper.v_flutter) << ", \"frequency_ratio\": " << json_number(paper.frequency_ratio)
        << ", \"kb_time\": " << json_number(paper.kb_time) << ", \"kb_frequency\": " << json_number(paper.kb_frequency)
        << "},\n  \"wall_seconds\": " << json_number(seconds_since(wall)) << "\n}\n";
-  json.close();
+  json.commit();
 
   std::ostringstream table;
   const auto cell = [](std::optional<double> v, const char* format) {
@@ -566,8 +571,9 @@ inline int run(const options& o, samples::case_file cf) {
         << " | " << cell(field(searched, 2), "%.4f") << " | "
         << cell(compared.bracketed ? std::optional(compared.refined) : std::nullopt, "%.4f") << " |\n";
   {
-    std::ofstream txt(out / "summary.md");
+    io::atomic_ofstream txt(out / "summary.md");
     txt << table.str();
+    txt.commit();
   }
   std::printf("[4/4] flutter summary:\n%s", table.str().c_str());
 

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "tdflutter/core/error.hpp"
+#include "tdflutter/io/atomic_file.hpp"
 #include "tdflutter/core/structured_field.hpp"
 
 namespace tdflutter::io {
@@ -49,7 +50,7 @@ class checkpoint_writer {
   /// Writes path.tmp, flushes it, then renames it over path.
   void commit(const std::filesystem::path& path) {
     std::uint64_t h = fnv1a(bytes_.data(), bytes_.size());
-    const auto tmp = std::filesystem::path(path.string() + ".tmp");
+    const auto tmp = temporary_for(path);
     {
       std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
       out.write(bytes_.data(), static_cast<std::streamsize>(bytes_.size()));
@@ -57,9 +58,7 @@ class checkpoint_writer {
       out.flush();
       if (!out) throw invalid_input("checkpoint: writing '" + tmp.string() + "' failed");
     }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) throw invalid_input("checkpoint: renaming to '" + path.string() + "' failed: " + ec.message());
+    publish(tmp, path);
   }
 
   static std::uint64_t fnv1a(const char* p, std::size_t n) {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "tdflutter/core/error.hpp"
+#include "tdflutter/io/atomic_file.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
 
 namespace tdflutter::io {
@@ -24,19 +25,13 @@ struct nodal_field {
   std::function<double(int, int)> value;
 };
 
-namespace detail {
-inline std::ofstream open_for_writing(const std::filesystem::path& path) {
-  std::ofstream out(path);
-  if (!out) throw invalid_input("cannot open '" + path.string() + "' for writing");
-  out.precision(17);
-  return out;
-}
-}  // namespace detail
+
 
 /// Writes a VTK XML StructuredGrid (ASCII) with z = 0 and the given point fields.
 inline void write_vts(const std::filesystem::path& path, const grid::curvilinear_grid& g,
                       const std::vector<nodal_field>& fields = {}) {
-  auto out = detail::open_for_writing(path);
+  atomic_ofstream out(path);
+  out.precision(17);
   const int ni = g.ni(), nj = g.nj();
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"StructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       << "<StructuredGrid WholeExtent=\"0 " << ni - 1 << " 0 " << nj - 1 << " 0 0\">\n"
@@ -51,7 +46,7 @@ inline void write_vts(const std::filesystem::path& path, const grid::curvilinear
   for (int j = 0; j < nj; ++j)
     for (int i = 0; i < ni; ++i) out << g.x()(i, j) << ' ' << g.y()(i, j) << " 0\n";
   out << "</DataArray>\n</Points>\n</Piece>\n</StructuredGrid>\n</VTKFile>\n";
-  if (!out) throw invalid_input("writing '" + path.string() + "' failed");
+  out.commit();
 }
 
 /// A structured grid and its named point fields, as read back from a .vts.
@@ -112,12 +107,13 @@ struct vts_data {
 /// Writes a 2-D, single-block, whole-format ASCII Plot3D grid: ni nj, then all x, then all y,
 /// i fastest (Fortran order).
 inline void write_plot3d(const std::filesystem::path& path, const grid::curvilinear_grid& g) {
-  auto out = detail::open_for_writing(path);
+  atomic_ofstream out(path);
+  out.precision(17);
   out << g.ni() << ' ' << g.nj() << '\n';
   for (const auto* a : {&g.x(), &g.y()})
     for (int j = 0; j < g.nj(); ++j)
       for (int i = 0; i < g.ni(); ++i) out << (*a)(i, j) << '\n';
-  if (!out) throw invalid_input("writing '" + path.string() + "' failed");
+  out.commit();
 }
 
 /// Reads what write_plot3d wrote (for round-trip tests and for user-supplied grids).

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tdflutter/core/error.hpp"
+#include "tdflutter/io/atomic_file.hpp"
 
 namespace tdflutter::io {
 
@@ -18,15 +19,14 @@ struct series_entry {
 };
 
 inline void write_pvd(const std::filesystem::path& path, const std::vector<series_entry>& entries) {
-  std::ofstream out(path);
-  if (!out) throw invalid_input("cannot open '" + path.string() + "' for writing");
+  atomic_ofstream out(path);
   out.precision(12);
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n<Collection>\n";
   for (const auto& e : entries)
     out << "  <DataSet timestep=\"" << e.time << "\" group=\"\" part=\"" << e.part << "\" file=\"" << e.file.generic_string()
         << "\"/>\n";
   out << "</Collection>\n</VTKFile>\n";
-  if (!out) throw invalid_input("writing '" + path.string() + "' failed");
+  out.commit();
 }
 
 }  // namespace tdflutter::io

@@ -5,11 +5,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <system_error>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "tdflutter/core/error.hpp"
+#include "tdflutter/io/atomic_file.hpp"
 
 namespace tdflutter::render {
 
@@ -26,8 +28,9 @@ class frame_sink {
     if (png_) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%04d.png", count_);
-      if (!cv::imwrite((directory_ / name).string(), frame))
-        throw invalid_input("frame_sink: could not write " + (directory_ / name).string());
+      const auto target = directory_ / name, tmp = io::temporary_for(target);
+      if (!cv::imwrite(tmp.string(), frame)) throw invalid_input("frame_sink: could not write " + target.string());
+      io::publish(tmp, target);
     }
     if (count_ == 0) open_video(frame.size());
     if (video_.isOpened()) video_.write(frame);
@@ -38,7 +41,21 @@ class frame_sink {
   [[nodiscard]] std::filesystem::path video() const { return video_path_; }
   [[nodiscard]] std::string codec() const { return codec_; }
   [[nodiscard]] int frames() const { return count_; }
-  void close() { video_.release(); }
+  /// Finishes the video: written under a temporary name, it gets its final name only here.
+  void close() {
+    if (!video_.isOpened()) return;
+    video_.release();
+    io::publish(io::temporary_for(video_path_), video_path_);
+  }
+  ~frame_sink() {
+    if (video_.isOpened()) {  // not closed: an exception on the way; leave no half video
+      video_.release();
+      std::error_code ec;
+      std::filesystem::remove(io::temporary_for(video_path_), ec);
+    }
+  }
+  frame_sink(const frame_sink&) = delete;
+  frame_sink& operator=(const frame_sink&) = delete;
 
  private:
   void open_video(cv::Size size) {
@@ -48,7 +65,7 @@ class frame_sink {
     };
     for (const choice c : {choice{".mp4", "mp4v"}, choice{".avi", "MJPG"}}) {
       const auto path = directory_ / (stem_ + c.extension);
-      if (video_.open(path.string(), cv::VideoWriter::fourcc(c.fourcc[0], c.fourcc[1], c.fourcc[2], c.fourcc[3]), fps_, size)) {
+      if (video_.open(io::temporary_for(path).string(), cv::VideoWriter::fourcc(c.fourcc[0], c.fourcc[1], c.fourcc[2], c.fourcc[3]), fps_, size)) {
         video_path_ = path;
         codec_ = c.fourcc;
         return;

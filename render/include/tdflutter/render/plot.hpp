@@ -15,6 +15,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "tdflutter/core/error.hpp"
+#include "tdflutter/io/atomic_file.hpp"
 
 namespace tdflutter::render {
 
@@ -174,7 +175,9 @@ class plot {
   }
 
   void save(const std::filesystem::path& file, int width = 1000, int height = 620) const {
-    if (!cv::imwrite(file.string(), draw(width, height))) throw invalid_input("plot: could not write " + file.string());
+    const auto tmp = io::temporary_for(file);  // complete or absent, never half a PNG
+    if (!cv::imwrite(tmp.string(), draw(width, height))) throw invalid_input("plot: could not write " + file.string());
+    io::publish(tmp, file);
   }
 
  private:
