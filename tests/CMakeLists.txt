@@ -77,6 +77,12 @@ if(TARGET flutter AND tomlplusplus_FOUND)
   tdflutter_test(test_case_file samples/test_case_file.cpp)
   target_link_libraries(test_case_file PRIVATE tomlplusplus::tomlplusplus)
   target_compile_definitions(test_case_file PRIVATE TDFLUTTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The fuzz target's inputs (seed corpus and every crash found) replayed with the normal compiler.
+  add_executable(fuzz_case_file_replay fuzz/replay.cpp fuzz/fuzz_case_file.cpp)
+  target_link_libraries(fuzz_case_file_replay PRIVATE tdflutter::tdflutter tdflutter_build_flags tomlplusplus::tomlplusplus)
+  add_test(NAME reliability.fuzz_corpus_replay
+           COMMAND fuzz_case_file_replay ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_SOURCE_DIR}/cases
+                   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions)
 endif()
 if(TARGET flutter)
   # The whole analysis on a reduced grid and time step: the two V* bracket zero damping, the

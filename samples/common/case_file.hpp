@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -233,15 +234,114 @@ inline void validate_analysis(const case_file& c) {
 
 /// Reads a case; keys not given keep the defaults of `base` (one of the paper's cases, chosen by
 /// the file's `base = "flat_plate" | "sstf_rotor" | "sstf_stator"`, default flat_plate).
+inline case_file case_from_table(const std::filesystem::path& file, toml::table root, const std::vector<std::string>& overrides);
+
+namespace detail {
+/// Inputs toml++ 3.3 (Debian 12) handles only through internal assumptions (asserts in debug
+/// builds, undefined behaviour otherwise) are refused before parsing, with the line: NUL bytes,
+/// a table header that does not start with a name ("[.a]", "[" alone), non-ASCII characters
+/// outside comments and one-line strings (e.g. "β = 1", or after a line-ending backslash: toml++
+/// reaches __builtin_unreachable in its Unicode whitespace test), unterminated strings and
+/// quotes where no key or value can start. Found by the fuzzer (tests/fuzz/regressions).
+inline void refuse_unparseable(std::string_view text, const std::filesystem::path& file) {
+  const auto fail = [&](int line, const std::string& why) {
+    throw case_file_error(file.string() + ":" + std::to_string(line) + ": " + why);
+  };
+  int line = 1, brackets = 0;
+  bool line_start = true, in_header = false;
+  char prev = '\n';  // the last character that is not a space (a newline at the start of a line)
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char ch = text[k];
+    if (ch == '\0') fail(line, "a NUL byte (not a text file?)");
+    if (ch == '\n') {
+      if (in_header) fail(line, "a table header must start with a name");
+      ++line, line_start = true, prev = '\n';
+      continue;
+    }
+    if (in_header && ch != ' ' && ch != '\t' && ch != '[' && ch != '"' && ch != '\'') {
+      const bool bare = (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-';
+      if (!bare) fail(line, std::string("a table header must start with a name, not '") + ch + "'");
+    }
+    if (ch == '#') {  // a comment: anything up to the end of the line
+      while (k + 1 < text.size() && text[k + 1] != '\n') {
+        if (text[++k] == '\0') fail(line, "a NUL byte (not a text file?)");
+      }
+      continue;
+    }
+    if ((ch == '"' || ch == '\'') && prev != '\n' && prev != '=' && prev != '[' && prev != ',' && prev != '{' && prev != '.') {
+      fail(line, std::string("a quote after '") + prev + "' (strings are keys or values)");
+    }
+    if (ch == '"' || ch == '\'') {  // a string (basic, literal, or multi-line): skip to its end
+      const bool triple = text.substr(k, 3) == std::string(3, ch);
+      const std::string_view close = triple ? std::string_view(ch == '"' ? "\"\"\"" : "\'\'\'") : std::string_view(&text[k], 1);
+      std::size_t m = k + (triple ? 3 : 1);
+      for (; m < text.size(); ++m) {
+        if (text[m] == '\0') fail(line, "a NUL byte (not a text file?)");
+        if (triple && static_cast<unsigned char>(text[m]) >= 0x80)
+          fail(line, "a non-ASCII character in a multi-line string (allowed in comments and one-line strings)");
+        if (text[m] == '\n') {
+          if (!triple) fail(line, "an unterminated string");
+          ++line;
+        }
+        if (ch == '"' && text[m] == '\\') {  // an escape: its character must be ASCII
+          if (m + 1 < text.size() && static_cast<unsigned char>(text[m + 1]) >= 0x80)
+            fail(line, "a backslash before a non-ASCII character (not a TOML escape)");
+          if (m + 1 < text.size() && text[m + 1] == '\n') ++line;
+          ++m;
+          continue;
+        }
+        if (text.substr(m, close.size()) == close) break;
+      }
+      if (m >= text.size()) fail(line, "an unterminated string");
+      k = m + close.size() - 1;
+      line_start = in_header = false;
+      prev = ch;
+      continue;
+    }
+    if (static_cast<unsigned char>(ch) >= 0x80) fail(line, "a non-ASCII character outside a comment or a string");
+    if (ch == ' ' || ch == '\t' || ch == '\r') continue;
+    if (line_start && ch == '[') {
+      in_header = true, line_start = false, brackets = 1, prev = ch;
+      continue;
+    }
+    if (in_header && ch == '[') {  // [[array of tables]], never deeper
+      if (++brackets > 2) fail(line, "a table header has at most two '['");
+      prev = ch;
+      continue;
+    }
+    line_start = in_header = false;
+    prev = ch;
+  }
+  if (in_header) fail(line, "a table header must start with a name");
+}
+}  // namespace detail
+
+inline case_file read_case_text(std::string_view text, const std::filesystem::path& name,
+                                const std::vector<std::string>& overrides = {});
+
 inline case_file read_case_file(const std::filesystem::path& file, const std::vector<std::string>& overrides = {}) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw case_file_error(file.string() + ": cannot open the case file");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return read_case_text(text, file, overrides);
+}
+
+/// The same from text in memory (`name` stands for the file in messages): what the fuzzer drives.
+inline case_file read_case_text(std::string_view text, const std::filesystem::path& name,
+                                const std::vector<std::string>& overrides) {
+  detail::refuse_unparseable(text, name);
   toml::table root;
   try {
-    root = toml::parse_file(file.string());
+    root = toml::parse(text, name.string());
   } catch (const toml::parse_error& e) {
     std::ostringstream m;
-    m << file.string() << ":" << e.source().begin.line << ": " << e.description();
+    m << name.string() << ":" << e.source().begin.line << ": " << e.description();
     throw case_file_error(m.str());
   }
+  return case_from_table(name, std::move(root), overrides);
+}
+
+inline case_file case_from_table(const std::filesystem::path& file, toml::table root, const std::vector<std::string>& overrides) {
   using namespace detail;
   apply_overrides(file, root, overrides);
   only_keys(file, root, "", {"name", "base", "flow", "geometry", "grid", "steady", "structure", "unsteady",

@@ -269,6 +269,7 @@ inline int run(const options& o, samples::case_file cf) {
   if (!o.render) cf.render.enabled = false;
   cf.render.cycles = std::min(cf.render.cycles, cf.unsteady.free_cycles);
   samples::detail::validate_analysis(cf);
+  cf.cascade.grid.validate();  // --ni/--nj, before any output exists
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const auto& c = cf.cascade;
   const auto wall = std::chrono::steady_clock::now();
