@@ -1,3 +1,7 @@
+# Memory per grid point needs no benchmark library.
+add_executable(bench_memory bench_memory.cpp)
+target_link_libraries(bench_memory PRIVATE tdflutter::tdflutter tdflutter_build_flags)
+
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
   message(STATUS "tdflutter: benchmarks disabled (needs Google Benchmark: apt-get install libbenchmark-dev)")

@@ -141,6 +141,16 @@ struct response_run {
   double seconds = 0.0;
 };
 
+/// The forced runs of the frequency domain as the case file sets them.
+inline cascade::forced_settings forced_settings_for(const samples::case_file& cf) {
+  cascade::forced_settings s;
+  s.amplitude_deg = cf.unsteady.amplitude_deg;
+  s.elastic_axis = cf.structure.elastic_axis;
+  s.steps_per_cycle = cf.frequency_domain.steps_per_cycle > 0 ? cf.frequency_domain.steps_per_cycle : cf.unsteady.steps_per_cycle;
+  s.max_cycles = cf.frequency_domain.max_cycles;
+  return s;
+}
+
 inline cascade::aeroelastic_settings settings_for(const samples::case_file& cf, double v_star) {
   cascade::aeroelastic_settings s;
   s.section.mass_ratio = cf.structure.mass_ratio;
@@ -325,12 +335,7 @@ inline int run(const options& o, samples::case_file cf) {
   cascade::reduced_frequency_crossing crossing;
   std::optional<cascade::reduced_frequency_crossing> time_sigma_crossing;  ///< at unsteady.sigma_deg when not critical
   double critical_sigma = cf.unsteady.sigma_deg;
-  cascade::forced_settings fs_settings;
-  fs_settings.amplitude_deg = cf.unsteady.amplitude_deg;
-  fs_settings.elastic_axis = cf.structure.elastic_axis;
-  fs_settings.steps_per_cycle =
-      cf.frequency_domain.steps_per_cycle > 0 ? cf.frequency_domain.steps_per_cycle : cf.unsteady.steps_per_cycle;
-  fs_settings.max_cycles = cf.frequency_domain.max_cycles;
+  const cascade::forced_settings fs_settings = forced_settings_for(cf);
   if (cf.frequency_domain.enabled) {
     const auto t0 = std::chrono::steady_clock::now();
     struct task {

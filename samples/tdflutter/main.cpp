@@ -52,12 +52,7 @@ int forced_command(const std::string& case_path, const std::vector<std::string>&
   const cascade::forced_pitching base(c, 0.0, kb, cf.unsteady.amplitude_deg, cf.structure.elastic_axis, ideal_gas{cf.gamma});
   steady_convergence conv;
   const auto steady = base.steady_flow(cf.steady.max_iterations, cf.steady.orders, &conv);
-  cascade::forced_settings s;
-  s.amplitude_deg = cf.unsteady.amplitude_deg;
-  s.elastic_axis = cf.structure.elastic_axis;
-  s.steps_per_cycle =
-      cf.frequency_domain.steps_per_cycle > 0 ? cf.frequency_domain.steps_per_cycle : cf.unsteady.steps_per_cycle;
-  s.max_cycles = cf.frequency_domain.max_cycles;
+  const cascade::forced_settings s = fa::forced_settings_for(cf);
   const auto p = cascade::forced_coefficient(c, s, sigma, kb, steady, ideal_gas{cf.gamma});
   std::printf("%s: sigma = %.1f deg (NGG %d), k_b = %.4f, %d steps per cycle: %s after %d cycles\n"
               "c_m per radian about x'/c = %.2f: Re = %+.5f, Im = %+.5f%s\n",

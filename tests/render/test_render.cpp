@@ -107,20 +107,7 @@ TEST(Render, BladePixelsHaveTheBladeColourAndMovingBladesChangeOnlyNearThem) {
 }
 
 TEST(Render, CascadeFrameFillsBladesShadesTheFieldAndIsAntiAliased) {
-  render::passage_snapshot p;
-  const int ni = 41, nj = 9;
-  p.x.resize(ni, nj);
-  p.y.resize(ni, nj);
-  p.value.resize(ni, nj);
-  for (int j = 0; j < nj; ++j)
-    for (int i = 0; i < ni; ++i) {
-      const double s = static_cast<double>(i) / (ni - 1);
-      p.x(i, j) = 2.0 * s - 0.5;
-      p.y(i, j) = (i < ni / 2 ? -1.0 : 1.0) * (0.01 + 0.15 * j / (nj - 1.0)) * std::sin(3.14159 * s);
-      p.value(i, j) = p.x(i, j);
-    }
-  p.trailing_edge_lower = 0;
-  p.trailing_edge_upper = ni - 1;
+  const render::passage_snapshot p = lens();
   render::cascade_frame f;
   f.tau = 1.25;
   f.passages = {p};
@@ -129,7 +116,7 @@ TEST(Render, CascadeFrameFillsBladesShadesTheFieldAndIsAntiAliased) {
   s.height = 180;
   s.blades_shown = 2;
   s.gap = 0.4;
-  s.range = {-0.5, 1.5};
+  s.range = {0.0, 1.0};
   render::cascade_renderer r(s);
   const cv::Mat image = r.render(f);
   ASSERT_EQ(image.cols, 320);
