@@ -113,5 +113,5 @@ if(TARGET tdflutter_cli)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/kill_and_restart.sh $<TARGET_FILE:tdflutter_cli>
                    ${PROJECT_SOURCE_DIR}/cases/flat_plate.toml ${CMAKE_CURRENT_BINARY_DIR}/kill_and_restart)
   set_tests_properties(reliability.kill_and_restart PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
-                       PASS_REGULAR_EXPRESSION "SIGKILL: restarted run identical.*SIGTERM: restarted run identical")
+                       PASS_REGULAR_EXPRESSION "SIGKILL: restarted run identical.*SIGTERM: restarted run identical.*restarted sweep identical")
 endif()

@@ -260,6 +260,65 @@ inline void write_response_csv(const fs::path& file, const cascade::time_respons
   out.commit();
 }
 
+/// Finished forced runs of the sweep, kept in checkpoints/sweep.csv (exact doubles, rewritten
+/// atomically after each run) so that --restart does not redo them. The first line identifies
+/// the case and settings; a cache of another configuration is ignored (and overwritten).
+class sweep_cache {
+ public:
+  sweep_cache(fs::path file, const samples::case_file& cf, const cascade::forced_settings& s, bool restart)
+      : file_(std::move(file)) {
+    const auto& c = cf.cascade;
+    char id[512];
+    std::snprintf(id, sizeof id, "# %d %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %d %d %.17g %d %.17g %.17g",
+                  c.grid.ni, c.grid.nj, c.inlet_mach, c.inlet_angle_deg, c.grid.stagger_deg, c.grid.gap, c.section.thickness,
+                  c.section.camber, c.section.leading_edge_radius, c.section.trailing_edge_radius, s.amplitude_deg,
+                  s.elastic_axis, s.steps_per_cycle, s.max_cycles, s.tolerance, static_cast<int>(c.section.kind), cf.gamma,
+                  c.grid.wall_spacing);
+    identity_ = id;
+    std::ifstream in(file_);
+    std::string line;
+    if (!restart || !in || !std::getline(in, line) || line != identity_) return;
+    cascade::aero_coefficient a;
+    double re = 0.0, im = 0.0;
+    int periodic = 0;
+    while (std::getline(in, line))
+      if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%d,%d,%d", &a.sigma_deg, &a.reduced_frequency, &re, &im, &a.cycles,
+                      &a.grids, &periodic) == 7) {
+        a.cm = {re, im};
+        a.periodic = periodic != 0;
+        known_.push_back(a);
+      }
+    reused_ = known_.size();
+  }
+  [[nodiscard]] std::optional<cascade::aero_coefficient> find(double sigma, double kb) const {
+    std::lock_guard lock(mutex_);
+    for (const auto& a : known_)
+      if (a.sigma_deg == sigma && a.reduced_frequency == kb) return a;
+    return std::nullopt;
+  }
+  void add(const cascade::aero_coefficient& a) {
+    std::lock_guard lock(mutex_);
+    known_.push_back(a);
+    io::atomic_ofstream out(file_);
+    out << identity_ << '\n';
+    char row[256];
+    for (const auto& k : known_) {
+      std::snprintf(row, sizeof row, "%.17g,%.17g,%.17g,%.17g,%d,%d,%d\n", k.sigma_deg, k.reduced_frequency, k.cm.real(),
+                    k.cm.imag(), k.cycles, k.grids, k.periodic ? 1 : 0);
+      out << row;
+    }
+    out.commit();
+  }
+  [[nodiscard]] std::size_t reused() const { return reused_; }
+
+ private:
+  fs::path file_;
+  std::string identity_;
+  std::vector<cascade::aero_coefficient> known_;
+  std::size_t reused_ = 0;
+  mutable std::mutex mutex_;
+};
+
 inline std::string json_number(double v) {
   if (!std::isfinite(v)) return "null";
   char b[40];
@@ -346,14 +405,27 @@ inline int run(const options& o, samples::case_file cf) {
       for (double sigma = 0.0; sigma < 360.0 - 1e-9; sigma += cf.frequency_domain.sigma_step_deg)
         tasks.push_back({sigma, cf.frequency_domain.reduced_frequencies[b]});
     sweep.resize(tasks.size());
+    fs::create_directories(out / "checkpoints");
+    sweep_cache cache(out / "checkpoints" / "sweep.csv", cf, fs_settings, o.restart);
+    // One forced run, or its result from an interrupted earlier run; a stop request is honoured
+    // between runs (the finished ones are in the cache).
+    const auto coefficient = [&](double sigma, double kb) {
+      if (const auto known = cache.find(sigma, kb)) return *known;
+      if (stop_requested()) throw run_interrupted("stopped during the frequency-domain sweep; finished forced runs kept in " +
+                                                  (out / "checkpoints" / "sweep.csv").string());
+      const auto p = cascade::forced_coefficient(c, fs_settings, sigma, kb, steady, ideal_gas{cf.gamma});
+      cache.add(p);
+      return p;
+    };
     samples::progress bar("frequency-domain sweep", static_cast<long>(tasks.size()));
     std::atomic<long> done{0};
     parallel_for(static_cast<int>(tasks.size()), threads, [&](int k) {
       const auto& t = tasks[static_cast<std::size_t>(k)];
-      sweep[static_cast<std::size_t>(k)] = cascade::forced_coefficient(c, fs_settings, t.sigma, t.kb, steady, ideal_gas{cf.gamma});
+      sweep[static_cast<std::size_t>(k)] = coefficient(t.sigma, t.kb);
       bar.update(++done);
     });
     bar.finish();
+    if (cache.reused() > 0) std::printf("      (%zu forced runs taken from the interrupted run's checkpoints/sweep.csv)\n", cache.reused());
     const double kb0 = cf.frequency_domain.reduced_frequencies[0], kb1 = cf.frequency_domain.reduced_frequencies[1];
     const cascade::aero_coefficient* critical = nullptr;
     for (const auto& p : sweep)
@@ -364,7 +436,7 @@ inline int run(const options& o, samples::case_file cf) {
     for (const auto& p : sweep)
       if (p.reduced_frequency == kb1 && p.sigma_deg == critical_sigma) im_hi = p.cm.imag();
     const auto im_at = [&](double sigma, double kb) {
-      const auto p = cascade::forced_coefficient(c, fs_settings, sigma, kb, steady, ideal_gas{cf.gamma});
+      const auto p = coefficient(sigma, kb);
       sweep.push_back(p);
       return p.cm.imag();
     };

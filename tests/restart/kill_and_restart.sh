@@ -43,6 +43,25 @@ for signal in KILL TERM; do
   cmp "$work/reference/$csv" "$run/$csv"
   echo "SIG$signal: restarted run identical to the uninterrupted one"
 done
+# The sweep: SIGTERM between forced runs keeps the finished ones; --restart reuses them and
+# the frequency-domain table is byte-identical to an uninterrupted sweep's.
+sweep=(sweep "$case_file" --no-render --threads 1 --set grid.ni=101 --set grid.nj=14
+       --set unsteady.steps_per_cycle=40 --set frequency_domain.sigma_step_deg=90)
+"$program" "${sweep[@]}" -o "$work/sweep_reference" > "$work/sweep_reference.log"
+run="$work/sweep_stopped"
+"$program" "${sweep[@]}" -o "$run" > "$run.log" 2>&1 &
+pid=$!
+for _ in $(seq 600); do [[ -f "$run/checkpoints/sweep.csv" ]] && break; sleep 0.1; done
+kill -s TERM "$pid" 2>/dev/null || true
+status=0
+wait "$pid" || status=$?
+echo "sweep SIGTERM: exit status $status"
+[[ $status -eq 130 ]] || { echo "the sweep should stop with status 130" >&2; cat "$run.log"; exit 1; }
+"$program" "${sweep[@]}" -o "$run" --restart > "$run.restart.log"
+grep -h "taken from the interrupted run" "$run.restart.log"
+cmp "$work/sweep_reference/frequency_domain.csv" "$run/frequency_domain.csv"
+echo "sweep SIGTERM: restarted sweep identical to the uninterrupted one"
+
 # No temporary file is left where outputs are complete.
 if find "$work" -name '*.tmp*' | grep -q .; then
   echo "temporary files left:" >&2; find "$work" -name '*.tmp*' >&2; exit 1
