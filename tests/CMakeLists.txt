@@ -9,7 +9,8 @@ function(tdflutter_test name)
 endfunction()
 
 tdflutter_test(test_flux flux/test_euler.cpp flux/test_dissipation.cpp flux/test_boundary_conditions.cpp)
-tdflutter_test(test_grid grid/test_metrics.cpp grid/test_airfoil.cpp grid/test_c_grid.cpp grid/test_weighted_deformation.cpp)
+tdflutter_test(test_grid grid/test_metrics.cpp grid/test_airfoil.cpp grid/test_c_grid.cpp grid/test_elliptic_smoothing.cpp
+               grid/test_weighted_deformation.cpp)
 tdflutter_test(test_cascade cascade/test_interblade_phase.cpp cascade/test_steady_cascade.cpp
                cascade/test_loads_and_harmonics.cpp cascade/test_forced_pitching.cpp)
 tdflutter_test(test_aeroelastic cascade/test_aeroelastic.cpp cascade/test_restart.cpp)

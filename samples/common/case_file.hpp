@@ -392,7 +392,7 @@ inline case_file case_from_table(const std::filesystem::path& file, toml::table 
   }
   if (const auto* t = sub(file, root, "grid")) {
     only_keys(file, *t, "grid", {"ni", "nj", "inlet_distance", "exit_distance", "wake_points", "wall_spacing",
-                                 "surface_clustering", "fan_fraction"});
+                                 "surface_clustering", "fan_fraction", "smoothing"});
     read(file, *t, "grid", "ni", k.grid.ni);
     read(file, *t, "grid", "nj", k.grid.nj);
     read(file, *t, "grid", "inlet_distance", k.grid.inlet_distance);
@@ -401,6 +401,12 @@ inline case_file case_from_table(const std::filesystem::path& file, toml::table 
     read(file, *t, "grid", "wall_spacing", k.grid.wall_spacing);
     read(file, *t, "grid", "surface_clustering", k.grid.surface_clustering);
     read(file, *t, "grid", "fan_fraction", k.grid.fan_fraction);
+    std::string smoothing = k.grid.elliptic ? "elliptic" : "algebraic";
+    read(file, *t, "grid", "smoothing", smoothing);
+    if (smoothing != "algebraic" && smoothing != "elliptic")
+      throw case_file_error(where(file, *t->get("smoothing")) + ": grid.smoothing = '" + smoothing +
+                            "' (allowed: algebraic, elliptic)");
+    k.grid.elliptic = smoothing == "elliptic";
   }
   if (const auto* t = sub(file, root, "steady")) {
     only_keys(file, *t, "steady", {"cfl", "max_iterations", "orders", "output_directory"});
@@ -507,7 +513,8 @@ inline void write_case_file(const case_file& c, const std::filesystem::path& pat
                            {"wake_points", k.grid.wake_points},
                            {"wall_spacing", k.grid.wall_spacing},
                            {"surface_clustering", k.grid.surface_clustering},
-                           {"fan_fraction", k.grid.fan_fraction}}},
+                           {"fan_fraction", k.grid.fan_fraction},
+                           {"smoothing", k.grid.elliptic ? "elliptic" : "algebraic"}}},
       {"steady", toml::table{{"cfl", c.steady.cfl},
                              {"max_iterations", c.steady.max_iterations},
                              {"orders", c.steady.orders},

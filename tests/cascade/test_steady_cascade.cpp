@@ -22,8 +22,9 @@ struct setup {
   state inflow;
 };
 
-setup make_setup(const cascade::cascade_case& c, double incidence_change_deg = 0.0) {
+setup make_setup(cascade::cascade_case c, double incidence_change_deg = 0.0, bool elliptic = false) {
   const ideal_gas gas{1.4};
+  c.grid.elliptic = elliptic;
   const auto grid = grid::make_c_grid(c.section, c.grid);
   return {cascade::make_passage_grid(grid, c.grid.gap),
           to_conserved(inlet_state(c.inlet_mach, (c.inlet_angle_deg + incidence_change_deg) * degree, gas), gas)};
@@ -55,9 +56,16 @@ double max_difference(const group& a, int ka, const group& b, int kb) {
   return worst;
 }
 
-TEST(steady_cascade, uniform_flow_passes_through_interfaces_and_periodicity_unchanged) {
+/// Every steady check runs on the algebraic grid and on its elliptic smoothing.
+class steady_cascade : public ::testing::TestWithParam<bool> {
+ protected:
+  [[nodiscard]] static bool elliptic() { return GetParam(); }
+  [[nodiscard]] static const char* grid_name() { return GetParam() ? "elliptic" : "algebraic"; }
+};
+
+TEST_P(steady_cascade, uniform_flow_passes_through_interfaces_and_periodicity_unchanged) {
   const auto c = cascade::flat_plate_case();
-  const auto s = make_setup(c);
+  const auto s = make_setup(c, 0.0, elliptic());
   for (const int grids : {1, 2, 4}) {
     group g(s.passage, grids, flux::euler<2>{ideal_gas{1.4}}, s.inflow, {}, /*solid_blades=*/false);
     g.initialize(s.inflow);
@@ -71,9 +79,9 @@ TEST(steady_cascade, uniform_flow_passes_through_interfaces_and_periodicity_unch
   }
 }
 
-TEST(steady_cascade, flat_plate_at_zero_incidence_has_no_loading) {
+TEST_P(steady_cascade, flat_plate_at_zero_incidence_has_no_loading) {
   const auto c = cascade::flat_plate_case();
-  const auto s = make_setup(c);
+  const auto s = make_setup(c, 0.0, elliptic());
   group g(s.passage, 1, flux::euler<2>{ideal_gas{1.4}}, s.inflow);
   g.initialize(s.inflow);
   const auto conv = g.converge(20000, 9.0);
@@ -81,16 +89,16 @@ TEST(steady_cascade, flat_plate_at_zero_incidence_has_no_loading) {
   double worst = 0.0;
   for (std::size_t n = 0; n < cp.s.size(); ++n)
     if (cp.s[n] > 0.03 && cp.s[n] < 0.97) worst = std::max(worst, std::abs(cp.cp[n]));
-  std::printf("flat plate, alpha0 = 0, 199 x 22: %.2f orders in %ld iterations, max |Cp| on 3-97 %% chord = %.4f\n",
-              conv.orders_dropped(), conv.iterations, worst);
+  std::printf("flat plate, alpha0 = 0, 199 x 22 %s: %.2f orders in %ld iterations, max |Cp| on 3-97 %% chord = %.4f\n",
+              grid_name(), conv.orders_dropped(), conv.iterations, worst);
   EXPECT_GE(conv.orders_dropped(), 8.0);
   EXPECT_LE(worst, 0.02);
 }
 
-TEST(steady_cascade, flat_plate_at_one_degree_matches_ackeret_before_the_neighbours_waves_arrive) {
+TEST_P(steady_cascade, flat_plate_at_one_degree_matches_ackeret_before_the_neighbours_waves_arrive) {
   const auto c = cascade::flat_plate_case();
   const double alpha = 1.0;
-  const auto s = make_setup(c, alpha);
+  const auto s = make_setup(c, alpha, elliptic());
   group g(s.passage, 1, flux::euler<2>{ideal_gas{1.4}}, s.inflow);
   g.initialize(s.inflow);
   const auto conv = g.converge(20000, 9.0);
@@ -111,22 +119,23 @@ TEST(steady_cascade, flat_plate_at_one_degree_matches_ackeret_before_the_neighbo
   }
   const double jump = sum_l / n_l - sum_u / n_u;
   const double ackeret = 4.0 * alpha * degree / std::sqrt(c.inlet_mach * c.inlet_mach - 1.0);
-  std::printf("flat plate, 1 deg: Cp_lower - Cp_upper = %.5f (Ackeret %.5f, %+.2f %%) over %d + %d nodes "
+  std::printf("flat plate, 1 deg, %s grid: Cp_lower - Cp_upper = %.5f (Ackeret %.5f, %+.2f %%) over %d + %d nodes "
               "(waves arrive at s = %.2f lower, %.2f upper)\n",
-              jump, ackeret, 100 * (jump / ackeret - 1), n_l, n_u, s_lower, s_upper);
+              grid_name(), jump, ackeret, 100 * (jump / ackeret - 1), n_l, n_u, s_lower, s_upper);
   ASSERT_GE(n_l, 5);
   ASSERT_GE(n_u, 5);
   EXPECT_NEAR(jump / ackeret, 1.0, 0.05);
 }
 
-TEST(steady_cascade, rotor_solution_is_the_same_in_every_passage_of_any_group_and_any_sweep_order) {
+TEST_P(steady_cascade, rotor_solution_is_the_same_in_every_passage_of_any_group_and_any_sweep_order) {
   const auto c = cascade::sstf_rotor_case();
-  const auto s = make_setup(c);
+  const auto s = make_setup(c, 0.0, elliptic());
   const flux::euler<2> f{ideal_gas{1.4}};
   group one(s.passage, 1, f, s.inflow);
   one.initialize(s.inflow);
   const auto conv = one.converge(20000, 10.0);
-  std::printf("rotor section, alpha0 = 8 deg: %.2f orders in %ld iterations\n", conv.orders_dropped(), conv.iterations);
+  std::printf("rotor section, alpha0 = 8 deg, %s grid: %.2f orders in %ld iterations\n", grid_name(), conv.orders_dropped(),
+              conv.iterations);
   EXPECT_GE(conv.orders_dropped(), 10.0);
   for (const int grids : {2, 4}) {
     group many(s.passage, grids, f, s.inflow);
@@ -144,6 +153,9 @@ TEST(steady_cascade, rotor_solution_is_the_same_in_every_passage_of_any_group_an
   }
   for (int k = 0; k < 4; ++k) EXPECT_EQ(max_difference(forward, k, backward, k), 0.0) << "passage " << k;
 }
+
+INSTANTIATE_TEST_SUITE_P(grids, steady_cascade, ::testing::Bool(),
+                         [](const auto& info) { return info.param ? "elliptic" : "algebraic"; });
 
 TEST(passage_group, refuses_a_fan_that_reaches_the_leading_edge_waves_and_subsonic_axial_flow) {
   auto c = cascade::flat_plate_case();

@@ -31,9 +31,9 @@ TEST(weighted_deformation, wall_is_rigid_outer_boundary_fixed_and_cells_positive
     const double ea_fraction = c.section.kind == grid::airfoil_section::shape::flat_plate ? 0.3 : 0.5;
     const motion::pitch_about rigid{motion::elastic_axis(ea_fraction, c.grid.stagger_deg * degree)};
     double smallest = 1e300;
-    // The issue asks for 5°. The rotor's algebraic grid folds at 4.9° (thin cells where the
-    // leading-edge fan meets the inlet corner; the flat plate and stator hold to 5.5°), so the
-    // rotor is held to what it does, 4.5°, until the elliptic smoother improves that corner.
+    // The issue asks for 5°. The rotor's grid folds at 4.9° (thin cells where the leading-edge
+    // fan meets the inlet corner, which the elliptic smoother holds; the flat plate and stator
+    // hold to 5.5°), so the rotor is held to what it does, 4.5°.
     const double largest = c.name.starts_with("SSTF rotor") ? 4.5 : 5.0;
     for (const double amplitude : {-largest, -2.0, 2.0, largest}) {
       motion::weighted_deformation<constant_pitch> motion(constant_pitch{amplitude * degree}, rigid, mean.layout);

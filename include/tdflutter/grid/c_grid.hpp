@@ -11,7 +11,9 @@
 
 #include "tdflutter/core/error.hpp"
 #include "tdflutter/grid/airfoil.hpp"
+#include "tdflutter/grid/c_grid_layout.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
+#include "tdflutter/grid/elliptic_smoothing.hpp"
 
 namespace tdflutter::grid {
 
@@ -27,6 +29,8 @@ struct c_grid_options {
   double wall_spacing = 0.04;   ///< first η-spacing at the wall / the local wall-to-outer distance
   double surface_clustering = 0.9;  ///< edge clustering of the surface nodes (airfoil.hpp)
   double fan_fraction = 0.1;    ///< front part of each surface whose η-lines fan out to the inlet
+  bool elliptic = true;         ///< smooth the algebraic grid by the Poisson system (elliptic_smoothing.hpp)
+  elliptic_options elliptic_settings;
 
   void validate() const {
     const auto bad = [](const std::string& what) { throw invalid_input("c_grid: " + what); };
@@ -36,26 +40,8 @@ struct c_grid_options {
     if (!(inlet_distance > 0.0 && exit_distance > 0.0)) bad("inlet and exit distances must be > 0");
     if (!(wall_spacing > 0.0 && wall_spacing < 1.0 / (nj - 1))) bad("wall_spacing must be in (0, 1/(nj-1))");
     if (!(fan_fraction > 0.0 && fan_fraction < 1.0)) bad("fan_fraction must be in (0, 1)");
+    elliptic_settings.validate();
   }
-};
-
-/// Index ranges of a cascade C-grid along ξ, for boundary conditions.
-struct c_grid_layout {
-  int ni = 0, nj = 0;
-  int wake_points = 0;     ///< i = 0 … wake_points−1 lower wake, mirrored at the top of the range
-  int trailing_edge_lower = 0, leading_edge = 0, trailing_edge_upper = 0;
-  int inlet_first = 0, inlet_last = 0;  ///< outer-boundary nodes j = nj−1 on the inlet plane
-  int fan_first = 0, fan_last = 0;      ///< outer nodes whose η-lines fan out from the front of the
-                                        ///< airfoil: the inlet plane and the periodic lines upstream
-                                        ///< of x_fan (see passage_group)
-  double fan_end_x = 0.0;               ///< largest x of the fan's periodic outer nodes
-  [[nodiscard]] int mirror(int i) const { return ni - 1 - i; }  ///< the node across the wake cut / periodic pair
-};
-
-/// A cascade C-grid and its layout.
-struct cascade_c_grid {
-  curvilinear_grid grid;
-  c_grid_layout layout;
 };
 
 namespace detail {
@@ -96,10 +82,8 @@ inline std::vector<double> stretched(int n, double first) {
 /// g node for node (i ↔ ni−1−i), so stacked grids meet exactly. Over the wakes and the aft
 /// airfoil, η-lines are vertical; the front `fan_fraction` of each surface fans out to the
 /// inlet. The interior is algebraic: straight η-lines from the wall to the outer boundary with
-/// geometric clustering at the wall. The elliptic (GRAPE-style Poisson) smoothing the cascade
-/// issue asks for is not here yet: Gauss–Seidel on the Poisson system with control functions
-/// taken from this grid folded cells next to the trailing and leading edges, whose ξ-spacing
-/// is 60 times finer than the η-spacing there (README, "Cascade grids").
+/// geometric clustering at the wall; with `elliptic` it is then smoothed by the Poisson system
+/// of elliptic_smoothing.hpp (near-orthogonal at the airfoil aft of the fan).
 [[nodiscard]] inline cascade_c_grid make_c_grid(const airfoil_section& section, const c_grid_options& o) {
   o.validate();
   const double theta = o.stagger_deg * std::numbers::pi / 180.0;
@@ -186,18 +170,21 @@ inline std::vector<double> stretched(int n, double first) {
 
   // Algebraic interior: straight lines inner → outer with wall clustering. (Hermite curves
   // leaving the wall along its normal were tried: with the tight leading-edge clustering they
-  // crossed next to the leading-edge cap; orthogonality waits for the elliptic smoother.)
+  // crossed next to the leading-edge cap; orthogonality comes from the elliptic smoother.)
   const auto eta = detail::stretched(o.nj - 1, o.wall_spacing);
   Eigen::ArrayXXd x(o.ni, o.nj), y(o.ni, o.nj);
-  for (int i = 0; i < o.ni; ++i)
+  for (int i = 0; i < o.ni; ++i) {
+    const auto& a = inner[static_cast<std::size_t>(i)];
+    const auto& b = outer[static_cast<std::size_t>(i)];
     for (int j = 0; j < o.nj; ++j) {
-      const auto& a = inner[static_cast<std::size_t>(i)];
-      const auto& b = outer[static_cast<std::size_t>(i)];
       const Eigen::Vector2d p = j == 0 ? a : j == o.nj - 1 ? b : Eigen::Vector2d(a + eta[static_cast<std::size_t>(j)] * (b - a));
       x(i, j) = p[0];
       y(i, j) = p[1];
     }
-  return {curvilinear_grid(std::move(x), std::move(y)), layout};
+  }
+  cascade_c_grid c{curvilinear_grid(std::move(x), std::move(y)), layout};
+  if (o.elliptic) (void)smooth_elliptic(c, o.elliptic_settings);
+  return c;
 }
 
 }  // namespace tdflutter::grid

@@ -1,0 +1,191 @@
+#pragma once
+/// \file elliptic_smoothing.hpp  Elliptic (Poisson) smoothing of a cascade C-grid, GRAPE style
+///                               (Sorenson, NASA TM-81198; the paper's ref. 17).
+///
+/// The interior solves
+///     α (r_ξξ + P r_ξ) − 2β r_ξη + γ (r_ηη + Q r_η) = 0,
+///     α = |r_η|², β = r_ξ·r_η, γ = |r_ξ|²,
+/// by point-relaxed Gauss–Seidel in index space (Δξ = Δη = 1). The control functions are
+///  - P: Thomas–Middlecoff, −(r_ξ·r_ξξ)/|r_ξ|² of the starting ξ-distributions on the wall line
+///    (airfoil and wake) and on the outer line, interpolated linearly in j, so the ξ-clustering
+///    of the boundaries is kept inside;
+///  - Q: −(r_η·r_ηη)/|r_η|² of the starting grid at every node, which keeps its η-stretching;
+///  - plus Sorenson's wall terms p(i) e^{−a j}, q(i) e^{−a j}, driven iteratively (by feedback
+///    on the measured angle and spacing, as Hilgenstock, 1988) until the η-lines leave the
+///    airfoil normally with the starting grid's first spacing.
+/// Fixed: the airfoil, the whole outer line (exit columns, periodic lines, inlet), and — by
+/// default — the fan (the η-lines from the front `fan_fraction` of each surface to the inlet).
+/// The wake cut is not a boundary: its nodes are solved with the neighbours across the cut
+/// (node (i, −1) is (ni−1−i, 1)) and the node on the other side set equal, so grid lines cross
+/// the cut smoothly and the two sides still coincide.
+///
+/// Why the fan is held: its first η-spacing is ~0.04 chord (4 % of the way to the inlet) against
+/// a leading-edge radius of 0.0025–0.002, so the η-lines there cannot leave the cap normally
+/// with fixed wall nodes; freeing the fan folded the grid next to the leading edge within 50–500
+/// sweeps on all three default grids, with or without the wall terms (README, "Cascade grids").
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "tdflutter/core/error.hpp"
+#include "tdflutter/grid/c_grid_layout.hpp"
+#include "tdflutter/grid/curvilinear_grid.hpp"
+
+namespace tdflutter::grid {
+
+/// Settings of the elliptic smoother (defaults work on the paper's three grids).
+struct elliptic_options {
+  int max_iterations = 8000;     ///< Gauss–Seidel sweeps
+  double tolerance = 1e-6;       ///< stop when no node moves more than this × its wall spacing
+  double relaxation = 0.8;       ///< point under-relaxation of the node update
+  bool wall_orthogonality = true;  ///< the wall terms (off: Thomas–Middlecoff control only)
+  bool hold_fan = true;          ///< keep the fan's algebraic lines (see the file comment)
+  double decay = 0.5;            ///< a in e^{−a j} of the wall terms
+  double control_gain = 0.05;    ///< wall terms' change per sweep per radian / per unit spacing error
+  double control_limit = 3.0;    ///< |p|, |q| ≤ this (index-space units)
+  double thomas_middlecoff_limit = 1.0;  ///< |P| of the boundary distributions ≤ this
+
+  void validate() const {
+    const auto bad = [](const std::string& what) { throw invalid_input("elliptic smoothing: " + what); };
+    if (max_iterations < 1) bad("max_iterations must be >= 1");
+    if (!(tolerance > 0.0)) bad("tolerance must be > 0");
+    if (!(relaxation > 0.0 && relaxation < 2.0)) bad("relaxation must be in (0, 2)");
+    if (!(decay > 0.0)) bad("decay must be > 0");
+    if (!(control_gain > 0.0 && control_gain <= 1.0)) bad("control_gain must be in (0, 1]");
+    if (!(control_limit > 0.0)) bad("control_limit must be > 0");
+    if (!(thomas_middlecoff_limit > 0.0 && thomas_middlecoff_limit < 2.0)) bad("thomas_middlecoff_limit must be in (0, 2)");
+  }
+};
+
+/// What the smoother did.
+struct elliptic_report {
+  int iterations = 0;
+  double last_change = 0.0;  ///< largest node move of the last sweep / local wall spacing
+  bool converged = false;
+};
+
+namespace detail {
+
+/// Node access of a cascade C-grid with the wake cut's other side as line j = −1.
+struct c_grid_nodes {
+  const Eigen::ArrayXXd& x;
+  const Eigen::ArrayXXd& y;
+  const c_grid_layout& l;
+  [[nodiscard]] Eigen::Vector2d operator()(int i, int j) const {
+    if (j < 0) return {x(l.mirror(i), 1), y(l.mirror(i), 1)};
+    return {x(i, j), y(i, j)};
+  }
+};
+
+}  // namespace detail
+
+/// Smooths `c` in place by the Poisson system above; throws invalid_input when the result
+/// folds (naming the node), leaving `c` as it was. Not converging within max_iterations is
+/// not an error (the report says so): every sweep keeps the boundaries and the layout.
+inline elliptic_report smooth_elliptic(cascade_c_grid& c, const elliptic_options& o = {}) {
+  o.validate();
+  const auto& l = c.layout;
+  const int ni = l.ni, nj = l.nj, top = nj - 1;
+  Eigen::ArrayXXd x = c.grid.x(), y = c.grid.y();
+  const detail::c_grid_nodes r{x, y, l};
+
+  // Free nodes: the interior outside the held fan, and the lower wake cut (i = 1 …
+  // wake_points−1, j = 0) whose mirror follows.
+  const int wake_last = l.wake_points - 1;
+  const auto free_node = [&](int i, int j) {
+    if (i < 1 || i > ni - 2 || j >= top) return false;
+    if (o.hold_fan && i >= l.fan_first && i <= l.fan_last) return false;
+    return j > 0 || i <= wake_last;
+  };
+
+  // Control functions of the starting grid.
+  Eigen::ArrayXXd p_base(ni, nj), q_base(ni, nj);
+  const auto tm = [&](const Eigen::Vector2d& d, const Eigen::Vector2d& dd) { return -d.dot(dd) / d.squaredNorm(); };
+  for (int i = 1; i < ni - 1; ++i) {
+    const auto on_line = [&](int j) {
+      const Eigen::Vector2d a = r(i - 1, j), b = r(i, j), e = r(i + 1, j);
+      return tm(0.5 * (e - a), e - 2.0 * b + a);
+    };
+    // Corners and kinks of the boundary lines (trailing edge, fan) give |P| > 2, where the
+    // central difference of P r_ξ stops being diagonally dominant; such values are not a
+    // stretching anyway, so they are limited.
+    const auto limited = [&](double v) { return std::clamp(v, -o.thomas_middlecoff_limit, o.thomas_middlecoff_limit); };
+    const double p0 = limited(on_line(0)), p1 = limited(on_line(top));
+    for (int j = 0; j < nj; ++j) {
+      const double t = static_cast<double>(j) / top;
+      p_base(i, j) = (1.0 - t) * p0 + t * p1;
+      // Across the wake cut r(i, −1) exists; on the airfoil and the outer line the stretching
+      // of the first line inside stands in.
+      const bool wake = i <= wake_last || i >= l.mirror(wake_last);
+      const int jq = j == 0 && !wake ? 1 : j == top ? top - 1 : j;
+      const Eigen::Vector2d s = r(i, jq - 1), b = r(i, jq), n = r(i, jq + 1);
+      q_base(i, j) = tm(0.5 * (n - s), n - 2.0 * b + s);
+    }
+  }
+
+  // Sorenson wall terms at the airfoil nodes (trailing edge to trailing edge).
+  const int w0 = l.trailing_edge_lower, w1 = l.trailing_edge_upper;
+  Eigen::ArrayXd p_wall = Eigen::ArrayXd::Zero(ni), q_wall = Eigen::ArrayXd::Zero(ni), spacing(ni);
+  for (int i = 0; i < ni; ++i) spacing(i) = (r(i, 1) - r(i, 0)).norm();
+  Eigen::ArrayXd decay(nj);
+  for (int j = 0; j < nj; ++j) decay(j) = std::exp(-o.decay * j);
+
+  // Feedback on what the wall nodes have: the angle between the wall and the first η-line and
+  // the first spacing. p > 0 pulls the η-lines towards larger ξ, q > 0 pushes the first line
+  // away from the wall, so each is driven by its own error until both vanish (Hilgenstock's
+  // form of Sorenson's control; Sorenson's update from the wall derivatives stalled at 13–22°
+  // on these grids, its terms pinned at the limit).
+  const auto update_wall_terms = [&] {
+    for (int i = w0; i <= w1; ++i) {
+      const Eigen::Vector2d along = r(i + 1, 0) - r(i - 1, 0), out = r(i, 1) - r(i, 0);
+      const double angle = std::acos(std::clamp(along.dot(out) / (along.norm() * out.norm()), -1.0, 1.0));
+      const auto limited = [&](double v) { return std::clamp(v, -o.control_limit, o.control_limit); };
+      p_wall(i) = limited(p_wall(i) + o.control_gain * (angle - 0.5 * std::numbers::pi));
+      q_wall(i) = limited(q_wall(i) + o.control_gain * (spacing(i) / out.norm() - 1.0));
+    }
+  };
+
+  elliptic_report report;
+  for (report.iterations = 1; report.iterations <= o.max_iterations; ++report.iterations) {
+    if (o.wall_orthogonality) update_wall_terms();
+    double change = 0.0;
+    for (int j = 0; j < nj; ++j)
+      for (int i = 1; i < ni - 1; ++i) {
+        if (!free_node(i, j)) continue;
+        const Eigen::Vector2d e = r(i + 1, j), w = r(i - 1, j), n = r(i, j + 1), s = r(i, j - 1);
+        const Eigen::Vector2d d_xi = 0.5 * (e - w), d_eta = 0.5 * (n - s);
+        const Eigen::Vector2d cross = 0.25 * (r(i + 1, j + 1) - r(i + 1, j - 1) - r(i - 1, j + 1) + r(i - 1, j - 1));
+        const double alpha = d_eta.squaredNorm(), beta = d_xi.dot(d_eta), gamma = d_xi.squaredNorm();
+        const double p = p_base(i, j) + p_wall(i) * decay(j), q = q_base(i, j) + q_wall(i) * decay(j);
+        const Eigen::Vector2d target =
+            (alpha * (e + w + p * d_xi) + gamma * (n + s + q * d_eta) - 2.0 * beta * cross) / (2.0 * (alpha + gamma));
+        const Eigen::Vector2d old(x(i, j), y(i, j));
+        const Eigen::Vector2d now = old + o.relaxation * (target - old);
+        x(i, j) = now[0];
+        y(i, j) = now[1];
+        change = std::max(change, (now - old).norm() / spacing(i));
+        if (j == 0) {  // the other side of the wake cut
+          x(l.mirror(i), 0) = now[0];
+          y(l.mirror(i), 0) = now[1];
+        }
+      }
+    report.last_change = change;
+    if (change < o.tolerance) {
+      report.converged = true;
+      break;
+    }
+  }
+  report.iterations = std::min(report.iterations, o.max_iterations);
+  try {
+    c.grid = curvilinear_grid(std::move(x), std::move(y));
+  } catch (const invalid_input& e) {
+    throw invalid_input(std::string("elliptic smoothing folded the grid (keep hold_fan, or use the algebraic grid: "
+                                    "grid.smoothing = \"algebraic\"): ") + e.what());
+  }
+  return report;
+}
+
+}  // namespace tdflutter::grid

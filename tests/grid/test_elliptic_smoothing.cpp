@@ -1,0 +1,128 @@
+// Elliptic (Poisson) smoothing of the cascade C-grids: what it keeps fixed, what it improves,
+// and the clear error when it cannot.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include <tdflutter/cascade/paper_cases.hpp>
+#include <tdflutter/grid/c_grid.hpp>
+#include <tdflutter/grid/quality.hpp>
+
+namespace {
+
+using namespace tdflutter;
+
+/// Largest |90° − angle| between the wall and the first η-line on airfoil nodes first … last.
+double wall_skew_deg(const grid::curvilinear_grid& g, int first, int last) {
+  return grid::quality(g, first, last).max_wall_skew_deg;
+}
+
+struct pair_of_grids {
+  grid::cascade_c_grid algebraic, elliptic;
+  grid::elliptic_report report;
+};
+
+pair_of_grids both(const cascade::cascade_case& c) {
+  auto options = c.grid;
+  options.elliptic = false;
+  pair_of_grids p{grid::make_c_grid(c.section, options), {}, {}};
+  p.elliptic = p.algebraic;
+  p.report = grid::smooth_elliptic(p.elliptic, options.elliptic_settings);
+  return p;
+}
+
+const std::vector<cascade::cascade_case>& paper_cases() {
+  static const std::vector<cascade::cascade_case> cases{cascade::flat_plate_case(), cascade::sstf_rotor_case(),
+                                                        cascade::sstf_stator_case()};
+  return cases;
+}
+
+TEST(elliptic_smoothing, keeps_the_airfoil_the_outer_line_the_fan_and_the_wake_cut_pairing) {
+  for (const auto& c : paper_cases()) {
+    const auto p = both(c);
+    const auto& a = p.algebraic.grid;
+    const auto& e = p.elliptic.grid;
+    const auto& l = p.elliptic.layout;
+    const int top = l.nj - 1;
+    EXPECT_TRUE(p.report.converged) << c.name << ": " << p.report.iterations << " sweeps, last change " << p.report.last_change;
+    for (int i = l.trailing_edge_lower; i <= l.trailing_edge_upper; ++i) {
+      EXPECT_EQ(e.x()(i, 0), a.x()(i, 0));
+      EXPECT_EQ(e.y()(i, 0), a.y()(i, 0));
+    }
+    for (int i = 0; i < l.ni; ++i) {  // the whole outer line, so stacked grids still meet exactly
+      EXPECT_EQ(e.x()(i, top), a.x()(i, top));
+      EXPECT_EQ(e.y()(i, top), a.y()(i, top));
+    }
+    for (int j = 0; j <= top; ++j) {  // exit columns
+      EXPECT_EQ(e.x()(0, j), a.x()(0, j));
+      EXPECT_EQ(e.y()(l.ni - 1, j), a.y()(l.ni - 1, j));
+    }
+    for (int i = l.fan_first; i <= l.fan_last; ++i)  // the held fan
+      for (int j = 0; j <= top; ++j) EXPECT_EQ(e.x()(i, j), a.x()(i, j));
+    double wake_moved = 0.0;
+    for (int i = 0; i < l.wake_points; ++i) {  // the wake cut moves, both sides together
+      EXPECT_EQ(e.x()(i, 0), e.x()(l.mirror(i), 0));
+      EXPECT_EQ(e.y()(i, 0), e.y()(l.mirror(i), 0));
+      wake_moved = std::max(wake_moved, std::abs(e.y()(i, 0) - a.y()(i, 0)));
+    }
+    EXPECT_GT(wake_moved, 1e-4) << c.name << ": the wake cut is solved, not held";
+  }
+}
+
+TEST(elliptic_smoothing, makes_the_grid_near_orthogonal_at_the_airfoil_aft_of_the_fan_with_the_same_first_spacing) {
+  for (const auto& c : paper_cases()) {
+    const auto p = both(c);
+    const auto& l = p.elliptic.layout;
+    // From each trailing edge to the held fan.
+    const int lower_first = l.trailing_edge_lower, lower_last = l.fan_first - 1;
+    const int upper_first = l.fan_last + 1, upper_last = l.trailing_edge_upper;
+    const double before = std::max(wall_skew_deg(p.algebraic.grid, lower_first, lower_last),
+                                   wall_skew_deg(p.algebraic.grid, upper_first, upper_last));
+    const double after = std::max(wall_skew_deg(p.elliptic.grid, lower_first, lower_last),
+                                  wall_skew_deg(p.elliptic.grid, upper_first, upper_last));
+    const auto qa = grid::quality(p.algebraic.grid, l.trailing_edge_lower, l.trailing_edge_upper);
+    const auto qe = grid::quality(p.elliptic.grid, l.trailing_edge_lower, l.trailing_edge_upper);
+    // First spacing, kept by the wall terms; the trailing-edge nodes, where the wall meets the
+    // (free) wake cut at a corner of the C, apart.
+    double spacing_change = 0.0, edge_spacing_change = 0.0;
+    for (int i = lower_first; i <= upper_last; ++i) {
+      if (i >= l.fan_first && i <= l.fan_last) continue;
+      const auto first = [&](const grid::curvilinear_grid& g) {
+        return std::hypot(g.x()(i, 1) - g.x()(i, 0), g.y()(i, 1) - g.y()(i, 0));
+      };
+      const double change = std::abs(first(p.elliptic.grid) / first(p.algebraic.grid) - 1.0);
+      auto& worst = i == l.trailing_edge_lower || i == l.trailing_edge_upper ? edge_spacing_change : spacing_change;
+      worst = std::max(worst, change);
+    }
+    std::printf("%-38s %d sweeps: wall skew aft of the fan %.1f -> %.2f deg (fan %.1f, held); "
+                "first spacing within %.2f %% (trailing edges %.1f %%); 1/J min %.3g -> %.3g; stretching %.2f -> %.2f\n",
+                c.name.c_str(), p.report.iterations, before, after,
+                wall_skew_deg(p.elliptic.grid, l.fan_first, l.fan_last), 100 * spacing_change, 100 * edge_spacing_change, qa.min_volume,
+                qe.min_volume, qa.max_stretching, qe.max_stretching);
+    EXPECT_GT(before, 17.0);
+    EXPECT_LT(after, 0.5);
+    EXPECT_LT(spacing_change, 0.01);
+    EXPECT_LT(edge_spacing_change, 0.25);
+    EXPECT_GT(qe.min_volume, 0.0);
+  }
+}
+
+TEST(elliptic_smoothing, a_grid_it_cannot_smooth_is_refused_with_the_node_and_what_to_change) {
+  auto options = cascade::flat_plate_case().grid;
+  options.elliptic_settings.hold_fan = false;  // the fan's lines cannot leave the nose normally
+  try {
+    (void)grid::make_c_grid(cascade::flat_plate_case().section, options);
+    FAIL() << "freeing the fan should fold the grid next to the leading edge";
+  } catch (const invalid_input& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("elliptic smoothing folded"), std::string::npos) << m;
+    EXPECT_NE(m.find("(i, j)"), std::string::npos) << m;
+    EXPECT_NE(m.find("grid.smoothing"), std::string::npos) << m;
+  }
+  options.elliptic_settings.relaxation = 2.5;
+  EXPECT_THROW((void)grid::make_c_grid(cascade::flat_plate_case().section, options), invalid_input);
+}
+
+}  // namespace
