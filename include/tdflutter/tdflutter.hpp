@@ -24,9 +24,12 @@
 #include "tdflutter/grid/airfoil.hpp"
 #include "tdflutter/grid/algebraic.hpp"
 #include "tdflutter/grid/c_grid.hpp"
+#include "tdflutter/grid/c_grid_layout.hpp"
+#include "tdflutter/grid/elliptic_smoothing.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
 #include "tdflutter/grid/quality.hpp"
 
+#include "tdflutter/io/atomic_file.hpp"
 #include "tdflutter/io/grid_files.hpp"
 
 #include "tdflutter/motion/prescribed.hpp"

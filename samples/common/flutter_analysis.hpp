@@ -38,6 +38,7 @@
 #include <tdflutter/io/time_series.hpp>
 
 #include "case_file.hpp"
+#include "exit_status.hpp"
 #include "progress.hpp"
 
 #ifdef TDFLUTTER_HAS_RENDER
@@ -483,9 +484,9 @@ inline int run(const options& o, samples::case_file cf) {
       print_crossing(*time_sigma_crossing, cf.unsteady.sigma_deg);
     }
     io::atomic_ofstream csv(out / "frequency_domain.csv");
-    csv.precision(17);  // exact doubles
     csv << "# c_m per radian of pitch about x'/c = " << cf.structure.elastic_axis
         << " (nose-up +); Im > 0 unstable; blade k leads blade 0 by k sigma\nkb,sigma_deg,re_cm,im_cm,grids,cycles,periodic\n";
+    csv.precision(17);  // exact doubles
     for (const auto& p : sweep)
       csv << p.reduced_frequency << ',' << p.sigma_deg << ',' << p.cm.real() << ',' << p.cm.imag() << ',' << p.grids << ','
           << p.cycles << ',' << p.periodic << '\n';
@@ -748,29 +749,14 @@ inline int run(const options& o, samples::case_file cf) {
   return 0;
 }
 
-/// Reads o.case_file and runs; bad input → message and 2, a failed run → message and 1.
+/// Reads o.case_file and runs; bad input → message and 2, interrupted → 130, a failed run → 1.
 inline int main_with(const options& o, const char* program = "flutter") {
-  samples::case_file cf;
-  try {
-    cf = samples::read_case_file(o.case_file, o.overrides);
-  } catch (const samples::case_file_error& e) {
-    std::fprintf(stderr, "%s: %s\n", program, e.what());
-    return 2;
-  }
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
-  try {
+  return exit_status_of(program, o.case_file, [&] {
+    const auto cf = samples::read_case_file(o.case_file, o.overrides);
+    std::signal(SIGINT, request_stop);
+    std::signal(SIGTERM, request_stop);
     return run(o, cf);
-  } catch (const run_interrupted& e) {
-    std::fprintf(stderr, "%s: interrupted: %s; rerun with --restart to continue\n", program, e.what());
-    return 130;
-  } catch (const invalid_input& e) {
-    std::fprintf(stderr, "%s: %s: %s\n", program, o.case_file.c_str(), e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", program, e.what());
-    return 1;
-  }
+  });
 }
 
 }  // namespace samples::flutter_analysis

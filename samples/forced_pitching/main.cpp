@@ -96,7 +96,7 @@ int run(const options& o, const samples::case_file& cf) {
   const std::filesystem::path out =
       o.output.empty() ? std::filesystem::path(cf.steady.output_directory) / "forced" : std::filesystem::path(o.output);
   std::filesystem::create_directories(out);
-  std::ofstream history(out / "cm_history.csv");
+  tdflutter::io::atomic_ofstream history(out / "cm_history.csv");
   history << "# " << c.name << "; alpha_k = alpha0 + alpha1 sin(omega tau + k sigma), nose-up positive; cm about x'/c = "
           << ea << ", nose-up positive, per 0.5 rho1 V1^2 c^2\ntau";
   for (int k = 0; k < grids; ++k) history << ",alpha_" << k << "_deg,cm_" << k;
@@ -119,6 +119,7 @@ int run(const options& o, const samples::case_file& cf) {
     const auto& m = response.moment[static_cast<std::size_t>(k)];
     std::printf("blade %d: Re{c_m} = %+.5f, Im{c_m} = %+.5f per radian%s\n", k, m.real(), m.imag(), m.imag() > 0 ? "  (unstable)" : "");
   }
+  history.commit();
   std::printf("wrote %s\n", (out / "cm_history.csv").string().c_str());
   return response.periodic ? 0 : 3;
 }

@@ -100,7 +100,7 @@ int run(const options& o, const samples::case_file& cf) {
   const std::filesystem::path out = o.output.empty() ? std::filesystem::path(cf.steady.output_directory) / "frequency_domain"
                                                      : std::filesystem::path(o.output);
   std::filesystem::create_directories(out);
-  std::ofstream csv(out / "sweep.csv");
+  tdflutter::io::atomic_ofstream csv(out / "sweep.csv");
   csv << "# " << c.name << "; c_m per radian of pitch about x'/c = " << ea
       << ", nose-up positive; Im > 0 unstable; blade k leads blade 0 by k sigma\nkb,sigma_deg,re_cm,im_cm,grids,cycles,periodic\n";
   const auto start = std::chrono::steady_clock::now();
@@ -139,6 +139,7 @@ int run(const options& o, const samples::case_file& cf) {
   } else {
     std::printf("Im{c_m} does not change sign between the two k_b at the critical sigma: no crossing bracketed\n");
   }
+  csv.commit();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("sweep wall time %.1f s; wrote %s\n", seconds, (out / "sweep.csv").string().c_str());
   return 0;

@@ -35,9 +35,11 @@ int run(const samples::case_file& cf, const std::filesystem::path& out) {
 
   // The grid: a C-grid about the blade at the origin, then the passage grid with ghost lines.
   const auto cgrid = grid::make_c_grid(c.section, c.grid);
-  const auto q = grid::quality(cgrid.grid, cgrid.layout.trailing_edge_lower, cgrid.layout.trailing_edge_upper);
-  std::printf("grid: 1/J in [%.3g, %.3g], wall skew <= %.1f deg, stretching <= %.2f\n", q.min_volume, q.max_volume,
-              q.max_wall_skew_deg, q.max_stretching);
+  const auto cq = grid::quality(cgrid);
+  std::printf("%s grid: 1/J in [%.3g, %.3g], wall skew <= %.2f deg aft of the leading-edge fan and <= %.1f deg in it, "
+              "stretching <= %.2f\n",
+              c.grid.elliptic ? "elliptic" : "algebraic", cq.overall.min_volume, cq.overall.max_volume,
+              cq.aft_wall_skew_deg, cq.fan_wall_skew_deg, cq.overall.max_stretching);
   const auto passage = cascade::make_passage_grid(cgrid, c.grid.gap);
 
   // The flow: a one-passage group (periodic with itself), local time steps.
@@ -48,7 +50,7 @@ int run(const samples::case_file& cf, const std::filesystem::path& out) {
   group.initialize(inflow);
 
   std::filesystem::create_directories(out);
-  std::ofstream history(out / "convergence.csv");
+  io::atomic_ofstream history(out / "convergence.csv");
   history << "# iteration, L2 density residual (R_rho / V over the passage)\niteration,residual\n";
   const auto start = std::chrono::steady_clock::now();
   double first = 0.0, last = 0.0;
@@ -58,9 +60,11 @@ int run(const samples::case_file& cf, const std::filesystem::path& out) {
     if (n == 0) first = last;
     history << n << ',' << last << '\n';
     if (n % 250 == 0) std::printf("  iteration %6ld  residual %.3e  (%.2f orders)\n", n, last, std::log10(first / last));
+    if (!std::isfinite(last)) history.commit();  // the history up to the divergence is kept
     if (!std::isfinite(last)) throw divergence_error("steady_cascade: residual is not finite at iteration " + std::to_string(n));
     if (last <= first * std::pow(10.0, -cf.steady.orders)) break;
   }
+  history.commit();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("converged %.2f orders in %ld iterations, %.2f s (%.3f us per point per iteration)\n",
               std::log10(first / last), n + 1, seconds, 1e6 * seconds / (n + 1) / passage.grid.size());
@@ -71,7 +75,7 @@ int run(const samples::case_file& cf, const std::filesystem::path& out) {
   const double ct = std::cos(c.grid.stagger_deg * degree), st = std::sin(c.grid.stagger_deg * degree);
   const double p1 = 1.0 / gas.gamma, dynamic = 0.5 * c.inlet_mach * c.inlet_mach;
   const auto cp = [&](int i, int j) { return (s.pressure(i, j) - p1) / dynamic; };
-  std::ofstream surface(out / "surface_cp.csv");
+  io::atomic_ofstream surface(out / "surface_cp.csv");
   surface << "# " << c.name << "; Cp = 2(p - p1)/(rho1 V1^2); s = chordwise position from the leading edge (x axial, "
              "y tangential, chord 1)\nsurface,s,x,y,cp\n";
   double cp_min = 1e300, cp_max = -1e300;
@@ -81,6 +85,7 @@ int run(const samples::case_file& cf, const std::filesystem::path& out) {
     cp_min = std::min(cp_min, cp(i, 0));
     cp_max = std::max(cp_max, cp(i, 0));
   }
+  surface.commit();
   std::printf("surface Cp in [%.4f, %.4f]\n", cp_min, cp_max);
 
   // Grid and flow for ParaView / Tecplot, on the C-grid lines (ghost lines left out).

@@ -32,14 +32,16 @@ int grid_command(const std::string& case_path, const std::vector<std::string>& o
   const auto cf = samples::read_case_file(case_path, overrides);
   const auto& c = cf.cascade;
   const auto g = grid::make_c_grid(c.section, c.grid);
-  const auto q = grid::quality(g.grid, g.layout.trailing_edge_lower, g.layout.trailing_edge_upper);
+  const auto cq = grid::quality(g);
+  const auto& q = cq.overall;
   const fs::path out = output.empty() ? fs::path(cf.steady.output_directory) / "grid" : fs::path(output);
   fs::create_directories(out);
   io::write_vts(out / "grid.vts", g.grid);
   io::write_plot3d(out / "grid.x", g.grid);
-  std::printf("%s: C-grid %d x %d; cell volume 1/J in [%.3g, %.3g] (all > 0), wall skew <= %.1f deg, stretching <= %.2f\n"
-              "wrote %s and %s\n",
-              c.name.c_str(), c.grid.ni, c.grid.nj, q.min_volume, q.max_volume, q.max_wall_skew_deg, q.max_stretching,
+  std::printf("%s: %s C-grid %d x %d; cell volume 1/J in [%.3g, %.3g] (all > 0), wall skew <= %.2f deg aft of the "
+              "leading-edge fan and <= %.1f deg in it, stretching <= %.2f\nwrote %s and %s\n",
+              c.name.c_str(), c.grid.elliptic ? "elliptic" : "algebraic", c.grid.ni, c.grid.nj, q.min_volume,
+              q.max_volume, cq.aft_wall_skew_deg, cq.fan_wall_skew_deg, q.max_stretching,
               (out / "grid.vts").string().c_str(), (out / "grid.x").string().c_str());
   return 0;
 }
@@ -171,7 +173,7 @@ int main(int argc, char** argv) {
   o.case_file = case_path;
   o.output = output;
   o.overrides = overrides;
-  try {
+  const int status = samples::exit_status_of("tdflutter", case_path, [&]() -> int {
     if (grid_cmd->parsed()) return grid_command(case_path, overrides, output);
     if (forced_cmd->parsed()) return forced_command(case_path, overrides, sigma, kb, o.threads);
     if (render_cmd->parsed()) {
@@ -182,16 +184,9 @@ int main(int argc, char** argv) {
       return 2;
 #endif
     }
-  } catch (const samples::case_file_error& e) {
-    std::fprintf(stderr, "tdflutter: %s\n", e.what());
-    return 2;
-  } catch (const invalid_input& e) {
-    std::fprintf(stderr, "tdflutter: %s: %s\n", case_path.c_str(), e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "tdflutter: %s\n", e.what());
-    return 1;
-  }
+    return -1;  // an analysis subcommand: below
+  });
+  if (status >= 0) return status;
   if (steady_cmd->parsed()) o.frequency_domain = false, o.time_domain = false;
   if (sweep_cmd->parsed()) o.time_domain = false;
   if (respond_cmd->parsed()) o.frequency_domain = false, o.search = false;

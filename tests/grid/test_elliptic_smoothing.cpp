@@ -14,11 +14,6 @@ namespace {
 
 using namespace tdflutter;
 
-/// Largest |90° − angle| between the wall and the first η-line on airfoil nodes first … last.
-double wall_skew_deg(const grid::curvilinear_grid& g, int first, int last) {
-  return grid::quality(g, first, last).max_wall_skew_deg;
-}
-
 struct pair_of_grids {
   grid::cascade_c_grid algebraic, elliptic;
   grid::elliptic_report report;
@@ -75,19 +70,14 @@ TEST(elliptic_smoothing, makes_the_grid_near_orthogonal_at_the_airfoil_aft_of_th
   for (const auto& c : paper_cases()) {
     const auto p = both(c);
     const auto& l = p.elliptic.layout;
-    // From each trailing edge to the held fan.
-    const int lower_first = l.trailing_edge_lower, lower_last = l.fan_first - 1;
-    const int upper_first = l.fan_last + 1, upper_last = l.trailing_edge_upper;
-    const double before = std::max(wall_skew_deg(p.algebraic.grid, lower_first, lower_last),
-                                   wall_skew_deg(p.algebraic.grid, upper_first, upper_last));
-    const double after = std::max(wall_skew_deg(p.elliptic.grid, lower_first, lower_last),
-                                  wall_skew_deg(p.elliptic.grid, upper_first, upper_last));
+    const double before = grid::quality(p.algebraic).aft_wall_skew_deg;
+    const double after = grid::quality(p.elliptic).aft_wall_skew_deg;
     const auto qa = grid::quality(p.algebraic.grid, l.trailing_edge_lower, l.trailing_edge_upper);
     const auto qe = grid::quality(p.elliptic.grid, l.trailing_edge_lower, l.trailing_edge_upper);
     // First spacing, kept by the wall terms; the trailing-edge nodes, where the wall meets the
     // (free) wake cut at a corner of the C, apart.
     double spacing_change = 0.0, edge_spacing_change = 0.0;
-    for (int i = lower_first; i <= upper_last; ++i) {
+    for (int i = l.trailing_edge_lower; i <= l.trailing_edge_upper; ++i) {
       if (i >= l.fan_first && i <= l.fan_last) continue;
       const auto first = [&](const grid::curvilinear_grid& g) {
         return std::hypot(g.x()(i, 1) - g.x()(i, 0), g.y()(i, 1) - g.y()(i, 0));
@@ -99,7 +89,7 @@ TEST(elliptic_smoothing, makes_the_grid_near_orthogonal_at_the_airfoil_aft_of_th
     std::printf("%-38s %d sweeps: wall skew aft of the fan %.1f -> %.2f deg (fan %.1f, held); "
                 "first spacing within %.2f %% (trailing edges %.1f %%); 1/J min %.3g -> %.3g; stretching %.2f -> %.2f\n",
                 c.name.c_str(), p.report.iterations, before, after,
-                wall_skew_deg(p.elliptic.grid, l.fan_first, l.fan_last), 100 * spacing_change, 100 * edge_spacing_change, qa.min_volume,
+                grid::quality(p.elliptic).fan_wall_skew_deg, 100 * spacing_change, 100 * edge_spacing_change, qa.min_volume,
                 qe.min_volume, qa.max_stretching, qe.max_stretching);
     EXPECT_GT(before, 17.0);
     EXPECT_LT(after, 0.5);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "tdflutter/grid/c_grid_layout.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
 
 namespace tdflutter::grid {
@@ -38,6 +39,21 @@ struct grid_quality {
       q.max_stretching = std::max(q.max_stretching, ratio(std::hypot(x(i, j + 1) - x(i, j), y(i, j + 1) - y(i, j)),
                                                           std::hypot(x(i, j) - x(i, j - 1), y(i, j) - y(i, j - 1))));
   return q;
+}
+
+/// Quality of a cascade C-grid, with the wall skew apart for the airfoil aft of the leading-edge
+/// fan (trailing edge to fan) and for the fan itself.
+struct cascade_grid_quality {
+  grid_quality overall;
+  double aft_wall_skew_deg = 0.0, fan_wall_skew_deg = 0.0;
+};
+
+[[nodiscard]] inline cascade_grid_quality quality(const cascade_c_grid& c) {
+  const auto& l = c.layout;
+  return {quality(c.grid, l.trailing_edge_lower, l.trailing_edge_upper),
+          std::max(quality(c.grid, l.trailing_edge_lower, l.fan_first - 1).max_wall_skew_deg,
+                   quality(c.grid, l.fan_last + 1, l.trailing_edge_upper).max_wall_skew_deg),
+          quality(c.grid, l.fan_first, l.fan_last).max_wall_skew_deg};
 }
 
 }  // namespace tdflutter::grid

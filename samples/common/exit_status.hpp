@@ -1,0 +1,36 @@
+#pragma once
+// samples/common/exit_status.hpp — the one mapping from what went wrong to the exit status the
+// programs document: bad input 2, interrupted (a checkpoint was written) 130, a failed run 1.
+
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include <tdflutter/core/error.hpp>
+
+#include "case_file.hpp"
+
+namespace samples {
+
+/// Runs `body` (which returns the status of a finished run) and turns its exceptions into a
+/// message on stderr, prefixed by `program` (and the case file for invalid input), and a status.
+template <class Body>
+int exit_status_of(const char* program, const std::string& case_file, Body&& body) {
+  try {
+    return body();
+  } catch (const case_file_error& e) {
+    std::fprintf(stderr, "%s: %s\n", program, e.what());
+    return 2;
+  } catch (const tdflutter::run_interrupted& e) {
+    std::fprintf(stderr, "%s: interrupted: %s; rerun with --restart to continue\n", program, e.what());
+    return 130;
+  } catch (const tdflutter::invalid_input& e) {
+    std::fprintf(stderr, "%s: %s: %s\n", program, case_file.c_str(), e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", program, e.what());
+    return 1;
+  }
+}
+
+}  // namespace samples
