@@ -44,10 +44,11 @@ run_result respond(const cascade::aeroelastic_settings& s, int free_steps) {
   return r;
 }
 
-analysis::response_point damping(double v_star, int steps_per_cycle, int free_cycles) {
+analysis::response_point damping(double v_star, int steps_per_cycle, int free_cycles, double sigma_deg = 180.0) {
   cascade::aeroelastic_settings s;
   s.section.reduced_speed = v_star;
   s.steps_per_cycle = steps_per_cycle;
+  s.sigma_deg = sigma_deg;
   const auto r = respond(s, free_cycles * steps_per_cycle);
   // Skip the first free cycle (the flow's transient after release).
   const std::span<const double> window(r.alpha[0].data() + steps_per_cycle, r.alpha[0].size() - steps_per_cycle);
@@ -129,7 +130,8 @@ TEST(aeroelastic, at_sigma_180_the_second_blade_is_the_first_shifted_by_half_a_t
 }
 
 // Recorded on the paper's 199 x 22 grid at 400 steps per cycle (README, "Aeroelastic"): the
-// linear interpolation between V* = 0.6 and 1.0 gives V*_F = 0.810.
+// linear interpolation between V* = 0.6 and 1.0 gives V*_F = 0.8075 (elliptic grid; 0.8102 on
+// the algebraic one).
 TEST(aeroelastic, flat_plate_damping_changes_sign_between_v_0_6_and_1_0) {
   const auto low = damping(0.6, 100, 6), high = damping(1.0, 100, 6);
   const auto f = analysis::interpolate_flutter(low, high);
@@ -137,6 +139,18 @@ TEST(aeroelastic, flat_plate_damping_changes_sign_between_v_0_6_and_1_0) {
               low.damping_ratio, high.damping_ratio, f.reduced_speed, f.frequency_ratio, f.reduced_frequency);
   EXPECT_GT(low.damping_ratio, 0.0) << "V* = 0.6 converges (paper fig. 7a)";
   EXPECT_LT(high.damping_ratio, 0.0) << "V* = 1.0 diverges";
-  EXPECT_NEAR(f.reduced_speed, 0.810, 0.15 * 0.810);
+  EXPECT_NEAR(f.reduced_speed, 0.8075, 0.15 * 0.8075);
   EXPECT_NEAR(low.frequency_ratio, 1.0, 0.01);
+}
+
+// Paper fig. 8: at V* = 1.0 the flat plate is stable at σ = 0°, 90° and 300° (groups of 1, 4 and
+// 6 grids) and unstable only at 180°, the critical σ of the frequency domain.
+TEST(aeroelastic, at_v_1_only_sigma_180_flutters) {
+  for (const double sigma : {0.0, 90.0, 300.0}) {
+    const auto r = damping(1.0, 100, 5, sigma);
+    std::printf("101 x 14, V* = 1.0, sigma = %5.1f deg (%d grids): zeta = %+.4g, omega/omega_a = %.4f\n", sigma,
+                cascade::grids_per_group(sigma, 44), r.damping_ratio, r.frequency_ratio);
+    EXPECT_GT(r.damping_ratio, 0.0) << "sigma = " << sigma << " deg is stable at V* = 1.0";
+  }
+  EXPECT_LT(damping(1.0, 100, 5, 180.0).damping_ratio, 0.0);
 }
