@@ -28,6 +28,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <tdflutter/analysis/flutter.hpp>
@@ -143,6 +144,35 @@ struct response_run {
 };
 
 /// The forced runs of the frequency domain as the case file sets them.
+#ifdef TDFLUTTER_HAS_RENDER
+/// The 1st and 99th percentiles of a field over all frames: the colour range, so that a few
+/// extreme nodes (the stagnation point, a shock's overshoot) do not wash out the rest.
+inline std::pair<double, double> robust_range(const std::vector<render::cascade_frame>& frames) {
+  std::vector<double> all;
+  for (const auto& f : frames)
+    for (const auto& q : f.passages) all.insert(all.end(), q.value.data(), q.value.data() + q.value.size());
+  if (all.empty()) return {0.0, 1.0};
+  std::sort(all.begin(), all.end());
+  return {all[all.size() / 100], all[all.size() - 1 - all.size() / 100]};
+}
+
+/// The scene of the case file's render table for a field whose values span [lo, hi]; a Cp
+/// colour bar is centred on zero so the sign of the load reads at a glance.
+inline render::scene_settings scene_settings_for(const samples::case_file& cf, const std::string& field, double lo,
+                                                 double hi) {
+  render::scene_settings ss;
+  ss.width = cf.render.width;
+  ss.height = cf.render.height;
+  ss.blades_shown = cf.render.blades_shown;
+  ss.gap = cf.cascade.grid.gap;
+  ss.grid_lines = cf.render.grid_lines;
+  ss.field_label = field == "cp" ? "Cp" : field == "mach" ? "Mach" : field;
+  const double half = std::max(-lo, hi);
+  ss.range = field == "cp" ? render::value_range{-half, half} : render::value_range{lo, hi};
+  return ss;
+}
+#endif
+
 inline cascade::forced_settings forced_settings_for(const samples::case_file& cf) {
   cascade::forced_settings s;
   s.amplitude_deg = cf.unsteady.amplitude_deg;
@@ -711,19 +741,8 @@ inline int run(const options& o, samples::case_file cf) {
     }
     // The animation: contours on the deforming grids, the group replicated to blades_shown.
     if (!frames.empty()) {
-      std::vector<double> all;
-      for (const auto& f : frames)
-        for (const auto& q : f.passages) all.insert(all.end(), q.value.data(), q.value.data() + q.value.size());
-      std::sort(all.begin(), all.end());
-      const double lo = all[all.size() / 100], hi = all[all.size() - 1 - all.size() / 100];
-      render::scene_settings ss;
-      ss.width = cf.render.width;
-      ss.height = cf.render.height;
-      ss.blades_shown = cf.render.blades_shown;
-      ss.gap = c.grid.gap;
-      ss.grid_lines = cf.render.grid_lines;
-      ss.field_label = cf.render.field == "cp" ? "Cp" : cf.render.field;
-      ss.range = cf.render.field == "cp" ? render::value_range{-std::max(-lo, hi), std::max(-lo, hi)} : render::value_range{lo, hi};
+      const auto [lo, hi] = robust_range(frames);
+      auto ss = scene_settings_for(cf, cf.render.field, lo, hi);
       ss.title = c.name + ", V* = " + cell(speeds.back(), "%.3f") + ", sigma = " +
                  cell(cf.unsteady.sigma_deg, "%.0f") + " deg (free response)";
       render::cascade_renderer renderer(ss);

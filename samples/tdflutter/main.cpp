@@ -13,8 +13,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -68,7 +70,15 @@ int render_command(const std::string& case_path, const std::vector<std::string>&
                    const std::string& field, std::string output) {
   const auto cf = samples::read_case_file(case_path, overrides);
   const auto& c = cf.cascade;
-  const auto layout = grid::make_c_grid(c.section, c.grid).layout;
+  const auto mean = grid::make_c_grid(c.section, c.grid);
+  const auto& layout = mean.layout;
+  // α of a saved passage from its chord (leading edge → trailing edge) against the mean grid's;
+  // nose-up turns the chord clockwise.
+  const auto chord_angle = [&](const Eigen::ArrayXXd& x, const Eigen::ArrayXXd& y) {
+    return std::atan2(y(layout.trailing_edge_lower, 0) - y(layout.leading_edge, 0),
+                      x(layout.trailing_edge_lower, 0) - x(layout.leading_edge, 0));
+  };
+  const double mean_angle = chord_angle(mean.grid.x(), mean.grid.y());
   const fs::path vtk = run_dir / "vtk";
   std::ifstream pvd(vtk / "flow.pvd");
   if (!pvd) throw invalid_input("no ParaView series " + (vtk / "flow.pvd").string() + " (run `tdflutter flutter` or `respond` first)");
@@ -81,7 +91,7 @@ int render_command(const std::string& case_path, const std::vector<std::string>&
     if (t == std::string::npos || f == std::string::npos) continue;
     const double tau = std::stod(line.substr(t + 10));
     const std::string file = line.substr(f + 6, line.find('"', f + 6) - f - 6);
-    if (frames.empty() || frames.back().tau != tau) frames.push_back({tau, 0, {}});
+    if (frames.empty() || frames.back().tau != tau) frames.push_back({tau, -1, {}});  // the cycle is not saved
     const auto d = io::read_vts(vtk / file);
     const auto* values = d.field(field_name);
     if (values == nullptr) throw invalid_input(file + " has no field '" + field_name + "'");
@@ -91,20 +101,12 @@ int render_command(const std::string& case_path, const std::vector<std::string>&
     s.value = *values;
     s.trailing_edge_lower = layout.trailing_edge_lower;
     s.trailing_edge_upper = layout.trailing_edge_upper;
+    s.alpha_deg = (mean_angle - chord_angle(s.x, s.y)) * 180.0 / std::numbers::pi;
     frames.back().passages.push_back(std::move(s));
   }
   if (frames.empty()) throw invalid_input((vtk / "flow.pvd").string() + " lists no data sets");
-  double lo = 1e300, hi = -1e300;
-  for (const auto& fr : frames)
-    for (const auto& p : fr.passages) lo = std::min(lo, p.value.minCoeff()), hi = std::max(hi, p.value.maxCoeff());
-  render::scene_settings ss;
-  ss.width = cf.render.width;
-  ss.height = cf.render.height;
-  ss.blades_shown = cf.render.blades_shown;
-  ss.gap = c.grid.gap;
-  ss.grid_lines = cf.render.grid_lines;
-  ss.field_label = field_name;
-  ss.range = field == "cp" ? render::value_range{-std::max(-lo, hi), std::max(-lo, hi)} : render::value_range{lo, hi};
+  const auto [lo, hi] = fa::robust_range(frames);
+  auto ss = fa::scene_settings_for(cf, field, lo, hi);
   ss.title = c.name + " (re-rendered from " + run_dir.filename().string() + ")";
   render::cascade_renderer r(ss);
   const fs::path out = output.empty() ? run_dir / ("render_" + field) : fs::path(output);

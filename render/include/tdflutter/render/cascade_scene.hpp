@@ -28,7 +28,7 @@ struct passage_snapshot {
 
 struct cascade_frame {
   double tau = 0.0;
-  int cycle = 0;
+  int cycle = 0;                           ///< < 0: not known (left out of the label)
   std::vector<passage_snapshot> passages;  ///< the computed group (NGG passages)
 };
 
@@ -159,7 +159,8 @@ class cascade_renderer {
     // Title and the time / blade label.
     cv::putText(image, s_.title, {20, static_cast<int>(32 * scale)}, font, 0.7 * scale, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
     char line[256];
-    int n = std::snprintf(line, sizeof line, "tau = %7.3f   cycle %d   alpha (deg):", f.tau, f.cycle);
+    int n = f.cycle >= 0 ? std::snprintf(line, sizeof line, "tau = %7.3f   cycle %d   alpha (deg):", f.tau, f.cycle)
+                         : std::snprintf(line, sizeof line, "tau = %7.3f   alpha (deg):", f.tau);
     for (std::size_t k = 0; k < f.passages.size() && n < 200; ++k)
       n += std::snprintf(line + n, sizeof line - static_cast<std::size_t>(n), "  %zu: %+.3f", k + 1, f.passages[k].alpha_deg);
     cv::putText(image, line, {20, h - static_cast<int>(18 * scale)}, font, 0.55 * scale, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
