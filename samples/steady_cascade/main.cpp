@@ -60,8 +60,10 @@ int run(const samples::case_file& cf, const std::filesystem::path& out) {
     if (n == 0) first = last;
     history << n << ',' << last << '\n';
     if (n % 250 == 0) std::printf("  iteration %6ld  residual %.3e  (%.2f orders)\n", n, last, std::log10(first / last));
-    if (!std::isfinite(last)) history.commit();  // the history up to the divergence is kept
-    if (!std::isfinite(last)) throw divergence_error("steady_cascade: residual is not finite at iteration " + std::to_string(n));
+    if (!std::isfinite(last)) {
+      history.commit();  // the history up to the divergence is kept
+      throw divergence_error("steady_cascade: residual is not finite at iteration " + std::to_string(n));
+    }
     if (last <= first * std::pow(10.0, -cf.steady.orders)) break;
   }
   history.commit();

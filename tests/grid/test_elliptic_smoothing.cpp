@@ -70,10 +70,10 @@ TEST(elliptic_smoothing, makes_the_grid_near_orthogonal_at_the_airfoil_aft_of_th
   for (const auto& c : paper_cases()) {
     const auto p = both(c);
     const auto& l = p.elliptic.layout;
-    const double before = grid::quality(p.algebraic).aft_wall_skew_deg;
-    const double after = grid::quality(p.elliptic).aft_wall_skew_deg;
-    const auto qa = grid::quality(p.algebraic.grid, l.trailing_edge_lower, l.trailing_edge_upper);
-    const auto qe = grid::quality(p.elliptic.grid, l.trailing_edge_lower, l.trailing_edge_upper);
+    const auto quality_before = grid::quality(p.algebraic), quality_after = grid::quality(p.elliptic);
+    const double before = quality_before.aft_wall_skew_deg, after = quality_after.aft_wall_skew_deg;
+    const auto& qa = quality_before.overall;
+    const auto& qe = quality_after.overall;
     // First spacing, kept by the wall terms; the trailing-edge nodes, where the wall meets the
     // (free) wake cut at a corner of the C, apart.
     double spacing_change = 0.0, edge_spacing_change = 0.0;
@@ -89,7 +89,7 @@ TEST(elliptic_smoothing, makes_the_grid_near_orthogonal_at_the_airfoil_aft_of_th
     std::printf("%-38s %d sweeps: wall skew aft of the fan %.1f -> %.2f deg (fan %.1f, held); "
                 "first spacing within %.2f %% (trailing edges %.1f %%); 1/J min %.3g -> %.3g; stretching %.2f -> %.2f\n",
                 c.name.c_str(), p.report.iterations, before, after,
-                grid::quality(p.elliptic).fan_wall_skew_deg, 100 * spacing_change, 100 * edge_spacing_change, qa.min_volume,
+                quality_after.fan_wall_skew_deg, 100 * spacing_change, 100 * edge_spacing_change, qa.min_volume,
                 qe.min_volume, qa.max_stretching, qe.max_stretching);
     EXPECT_GT(before, 17.0);
     EXPECT_LT(after, 0.5);
