@@ -63,4 +63,36 @@ TEST(block_tridiagonal, matches_a_dense_solve) {
   }
 }
 
+// The blocks are LU-factored without pivoting unless a pivot is tiny; a diagonal block whose
+// (0, 0) entry vanishes (rows 0 and 1 of a dominant block swapped) takes the pivoted path and
+// still gives the dense solution.
+TEST(block_tridiagonal, falls_back_to_pivoting_when_a_block_pivot_vanishes) {
+  constexpr int nb = 4;
+  using block = Eigen::Matrix<double, nb, nb>;
+  using vec = Eigen::Matrix<double, nb, 1>;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-0.1, 0.1);
+  const int n = 9;
+  std::vector<block> lower(n), diag(n), upper(n);
+  std::vector<vec> r(n);
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(nb * n, nb * n);
+  Eigen::VectorXd rhs(nb * n);
+  for (int k = 0; k < n; ++k) {
+    lower[k] = block::NullaryExpr([&] { return u(rng); });
+    upper[k] = block::NullaryExpr([&] { return u(rng); });
+    block d = 6.0 * block::Identity() + block::NullaryExpr([&] { return u(rng); });
+    d.row(0).swap(d.row(1));
+    d(0, 0) = 0.0;
+    diag[k] = d;
+    r[k] = vec::NullaryExpr([&] { return u(rng); });
+    rhs.segment<nb>(nb * k) = r[k];
+    if (k > 0) m.block<nb, nb>(nb * k, nb * (k - 1)) = lower[k];
+    m.block<nb, nb>(nb * k, nb * k) = diag[k];
+    if (k + 1 < n) m.block<nb, nb>(nb * k, nb * (k + 1)) = upper[k];
+  }
+  const Eigen::VectorXd exact = m.partialPivLu().solve(rhs);
+  adi::solve_block_tridiagonal<nb>(n, lower.data(), diag.data(), upper.data(), r.data());
+  for (int k = 0; k < n; ++k) EXPECT_LE((r[k] - exact.segment<nb>(nb * k)).norm(), 1e-13) << "row " << k;
+}
+
 }  // namespace

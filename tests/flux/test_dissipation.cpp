@@ -1,6 +1,9 @@
 // Dissipation policies: zero for uniform states, first-order upwind limit at a jump, switch.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <random>
+
 #include <tdflutter/flux/dissipation.hpp>
 #include <tdflutter/flux/euler.hpp>
 
@@ -21,6 +24,43 @@ TYPED_TEST(dissipation, vanishes_for_a_uniform_state) {
   const flux::dissipation_coefficients c;
   const flux::face_stencil<flux::euler<2>> s{q, q, q, q, face, face, f.spectral_radius(q, face), 0.1, 0.02};
   EXPECT_EQ(TypeParam::apply(f, c, s).flux.cwiseAbs().maxCoeff(), 0.0);
+}
+
+/// flux::euler<2> without its closed-form characteristic_frame: the dissipation policies fall
+/// back to the eigenvector matrices.
+struct euler_matrices_only {
+  static constexpr int dim = 2, nvars = 4;
+  using state_type = flux::euler<2>::state_type;
+  using face_type = flux::euler<2>::face_type;
+  using matrix_type = flux::euler<2>::matrix_type;
+  flux::euler<2> f;
+  [[nodiscard]] state_type eigenvalues(const state_type& q, const face_type& k) const { return f.eigenvalues(q, k); }
+  [[nodiscard]] matrix_type left_eigenvectors(const state_type& q, const face_type& k) const { return f.left_eigenvectors(q, k); }
+  [[nodiscard]] matrix_type right_eigenvectors(const state_type& q, const face_type& k) const { return f.right_eigenvectors(q, k); }
+};
+
+TYPED_TEST(dissipation, closed_form_frame_gives_the_matrix_result) {
+  static_assert(!flux::has_characteristic_frame<euler_matrices_only>);
+  const flux::euler<2> f{ideal_gas{1.4}};
+  const euler_matrices_only matrices{f};
+  const flux::dissipation_coefficients c;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  double worst = 0.0;
+  for (int n = 0; n < 100; ++n) {
+    const state base = to_conserved(inlet_state(1.2 + std::abs(u(rng)), 0.5 * u(rng), f.gas), f.gas);
+    std::array<state, 4> q;
+    for (auto& qk : q) qk = base + 0.05 * state(u(rng), u(rng), u(rng), u(rng));
+    const flux::face<2> face0{Eigen::Vector2d(u(rng), u(rng)), 0.1 * u(rng)}, face1{Eigen::Vector2d(u(rng), u(rng)), 0.1 * u(rng)};
+    const double lambda_bar = 0.5 * (f.spectral_radius(q[1], face0) + f.spectral_radius(q[2], face1));
+    const flux::face_stencil<flux::euler<2>> s{q[0], q[1], q[2], q[3], face0, face1, lambda_bar, 0.2, 0.01};
+    const flux::face_stencil<euler_matrices_only> m{q[0], q[1], q[2], q[3], face0, face1, lambda_bar, 0.2, 0.01};
+    const auto fast = TypeParam::apply(f, c, s), slow = TypeParam::apply(matrices, c, m);
+    worst = std::max(worst, (fast.flux - slow.flux).norm() / std::max(slow.flux.norm(), 1e-300));
+    EXPECT_EQ(fast.implicit_second, slow.implicit_second);
+    EXPECT_EQ(fast.implicit_fourth, slow.implicit_fourth);
+  }
+  EXPECT_LE(worst, 1e-12) << "relative difference of the face dissipation, closed form vs matrices";
 }
 
 TEST(dissipation, limited_form_is_roe_first_order_at_an_extremum_and_zero_on_a_line) {

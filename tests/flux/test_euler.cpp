@@ -68,6 +68,30 @@ TYPED_TEST(euler_flux, eigen_decomposition_reproduces_jacobian) {
   EXPECT_LE(worst_identity, 1e-12) << "||L R − I||";
 }
 
+TYPED_TEST(euler_flux, closed_form_characteristics_equal_the_eigenvector_matrices) {
+  constexpr int dim = TypeParam::value;
+  using state = typename flux::euler<dim>::state_type;
+  const flux::euler<dim> f{ideal_gas{1.4}};
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  double worst_l = 0.0, worst_r = 0.0, worst_lambda = 0.0;
+  for (int n = 0; n < 200; ++n) {
+    const auto s = random_sample<dim>(rng, f.gas);
+    state dq;
+    for (int k = 0; k < dim + 2; ++k) dq[k] = u(rng);
+    const auto frame = f.characteristics(s.q, s.face);
+    const state lw = f.left_eigenvectors(s.q, s.face) * dq;
+    const state rw = f.right_eigenvectors(s.q, s.face) * dq;
+    worst_l = std::max(worst_l, (frame.to_characteristic(dq) - lw).norm() / lw.norm());
+    worst_r = std::max(worst_r, (frame.from_characteristic(dq) - rw).norm() / rw.norm());
+    const state lambda = f.eigenvalues(s.q, s.face).cwiseAbs();
+    worst_lambda = std::max(worst_lambda, (frame.abs_eigenvalues() - lambda).norm() / lambda.norm());
+  }
+  EXPECT_LE(worst_l, 1e-13) << "||frame.to_characteristic(dq) - L dq|| / ||L dq||";
+  EXPECT_LE(worst_r, 1e-13) << "||frame.from_characteristic(w) - R w|| / ||R w||";
+  EXPECT_LE(worst_lambda, 1e-14) << "| |λ| of the frame - |eigenvalues| |";
+}
+
 TYPED_TEST(euler_flux, flux_is_homogeneous_of_degree_one) {
   constexpr int dim = TypeParam::value;
   const flux::euler<dim> f{ideal_gas{1.4}};

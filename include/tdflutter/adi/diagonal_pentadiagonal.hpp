@@ -8,6 +8,7 @@
 
 #include "tdflutter/adi/implicit_system.hpp"
 #include "tdflutter/adi/pentadiagonal.hpp"
+#include "tdflutter/flux/dissipation.hpp"
 
 namespace tdflutter::adi {
 
@@ -41,21 +42,33 @@ struct diagonal_pentadiagonal {
       const auto& g = sys.grid;
       const int ni = g.ni(), nj = g.nj();
       for (int j = 1; j < nj - 1; ++j)
-        for (int i = 1; i < ni - 1; ++i)
-          rhs(i, j) = (sys.flux.left_eigenvectors(sys.q(i, j), g.xi_face(i, j)) * rhs(i, j)).eval();
+        for (int i = 1; i < ni - 1; ++i) rhs(i, j) = to_characteristic(sys, sys.q(i, j), g.xi_face(i, j), rhs(i, j));
       for (int j = 1; j < nj - 1; ++j) solve_line(sys, rhs, line::xi_line(sys.grid, j));
       for (int j = 1; j < nj - 1; ++j)
         for (int i = 1; i < ni - 1; ++i) {
-          const state_type w = sys.flux.right_eigenvectors(sys.q(i, j), g.xi_face(i, j)) * rhs(i, j);
-          rhs(i, j).noalias() = sys.flux.left_eigenvectors(sys.q(i, j), g.eta_face(i, j)) * w;
+          const state_type w = from_characteristic(sys, sys.q(i, j), g.xi_face(i, j), rhs(i, j));
+          rhs(i, j) = to_characteristic(sys, sys.q(i, j), g.eta_face(i, j), w);
         }
       for (int i = 1; i < ni - 1; ++i) solve_line(sys, rhs, line::eta_line(sys.grid, i));
       for (int j = 1; j < nj - 1; ++j)
-        for (int i = 1; i < ni - 1; ++i)
-          rhs(i, j) = (sys.flux.right_eigenvectors(sys.q(i, j), g.eta_face(i, j)) * rhs(i, j)).eval();
+        for (int i = 1; i < ni - 1; ++i) rhs(i, j) = from_characteristic(sys, sys.q(i, j), g.eta_face(i, j), rhs(i, j));
     }
 
    private:
+    // T⁻¹ v and T w: the flux's closed-form characteristic frame when it has one, else its
+    // eigenvector matrices.
+    using face_type = typename Flux::face_type;
+    static state_type to_characteristic(const implicit_system<Flux>& sys, const state_type& q, const face_type& f,
+                                        const state_type& v) {
+      if constexpr (flux::has_characteristic_frame<Flux>) return sys.flux.characteristics(q, f).to_characteristic(v);
+      else return sys.flux.left_eigenvectors(q, f) * v;
+    }
+    static state_type from_characteristic(const implicit_system<Flux>& sys, const state_type& q, const face_type& f,
+                                          const state_type& w) {
+      if constexpr (flux::has_characteristic_frame<Flux>) return sys.flux.characteristics(q, f).from_characteristic(w);
+      else return sys.flux.right_eigenvectors(q, f) * w;
+    }
+
     void solve_line(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, const line& l) {
       const auto& second = second_difference(sys, l);
       const auto& fourth = fourth_difference(sys, l);

@@ -39,8 +39,7 @@ struct line {
   [[nodiscard]] int at(int k) const { return first + stride * k; }
   /// The metric-weighted face of node k in the line's own direction.
   [[nodiscard]] flux::face<2> face(const grid::curvilinear_grid& g, int k) const {
-    const int idx = at(k), i = idx % g.ni(), j = idx / g.ni();
-    return along == direction::xi ? g.xi_face(i, j) : g.eta_face(i, j);
+    return along == direction::xi ? g.xi_face(at(k)) : g.eta_face(at(k));
   }
 };
 

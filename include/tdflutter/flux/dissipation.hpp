@@ -82,6 +82,11 @@ struct scalar_dissipation {
   }
 };
 
+/// Fluxes that offer the closed-form characteristic_frame (flux::euler) skip the matrices.
+template <class Flux>
+concept has_characteristic_frame = requires(const Flux& f, const typename Flux::state_type& q,
+                                            const typename Flux::face_type& k) { f.characteristics(q, k); };
+
 namespace detail {
 /// Arithmetic-mean state and face of a stencil.
 template <class Flux>
@@ -103,6 +108,16 @@ typename Flux::state_type limited_abs_eigenvalues(const Flux& flux, const dissip
   lambda[d + 1] = std::max(lambda[d + 1], c.acoustic_floor * lambda_bar);
   return lambda;
 }
+/// |λ| of a characteristic frame with the Swanson–Turkel floors.
+template <class Frame>
+auto limited_abs_eigenvalues(const Frame& frame, const dissipation_coefficients& c,
+                                                   double lambda_bar, int dim) {
+  auto lambda = frame.abs_eigenvalues();
+  for (int k = 0; k < dim; ++k) lambda[k] = std::max(lambda[k], c.convective_floor * lambda_bar);
+  lambda[dim] = std::max(lambda[dim], c.acoustic_floor * lambda_bar);
+  lambda[dim + 1] = std::max(lambda[dim + 1], c.acoustic_floor * lambda_bar);
+  return lambda;
+}
 }  // namespace detail
 
 /// Matrix JST dissipation (model of `dissipation_policy`; Swanson & Turkel 1992): M = R|Λ|L at
@@ -112,9 +127,16 @@ struct matrix_dissipation {
   [[nodiscard]] static face_dissipation<typename Flux::state_type> apply(const Flux& flux, const dissipation_coefficients& c,
                                                                          const face_stencil<Flux>& s) {
     const auto [q, f] = detail::face_average(s);
-    const auto lambda = detail::limited_abs_eigenvalues(flux, c, q, f, s.lambda_bar);
-    const typename Flux::state_type w = lambda.cwiseProduct(flux.left_eigenvectors(q, f) * jst_difference(s));
-    return {flux.right_eigenvectors(q, f) * w, s.lambda_bar * s.eps2, s.lambda_bar * s.eps4};
+    if constexpr (has_characteristic_frame<Flux>) {
+      const auto frame = flux.characteristics(q, f);
+      const auto lambda = detail::limited_abs_eigenvalues(frame, c, s.lambda_bar, Flux::dim);
+      const typename Flux::state_type w = lambda.cwiseProduct(frame.to_characteristic(jst_difference(s)));
+      return {frame.from_characteristic(w), s.lambda_bar * s.eps2, s.lambda_bar * s.eps4};
+    } else {
+      const auto lambda = detail::limited_abs_eigenvalues(flux, c, q, f, s.lambda_bar);
+      const typename Flux::state_type w = lambda.cwiseProduct(flux.left_eigenvectors(q, f) * jst_difference(s));
+      return {flux.right_eigenvectors(q, f) * w, s.lambda_bar * s.eps2, s.lambda_bar * s.eps4};
+    }
   }
 };
 
@@ -134,19 +156,25 @@ struct limited_dissipation {
                                                                          const face_stencil<Flux>& s) {
     using state = typename Flux::state_type;
     const auto [q, f] = detail::face_average(s);
-    const state lambda = detail::limited_abs_eigenvalues(flux, c, q, f, s.lambda_bar);
-    const auto left = flux.left_eigenvectors(q, f);
-    const state w_minus = left * (s.q_0 - s.q_m);
-    const state w_face = left * (s.q_1 - s.q_0);
-    const state w_plus = left * (s.q_2 - s.q_1);
-    state w;
-    for (int k = 0; k < Flux::nvars; ++k) {
-      const double u = w_plus[k], v = w_minus[k];
-      const double r = std::abs(u - v) / (std::abs(u) + std::abs(v) + c.limiter_threshold);
-      const double limited = 0.5 * (1.0 - r * r * r) * (u + v);
-      w[k] = 0.5 * lambda[k] * (w_face[k] - limited);
+    // Whole-vector arithmetic: the N quotients of D(u, v) become one vector division.
+    const auto limit = [&](const state& lambda, const state& w_minus, const state& w_face, const state& w_plus) -> state {
+      const auto u = w_plus.array(), v = w_minus.array();
+      const auto r = ((u - v).abs() / (u.abs() + v.abs() + c.limiter_threshold)).eval();
+      const auto limited = 0.5 * (1.0 - r * r * r) * (u + v);
+      return (0.5 * lambda.array() * (w_face.array() - limited)).matrix();
+    };
+    if constexpr (has_characteristic_frame<Flux>) {
+      const auto frame = flux.characteristics(q, f);
+      const state w = limit(detail::limited_abs_eigenvalues(frame, c, s.lambda_bar, Flux::dim),
+                            frame.to_characteristic(s.q_0 - s.q_m), frame.to_characteristic(s.q_1 - s.q_0),
+                            frame.to_characteristic(s.q_2 - s.q_1));
+      return {frame.from_characteristic(w), 0.5 * s.lambda_bar, 0.0};
+    } else {
+      const auto left = flux.left_eigenvectors(q, f);
+      const state w = limit(detail::limited_abs_eigenvalues(flux, c, q, f, s.lambda_bar), left * (s.q_0 - s.q_m),
+                            left * (s.q_1 - s.q_0), left * (s.q_2 - s.q_1));
+      return {flux.right_eigenvectors(q, f) * w, 0.5 * s.lambda_bar, 0.0};
     }
-    return {flux.right_eigenvectors(q, f) * w, 0.5 * s.lambda_bar, 0.0};
   }
 };
 

@@ -37,12 +37,25 @@ struct euler : finite_difference_jacobian<euler<Dim>> {
   euler() = default;
   explicit euler(ideal_gas g) : gas(g) { gas.validate(); }
 
+  // The node kernels below index q component by component: q.segment<Dim>(1) is an unaligned
+  // sub-vector that g++ moves through the stack (a store-forwarding stall per use), which made
+  // flux() 3× slower than the same arithmetic on raw arrays (bench/RESULTS.md).
+  [[nodiscard]] static double momentum_squared(const state_type& q) {
+    double m2 = 0.0;
+    for (int d = 0; d < Dim; ++d) m2 += q[1 + d] * q[1 + d];
+    return m2;
+  }
+  [[nodiscard]] static double normal_momentum(const state_type& q, const face_type& f) {
+    double km = 0.0;
+    for (int d = 0; d < Dim; ++d) km += f.normal[d] * q[1 + d];
+    return km;
+  }
   [[nodiscard]] double pressure(const state_type& q) const {
-    return gas.pressure(q[Dim + 1], 0.5 * q.template segment<Dim>(1).squaredNorm() / q[0]);
+    return gas.pressure(q[Dim + 1], 0.5 * momentum_squared(q) / q[0]);
   }
   [[nodiscard]] double sound_speed(const state_type& q) const { return gas.sound_speed(q[0], pressure(q)); }
   [[nodiscard]] double contravariant_velocity(const state_type& q, const face_type& f) const {
-    return f.speed + f.normal.dot(q.template segment<Dim>(1)) / q[0];
+    return f.speed + normal_momentum(q, f) / q[0];
   }
 
   [[nodiscard]] state_type flux(const state_type& q, const face_type& f) const {
@@ -50,7 +63,7 @@ struct euler : finite_difference_jacobian<euler<Dim>> {
     const double big_u = contravariant_velocity(q, f);
     state_type r;
     r[0] = q[0] * big_u;
-    r.template segment<Dim>(1) = q.template segment<Dim>(1) * big_u + f.normal * p;
+    for (int d = 0; d < Dim; ++d) r[1 + d] = q[1 + d] * big_u + f.normal[d] * p;
     r[Dim + 1] = (q[Dim + 1] + p) * big_u - f.speed * p;
     return r;
   }
@@ -62,22 +75,29 @@ struct euler : finite_difference_jacobian<euler<Dim>> {
   /// with θ = k·u, φ² = (γ−1)|u|²/2.
   [[nodiscard]] matrix_type jacobian(const state_type& q, const face_type& f) const {
     const double g1 = gas.gamma - 1.0;
-    const vector_type u = q.template segment<Dim>(1) / q[0];
-    const double theta = f.normal.dot(u);
+    const double inv_rho = 1.0 / q[0];
+    double u[Dim], theta = 0.0, u2 = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      u[d] = q[1 + d] * inv_rho;
+      theta += f.normal[d] * u[d];
+      u2 += u[d] * u[d];
+    }
     const double big_u = f.speed + theta;
-    const double phi2 = 0.5 * g1 * u.squaredNorm();
-    const double e_rho = q[Dim + 1] / q[0];
+    const double phi2 = 0.5 * g1 * u2;
+    const double e_rho = q[Dim + 1] * inv_rho;
+    const double energy_normal = gas.gamma * e_rho - phi2;
     matrix_type a;
     a(0, 0) = f.speed;
-    a.template block<1, Dim>(0, 1) = f.normal.transpose();
     a(0, Dim + 1) = 0.0;
-    a.template block<Dim, 1>(1, 0) = f.normal * phi2 - u * theta;
-    a.template block<Dim, Dim>(1, 1) = u * f.normal.transpose() - g1 * f.normal * u.transpose() +
-                                       big_u * Eigen::Matrix<double, Dim, Dim>::Identity();
-    a.template block<Dim, 1>(1, Dim + 1) = g1 * f.normal;
+    for (int r = 0; r < Dim; ++r) {
+      const double k = f.normal[r];
+      a(0, 1 + r) = k;
+      a(1 + r, 0) = k * phi2 - u[r] * theta;
+      for (int c = 0; c < Dim; ++c) a(1 + r, 1 + c) = u[r] * f.normal[c] - g1 * k * u[c] + (r == c ? big_u : 0.0);
+      a(1 + r, Dim + 1) = g1 * k;
+      a(Dim + 1, 1 + r) = energy_normal * k - g1 * theta * u[r];
+    }
     a(Dim + 1, 0) = theta * (2.0 * phi2 - gas.gamma * e_rho);
-    a.template block<1, Dim>(Dim + 1, 1) =
-        (gas.gamma * e_rho - phi2) * f.normal.transpose() - g1 * theta * u.transpose();
     a(Dim + 1, Dim + 1) = gas.gamma * theta + f.speed;
     return a;
   }
@@ -94,7 +114,9 @@ struct euler : finite_difference_jacobian<euler<Dim>> {
 
   /// Spectral radius |U| + c|k|: the largest wave speed through the face.
   [[nodiscard]] double spectral_radius(const state_type& q, const face_type& f) const {
-    return std::abs(contravariant_velocity(q, f)) + sound_speed(q) * f.normal.norm();
+    const double inv_rho = 1.0 / q[0];
+    const double p = gas.pressure(q[Dim + 1], 0.5 * momentum_squared(q) * inv_rho);
+    return std::abs(f.speed + normal_momentum(q, f) * inv_rho) + std::sqrt(gas.gamma * p * inv_rho * f.normal.squaredNorm());
   }
 
   /// Columns: entropy (1, u, |u|²/2); shear ρ(0, t_m, u·t_m); acoustic ρ/(2c)(1, u ± c n, H ± c u·n).
@@ -157,10 +179,114 @@ struct euler : finite_difference_jacobian<euler<Dim>> {
     return l;
   }
 
+  /// The eigen-decomposition of one face in closed form: w = L δq and δq = R w applied without
+  /// forming L or R, with the same rows/columns and scaling as left_eigenvectors /
+  /// right_eigenvectors; the dissipation policies use it when the flux has it. Plain scalars on
+  /// purpose: Eigen's segment<Dim>(1) of a 4-vector is an unaligned sub-vector that g++ moves
+  /// through the stack (a store-forwarding stall per use), which cost more than the arithmetic.
+  struct characteristic_frame {
+    double g1, rho, c, un, enthalpy, half_u2;
+    double inv_rho, inv_c2, inv_rho_c;  ///< reciprocals, so that each application has no division
+    double big_u, ck;  ///< U = k_t + k·u and c|k|: the eigenvalues are U, …, U, U + ck, U − ck
+    double u[Dim];
+    double frame[Dim][Dim];  ///< frame[m]: n (m = 0), then the tangents t₁ … t_{Dim−1}
+
+    /// In the order of R's columns: U, …, U, U + c|k|, U − c|k|.
+    [[nodiscard]] state_type eigenvalues() const {
+      state_type lambda = state_type::Constant(big_u);
+      lambda[Dim] = big_u + ck;
+      lambda[Dim + 1] = big_u - ck;
+      return lambda;
+    }
+    [[nodiscard]] state_type abs_eigenvalues() const { return eigenvalues().cwiseAbs(); }
+    /// w = L δq: entropy δρ − δp/c², shear δu·t_m, acoustic ±δu_n + δp/(ρc), with the
+    /// linearized δp = (γ−1)(|u|²/2 δρ − u·δm + δe) and δu = (δm − u δρ)/ρ.
+    [[nodiscard]] state_type to_characteristic(const state_type& dq) const {
+      double du[Dim], u_dm = 0.0;
+      for (int d = 0; d < Dim; ++d) {
+        u_dm += u[d] * dq[1 + d];
+        du[d] = (dq[1 + d] - u[d] * dq[0]) * inv_rho;
+      }
+      const double dp = g1 * (half_u2 * dq[0] - u_dm + dq[Dim + 1]);
+      state_type w;
+      w[0] = dq[0] - dp * inv_c2;
+      double dun = 0.0;
+      for (int d = 0; d < Dim; ++d) dun += frame[0][d] * du[d];
+      for (int m = 1; m < Dim; ++m) {
+        double dut = 0.0;
+        for (int d = 0; d < Dim; ++d) dut += frame[m][d] * du[d];
+        w[m] = dut;
+      }
+      const double acoustic = dp * inv_rho_c;
+      w[Dim] = dun + acoustic;
+      w[Dim + 1] = -dun + acoustic;
+      return w;
+    }
+    /// δq = R w with R's columns (1, u, |u|²/2), ρ(0, t_m, u·t_m), ρ/(2c)(1, u ± c n, H ± c u_n).
+    [[nodiscard]] state_type from_characteristic(const state_type& w) const {
+      const double a = 0.5 * rho * c * inv_c2;
+      const double sum = a * (w[Dim] + w[Dim + 1]), difference = a * c * (w[Dim] - w[Dim + 1]);
+      const double mass = w[0] + sum;
+      state_type dq;
+      dq[0] = mass;
+      double energy = w[0] * half_u2 + sum * enthalpy + difference * un;
+      for (int d = 0; d < Dim; ++d) {
+        double shear = 0.0;
+        for (int m = 1; m < Dim; ++m) shear += rho * w[m] * frame[m][d];
+        dq[1 + d] = mass * u[d] + shear + difference * frame[0][d];
+        energy += u[d] * shear;
+      }
+      dq[Dim + 1] = energy;
+      return dq;
+    }
+  };
+
+  /// Two divisions and two square roots per face (ρ⁻¹, c, c⁻², |k|): with the limiter's, they
+  /// set the cost of a face's dissipation, so every other quotient is a product with these.
+  [[nodiscard]] characteristic_frame characteristics(const state_type& q, const face_type& f) const {
+    characteristic_frame r;
+    r.g1 = gas.gamma - 1.0;
+    r.rho = q[0];
+    r.inv_rho = 1.0 / r.rho;
+    double u2 = 0.0, k2 = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      r.u[d] = q[1 + d] * r.inv_rho;
+      u2 += r.u[d] * r.u[d];
+      k2 += f.normal[d] * f.normal[d];
+    }
+    r.half_u2 = 0.5 * u2;
+    const double p = r.g1 * (q[Dim + 1] - r.rho * r.half_u2);
+    const double c2 = gas.gamma * p * r.inv_rho;
+    r.c = std::sqrt(c2);
+    r.inv_c2 = 1.0 / c2;
+    r.inv_rho_c = r.inv_rho * r.c * r.inv_c2;
+    r.enthalpy = (q[Dim + 1] + p) * r.inv_rho;
+    const double k = std::sqrt(k2), inv_k = k / k2;
+    double n[Dim];
+    for (int d = 0; d < Dim; ++d) n[d] = f.normal[d] * inv_k;
+    if constexpr (Dim == 1) {
+      r.frame[0][0] = n[0];
+    } else if constexpr (Dim == 2) {
+      r.frame[0][0] = n[0], r.frame[0][1] = n[1], r.frame[1][0] = -n[1], r.frame[1][1] = n[0];
+    } else {
+      const auto m = unit_normal_frame(vector_type(n[0], n[1], n[2]));
+      for (int c = 0; c < Dim; ++c)
+        for (int d = 0; d < Dim; ++d) r.frame[c][d] = m(d, c);
+    }
+    r.un = 0.0;
+    for (int d = 0; d < Dim; ++d) r.un += r.u[d] * n[d];
+    r.big_u = f.speed + k * r.un;
+    r.ck = r.c * k;
+    return r;
+  }
+
   /// Orthonormal frame whose first column is k/|k|; the others span the tangent space.
   /// Dim = 2 uses the rotation (n, n⊥); Dim = 3 a Householder reflector (no singular direction).
   [[nodiscard]] static Eigen::Matrix<double, Dim, Dim> orthonormal_frame(const vector_type& k) {
-    const vector_type n = k / k.norm();
+    return unit_normal_frame(k / k.norm());
+  }
+  /// The same frame from the unit normal n itself.
+  [[nodiscard]] static Eigen::Matrix<double, Dim, Dim> unit_normal_frame(const vector_type& n) {
     Eigen::Matrix<double, Dim, Dim> frame;
     if constexpr (Dim == 1) {
       frame(0, 0) = n[0];

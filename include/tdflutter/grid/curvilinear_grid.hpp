@@ -67,6 +67,13 @@ class curvilinear_grid {
   [[nodiscard]] flux::face<2> eta_face(int i, int j) const {
     return {Eigen::Vector2d(eta_x_(i, j), eta_y_(i, j)), eta_t_(i, j)};
   }
+  /// The same faces by flat node index i + ni·j (the layout of every field), for line sweeps.
+  [[nodiscard]] flux::face<2> xi_face(int flat) const {
+    return {Eigen::Vector2d(xi_x_.data()[flat], xi_y_.data()[flat]), xi_t_.data()[flat]};
+  }
+  [[nodiscard]] flux::face<2> eta_face(int flat) const {
+    return {Eigen::Vector2d(eta_x_.data()[flat], eta_y_.data()[flat]), eta_t_.data()[flat]};
+  }
 
   /// Recomputes ξ̂_x … 1/J from the current positions and ξ̂_t, η̂_t from the current velocities.
   void update_metrics() {
