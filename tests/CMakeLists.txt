@@ -100,7 +100,8 @@ if(TARGET flutter)
   set(expect_bad_sigma "bad_sigma.toml: unsteady.sigma_deg: .*7.3")
   set(expect_bad_coupling "bad_coupling.toml:3: unsteady.coupling = 'implicit' \\(allowed: sequential, extrapolated\\)")
   set(expect_bad_speeds "bad_speeds.toml: flutter.reduced_speeds must be \\[V1, V2\\] with 0 < V1 < V2")
-  foreach(bad IN ITEMS bad_sigma bad_coupling bad_speeds)
+  set(expect_bad_time_scheme "bad_time_scheme.toml:3: frequency_domain.time_scheme = 'crank_nicolson' \\(allowed: bdf2, euler_implicit\\)")
+  foreach(bad IN ITEMS bad_sigma bad_coupling bad_speeds bad_time_scheme)
     add_test(NAME samples.flutter.rejects_${bad}
              COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:flutter> -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/${bad}.toml
                      "-DEXPECT=${expect_${bad}}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_exit_2.cmake)

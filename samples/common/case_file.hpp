@@ -58,9 +58,13 @@ struct unsteady_settings {
 struct frequency_domain_settings {
   double reduced_frequencies[2] = {1.0, 1.5};
   double sigma_step_deg = 30.0;
-  int steps_per_cycle = 0;  ///< 0: unsteady.steps_per_cycle (the same Δτ per cycle in both domains)
+  int steps_per_cycle = 200;  ///< 0: unsteady.steps_per_cycle (the same Δτ per cycle in both domains)
   int max_cycles = 8;
   bool enabled = true;
+  /// "bdf2" (second order; with subiterations >= 2 within 0.15 % of the Δτ → 0 limit at 200
+  /// steps per cycle) or "euler_implicit" (the paper's first-order scheme: 2 % off at 400).
+  std::string time_scheme = "bdf2";
+  int subiterations = 3;  ///< Newton sub-iterations per step (interfaces exchanged after each)
 };
 
 /// The time-domain flutter analysis: two V* (the paper's), then an automatic search.
@@ -218,6 +222,8 @@ inline void validate_analysis(const case_file& c) {
   need(f.sigma_step_deg > 0.0 && f.sigma_step_deg <= 180.0, "frequency_domain.sigma_step_deg must lie in (0, 180]");
   need((f.steps_per_cycle == 0 || f.steps_per_cycle >= 20) && f.max_cycles >= 2,
        "frequency_domain.steps_per_cycle must be 0 (as unsteady) or >= 20, and max_cycles >= 2");
+  need(f.subiterations >= 1 && f.subiterations <= 20,
+       "frequency_domain.subiterations = " + std::to_string(f.subiterations) + " must lie in 1 … 20");
   const auto& fl = c.flutter;
   need(fl.reduced_speeds[0] > 0.0 && fl.reduced_speeds[1] > fl.reduced_speeds[0],
        "flutter.reduced_speeds must be [V1, V2] with 0 < V1 < V2");
@@ -439,13 +445,19 @@ inline case_file case_from_table(const std::filesystem::path& file, toml::table 
                             "' (allowed: sequential, extrapolated)");
   }
   if (const auto* t = sub(file, root, "frequency_domain")) {
-    only_keys(file, *t, "frequency_domain", {"reduced_frequencies", "sigma_step_deg", "steps_per_cycle", "max_cycles", "enabled"});
+    only_keys(file, *t, "frequency_domain",
+              {"reduced_frequencies", "sigma_step_deg", "steps_per_cycle", "max_cycles", "enabled", "time_scheme", "subiterations"});
     auto& f = c.frequency_domain;
     read_pair(file, *t, "frequency_domain", "reduced_frequencies", f.reduced_frequencies);
     read(file, *t, "frequency_domain", "sigma_step_deg", f.sigma_step_deg);
     read(file, *t, "frequency_domain", "steps_per_cycle", f.steps_per_cycle);
     read(file, *t, "frequency_domain", "max_cycles", f.max_cycles);
     read(file, *t, "frequency_domain", "enabled", f.enabled);
+    read(file, *t, "frequency_domain", "time_scheme", f.time_scheme);
+    read(file, *t, "frequency_domain", "subiterations", f.subiterations);
+    if (f.time_scheme != "bdf2" && f.time_scheme != "euler_implicit")
+      throw case_file_error(where(file, *t->get("time_scheme")) + ": frequency_domain.time_scheme = '" + f.time_scheme +
+                            "' (allowed: bdf2, euler_implicit)");
   }
   if (const auto* t = sub(file, root, "flutter")) {
     only_keys(file, *t, "flutter", {"reduced_speeds", "search", "damping_tolerance", "speed_tolerance", "max_responses"});
@@ -535,7 +547,9 @@ inline void write_case_file(const case_file& c, const std::filesystem::path& pat
                                        {"sigma_step_deg", c.frequency_domain.sigma_step_deg},
                                        {"steps_per_cycle", c.frequency_domain.steps_per_cycle},
                                        {"max_cycles", c.frequency_domain.max_cycles},
-                                       {"enabled", c.frequency_domain.enabled}}},
+                                       {"enabled", c.frequency_domain.enabled},
+                                       {"time_scheme", c.frequency_domain.time_scheme},
+                                       {"subiterations", c.frequency_domain.subiterations}}},
       {"flutter", toml::table{{"reduced_speeds", pair(c.flutter.reduced_speeds)},
                               {"search", c.flutter.search},
                               {"damping_tolerance", c.flutter.damping_tolerance},

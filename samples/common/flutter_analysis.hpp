@@ -179,6 +179,8 @@ inline cascade::forced_settings forced_settings_for(const samples::case_file& cf
   s.elastic_axis = cf.structure.elastic_axis;
   s.steps_per_cycle = cf.frequency_domain.steps_per_cycle > 0 ? cf.frequency_domain.steps_per_cycle : cf.unsteady.steps_per_cycle;
   s.max_cycles = cf.frequency_domain.max_cycles;
+  s.time_scheme = cf.frequency_domain.time_scheme == "bdf2" ? adi::time_scheme_kind::bdf2 : adi::time_scheme_kind::euler_implicit;
+  s.numerics.subiterations = cf.frequency_domain.subiterations;
   return s;
 }
 
@@ -299,12 +301,12 @@ class sweep_cache {
   sweep_cache(fs::path file, const samples::case_file& cf, const cascade::forced_settings& s, bool restart)
       : file_(std::move(file)) {
     const auto& c = cf.cascade;
-    char id[512];
-    std::snprintf(id, sizeof id, "# %d %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %d %d %.17g %d %.17g %.17g",
+    char id[600];
+    std::snprintf(id, sizeof id, "# %d %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %d %d %.17g %d %.17g %.17g %d %d %d",
                   c.grid.ni, c.grid.nj, c.inlet_mach, c.inlet_angle_deg, c.grid.stagger_deg, c.grid.gap, c.section.thickness,
                   c.section.camber, c.section.leading_edge_radius, c.section.trailing_edge_radius, s.amplitude_deg,
                   s.elastic_axis, s.steps_per_cycle, s.max_cycles, s.tolerance, static_cast<int>(c.section.kind), cf.gamma,
-                  c.grid.wall_spacing);
+                  c.grid.wall_spacing, static_cast<int>(s.time_scheme), s.numerics.subiterations, c.grid.elliptic ? 1 : 0);
     identity_ = id;
     std::ifstream in(file_);
     std::string line;

@@ -4,6 +4,10 @@
 //
 //   frequency_domain CASE.toml [--kb K1 K2] [--sigma-step DEG] [--steps-per-cycle N]
 //                    [--max-cycles N] [--amplitude DEG] [--elastic-axis X] [--output DIR]
+//                    [--time-scheme bdf2|euler_implicit] [--subiterations N]
+//
+// Steps per cycle, time scheme and sub-iterations default to the case file's [frequency_domain]
+// (BDF2 with 3 sub-iterations at 200 steps per cycle in the shipped cases).
 //
 // Conventions as samples/forced_pitching (blade k leads blade 0 by kσ; Im{c_m} > 0 unstable).
 // σ runs over 0, Δσ, … < 360 (arbitrary σ, as the paper's flat-plate study; each σ uses its NGG).
@@ -17,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include <tdflutter/cascade/forced_pitching.hpp>
+#include <tdflutter/cascade/frequency_domain.hpp>
 #include <tdflutter/tdflutter.hpp>
 
 #include "../common/arguments.hpp"
@@ -31,13 +35,14 @@ struct options {
   std::string case_file;
   double kb[2] = {1.0, 1.5};
   double sigma_step = 30.0, amplitude_deg = 1.0, elastic_axis = -1.0;
-  int steps_per_cycle = 200, max_cycles = 8;
-  std::string output;
+  int steps_per_cycle = 0, max_cycles = 8, subiterations = 0;  // 0: from the case file
+  std::string output, time_scheme;
 };
 
 [[noreturn]] void usage(const std::string& why) {
   std::fprintf(stderr, "frequency_domain: %s\nusage: frequency_domain CASE.toml [--kb K1 K2] [--sigma-step DEG] "
-               "[--steps-per-cycle N>=20] [--max-cycles N>=2] [--amplitude DEG] [--elastic-axis X] [--output DIR]\n", why.c_str());
+               "[--steps-per-cycle N>=20] [--max-cycles N>=2] [--amplitude DEG] [--elastic-axis X] [--output DIR] "
+               "[--time-scheme bdf2|euler_implicit] [--subiterations N>=1]\n", why.c_str());
   std::exit(2);
 }
 double number(const std::string& key, const char* text) { return samples::parse_number(key, text, usage); }
@@ -59,11 +64,16 @@ options parse(int argc, char** argv) {
     else if (key == "--amplitude") o.amplitude_deg = number(key, value());
     else if (key == "--elastic-axis") o.elastic_axis = number(key, value());
     else if (key == "--output") o.output = value();
+    else if (key == "--time-scheme") o.time_scheme = value();
+    else if (key == "--subiterations") o.subiterations = static_cast<int>(number(key, value()));
     else usage("unknown option '" + key + "'");
   }
   if (!(o.kb[0] > 0.0 && o.kb[1] > o.kb[0])) usage("--kb needs 0 < K1 < K2");
   if (!(o.sigma_step > 0.0 && o.sigma_step <= 180.0)) usage("--sigma-step must be in (0, 180]");
-  if (o.steps_per_cycle < 20 || o.max_cycles < 2) usage("--steps-per-cycle >= 20 and --max-cycles >= 2");
+  if ((o.steps_per_cycle != 0 && o.steps_per_cycle < 20) || o.max_cycles < 2) usage("--steps-per-cycle >= 20 and --max-cycles >= 2");
+  if (!o.time_scheme.empty() && o.time_scheme != "bdf2" && o.time_scheme != "euler_implicit")
+    usage("--time-scheme must be bdf2 or euler_implicit, got '" + o.time_scheme + "'");
+  if (o.subiterations < 0 || o.subiterations > 20) usage("--subiterations must lie in 1 … 20");
   return o;
 }
 
@@ -75,13 +85,25 @@ struct point {
   bool periodic;
 };
 
-point forced(const samples::case_file& cf, const options& o, double ea, double sigma, double kb,
+/// The forced-run settings: the case file's, with the command line's overrides.
+cascade::forced_settings settings_for(const samples::case_file& cf, const options& o, double ea) {
+  cascade::forced_settings s;
+  s.amplitude_deg = o.amplitude_deg;
+  s.elastic_axis = ea;
+  s.steps_per_cycle = o.steps_per_cycle > 0                          ? o.steps_per_cycle
+                      : cf.frequency_domain.steps_per_cycle > 0      ? cf.frequency_domain.steps_per_cycle
+                                                                     : cf.unsteady.steps_per_cycle;
+  s.max_cycles = o.max_cycles;
+  const std::string scheme = o.time_scheme.empty() ? cf.frequency_domain.time_scheme : o.time_scheme;
+  s.time_scheme = scheme == "bdf2" ? adi::time_scheme_kind::bdf2 : adi::time_scheme_kind::euler_implicit;
+  s.numerics.subiterations = o.subiterations > 0 ? o.subiterations : cf.frequency_domain.subiterations;
+  return s;
+}
+
+point forced(const samples::case_file& cf, const cascade::forced_settings& s, double sigma, double kb,
              const structured_field<conserved<2>>& steady) {
-  const cascade::forced_pitching f(cf.cascade, sigma, kb, o.amplitude_deg, ea, ideal_gas{cf.gamma});
-  auto g = f.make_group();
-  g.initialize(steady);
-  const auto r = cascade::run_to_periodic(f, g, o.steps_per_cycle, o.max_cycles, 0.005, [](const auto&, int, int) {});
-  return {sigma, kb, r.moment[0], r.cycles, g.size(), r.periodic};
+  const auto a = cascade::forced_coefficient(cf.cascade, s, sigma, kb, steady, ideal_gas{cf.gamma});
+  return {sigma, kb, a.cm, a.cycles, a.grids, a.periodic};
 }
 
 int run(const options& o, const samples::case_file& cf) {
@@ -94,8 +116,12 @@ int run(const options& o, const samples::case_file& cf) {
   g0.initialize(base.inflow());
   const auto conv = g0.converge(cf.steady.max_iterations, cf.steady.orders);
   const auto steady = g0.passage(0).state();
-  std::printf("%s: steady flow %.1f orders in %ld iterations; elastic axis x'/c = %.2f, %d steps per cycle, alpha1 = %.2f deg\n",
-              c.name.c_str(), conv.orders_dropped(), conv.iterations, ea, o.steps_per_cycle, o.amplitude_deg);
+  const auto settings = settings_for(cf, o, ea);
+  std::printf("%s: steady flow %.1f orders in %ld iterations; elastic axis x'/c = %.2f, %d steps per cycle (%s, %d "
+              "sub-iterations), alpha1 = %.2f deg\n",
+              c.name.c_str(), conv.orders_dropped(), conv.iterations, ea, settings.steps_per_cycle,
+              settings.time_scheme == adi::time_scheme_kind::bdf2 ? "BDF2" : "Euler implicit", settings.numerics.subiterations,
+              o.amplitude_deg);
 
   const std::filesystem::path out = o.output.empty() ? std::filesystem::path(cf.steady.output_directory) / "frequency_domain"
                                                      : std::filesystem::path(o.output);
@@ -107,7 +133,7 @@ int run(const options& o, const samples::case_file& cf) {
   std::vector<point> sweep[2];
   for (int b = 0; b < 2; ++b)
     for (double sigma = 0.0; sigma < 360.0 - 1e-9; sigma += o.sigma_step) {
-      const auto p = forced(cf, o, ea, sigma, o.kb[b], steady);
+      const auto p = forced(cf, settings, sigma, o.kb[b], steady);
       sweep[b].push_back(p);
       csv << p.kb << ',' << p.sigma << ',' << p.cm.real() << ',' << p.cm.imag() << ',' << p.grids << ',' << p.cycles << ','
           << p.periodic << '\n';
@@ -128,7 +154,7 @@ int run(const options& o, const samples::case_file& cf) {
     std::printf("zero crossing by linear interpolation (the paper's method): k_b = %.4f\n", linear);
     double a = o.kb[0], fa = im_lo, bb = o.kb[1], fb = im_hi, k = linear;
     for (int it = 0; it < 8; ++it) {
-      const double fk = forced(cf, o, ea, sigma_c, k, steady).cm.imag();
+      const double fk = forced(cf, settings, sigma_c, k, steady).cm.imag();
       std::printf("  regula falsi %d: k_b = %.5f  Im{c_m} = %+.6f\n", it, k, fk);
       csv << k << ',' << sigma_c << ",," << fk << ",,,\n";
       if (std::abs(fk) < 1e-4) break;

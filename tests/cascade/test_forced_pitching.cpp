@@ -3,12 +3,15 @@
 // like blade k mod 2 of the smaller one).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <complex>
 #include <cstdio>
 #include <numbers>
 #include <vector>
 
 #include <tdflutter/tdflutter.hpp>
 #include <tdflutter/cascade/forced_pitching.hpp>
+#include <tdflutter/cascade/frequency_domain.hpp>
 
 namespace {
 
@@ -158,6 +161,88 @@ TEST(forced_pitching, blade_k_is_blade_0_shifted_by_k_sigma_and_the_work_per_cyc
     const double energy = std::numbers::pi * r.amplitude() * r.amplitude() * response.moment[static_cast<std::size_t>(k)].imag();
     EXPECT_NEAR(work, energy, 0.01 * std::abs(energy)) << "blade " << k;
   }
+}
+
+}  // namespace
+
+namespace {
+
+using bdf2_scheme = adi::beam_warming<adi::block_tridiagonal, adi::bdf2>;
+
+cascade::forced_pitching with_subiterations(cascade::forced_pitching r, int subiterations) {
+  adi::numerics n;
+  n.subiterations = subiterations;
+  r.set_numerics(n);
+  return r;
+}
+
+// Sub-iterations exchange the interfaces after every update: a uniform flow stays uniform on the
+// pitching group and σ = 180° still gives the same loads on 2 and 4 grids.
+TEST(forced_pitching, bdf2_sub_iterations_keep_a_uniform_flow_and_the_same_loads_on_two_and_four_grids) {
+  const auto r = with_subiterations(make_run(180.0, 2.0), 3);
+  auto uniform = r.make_group<bdf2_scheme>(2, /*solid_blades=*/false);
+  uniform.initialize(r.inflow());
+  const double dtau = 2.0 * std::numbers::pi / r.omega() / 40.0;
+  double drift = 0.0;
+  for (int n = 0; n < 40; ++n) {
+    uniform.advance(dtau);
+    for (int k = 0; k < 2; ++k)
+      for (const auto& q : uniform.passage(k).state()) drift = std::max(drift, (q - r.inflow()).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LE(drift, 1e-12);
+
+  auto two = r.make_group<bdf2_scheme>(2), four = r.make_group<bdf2_scheme>(4);
+  two.initialize(r.inflow());
+  four.initialize(r.inflow());
+  double worst = 0.0, largest = 0.0;
+  for (int n = 0; n < 60; ++n) {
+    two.advance(dtau);
+    four.advance(dtau);
+    for (int k = 0; k < 4; ++k) {
+      worst = std::max(worst, std::abs(r.moment(four, k) - r.moment(two, k % 2)));
+      largest = std::max(largest, std::abs(r.moment(two, k % 2)));
+    }
+  }
+  EXPECT_LE(worst, 1e-8);
+  EXPECT_GT(largest, 1e-4);
+}
+
+// Observed order in Δτ of the periodic first harmonic of c_m (σ = 180°, k_b = 1, coarse grid):
+// the paper's Euler implicit is first order; BDF2 with sub-iterations (the frequency-domain
+// default) second order, and already far closer to the limit at the coarsest step.
+TEST(forced_pitching, bdf2_with_sub_iterations_is_second_order_in_the_time_step_and_euler_implicit_first) {
+  auto c = cascade::flat_plate_case();
+  c.grid.ni = 101;
+  c.grid.nj = 14;
+  cascade::forced_settings s;
+  s.max_cycles = 10;
+  s.tolerance = 1e-4;
+  const cascade::forced_pitching base(c, 180.0, 1.0, s.amplitude_deg, s.elastic_axis);
+  const auto steady = base.steady_flow(20000, 10.0);
+  const auto harmonics = [&](adi::time_scheme_kind scheme, int subiterations) {
+    s.time_scheme = scheme;
+    s.numerics.subiterations = subiterations;
+    std::vector<std::complex<double>> cm;
+    for (int steps : {80, 160, 320}) {
+      s.steps_per_cycle = steps;
+      const auto a = cascade::forced_coefficient(c, s, 180.0, 1.0, steady);
+      EXPECT_TRUE(a.periodic) << steps << " steps per cycle";
+      cm.push_back(a.cm);
+    }
+    return cm;
+  };
+  const auto order = [](const std::vector<std::complex<double>>& cm) {
+    return std::log2(std::abs(cm[0] - cm[1]) / std::abs(cm[1] - cm[2]));
+  };
+  const auto euler = harmonics(adi::time_scheme_kind::euler_implicit, 1);
+  const auto bdf2 = harmonics(adi::time_scheme_kind::bdf2, 3);
+  std::printf("c_m per rad at 80/160/320 steps: Euler implicit %+.5f%+.5fi %+.5f%+.5fi %+.5f%+.5fi (order %.2f); "
+              "BDF2 %+.5f%+.5fi %+.5f%+.5fi %+.5f%+.5fi (order %.2f)\n",
+              euler[0].real(), euler[0].imag(), euler[1].real(), euler[1].imag(), euler[2].real(), euler[2].imag(), order(euler),
+              bdf2[0].real(), bdf2[0].imag(), bdf2[1].real(), bdf2[1].imag(), bdf2[2].real(), bdf2[2].imag(), order(bdf2));
+  EXPECT_NEAR(order(euler), 1.0, 0.25);
+  EXPECT_NEAR(order(bdf2), 2.0, 0.35);
+  EXPECT_LT(std::abs(bdf2[1] - bdf2[2]), 0.2 * std::abs(euler[1] - euler[2]));
 }
 
 }  // namespace

@@ -154,31 +154,44 @@ class euler_solver {
   /// updates metrics and GCL volumes, then solves for qⁿ⁺¹ with the configured sub-iterations.
   /// Returns max|Δq| of the last sub-iteration.
   double advance(double dtau) {
-    if (!(dtau > 0.0)) throw invalid_input("euler_solver::advance: dtau must be > 0");
-    const auto a = time_scheme_type::coefficients(step_);
-    const int ni = grid_.ni(), nj = grid_.nj();
-    if constexpr (Motion::moves) move_grid(dtau, a);
-    q_nm1_ = q_n_;
-    q_n_ = q_;
+    begin_step(dtau);
     double change = 0.0;
     for (int m = 0; m < numerics_.subiterations; ++m) {
-      compute_spatial_residual();
-      for (int j = 1; j < nj - 1; ++j)
-        for (int i = 1; i < ni - 1; ++i) {
-          const double v = volume_(i, j);
-          scale_(i, j) = dtau / (a.a0 * v);
-          rhs_(i, j) = held(i, j) ? state_type::Zero().eval()
-                                  : ((dtau * residual_(i, j) + a.a0 * v * q_(i, j) + a.a1 * volume_n_(i, j) * q_n_(i, j) +
-                                      a.a2 * volume_nm1_(i, j) * q_nm1_(i, j)) /
-                                     (-a.a0 * v))
-                                        .eval();
-        }
-      change = solve_and_update();
+      change = subiterate(dtau);
       if (change < numerics_.subiteration_tolerance) break;
     }
+    end_step(dtau);
+    return change;
+  }
+
+  /// advance() in its three parts, for a caller that exchanges data between sub-iterations (a
+  /// passage group): begin_step moves the grid and shifts the time levels, each subiterate is
+  /// one Newton sub-iteration towards qⁿ⁺¹ (returns max|Δq|), end_step closes the step.
+  void begin_step(double dtau) {
+    if (!(dtau > 0.0)) throw invalid_input("euler_solver::advance: dtau must be > 0");
+    if constexpr (Motion::moves) move_grid(dtau, time_scheme_type::coefficients(step_));
+    q_nm1_ = q_n_;
+    q_n_ = q_;
+  }
+  double subiterate(double dtau) {
+    const auto a = time_scheme_type::coefficients(step_);
+    const int ni = grid_.ni(), nj = grid_.nj();
+    compute_spatial_residual();
+    for (int j = 1; j < nj - 1; ++j)
+      for (int i = 1; i < ni - 1; ++i) {
+        const double v = volume_(i, j);
+        scale_(i, j) = dtau / (a.a0 * v);
+        rhs_(i, j) = held(i, j) ? state_type::Zero().eval()
+                                : ((dtau * residual_(i, j) + a.a0 * v * q_(i, j) + a.a1 * volume_n_(i, j) * q_n_(i, j) +
+                                    a.a2 * volume_nm1_(i, j) * q_nm1_(i, j)) /
+                                   (-a.a0 * v))
+                                      .eval();
+      }
+    return solve_and_update();
+  }
+  void end_step(double dtau) {
     tau_ += dtau;
     ++step_;
-    return change;
   }
 
   /// Everything a continued run depends on — q and positions at the three time levels, grid

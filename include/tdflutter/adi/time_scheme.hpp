@@ -25,4 +25,7 @@ struct bdf2 {
   }
 };
 
+/// The time schemes by name, for run-time choices (case files) that dispatch to the policies.
+enum class time_scheme_kind { euler_implicit, bdf2 };
+
 }  // namespace tdflutter::adi

@@ -22,7 +22,11 @@
 
 namespace tdflutter::cascade {
 
-using forced_group = passage_group<flux::euler<2>, adi::beam_warming<>, passage_motion<harmonic_pitch>>;
+/// A forced-pitching group with the scheme `Scheme` (default: the paper's Euler implicit; with
+/// adi::bdf2 and numerics::subiterations ≥ 2, second order in Δτ).
+template <class Scheme = adi::beam_warming<>>
+using forced_group_of = passage_group<flux::euler<2>, Scheme, passage_motion<harmonic_pitch>>;
+using forced_group = forced_group_of<>;
 
 /// Forced harmonic pitch of every blade: α_k = α₀ + α₁ sin(ωτ + kσ) (blade k leads blade 0 by kσ),
 /// α nose-up positive about the elastic axis at x'/c, ω = 2 k_b M₁ in τ = t a₁/c.
@@ -48,22 +52,29 @@ class forced_pitching {
   [[nodiscard]] const passage_grid& passage() const { return passage_; }
   [[nodiscard]] const conserved<2>& inflow() const { return inflow_; }
   [[nodiscard]] const motion::pitch_about& rigid() const { return rigid_; }
+  /// Numerical parameters of the forced groups (dissipation, sub-iterations); validated here.
+  void set_numerics(const adi::numerics& n) {
+    n.validate();
+    numerics_ = n;
+  }
+  [[nodiscard]] const adi::numerics& numerics() const { return numerics_; }
 
   /// A group of `grids` passages (0: NGG; any multiple of NGG gives the same flow per blade).
-  [[nodiscard]] forced_group make_group(int grids = 0, bool solid_blades = true) const {
-    return make_group_with<harmonic_pitch>(grids, solid_blades, [&](int k) { return pitch(k); });
+  template <class Scheme = adi::beam_warming<>>
+  [[nodiscard]] forced_group_of<Scheme> make_group(int grids = 0, bool solid_blades = true) const {
+    return make_group_with<harmonic_pitch, Scheme>(grids, solid_blades, [&](int k) { return pitch(k); });
   }
 
   /// The same group with any pitch law per blade: pitch_for(k) → Pitch (τ ↦ α − α₀).
-  template <class Pitch, class PitchFor>
-  [[nodiscard]] passage_group<flux::euler<2>, adi::beam_warming<>, passage_motion<Pitch>> make_group_with(
+  template <class Pitch, class Scheme = adi::beam_warming<>, class PitchFor>
+  [[nodiscard]] passage_group<flux::euler<2>, Scheme, passage_motion<Pitch>> make_group_with(
       int grids, bool solid_blades, PitchFor&& pitch_for) const {
     const int n = grids > 0 ? grids : grids_;
     if (n % grids_ != 0)
       throw invalid_input("forced_pitching: a group of " + std::to_string(n) + " grids is not a multiple of NGG = " +
                           std::to_string(grids_));
-    return passage_group<flux::euler<2>, adi::beam_warming<>, passage_motion<Pitch>>(
-        passage_, n, flux::euler<2>{gas_}, inflow_, {}, solid_blades, [&](int k) {
+    return passage_group<flux::euler<2>, Scheme, passage_motion<Pitch>>(
+        passage_, n, flux::euler<2>{gas_}, inflow_, numerics_, solid_blades, [&](int k) {
           return passage_motion<Pitch>(passage_, rigid_, pitch_for(k), pitch_for((k + n - 1) % n), pitch_for((k + 1) % n));
         });
   }
@@ -72,7 +83,7 @@ class forced_pitching {
   /// of the forced motion: max_iterations, orders as in converge_steady.
   [[nodiscard]] structured_field<conserved<2>> steady_flow(long max_iterations, double orders,
                                                           steady_convergence* report = nullptr) const {
-    passage_group<flux::euler<2>, adi::beam_warming<>> steady(passage_, 1, flux::euler<2>{gas_}, inflow_);
+    passage_group<flux::euler<2>, adi::beam_warming<>> steady(passage_, 1, flux::euler<2>{gas_}, inflow_, numerics_);
     steady.initialize(inflow_);
     const auto convergence = steady.converge(max_iterations, orders);
     if (report != nullptr) *report = convergence;
@@ -96,6 +107,7 @@ class forced_pitching {
   passage_grid passage_;
   conserved<2> inflow_;
   motion::pitch_about rigid_;
+  adi::numerics numerics_{};
 };
 
 /// The periodic state of a forced-pitching group.
@@ -109,8 +121,8 @@ struct periodic_response {
 /// Runs whole cycles of `steps_per_cycle` steps until the first harmonic of every blade's c_m
 /// changes by less than `tolerance` (relative) between two consecutive cycles, or `max_cycles`.
 /// `observe(group, step_in_cycle, cycle)` is called after every step (histories, progress).
-template <class Observer>
-periodic_response run_to_periodic(const forced_pitching& f, forced_group& g, int steps_per_cycle, int max_cycles,
+template <class Group, class Observer>
+periodic_response run_to_periodic(const forced_pitching& f, Group& g, int steps_per_cycle, int max_cycles,
                                   double tolerance, Observer&& observe) {
   if (steps_per_cycle < 8 || max_cycles < 2)
     throw invalid_input("run_to_periodic: need >= 8 steps per cycle and >= 2 cycles");

@@ -15,6 +15,10 @@ struct forced_settings {
   int steps_per_cycle = 200;
   int max_cycles = 8;
   double tolerance = 0.005;  ///< first-harmonic change between cycles that counts as periodic
+  adi::numerics numerics{};  ///< dissipation and sub-iterations of the forced groups
+  /// Euler implicit (the paper's, first order in Δτ) or BDF2 (second order with
+  /// numerics.subiterations ≥ 2; README, "Convergence").
+  adi::time_scheme_kind time_scheme = adi::time_scheme_kind::euler_implicit;
 };
 
 /// Blade 0's first harmonic of c_m per radian at one (σ, k_b).
@@ -27,15 +31,22 @@ struct aero_coefficient {
   bool periodic = false;
 };
 
-/// One forced run from the steady flow `steady` (the same field in every passage).
-inline aero_coefficient forced_coefficient(const cascade_case& c, const forced_settings& s, double sigma_deg,
+/// One forced run from the steady flow `steady` (the same field in every passage), with the
+/// time scheme of the settings and the dissipation policy `Dissipation`.
+template <class Dissipation = flux::limited_dissipation>
+aero_coefficient forced_coefficient(const cascade_case& c, const forced_settings& s, double sigma_deg,
                                            double reduced_frequency, const structured_field<conserved<2>>& steady,
                                            ideal_gas gas = ideal_gas{1.4}) {
-  const forced_pitching f(c, sigma_deg, reduced_frequency, s.amplitude_deg, s.elastic_axis, gas);
-  auto g = f.make_group();
-  g.initialize(steady);
-  const auto r = run_to_periodic(f, g, s.steps_per_cycle, s.max_cycles, s.tolerance, [](const auto&, int, int) {});
-  return {sigma_deg, reduced_frequency, r.moment[0], r.cycles, g.size(), r.periodic};
+  forced_pitching f(c, sigma_deg, reduced_frequency, s.amplitude_deg, s.elastic_axis, gas);
+  f.set_numerics(s.numerics);
+  const auto run = [&](auto g) -> aero_coefficient {
+    g.initialize(steady);
+    const auto r = run_to_periodic(f, g, s.steps_per_cycle, s.max_cycles, s.tolerance, [](const auto&, int, int) {});
+    return {sigma_deg, reduced_frequency, r.moment[0], r.cycles, g.size(), r.periodic};
+  };
+  if (s.time_scheme == adi::time_scheme_kind::bdf2)
+    return run(f.template make_group<adi::beam_warming<adi::block_tridiagonal, adi::bdf2, Dissipation>>());
+  return run(f.template make_group<adi::beam_warming<adi::block_tridiagonal, adi::euler_implicit, Dissipation>>());
 }
 
 /// The zero of Im{c_m}(k_b) at one σ between k_lo (Im > 0) and k_hi (Im < 0): the paper's linear

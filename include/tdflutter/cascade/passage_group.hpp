@@ -63,8 +63,9 @@ class inlet_lines {
 /// vice versa: periodicity across the group). Only values of one time level cross an interface,
 /// so the result does not depend on the order in which passages are swept (the paper's rule);
 /// passages are independent between two exchanges.
-/// Limits: one exchange per update, so Newton sub-iterations (numerics::subiterations > 1)
-/// are refused here.
+/// Newton sub-iterations (numerics::subiterations > 1, e.g. with the second-order adi::bdf2)
+/// exchange the ghost lines after every sub-iteration, so that the interfaces converge with the
+/// interior and the group's step is the single grid's; steady iterations exchange once each.
 template <class Flux, class Scheme, class Motion = motion::stationary>
 class passage_group {
  public:
@@ -83,8 +84,6 @@ class passage_group {
                 bool solid_blades, MotionFor&& motion_for)
       : layout_(p.layout), gap_(p.gap) {
     if (grids < 1) throw invalid_input("passage_group: the group needs at least one grid, got " + std::to_string(grids));
-    if (numerics.subiterations != 1)
-      throw invalid_input("passage_group: numerics.subiterations must be 1 (one interface exchange per update)");
     const auto& l = p.layout;
     check_fan_is_undisturbed(p, flux, inflow);
     const std::vector<bc::patch> blade{{bc::side::j_min, l.trailing_edge_lower, l.trailing_edge_upper}};
@@ -105,6 +104,7 @@ class passage_group {
         s.hold(i, l.nj);
         if (i >= l.fan_first && i <= l.fan_last) s.hold(i, l.nj - 1);
       }
+    change_.assign(static_cast<std::size_t>(grids), 0.0);
     order_.resize(static_cast<std::size_t>(grids));
     std::iota(order_.begin(), order_.end(), 0);
   }
@@ -170,19 +170,19 @@ class passage_group {
     return std::sqrt(sum / static_cast<double>(count));
   }
 
-  /// One physical time step of every passage (grids moved by their motion policies), then the
-  /// interface exchange: the neighbours' values of one time level feed the next step.
+  /// One physical time step of every passage (grids moved by their motion policies): each
+  /// sub-iteration updates every passage, then exchanges the interfaces, so the neighbours'
+  /// values of one iterate feed the next (with one sub-iteration: the paper's scheme). Stops
+  /// sub-iterating when max|Δq| over the group falls below numerics.subiteration_tolerance.
   void advance(double dtau) {
-    auto task = [this, dtau](int n) {
-      const int k = order_[static_cast<std::size_t>(n)];
-      try {
-        passages_[static_cast<std::size_t>(k)].advance(dtau);
-      } catch (const divergence_error& e) {
-        throw divergence_error("passage " + std::to_string(k) + " (blade " + std::to_string(k + 1) + "): " + e.what());
-      }
-    };
-    for_each_passage(task);
-    exchange();
+    const auto& numerics = passages_.front().numerics();
+    on_each_passage([dtau](solver_type& s) { s.begin_step(dtau); });
+    for (int m = 0; m < numerics.subiterations; ++m) {
+      on_each_passage([this, dtau](solver_type& s) { change_[index_of(s)] = s.subiterate(dtau); });
+      exchange();
+      if (*std::max_element(change_.begin(), change_.end()) < numerics.subiteration_tolerance) break;
+    }
+    for (auto& s : passages_) s.end_step(dtau);
   }
 
   /// Every passage's time-level state (euler_solver::save); ghost lines included.
@@ -219,6 +219,23 @@ class passage_group {
   }
 
  private:
+  [[nodiscard]] std::size_t index_of(const solver_type& s) const { return static_cast<std::size_t>(&s - passages_.data()); }
+
+  /// work(passage) on every passage in the sweep order (threads: in parallel), with a diverging
+  /// passage named in the error.
+  template <class Work>
+  void on_each_passage(Work&& work) {
+    auto task = [this, &work](int n) {
+      const int k = order_[static_cast<std::size_t>(n)];
+      try {
+        work(passages_[static_cast<std::size_t>(k)]);
+      } catch (const divergence_error& e) {
+        throw divergence_error("passage " + std::to_string(k) + " (blade " + std::to_string(k + 1) + "): " + e.what());
+      }
+    };
+    for_each_passage(task);
+  }
+
   template <class Task>
   void for_each_passage(Task& task) {
     if (team_) team_->run(size(), task);
@@ -252,6 +269,7 @@ class passage_group {
   double gap_;
   std::vector<solver_type> passages_;
   std::vector<int> order_;
+  std::vector<double> change_;  ///< max|Δq| of each passage's last sub-iteration
   // Shared so that a group stays copyable; a copy shares the team, which is safe as long as the
   // copies are not advanced from different threads at the same time.
   std::shared_ptr<thread_team> team_;
