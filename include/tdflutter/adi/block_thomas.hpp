@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 
 namespace tdflutter::adi {
@@ -12,11 +13,13 @@ namespace detail {
 /// In-place LU factorization of an N×N block without pivoting (Doolittle: unit lower L below the
 /// diagonal, U on and above it, the pivots stored as reciprocals in `inverse_pivot`). Returns
 /// false when a pivot is tiny against its column, so the caller falls back to a pivoted solve.
+// always_inline: g++ 12 keeps both helpers out of line (a call and a spill of the 4 × 4 block
+// per row and column), which cost 10 % of a step.
 template <int N>
-bool factor_without_pivoting(Eigen::Matrix<double, N, N>& a, double (&inverse_pivot)[N]) {
+[[gnu::always_inline]] inline bool factor_without_pivoting(Eigen::Matrix<double, N, N>& a, double (&inverse_pivot)[N]) {
   for (int k = 0; k < N; ++k) {
     double column = 0.0;
-    for (int r = k; r < N; ++r) column = std::fmax(column, std::abs(a(r, k)));
+    for (int r = k; r < N; ++r) column = std::max(column, std::abs(a(r, k)));  // not fmax: a libm call
     if (!(std::abs(a(k, k)) > 1e-8 * column)) return false;
     inverse_pivot[k] = 1.0 / a(k, k);
     for (int r = k + 1; r < N; ++r) {
@@ -30,7 +33,7 @@ bool factor_without_pivoting(Eigen::Matrix<double, N, N>& a, double (&inverse_pi
 
 /// x ← A⁻¹ x for a factored block (forward then backward substitution), one column at a time.
 template <int N, class Column>
-void substitute(const Eigen::Matrix<double, N, N>& lu, const double (&inverse_pivot)[N], Column&& x) {
+[[gnu::always_inline]] inline void substitute(const Eigen::Matrix<double, N, N>& lu, const double (&inverse_pivot)[N], Column&& x) {
   for (int r = 1; r < N; ++r)
     for (int c = 0; c < r; ++c) x(r) -= lu(r, c) * x(c);
   for (int r = N - 1; r >= 0; --r) {

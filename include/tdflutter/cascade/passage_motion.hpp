@@ -58,8 +58,9 @@ class passage_motion {
   void displace(grid::curvilinear_grid& g, double tau) const {
     const auto& l = passage_.layout;
     const int ni = l.ni, nj = l.nj;
-    const double a_own = own_(tau), a_below = below_(tau), a_above = above_(tau);
-    const auto moved = [&](int i, int j, double alpha) {
+    using rotation = motion::pitch_about::rotation;
+    const rotation a_own(own_(tau)), a_below(below_(tau)), a_above(above_(tau));
+    const auto moved = [&](int i, int j, const rotation& alpha) {
       const Eigen::Vector2d r0(x0_(i, j), y0_(i, j));
       const double w = weight_(i, j);
       return w == 0.0 ? r0 : Eigen::Vector2d(r0 + w * rigid_.displacement(r0, alpha));

@@ -18,12 +18,19 @@ namespace tdflutter::motion {
 struct pitch_about {
   Eigen::Vector2d elastic_axis = Eigen::Vector2d::Zero();
   [[nodiscard]] Eigen::Vector2d operator()(const Eigen::Vector2d& r, double alpha) const { return r + displacement(r, alpha); }
-  /// R(−α)(r − r_ea) − (r − r_ea), with cos α − 1 = −2 sin²(α/2): exactly zero at α = 0 and free
-  /// of cancellation for small α.
-  [[nodiscard]] Eigen::Vector2d displacement(const Eigen::Vector2d& r, double alpha) const {
-    const double cm1 = -2.0 * std::pow(std::sin(0.5 * alpha), 2), s = std::sin(alpha);
+  /// cos α − 1 = −2 sin²(α/2) and sin α of one pitch angle: exactly zero at α = 0 and free of
+  /// cancellation for small α. Formed once per grid and step, not per node.
+  struct rotation {
+    double cos_minus_one, sin;
+    explicit rotation(double alpha) : cos_minus_one(-2.0 * std::pow(std::sin(0.5 * alpha), 2)), sin(std::sin(alpha)) {}
+  };
+  /// R(−α)(r − r_ea) − (r − r_ea).
+  [[nodiscard]] Eigen::Vector2d displacement(const Eigen::Vector2d& r, const rotation& a) const {
     const Eigen::Vector2d d = r - elastic_axis;
-    return {cm1 * d[0] + s * d[1], -s * d[0] + cm1 * d[1]};
+    return {a.cos_minus_one * d[0] + a.sin * d[1], -a.sin * d[0] + a.cos_minus_one * d[1]};
+  }
+  [[nodiscard]] Eigen::Vector2d displacement(const Eigen::Vector2d& r, double alpha) const {
+    return displacement(r, rotation(alpha));
   }
 };
 
@@ -86,7 +93,7 @@ class weighted_deformation {
   /// Positions at τ: x = x₀ + w·(rigid displacement of x₀ at α(τ)). Lines beyond the C-grid (ghost lines of a
   /// passage grid) keep weight 0 here; a passage group moves them with the neighbour.
   void displace(grid::curvilinear_grid& g, double tau) const {
-    const double alpha = pitch_(tau);
+    const pitch_about::rotation alpha(pitch_(tau));
     for (int j = 0; j < g.nj(); ++j)
       for (int i = 0; i < g.ni(); ++i) {
         const double w = weight_(i, j);
