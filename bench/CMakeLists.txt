@@ -2,6 +2,10 @@
 add_executable(bench_memory bench_memory.cpp)
 target_link_libraries(bench_memory PRIVATE tdflutter::tdflutter tdflutter_build_flags)
 
+# Steps per forced cycle (implicit vs an explicit scheme's Courant limit) for bench/peers.
+add_executable(peer_cascade_steps peer_cascade_steps.cpp)
+target_link_libraries(peer_cascade_steps PRIVATE tdflutter::tdflutter tdflutter_build_flags)
+
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
   message(STATUS "tdflutter: benchmarks disabled (needs Google Benchmark: apt-get install libbenchmark-dev)")

@@ -2,6 +2,10 @@
 // with the exact oblique-shock (θ–β–M) and Prandtl–Meyer relations.
 //
 //   wedge [--mach M] [--deflection DEG] [--ni N] [--nj N] [--sweep block|diagonal] [--cfl C]
+//         [--orders D] [--max-iterations N]
+//
+// It iterates until the density residual has dropped by D decades (default 10) or N iterations
+// (default 20000); bench/peers/openfoam_wedge.sh uses both to time the approach to steady state.
 //
 // A positive deflection is a compression ramp, a negative one an expansion corner.
 
@@ -28,11 +32,13 @@ struct options {
   int ni = 161, nj = 81;
   std::string sweep = "block";
   double cfl = 5.0;
+  double orders = 10.0;
+  long max_iterations = 20000;
 };
 
 [[noreturn]] void usage_error(const std::string& message) {
   std::fprintf(stderr, "wedge: %s\nusage: wedge [--mach M>1] [--deflection DEG in (-30, 30)] [--ni N>=11] [--nj N>=11] "
-               "[--sweep block|diagonal] [--cfl C>0]\n", message.c_str());
+               "[--sweep block|diagonal] [--cfl C>0] [--orders D>0] [--max-iterations N>=1]\n", message.c_str());
   std::exit(2);
 }
 
@@ -50,6 +56,8 @@ options parse(int argc, char** argv) {
     else if (key == "--nj") o.nj = static_cast<int>(number(key, value));
     else if (key == "--sweep") o.sweep = value;
     else if (key == "--cfl") o.cfl = number(key, value);
+    else if (key == "--orders") o.orders = number(key, value);
+    else if (key == "--max-iterations") o.max_iterations = static_cast<long>(number(key, value));
     else usage_error("unknown option '" + key + "'");
   }
   if (!(o.mach > 1.0)) usage_error("--mach must be > 1 (supersonic inflow), got " + std::to_string(o.mach));
@@ -58,6 +66,8 @@ options parse(int argc, char** argv) {
   if (o.ni < 11 || o.nj < 11) usage_error("--ni and --nj must be >= 11");
   if (o.sweep != "block" && o.sweep != "diagonal") usage_error("--sweep must be 'block' or 'diagonal'");
   if (!(o.cfl > 0.0)) usage_error("--cfl must be > 0");
+  if (!(o.orders > 0.0)) usage_error("--orders must be > 0");
+  if (o.max_iterations < 1) usage_error("--max-iterations must be >= 1");
   return o;
 }
 
@@ -86,7 +96,7 @@ int run(const options& o) {
   solver.initialize(inflow);
 
   const auto start = std::chrono::steady_clock::now();
-  const auto convergence = solver.converge(20000, 10.0);
+  const auto convergence = solver.converge(o.max_iterations, o.orders);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("grid %d x %d, %s sweep: residual dropped %.2f orders in %ld iterations (%.2f s, %.3f us per point per iteration)\n",
               o.ni, o.nj, o.sweep.c_str(), convergence.orders_dropped(), convergence.iterations, seconds,
