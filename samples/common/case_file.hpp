@@ -3,6 +3,8 @@
 // an unknown key, a wrong type or a value the library rejects is an error that names the file,
 // the line and the key. (The `tdflutter` command line of the render/CLI issue takes this over.)
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -567,6 +569,17 @@ inline void write_case_file(const case_file& c, const std::filesystem::path& pat
   tdflutter::io::atomic_ofstream out(path);
   out << "# The effective configuration of this run (case file, --set overrides and defaults).\n" << t << '\n';
   out.commit();
+}
+
+/// For the single-purpose samples: the case file, or the reader's message (file:line: key) on
+/// stderr after "program: " and exit status 2.
+inline case_file read_case_file_or_exit(const char* program, const std::filesystem::path& file) {
+  try {
+    return read_case_file(file);
+  } catch (const case_file_error& e) {
+    std::fprintf(stderr, "%s: %s\n", program, e.what());
+    std::exit(2);
+  }
 }
 
 }  // namespace samples

@@ -174,13 +174,7 @@ std::vector<variant> variants(const options& o, const samples::case_file& cf) {
 
 int main(int argc, char** argv) {
   const options o = parse(argc, argv);
-  samples::case_file cf;
-  try {
-    cf = samples::read_case_file(o.case_file);
-  } catch (const samples::case_file_error& e) {
-    std::fprintf(stderr, "convergence_study: %s\n", e.what());
-    return 2;
-  }
+  const samples::case_file cf = samples::read_case_file_or_exit("convergence_study", o.case_file);
   try {
     std::FILE* csv = o.output.empty() ? nullptr : std::fopen(o.output.c_str(), "w");
     if (!o.output.empty() && csv == nullptr) {

@@ -128,13 +128,7 @@ int run(const options& o, const samples::case_file& cf) {
 
 int main(int argc, char** argv) {
   const options o = parse(argc, argv);
-  samples::case_file cf;
-  try {
-    cf = samples::read_case_file(o.case_file);
-  } catch (const samples::case_file_error& e) {
-    std::fprintf(stderr, "forced_pitching: %s\n", e.what());
-    return 2;
-  }
+  const samples::case_file cf = samples::read_case_file_or_exit("forced_pitching", o.case_file);
   try {
     return run(o, cf);
   } catch (const invalid_input& e) {
