@@ -77,13 +77,6 @@ options parse(int argc, char** argv) {
   return o;
 }
 
-/// Im, Re of blade 0's c_m per radian at (σ, k_b), from the steady field `steady`.
-struct point {
-  double sigma, kb;
-  std::complex<double> cm;
-  int cycles, grids;
-  bool periodic;
-};
 
 /// The forced-run settings: the case file's, with the command line's overrides.
 cascade::forced_settings settings_for(const samples::case_file& cf, const options& o, double ea) {
@@ -100,10 +93,10 @@ cascade::forced_settings settings_for(const samples::case_file& cf, const option
   return s;
 }
 
-point forced(const samples::case_file& cf, const cascade::forced_settings& s, double sigma, double kb,
-             const structured_field<conserved<2>>& steady) {
-  const auto a = cascade::forced_coefficient(cf.cascade, s, sigma, kb, steady, ideal_gas{cf.gamma});
-  return {sigma, kb, a.cm, a.cycles, a.grids, a.periodic};
+/// Blade 0's c_m per radian at (σ, k_b), from the steady field `steady`.
+cascade::aero_coefficient forced(const samples::case_file& cf, const cascade::forced_settings& s, double sigma, double kb,
+                                 const structured_field<conserved<2>>& steady) {
+  return cascade::forced_coefficient(cf.cascade, s, sigma, kb, steady, ideal_gas{cf.gamma});
 }
 
 int run(const options& o, const samples::case_file& cf) {
@@ -130,22 +123,22 @@ int run(const options& o, const samples::case_file& cf) {
   csv << "# " << c.name << "; c_m per radian of pitch about x'/c = " << ea
       << ", nose-up positive; Im > 0 unstable; blade k leads blade 0 by k sigma\nkb,sigma_deg,re_cm,im_cm,grids,cycles,periodic\n";
   const auto start = std::chrono::steady_clock::now();
-  std::vector<point> sweep[2];
+  std::vector<cascade::aero_coefficient> sweep[2];
   for (int b = 0; b < 2; ++b)
     for (double sigma = 0.0; sigma < 360.0 - 1e-9; sigma += o.sigma_step) {
       const auto p = forced(cf, settings, sigma, o.kb[b], steady);
       sweep[b].push_back(p);
-      csv << p.kb << ',' << p.sigma << ',' << p.cm.real() << ',' << p.cm.imag() << ',' << p.grids << ',' << p.cycles << ','
+      csv << p.reduced_frequency << ',' << p.sigma_deg << ',' << p.cm.real() << ',' << p.cm.imag() << ',' << p.grids << ',' << p.cycles << ','
           << p.periodic << '\n';
-      std::printf("  k_b = %.3f  sigma = %6.1f  (NGG %2d, %d cycles%s)  Im{c_m} = %+.5f  Re{c_m} = %+.5f\n", p.kb, p.sigma,
+      std::printf("  k_b = %.3f  sigma = %6.1f  (NGG %2d, %d cycles%s)  Im{c_m} = %+.5f  Re{c_m} = %+.5f\n", p.reduced_frequency, p.sigma_deg,
                   p.grids, p.cycles, p.periodic ? "" : ", NOT periodic", p.cm.imag(), p.cm.real());
     }
   // Critical σ: largest Im{c_m} at the lower reduced frequency.
-  const point* critical = &sweep[0][0];
+  const cascade::aero_coefficient* critical = &sweep[0][0];
   for (const auto& p : sweep[0]) if (p.cm.imag() > critical->cm.imag()) critical = &p;
-  const double sigma_c = critical->sigma;
+  const double sigma_c = critical->sigma_deg;
   double im_lo = critical->cm.imag(), im_hi = 0.0;
-  for (const auto& p : sweep[1]) if (p.sigma == sigma_c) im_hi = p.cm.imag();
+  for (const auto& p : sweep[1]) if (p.sigma_deg == sigma_c) im_hi = p.cm.imag();
   std::printf("critical sigma = %.1f deg: Im{c_m} = %+.5f at k_b = %.3f, %+.5f at k_b = %.3f\n", sigma_c, im_lo, o.kb[0], im_hi,
               o.kb[1]);
   if (im_lo > 0.0 && im_hi < 0.0) {

@@ -35,6 +35,27 @@ TEST(pentadiagonal, matches_a_dense_solve) {
   }
 }
 
+/// Solves the block system by solve_block_tridiagonal and checks it against a dense pivoted LU
+/// of the same matrix to 1e-13.
+template <int nb>
+void expect_block_thomas_matches_dense(std::vector<Eigen::Matrix<double, nb, nb>> lower,
+                                       std::vector<Eigen::Matrix<double, nb, nb>> diag,
+                                       std::vector<Eigen::Matrix<double, nb, nb>> upper,
+                                       std::vector<Eigen::Matrix<double, nb, 1>> r) {
+  const int n = static_cast<int>(r.size());
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(nb * n, nb * n);
+  Eigen::VectorXd rhs(nb * n);
+  for (int k = 0; k < n; ++k) {
+    rhs.segment<nb>(nb * k) = r[k];
+    if (k > 0) m.block<nb, nb>(nb * k, nb * (k - 1)) = lower[k];
+    m.block<nb, nb>(nb * k, nb * k) = diag[k];
+    if (k + 1 < n) m.block<nb, nb>(nb * k, nb * (k + 1)) = upper[k];
+  }
+  const Eigen::VectorXd exact = m.partialPivLu().solve(rhs);
+  adi::solve_block_tridiagonal<nb>(n, lower.data(), diag.data(), upper.data(), r.data());
+  for (int k = 0; k < n; ++k) EXPECT_LE((r[k] - exact.segment<nb>(nb * k)).norm(), 1e-13) << "n = " << n << ", row " << k;
+}
+
 TEST(block_tridiagonal, matches_a_dense_solve) {
   constexpr int nb = 4;
   using block = Eigen::Matrix<double, nb, nb>;
@@ -45,21 +66,13 @@ TEST(block_tridiagonal, matches_a_dense_solve) {
   for (const int n : {1, 2, 17}) {
     std::vector<block> lower(n), diag(n), upper(n);
     std::vector<vec> r(n);
-    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(nb * n, nb * n);
-    Eigen::VectorXd rhs(nb * n);
     for (int k = 0; k < n; ++k) {
       lower[k] = random_block();
       upper[k] = random_block();
       diag[k] = random_block() + 6.0 * block::Identity();
       r[k] = vec::NullaryExpr([&] { return u(rng); });
-      rhs.segment<nb>(nb * k) = r[k];
-      if (k > 0) m.block<nb, nb>(nb * k, nb * (k - 1)) = lower[k];
-      m.block<nb, nb>(nb * k, nb * k) = diag[k];
-      if (k + 1 < n) m.block<nb, nb>(nb * k, nb * (k + 1)) = upper[k];
     }
-    const Eigen::VectorXd exact = m.partialPivLu().solve(rhs);
-    adi::solve_block_tridiagonal<nb>(n, lower.data(), diag.data(), upper.data(), r.data());
-    for (int k = 0; k < n; ++k) EXPECT_LE((r[k] - exact.segment<nb>(nb * k)).norm(), 1e-13) << "n = " << n;
+    expect_block_thomas_matches_dense<nb>(lower, diag, upper, r);
   }
 }
 
@@ -75,8 +88,6 @@ TEST(block_tridiagonal, falls_back_to_pivoting_when_a_block_pivot_vanishes) {
   const int n = 9;
   std::vector<block> lower(n), diag(n), upper(n);
   std::vector<vec> r(n);
-  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(nb * n, nb * n);
-  Eigen::VectorXd rhs(nb * n);
   for (int k = 0; k < n; ++k) {
     lower[k] = block::NullaryExpr([&] { return u(rng); });
     upper[k] = block::NullaryExpr([&] { return u(rng); });
@@ -85,14 +96,8 @@ TEST(block_tridiagonal, falls_back_to_pivoting_when_a_block_pivot_vanishes) {
     d(0, 0) = 0.0;
     diag[k] = d;
     r[k] = vec::NullaryExpr([&] { return u(rng); });
-    rhs.segment<nb>(nb * k) = r[k];
-    if (k > 0) m.block<nb, nb>(nb * k, nb * (k - 1)) = lower[k];
-    m.block<nb, nb>(nb * k, nb * k) = diag[k];
-    if (k + 1 < n) m.block<nb, nb>(nb * k, nb * (k + 1)) = upper[k];
   }
-  const Eigen::VectorXd exact = m.partialPivLu().solve(rhs);
-  adi::solve_block_tridiagonal<nb>(n, lower.data(), diag.data(), upper.data(), r.data());
-  for (int k = 0; k < n; ++k) EXPECT_LE((r[k] - exact.segment<nb>(nb * k)).norm(), 1e-13) << "row " << k;
+  expect_block_thomas_matches_dense<nb>(lower, diag, upper, r);
 }
 
 }  // namespace

@@ -96,27 +96,24 @@ std::pair<typename Flux::state_type, typename Flux::face_type> face_average(cons
   f.speed = 0.5 * (s.face_0.speed + s.face_1.speed);
   return {0.5 * (s.q_0 + s.q_1), f};
 }
-/// |λ| with Swanson–Turkel floors on the convective and acoustic eigenvalues.
+/// Swanson–Turkel floors on |λ| (in R's column order: Dim convective, then the two acoustic).
+template <int Dim, class State>
+State floored(State lambda, const dissipation_coefficients& c, double lambda_bar) {
+  for (int k = 0; k < Dim; ++k) lambda[k] = std::max(lambda[k], c.convective_floor * lambda_bar);
+  lambda[Dim] = std::max(lambda[Dim], c.acoustic_floor * lambda_bar);
+  lambda[Dim + 1] = std::max(lambda[Dim + 1], c.acoustic_floor * lambda_bar);
+  return lambda;
+}
+/// |λ| with the floors, from the flux's eigenvalues or from a characteristic frame.
 template <class Flux>
 typename Flux::state_type limited_abs_eigenvalues(const Flux& flux, const dissipation_coefficients& c,
                                                   const typename Flux::state_type& q, const typename Flux::face_type& f,
                                                   double lambda_bar) {
-  auto lambda = flux.eigenvalues(q, f).cwiseAbs().eval();
-  constexpr int d = Flux::dim;
-  for (int k = 0; k < d; ++k) lambda[k] = std::max(lambda[k], c.convective_floor * lambda_bar);
-  lambda[d] = std::max(lambda[d], c.acoustic_floor * lambda_bar);
-  lambda[d + 1] = std::max(lambda[d + 1], c.acoustic_floor * lambda_bar);
-  return lambda;
+  return floored<Flux::dim>(flux.eigenvalues(q, f).cwiseAbs().eval(), c, lambda_bar);
 }
-/// |λ| of a characteristic frame with the Swanson–Turkel floors.
-template <class Frame>
-auto limited_abs_eigenvalues(const Frame& frame, const dissipation_coefficients& c,
-                                                   double lambda_bar, int dim) {
-  auto lambda = frame.abs_eigenvalues();
-  for (int k = 0; k < dim; ++k) lambda[k] = std::max(lambda[k], c.convective_floor * lambda_bar);
-  lambda[dim] = std::max(lambda[dim], c.acoustic_floor * lambda_bar);
-  lambda[dim + 1] = std::max(lambda[dim + 1], c.acoustic_floor * lambda_bar);
-  return lambda;
+template <int Dim, class Frame>
+auto limited_abs_eigenvalues(const Frame& frame, const dissipation_coefficients& c, double lambda_bar) {
+  return floored<Dim>(frame.abs_eigenvalues(), c, lambda_bar);
 }
 }  // namespace detail
 
@@ -129,7 +126,7 @@ struct matrix_dissipation {
     const auto [q, f] = detail::face_average(s);
     if constexpr (has_characteristic_frame<Flux>) {
       const auto frame = flux.characteristics(q, f);
-      const auto lambda = detail::limited_abs_eigenvalues(frame, c, s.lambda_bar, Flux::dim);
+      const auto lambda = detail::limited_abs_eigenvalues<Flux::dim>(frame, c, s.lambda_bar);
       const typename Flux::state_type w = lambda.cwiseProduct(frame.to_characteristic(jst_difference(s)));
       return {frame.from_characteristic(w), s.lambda_bar * s.eps2, s.lambda_bar * s.eps4};
     } else {
@@ -165,7 +162,7 @@ struct limited_dissipation {
     };
     if constexpr (has_characteristic_frame<Flux>) {
       const auto frame = flux.characteristics(q, f);
-      const state w = limit(detail::limited_abs_eigenvalues(frame, c, s.lambda_bar, Flux::dim),
+      const state w = limit(detail::limited_abs_eigenvalues<Flux::dim>(frame, c, s.lambda_bar),
                             frame.to_characteristic(s.q_0 - s.q_m), frame.to_characteristic(s.q_1 - s.q_0),
                             frame.to_characteristic(s.q_2 - s.q_1));
       return {frame.from_characteristic(w), 0.5 * s.lambda_bar, 0.0};
