@@ -206,8 +206,8 @@ inline void validate_analysis(const case_file& c) {
   need(s.elastic_axis > 0.0 && s.elastic_axis < 1.0,
        "structure.elastic_axis = " + std::to_string(s.elastic_axis) + " must lie in (0, 1) (fraction of chord)");
   const auto& u = c.unsteady;
-  need(u.amplitude_deg > 0.0 && u.amplitude_deg <= 4.5,
-       "unsteady.amplitude_deg = " + std::to_string(u.amplitude_deg) + " must lie in (0, 4.5] (cells stay positive to ~4.75 deg)");
+  need(u.amplitude_deg > 0.0 && u.amplitude_deg <= 4.0,
+       "unsteady.amplitude_deg = " + std::to_string(u.amplitude_deg) + " must lie in (0, 4] (cells stay positive to ~4.3 deg)");
   need(u.steps_per_cycle >= 20, "unsteady.steps_per_cycle = " + std::to_string(u.steps_per_cycle) + " must be >= 20");
   need(u.forced_cycles >= 1, "unsteady.forced_cycles must be >= 1");
   need(u.skip_cycles >= 0 && u.free_cycles >= u.skip_cycles + 2,

@@ -4,11 +4,12 @@
 // study reports, the user decides.
 //
 //   convergence_study CASE.toml --study time|grid|amplitude|dissipation [--sigma DEG]
-//                     [--kb K1 K2] [--crossing] [--output FILE.csv]
+//                     [--kb K1 K2] [--crossing] [--only LABEL-PART] [--output FILE.csv]
 //
 // Every variant: the steady flow on its grid, then forced runs at σ (default 180°) and both k_b
 // until the first harmonic changes < 0.1 % per cycle (cap 12 cycles); with --crossing also the
-// regula-falsi zero of Im{c_m} between K1 and K2 (|Im| < 1e-4). One line per variant on stdout
+// regula-falsi zero of Im{c_m} between K1 and K2 (|Im| < 1e-4); --only runs the variants whose
+// label contains LABEL-PART (e.g. "euler_implicit steps=400"). One line per variant on stdout
 // and in the CSV.
 //   time:        Euler implicit (the paper's) at 200, 400, 800, 1600 steps per cycle; BDF2 with
 //                2 and 3 Newton sub-iterations at 100, 200, 400, 800. The other studies run
@@ -19,6 +20,7 @@
 //   dissipation: the SLIP limiter's eigenvalue floors ×½ and ×2, its threshold ×10 and ×0.1, and
 //                the matrix JST form instead of SLIP (κ₄ = 1/32, 1/64).
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -39,7 +41,7 @@ namespace {
 using namespace tdflutter;
 
 struct options {
-  std::string case_file, study, output;
+  std::string case_file, study, output, only;
   double sigma = 180.0;
   double kb[2] = {1.0, 1.5};
   bool crossing = false;
@@ -47,7 +49,7 @@ struct options {
 
 [[noreturn]] void usage(const std::string& why) {
   std::fprintf(stderr, "convergence_study: %s\nusage: convergence_study CASE.toml --study time|grid|amplitude|dissipation "
-               "[--sigma DEG] [--kb K1 K2] [--crossing] [--output FILE.csv]\n", why.c_str());
+               "[--sigma DEG] [--kb K1 K2] [--crossing] [--only LABEL-PART] [--output FILE.csv]\n", why.c_str());
   std::exit(2);
 }
 double number(const std::string& key, const char* text) { return samples::parse_number(key, text, usage); }
@@ -66,6 +68,7 @@ options parse(int argc, char** argv) {
     else if (key == "--sigma") o.sigma = number(key, value());
     else if (key == "--kb") { o.kb[0] = number(key, value()); o.kb[1] = number(key, value()); }
     else if (key == "--crossing") o.crossing = true;
+    else if (key == "--only") o.only = value();
     else if (key == "--output") o.output = value();
     else usage("unknown option '" + key + "'");
   }
@@ -187,7 +190,11 @@ int main(int argc, char** argv) {
                    cf.cascade.name.c_str(), o.sigma);
     std::printf("%s, sigma = %g deg, k_b = %g and %g (study: %s)\n", cf.cascade.name.c_str(), o.sigma, o.kb[0], o.kb[1],
                 o.study.c_str());
-    for (const auto& v : variants(o, cf)) {
+    const auto all = variants(o, cf);
+    if (!o.only.empty() && std::none_of(all.begin(), all.end(), [&](const variant& v) { return v.label.find(o.only) != std::string::npos; }))
+      usage("--only '" + o.only + "' matches no variant of the " + o.study + " study");
+    for (const auto& v : all) {
+      if (!o.only.empty() && v.label.find(o.only) == std::string::npos) continue;
       const result r = v.matrix_jst ? run_variant<flux::matrix_dissipation>(v, o, cf.gamma)
                                     : run_variant<flux::limited_dissipation>(v, o, cf.gamma);
       std::printf("  %-28s Im{c_m} %+.5f %+.5f  Re{c_m} %+.5f %+.5f  cycles %d %d", v.label.c_str(), r.im[0], r.im[1], r.re[0],

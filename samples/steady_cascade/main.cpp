@@ -36,7 +36,7 @@ int run(const samples::case_file& cf, const std::filesystem::path& out) {
   // The grid: a C-grid about the blade at the origin, then the passage grid with ghost lines.
   const auto cgrid = grid::make_c_grid(c.section, c.grid);
   const auto cq = grid::quality(cgrid);
-  std::printf("%s grid: 1/J in [%.3g, %.3g], wall skew <= %.2f deg aft of the leading-edge fan and <= %.1f deg in it, "
+  std::printf("%s grid: 1/J in [%.3g, %.3g], wall skew <= %.2f deg aft of the leading-edge fan and <= %.2f deg in it, "
               "stretching <= %.2f\n",
               c.grid.elliptic ? "elliptic" : "algebraic", cq.overall.min_volume, cq.overall.max_volume,
               cq.aft_wall_skew_deg, cq.fan_wall_skew_deg, cq.overall.max_stretching);

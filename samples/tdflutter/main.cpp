@@ -41,7 +41,7 @@ int grid_command(const std::string& case_path, const std::vector<std::string>& o
   io::write_vts(out / "grid.vts", g.grid);
   io::write_plot3d(out / "grid.x", g.grid);
   std::printf("%s: %s C-grid %d x %d; cell volume 1/J in [%.3g, %.3g] (all > 0), wall skew <= %.2f deg aft of the "
-              "leading-edge fan and <= %.1f deg in it, stretching <= %.2f\nwrote %s and %s\n",
+              "leading-edge fan and <= %.2f deg in it, stretching <= %.2f\nwrote %s and %s\n",
               c.name.c_str(), c.grid.elliptic ? "elliptic" : "algebraic", c.grid.ni, c.grid.nj, q.min_volume,
               q.max_volume, cq.aft_wall_skew_deg, cq.fan_wall_skew_deg, q.max_stretching,
               (out / "grid.vts").string().c_str(), (out / "grid.x").string().c_str());

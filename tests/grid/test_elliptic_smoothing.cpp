@@ -14,17 +14,23 @@ namespace {
 
 using namespace tdflutter;
 
+// The algebraic grid (grid.smoothing = "algebraic"), the elliptic grid, and the nodes the
+// smoother started from (the algebraic grid with normal legs in the fan).
 struct pair_of_grids {
   grid::cascade_c_grid algebraic, elliptic;
+  grid::c_grid_nodes start;
   grid::elliptic_report report;
 };
 
 pair_of_grids both(const cascade::cascade_case& c) {
   auto options = c.grid;
   options.elliptic = false;
-  pair_of_grids p{grid::make_c_grid(c.section, options), {}, {}};
-  p.elliptic = p.algebraic;
-  p.report = grid::smooth_elliptic(p.elliptic, options.elliptic_settings);
+  pair_of_grids p{grid::make_c_grid(c.section, options), {}, {}, {}};
+  options.elliptic = true;
+  p.start = grid::algebraic_c_grid_nodes(c.section, options, true);
+  auto x = p.start.x, y = p.start.y;
+  p.report = grid::smooth_elliptic_nodes(x, y, p.start.layout, options.elliptic_settings);
+  p.elliptic = {grid::smoothed_grid(x, y), p.start.layout};
   return p;
 }
 
@@ -54,8 +60,15 @@ TEST(elliptic_smoothing, keeps_the_airfoil_the_outer_line_the_fan_and_the_wake_c
       EXPECT_EQ(e.x()(0, j), a.x()(0, j));
       EXPECT_EQ(e.y()(l.ni - 1, j), a.y()(l.ni - 1, j));
     }
-    for (int i = l.fan_first; i <= l.fan_last; ++i)  // the held fan
-      for (int j = 0; j <= top; ++j) EXPECT_EQ(e.x()(i, j), a.x()(i, j));
+    const int free_layers = static_cast<int>(std::lround(c.grid.elliptic_settings.fan_free_fraction * top));
+    EXPECT_GE(free_layers, 4);
+    double fan_moved = 0.0;
+    for (int i = l.fan_first; i <= l.fan_last; ++i)  // the fan: held outside its free layers
+      for (int j = 0; j <= top; ++j) {
+        if (j >= free_layers) EXPECT_EQ(e.x()(i, j), p.start.x(i, j));
+        else fan_moved = std::max(fan_moved, std::abs(e.x()(i, j) - p.start.x(i, j)));
+      }
+    EXPECT_GT(fan_moved, 1e-4) << c.name << ": the fan's layers next to the wall are solved";
     double wake_moved = 0.0;
     for (int i = 0; i < l.wake_points; ++i) {  // the wake cut moves, both sides together
       EXPECT_EQ(e.x()(i, 0), e.x()(l.mirror(i), 0));
@@ -66,7 +79,7 @@ TEST(elliptic_smoothing, keeps_the_airfoil_the_outer_line_the_fan_and_the_wake_c
   }
 }
 
-TEST(elliptic_smoothing, makes_the_grid_near_orthogonal_at_the_airfoil_aft_of_the_fan_with_the_same_first_spacing) {
+TEST(elliptic_smoothing, makes_the_grid_near_orthogonal_at_the_whole_airfoil_with_the_same_first_spacing) {
   for (const auto& c : paper_cases()) {
     const auto p = both(c);
     const auto& l = p.elliptic.layout;
@@ -74,29 +87,70 @@ TEST(elliptic_smoothing, makes_the_grid_near_orthogonal_at_the_airfoil_aft_of_th
     const double before = quality_before.aft_wall_skew_deg, after = quality_after.aft_wall_skew_deg;
     const auto& qa = quality_before.overall;
     const auto& qe = quality_after.overall;
-    // First spacing, kept by the wall terms; the trailing-edge nodes, where the wall meets the
+    // First spacing of the starting nodes, kept by the wall terms; the trailing-edge nodes, where the wall meets the
     // (free) wake cut at a corner of the C, apart.
     double spacing_change = 0.0, edge_spacing_change = 0.0;
     for (int i = l.trailing_edge_lower; i <= l.trailing_edge_upper; ++i) {
-      if (i >= l.fan_first && i <= l.fan_last) continue;
-      const auto first = [&](const grid::curvilinear_grid& g) {
-        return std::hypot(g.x()(i, 1) - g.x()(i, 0), g.y()(i, 1) - g.y()(i, 0));
+      const auto first = [&](const Eigen::ArrayXXd& x, const Eigen::ArrayXXd& y) {
+        return std::hypot(x(i, 1) - x(i, 0), y(i, 1) - y(i, 0));
       };
-      const double change = std::abs(first(p.elliptic.grid) / first(p.algebraic.grid) - 1.0);
+      const double change =
+          std::abs(first(p.elliptic.grid.x(), p.elliptic.grid.y()) / first(p.start.x, p.start.y) - 1.0);
       auto& worst = i == l.trailing_edge_lower || i == l.trailing_edge_upper ? edge_spacing_change : spacing_change;
       worst = std::max(worst, change);
     }
-    std::printf("%-38s %d sweeps: wall skew aft of the fan %.1f -> %.2f deg (fan %.1f, held); "
+    std::printf("%-38s %d sweeps: wall skew aft of the fan %.1f -> %.2f deg, in the fan %.1f -> %.2f deg; "
                 "first spacing within %.2f %% (trailing edges %.1f %%); 1/J min %.3g -> %.3g; stretching %.2f -> %.2f\n",
-                c.name.c_str(), p.report.iterations, before, after,
+                c.name.c_str(), p.report.iterations, before, after, quality_before.fan_wall_skew_deg,
                 quality_after.fan_wall_skew_deg, 100 * spacing_change, 100 * edge_spacing_change, qa.min_volume,
                 qe.min_volume, qa.max_stretching, qe.max_stretching);
     EXPECT_GT(before, 17.0);
     EXPECT_LT(after, 0.5);
+    EXPECT_LT(quality_after.fan_wall_skew_deg, 0.5);
     EXPECT_LT(spacing_change, 0.01);
     EXPECT_LT(edge_spacing_change, 0.25);
     EXPECT_GT(qe.min_volume, 0.0);
   }
+}
+
+// With twice the ξ-nodes the trailing-edge cap carries nodes whose vertical projection lies
+// beyond the tip (the algebraic grid used to fold there) and the cap is small against the first
+// spacing: the grid is valid, near-orthogonal away from the tips, and the tips' corner of the C
+// is reported as what it is.
+TEST(elliptic_smoothing, twice_the_xi_nodes_give_a_valid_grid_orthogonal_away_from_the_trailing_edge_corner) {
+  for (const auto& c : paper_cases()) {
+    auto options = c.grid;
+    options.ni = 2 * (options.ni - 1) + 1;
+    const auto g = grid::make_c_grid(c.section, options);
+    const auto& l = g.layout;
+    const auto tips = 3;  // the tip and two cap nodes on each side
+    const double body = grid::quality(g.grid, l.trailing_edge_lower + tips, l.trailing_edge_upper - tips).max_wall_skew_deg;
+    const auto q = grid::quality(g);
+    std::printf("%-38s %d x %d: 1/J min %.3g, wall skew <= %.2f deg away from the tips, %.1f deg at them, fan %.2f deg, "
+                "stretching %.1f\n", c.name.c_str(), l.ni, l.nj, q.overall.min_volume, body, q.aft_wall_skew_deg,
+                q.fan_wall_skew_deg, q.overall.max_stretching);
+    EXPECT_GT(q.overall.min_volume, 0.0);
+    EXPECT_LT(body, 0.5);
+    EXPECT_LT(q.fan_wall_skew_deg, 0.5);
+  }
+}
+
+// On the flat plate at 199 × 43 (the grid study's η-refinement) the default 0.3 of the fan's
+// layers folds the cells where the fan meets the aft grid; make_c_grid retries with 0.4.
+TEST(elliptic_smoothing, a_fold_of_the_fan_layers_is_retried_with_another_layer_count) {
+  auto options = cascade::flat_plate_case().grid;
+  options.nj = 43;
+  options.wall_spacing *= 0.5;
+  grid::elliptic_report report;
+  const auto g = grid::make_c_grid(cascade::flat_plate_case().section, options, &report);
+  const auto q = grid::quality(g);
+  std::printf("flat plate 199 x 43: fan layers solved %d of 42, %d sweeps, fan skew %.2f deg, aft %.2f deg\n",
+              report.fan_free_layers, report.iterations, q.fan_wall_skew_deg, q.aft_wall_skew_deg);
+  EXPECT_EQ(report.fan_free_layers, 17);
+  EXPECT_TRUE(report.converged);
+  EXPECT_GT(q.overall.min_volume, 0.0);
+  EXPECT_LT(q.fan_wall_skew_deg, 0.5);
+  EXPECT_LT(q.aft_wall_skew_deg, 0.5);
 }
 
 TEST(elliptic_smoothing, a_grid_it_cannot_smooth_is_refused_with_the_node_and_what_to_change) {

@@ -72,7 +72,13 @@ inline std::vector<double> stretched(int n, double first) {
 
 }  // namespace detail
 
-/// Builds the C-grid about the blade at (0, 0) of a cascade with the given section.
+/// Nodes of a cascade C-grid before they are checked as a grid.
+struct c_grid_nodes {
+  Eigen::ArrayXXd x, y;
+  c_grid_layout layout;
+};
+
+/// The nodes of the C-grid about the blade at (0, 0) of a cascade with the given section.
 ///
 /// j = 0: lower wake cut (exit → trailing edge), the airfoil (trailing edge → lower surface →
 /// leading edge → upper surface → trailing edge), upper wake cut (trailing edge → exit); the two
@@ -80,11 +86,13 @@ inline std::vector<double> stretched(int n, double first) {
 /// inlet), the inlet segment, the upper periodic line (inlet → exit). The periodic lines are the
 /// chord line extended, shifted by ∓g/2 in y, and the upper one is the lower one translated by
 /// g node for node (i ↔ ni−1−i), so stacked grids meet exactly. Over the wakes and the aft
-/// airfoil, η-lines are vertical; the front `fan_fraction` of each surface fans out to the
-/// inlet. The interior is algebraic: straight η-lines from the wall to the outer boundary with
-/// geometric clustering at the wall; with `elliptic` it is then smoothed by the Poisson system
-/// of elliptic_smoothing.hpp (near-orthogonal at the airfoil aft of the fan).
-[[nodiscard]] inline cascade_c_grid make_c_grid(const airfoil_section& section, const c_grid_options& o) {
+/// airfoil, η-lines run (nearly) vertically to the periodic lines; the front `fan_fraction` of
+/// each surface fans out to the inlet. The interior is algebraic: η-lines from the wall to the outer boundary with geometric
+/// clustering at the wall, straight, or with `fan_normal_legs` starting in the fan with a leg along
+/// the wall normal (a start for the elliptic smoother, which make_c_grid applies: not always a
+/// valid grid by itself).
+[[nodiscard]] inline c_grid_nodes algebraic_c_grid_nodes(const airfoil_section& section, const c_grid_options& o,
+                                                          bool fan_normal_legs = false) {
   o.validate();
   const double theta = o.stagger_deg * std::numbers::pi / 180.0;
   const Eigen::Vector2d chord(std::cos(theta), std::sin(theta));
@@ -155,10 +163,16 @@ inline std::vector<double> stretched(int n, double first) {
         layout.inlet_last = std::max(layout.inlet_last, i);
       }
     }
+    // Aft of the fan the outer nodes follow the surface in proportion to its arc length from
+    // the fan's edge, which is the vertical projection on the straight parts but stays monotone
+    // round the trailing-edge cap (whose lower side reaches beyond the tip in x for θ > 0, so
+    // a vertical projection there would fold the outer line once ξ puts nodes on it).
+    const double aft_arc = side_arc.back() - side_arc[static_cast<std::size_t>(fan)];
     for (int k = fan + 1; k < half; ++k) {
       const int i = layout.leading_edge + static_cast<int>(sign) * k;
-      outer[static_cast<std::size_t>(i)] = lower_line(inner[static_cast<std::size_t>(i)][0]) +
-                                           Eigen::Vector2d(0.0, side == 0 ? 0.0 : o.gap);
+      const double f = (side_arc[static_cast<std::size_t>(k)] - side_arc[static_cast<std::size_t>(fan)]) / aft_arc;
+      outer[static_cast<std::size_t>(i)] =
+          lower_line(x_edge + f * (te[0] - x_edge)) + Eigen::Vector2d(0.0, side == 0 ? 0.0 : o.gap);
     }
   }
   for (const int i : {layout.trailing_edge_lower, layout.trailing_edge_upper})
@@ -168,23 +182,90 @@ inline std::vector<double> stretched(int n, double first) {
     if (i < layout.inlet_first || i > layout.inlet_last)
       outer[static_cast<std::size_t>(o.ni - 1 - i)] = outer[static_cast<std::size_t>(i)] + Eigen::Vector2d(0.0, o.gap);
 
-  // Algebraic interior: straight lines inner → outer with wall clustering. (Hermite curves
-  // leaving the wall along its normal were tried: with the tight leading-edge clustering they
-  // crossed next to the leading-edge cap; orthogonality comes from the elliptic smoother.)
-  const auto eta = detail::stretched(o.nj - 1, o.wall_spacing);
+  // Algebraic interior: lines inner → outer with wall clustering, straight aft of the fan. The
+  // first spacing is wall_spacing × the line's length, except in the fan, whose lines run up to
+  // ~1 chord to the inlet: there it stays the spacing at the fan's edge, so the cells at the
+  // leading-edge cap are not an order of magnitude taller than the cap's radius. (Hermite
+  // curves leaving the wall along its normal were tried: with the tight leading-edge clustering
+  // they crossed next to the cap.)
+  const auto eta_aft = detail::stretched(o.nj - 1, o.wall_spacing);
+  const auto length = [&](int i) { return (outer[static_cast<std::size_t>(i)] - inner[static_cast<std::size_t>(i)]).norm(); };
+  const double fan_first_spacing = o.wall_spacing * std::max(length(layout.fan_first), length(layout.fan_last));
+  const int leg_layers = std::max(1, static_cast<int>(std::lround(0.25 * (o.nj - 1))));
   Eigen::ArrayXXd x(o.ni, o.nj), y(o.ni, o.nj);
   for (int i = 0; i < o.ni; ++i) {
     const auto& a = inner[static_cast<std::size_t>(i)];
     const auto& b = outer[static_cast<std::size_t>(i)];
+    const bool in_fan = i > layout.fan_first && i < layout.fan_last;
+    const auto eta = in_fan ? detail::stretched(o.nj - 1, std::min(o.wall_spacing, fan_first_spacing / length(i))) : eta_aft;
+    // With legs, fan lines leave the wall along its normal (half way to layer nj/4, shrinking to
+    // nothing at the fan's edge), then run straight to the outer node. The leg lies inside the
+    // layers the elliptic smoother solves, which straighten its corner; the legs can fold a cell
+    // near the fan's edge, so the algebraic grid keeps straight lines.
+    Eigen::Vector2d corner = a;
+    if (in_fan && fan_normal_legs) {
+      const Eigen::Vector2d along = inner[static_cast<std::size_t>(i + 1)] - inner[static_cast<std::size_t>(i - 1)];
+      const Eigen::Vector2d normal = Eigen::Vector2d(-along[1], along[0]).normalized();
+      const int k = std::abs(i - layout.leading_edge);
+      const double w = 1.0 - std::pow(side_arc[static_cast<std::size_t>(k)] / side_arc[static_cast<std::size_t>(fan)], 2);
+      corner = a + normal * (w * 0.5 * eta[static_cast<std::size_t>(leg_layers)] * length(i));
+    }
+    const double leg = (corner - a).norm(), total = leg + (b - corner).norm();
     for (int j = 0; j < o.nj; ++j) {
-      const Eigen::Vector2d p = j == 0 ? a : j == o.nj - 1 ? b : Eigen::Vector2d(a + eta[static_cast<std::size_t>(j)] * (b - a));
+      const double t = eta[static_cast<std::size_t>(j)] * total;
+      const Eigen::Vector2d p = j == 0             ? a
+                                : j == o.nj - 1    ? b
+                                : t <= leg         ? Eigen::Vector2d(a + (corner - a) * (t / leg))
+                                                   : Eigen::Vector2d(corner + (b - corner) * ((t - leg) / (total - leg)));
       x(i, j) = p[0];
       y(i, j) = p[1];
     }
   }
-  cascade_c_grid c{curvilinear_grid(std::move(x), std::move(y)), layout};
-  if (o.elliptic) (void)smooth_elliptic(c, o.elliptic_settings);
-  return c;
+  return {std::move(x), std::move(y), layout};
+}
+
+/// The cascade C-grid: the algebraic grid above, checked, or its elliptic smoothing, checked.
+///
+/// The smoothing solves the fan's layers next to the wall (fan_free_fraction). Whether the lines
+/// can turn from the wall normal to the held rays within those layers depends on the grid
+/// (measured: the default 0.3 works from 61 × 10 to 397 × 22 on all three sections, but folds
+/// the flat plate at 199 × 43 with the wall spacing halved, where 0.4 works), so a fold is
+/// retried with one layer fraction more and one less, and last with the whole fan held on
+/// straight lines (always valid so far, but skewed 80–85° at the leading edge). `report`, when
+/// given, says what was used (fan_free_layers; 0 = held).
+[[nodiscard]] inline cascade_c_grid make_c_grid(const airfoil_section& section, const c_grid_options& o,
+                                                elliptic_report* report = nullptr) {
+  auto settings = o.elliptic_settings;
+  const double f = settings.fan_free_fraction;
+  const bool solved_band = o.elliptic && settings.hold_fan && f > 0.0;
+  const auto start = algebraic_c_grid_nodes(section, o, solved_band);
+  if (!o.elliptic) return {curvilinear_grid(start.x, start.y), start.layout};
+  std::string folds;
+  if (solved_band) {
+    for (const double fraction : {f, f + 0.1, f - 0.1}) {
+      if (!(fraction > 0.0 && fraction < 1.0)) continue;
+      settings.fan_free_fraction = fraction;
+      Eigen::ArrayXXd x = start.x, y = start.y;
+      const auto r = smooth_elliptic_nodes(x, y, start.layout, settings);
+      try {
+        cascade_c_grid c{smoothed_grid(std::move(x), std::move(y)), start.layout};
+        if (report) *report = r;
+        return c;
+      } catch (const invalid_input& e) {
+        folds += std::string(folds.empty() ? "" : "; ") + e.what();
+      }
+    }
+    settings.fan_free_fraction = 0.0;  // last resort: the whole fan held, on straight lines
+  }
+  auto [x, y, layout] = algebraic_c_grid_nodes(section, o);
+  const auto r = smooth_elliptic_nodes(x, y, layout, settings);
+  try {
+    cascade_c_grid c{smoothed_grid(std::move(x), std::move(y)), layout};
+    if (report) *report = r;
+    return c;
+  } catch (const invalid_input& e) {
+    throw invalid_input(std::string(e.what()) + (folds.empty() ? "" : " (before, with the fan's wall layers solved: " + folds + ")"));
+  }
 }
 
 }  // namespace tdflutter::grid

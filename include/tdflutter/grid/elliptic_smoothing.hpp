@@ -14,15 +14,18 @@
 ///    on the measured angle and spacing, as Hilgenstock, 1988) until the η-lines leave the
 ///    airfoil normally with the starting grid's first spacing.
 /// Fixed: the airfoil, the whole outer line (exit columns, periodic lines, inlet), and — by
-/// default — the fan (the η-lines from the front `fan_fraction` of each surface to the inlet).
+/// default — the outer part of the fan (the η-lines from the front `fan_fraction` of each
+/// surface to the inlet): its layers j ≥ fan_free_fraction·(nj − 1) keep the starting grid.
 /// The wake cut is not a boundary: its nodes are solved with the neighbours across the cut
 /// (node (i, −1) is (ni−1−i, 1)) and the node on the other side set equal, so grid lines cross
 /// the cut smoothly and the two sides still coincide.
 ///
-/// Why the fan is held: its first η-spacing is ~0.04 chord (4 % of the way to the inlet) against
-/// a leading-edge radius of 0.0025–0.002, so the η-lines there cannot leave the cap normally
-/// with fixed wall nodes; freeing the fan folded the grid next to the leading edge within 50–500
-/// sweeps on all three default grids, with or without the wall terms (README, "Cascade grids").
+/// Why the outer fan is held: the fan's lines run ~1 chord from a leading-edge cap of radius
+/// 0.002–0.0025 to the inlet, while the aft lines run ~0.15 chord to the periodic lines; solved
+/// everywhere, the Poisson system pulls the fan's j-lines into a bulb round the leading edge and
+/// folds the cells where the fan meets the aft grid (all three default grids, with or without
+/// the wall terms). Solving only the layers next to the wall lets the lines leave the cap
+/// normally and turn into the held rays (README, "Cascade grids").
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -42,10 +45,12 @@ struct elliptic_options {
   double tolerance = 1e-6;       ///< stop when no node moves more than this × its wall spacing
   double relaxation = 0.8;       ///< point under-relaxation of the node update
   bool wall_orthogonality = true;  ///< the wall terms (off: Thomas–Middlecoff control only)
-  bool hold_fan = true;          ///< keep the fan's algebraic lines (see the file comment)
+  bool hold_fan = true;          ///< hold the outer part of the fan's lines (see the file comment)
+  double fan_free_fraction = 0.3;  ///< the fan's layers j < this × (nj − 1) next to the wall are solved
   double decay = 0.5;            ///< a in e^{−a j} of the wall terms
   double control_gain = 0.05;    ///< wall terms' change per sweep per radian / per unit spacing error
   double control_limit = 3.0;    ///< |p|, |q| ≤ this (index-space units)
+  double fan_control_limit = 6.0;  ///< the same in the fan, whose lines turn within a few cells
   double thomas_middlecoff_limit = 1.0;  ///< |P| of the boundary distributions ≤ this
 
   void validate() const {
@@ -55,7 +60,8 @@ struct elliptic_options {
     if (!(relaxation > 0.0 && relaxation < 2.0)) bad("relaxation must be in (0, 2)");
     if (!(decay > 0.0)) bad("decay must be > 0");
     if (!(control_gain > 0.0 && control_gain <= 1.0)) bad("control_gain must be in (0, 1]");
-    if (!(control_limit > 0.0)) bad("control_limit must be > 0");
+    if (!(control_limit > 0.0 && fan_control_limit > 0.0)) bad("control_limit and fan_control_limit must be > 0");
+    if (!(fan_free_fraction >= 0.0 && fan_free_fraction < 1.0)) bad("fan_free_fraction must be in [0, 1)");
     if (!(thomas_middlecoff_limit > 0.0 && thomas_middlecoff_limit < 2.0)) bad("thomas_middlecoff_limit must be in (0, 2)");
   }
 };
@@ -65,6 +71,7 @@ struct elliptic_report {
   int iterations = 0;
   double last_change = 0.0;  ///< largest node move of the last sweep / local wall spacing
   bool converged = false;
+  int fan_free_layers = 0;   ///< layers of the fan next to the wall that were solved (0: fan held)
 };
 
 namespace detail {
@@ -82,22 +89,23 @@ struct c_grid_nodes {
 
 }  // namespace detail
 
-/// Smooths `c` in place by the Poisson system above; throws invalid_input when the result
-/// folds (naming the node), leaving `c` as it was. Not converging within max_iterations is
-/// not an error (the report says so): every sweep keeps the boundaries and the layout.
-inline elliptic_report smooth_elliptic(cascade_c_grid& c, const elliptic_options& o = {}) {
+/// Smooths the nodes (x, y) of a C-grid with layout `l` in place by the Poisson system above.
+/// The nodes need not form a valid grid on entry (a starting grid folded in a few cells, as the
+/// algebraic one at a rounded trailing edge with fine ξ-spacing, is straightened out); the
+/// caller checks the result.
+inline elliptic_report smooth_elliptic_nodes(Eigen::ArrayXXd& x, Eigen::ArrayXXd& y, const c_grid_layout& l,
+                                             const elliptic_options& o = {}) {
   o.validate();
-  const auto& l = c.layout;
   const int ni = l.ni, nj = l.nj, top = nj - 1;
-  Eigen::ArrayXXd x = c.grid.x(), y = c.grid.y();
   const detail::c_grid_nodes r{x, y, l};
 
   // Free nodes: the interior outside the held fan, and the lower wake cut (i = 1 …
   // wake_points−1, j = 0) whose mirror follows.
   const int wake_last = l.wake_points - 1;
+  const int fan_free_layers = static_cast<int>(std::lround(o.fan_free_fraction * top));
   const auto free_node = [&](int i, int j) {
     if (i < 1 || i > ni - 2 || j >= top) return false;
-    if (o.hold_fan && i >= l.fan_first && i <= l.fan_last) return false;
+    if (o.hold_fan && i >= l.fan_first && i <= l.fan_last && j >= fan_free_layers) return false;
     return j > 0 || i <= wake_last;
   };
 
@@ -138,11 +146,14 @@ inline elliptic_report smooth_elliptic(cascade_c_grid& c, const elliptic_options
   // away from the wall, so each is driven by its own error until both vanish (Hilgenstock's
   // form of Sorenson's control; Sorenson's update from the wall derivatives stalled at 13–22°
   // on these grids, its terms pinned at the limit).
+  // The fan's lines must turn from the wall normal to the held rays within the free layers, so
+  // its terms may grow further.
+  const auto limit = [&](int i) { return i >= l.fan_first && i <= l.fan_last ? o.fan_control_limit : o.control_limit; };
   const auto update_wall_terms = [&] {
     for (int i = w0; i <= w1; ++i) {
       const Eigen::Vector2d along = r(i + 1, 0) - r(i - 1, 0), out = r(i, 1) - r(i, 0);
       const double angle = std::acos(std::clamp(along.dot(out) / (along.norm() * out.norm()), -1.0, 1.0));
-      const auto limited = [&](double v) { return std::clamp(v, -o.control_limit, o.control_limit); };
+      const auto limited = [&](double v) { return std::clamp(v, -limit(i), limit(i)); };
       p_wall(i) = limited(p_wall(i) + o.control_gain * (angle - 0.5 * std::numbers::pi));
       q_wall(i) = limited(q_wall(i) + o.control_gain * (spacing(i) / out.norm() - 1.0));
     }
@@ -179,12 +190,27 @@ inline elliptic_report smooth_elliptic(cascade_c_grid& c, const elliptic_options
     }
   }
   report.iterations = std::min(report.iterations, o.max_iterations);
+  report.fan_free_layers = o.hold_fan ? fan_free_layers : top;
+  return report;
+}
+
+/// The grid of smoothed nodes; throws invalid_input naming the folded node and what to change.
+[[nodiscard]] inline curvilinear_grid smoothed_grid(Eigen::ArrayXXd x, Eigen::ArrayXXd y) {
   try {
-    c.grid = curvilinear_grid(std::move(x), std::move(y));
+    return curvilinear_grid(std::move(x), std::move(y));
   } catch (const invalid_input& e) {
-    throw invalid_input(std::string("elliptic smoothing folded the grid (keep hold_fan, or use the algebraic grid: "
-                                    "grid.smoothing = \"algebraic\"): ") + e.what());
+    throw invalid_input(std::string("elliptic smoothing folded the grid (hold the fan: elliptic_options::hold_fan, "
+                                    "or use the algebraic grid: grid.smoothing = \"algebraic\"): ") + e.what());
   }
+}
+
+/// Smooths `c` in place; throws invalid_input when the result folds (naming the node), leaving
+/// `c` as it was. Not converging within max_iterations is not an error (the report says so):
+/// every sweep keeps the boundaries and the layout.
+inline elliptic_report smooth_elliptic(cascade_c_grid& c, const elliptic_options& o = {}) {
+  Eigen::ArrayXXd x = c.grid.x(), y = c.grid.y();
+  const auto report = smooth_elliptic_nodes(x, y, c.layout, o);
+  c.grid = smoothed_grid(std::move(x), std::move(y));
   return report;
 }
 
