@@ -446,7 +446,7 @@ inline int run(const options& o, samples::case_file cf) {
       if (const auto known = cache.find(sigma, kb)) return *known;
       if (stop_requested()) throw run_interrupted("stopped during the frequency-domain sweep; finished forced runs kept in " +
                                                   (out / "checkpoints" / "sweep.csv").string());
-      const auto p = cascade::forced_coefficient(c, fs_settings, sigma, kb, steady, ideal_gas{cf.gamma});
+      const auto p = cascade::forced_coefficient(c, base.passage(), fs_settings, sigma, kb, steady, ideal_gas{cf.gamma});
       cache.add(p);
       return p;
     };

@@ -101,7 +101,7 @@ result run_variant(const variant& v, const options& o, double gamma) {
   const auto steady = base.steady_flow(20000, 10.0);
   result r;
   const auto coefficient = [&](double kb) {
-    return cascade::forced_coefficient<Dissipation>(v.c, v.s, o.sigma, kb, steady, ideal_gas{gamma});
+    return cascade::forced_coefficient<Dissipation>(v.c, base.passage(), v.s, o.sigma, kb, steady, ideal_gas{gamma});
   };
   for (int b = 0; b < 2; ++b) {
     const auto a = coefficient(o.kb[b]);

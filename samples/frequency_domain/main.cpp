@@ -94,9 +94,10 @@ cascade::forced_settings settings_for(const samples::case_file& cf, const option
 }
 
 /// Blade 0's c_m per radian at (σ, k_b), from the steady field `steady`.
-cascade::aero_coefficient forced(const samples::case_file& cf, const cascade::forced_settings& s, double sigma, double kb,
+cascade::aero_coefficient forced(const samples::case_file& cf, const cascade::passage_grid& passage,
+                                 const cascade::forced_settings& s, double sigma, double kb,
                                  const structured_field<conserved<2>>& steady) {
-  return cascade::forced_coefficient(cf.cascade, s, sigma, kb, steady, ideal_gas{cf.gamma});
+  return cascade::forced_coefficient(cf.cascade, passage, s, sigma, kb, steady, ideal_gas{cf.gamma});
 }
 
 int run(const options& o, const samples::case_file& cf) {
@@ -126,7 +127,7 @@ int run(const options& o, const samples::case_file& cf) {
   std::vector<cascade::aero_coefficient> sweep[2];
   for (int b = 0; b < 2; ++b)
     for (double sigma = 0.0; sigma < 360.0 - 1e-9; sigma += o.sigma_step) {
-      const auto p = forced(cf, settings, sigma, o.kb[b], steady);
+      const auto p = forced(cf, base.passage(), settings, sigma, o.kb[b], steady);
       sweep[b].push_back(p);
       csv << p.reduced_frequency << ',' << p.sigma_deg << ',' << p.cm.real() << ',' << p.cm.imag() << ',' << p.grids << ',' << p.cycles << ','
           << p.periodic << '\n';
@@ -147,7 +148,7 @@ int run(const options& o, const samples::case_file& cf) {
     std::printf("zero crossing by linear interpolation (the paper's method): k_b = %.4f\n", linear);
     double a = o.kb[0], fa = im_lo, bb = o.kb[1], fb = im_hi, k = linear;
     for (int it = 0; it < 8; ++it) {
-      const double fk = forced(cf, settings, sigma_c, k, steady).cm.imag();
+      const double fk = forced(cf, base.passage(), settings, sigma_c, k, steady).cm.imag();
       std::printf("  regula falsi %d: k_b = %.5f  Im{c_m} = %+.6f\n", it, k, fk);
       csv << k << ',' << sigma_c << ",," << fk << ",,,\n";
       if (std::abs(fk) < 1e-4) break;

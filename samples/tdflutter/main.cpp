@@ -57,7 +57,7 @@ int forced_command(const std::string& case_path, const std::vector<std::string>&
   steady_convergence conv;
   const auto steady = base.steady_flow(cf.steady.max_iterations, cf.steady.orders, &conv);
   const cascade::forced_settings s = fa::forced_settings_for(cf);
-  const auto p = cascade::forced_coefficient(c, s, sigma, kb, steady, ideal_gas{cf.gamma});
+  const auto p = cascade::forced_coefficient(c, base.passage(), s, sigma, kb, steady, ideal_gas{cf.gamma});
   std::printf("%s: sigma = %.1f deg (NGG %d), k_b = %.4f, %d steps per cycle: %s after %d cycles\n"
               "c_m per radian about x'/c = %.2f: Re = %+.5f, Im = %+.5f%s\n",
               c.name.c_str(), sigma, p.grids, kb, s.steps_per_cycle, p.periodic ? "periodic" : "NOT periodic", p.cycles,

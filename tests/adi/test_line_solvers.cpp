@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <tdflutter/adi/block_thomas.hpp>
+#include <tdflutter/adi/block_thomas_lanes.hpp>
 #include <tdflutter/adi/pentadiagonal.hpp>
 
 namespace {
@@ -98,6 +99,71 @@ TEST(block_tridiagonal, falls_back_to_pivoting_when_a_block_pivot_vanishes) {
     r[k] = vec::NullaryExpr([&] { return u(rng); });
   }
   expect_block_thomas_matches_dense<nb>(lower, diag, upper, r);
+}
+
+// W systems side by side give, lane by lane, what the one-line routine gives (to round-off: the
+// compiler may fuse multiply-adds differently), including lane counts the sweep does not use.
+template <int W>
+void expect_lanes_match_one_by_one(int n, unsigned seed) {
+  constexpr int nb = 4;
+  using block = Eigen::Matrix<double, nb, nb>;
+  using vec = Eigen::Matrix<double, nb, 1>;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<adi::lane_matrix<nb, W>> lower(n), diag(n), upper(n);
+  std::vector<adi::lane_vector<nb, W>> r(n);
+  std::vector<std::vector<vec>> expected(W);
+  for (int w = 0; w < W; ++w) {
+    std::vector<block> l(n), d(n), up(n);
+    std::vector<vec> x(n);
+    for (int k = 0; k < n; ++k) {
+      l[k] = block::NullaryExpr([&] { return u(rng); });
+      up[k] = block::NullaryExpr([&] { return u(rng); });
+      d[k] = block::NullaryExpr([&] { return u(rng); }) + 6.0 * block::Identity();
+      x[k] = vec::NullaryExpr([&] { return u(rng); });
+      for (int a = 0; a < nb; ++a) {
+        for (int b = 0; b < nb; ++b) {
+          lower[k].v[a][b][w] = l[k](a, b);
+          diag[k].v[a][b][w] = d[k](a, b);
+          upper[k].v[a][b][w] = up[k](a, b);
+        }
+        r[k].v[a][w] = x[k](a);
+      }
+    }
+    adi::solve_block_tridiagonal<nb>(n, l.data(), d.data(), up.data(), x.data());
+    expected[w] = x;
+  }
+  ASSERT_TRUE((adi::solve_block_tridiagonal_lanes<nb, W>(n, lower.data(), diag.data(), upper.data(), r.data())));
+  for (int w = 0; w < W; ++w)
+    for (int k = 0; k < n; ++k)
+      for (int a = 0; a < nb; ++a)
+        EXPECT_NEAR(r[k].v[a][w], expected[w][k](a), 1e-14) << "W = " << W << ", lane " << w << ", row " << k;
+}
+
+TEST(block_tridiagonal, lanes_side_by_side_match_the_one_line_solve) {
+  for (const int n : {1, 2, 17, 197}) {
+    expect_lanes_match_one_by_one<4>(n, 11u + static_cast<unsigned>(n));
+    expect_lanes_match_one_by_one<8>(n, 23u + static_cast<unsigned>(n));
+    expect_lanes_match_one_by_one<1>(n, 31u + static_cast<unsigned>(n));
+  }
+}
+
+// A tiny pivot in one lane stops the side-by-side solve, so the caller can re-solve one by one.
+TEST(block_tridiagonal, lanes_report_a_tiny_pivot_in_any_lane) {
+  constexpr int nb = 4, W = 4, n = 5;
+  std::vector<adi::lane_matrix<nb, W>> lower(n), diag(n), upper(n);
+  std::vector<adi::lane_vector<nb, W>> r(n);
+  for (int k = 0; k < n; ++k)
+    for (int a = 0; a < nb; ++a) {
+      for (int b = 0; b < nb; ++b)
+        for (int w = 0; w < W; ++w) {
+          lower[k].v[a][b][w] = upper[k].v[a][b][w] = 0.0;  // so D_3 reaches its factorization as set
+          diag[k].v[a][b][w] = a == b ? 5.0 : 0.1;
+        }
+      for (int w = 0; w < W; ++w) r[k].v[a][w] = 1.0;
+    }
+  diag[3].v[0][0][2] = 0.0;  // lane 2, row 3
+  EXPECT_FALSE((adi::solve_block_tridiagonal_lanes<nb, W>(n, lower.data(), diag.data(), upper.data(), r.data())));
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <complex>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tdflutter/analysis/fourier.hpp"
@@ -34,9 +35,15 @@ class forced_pitching {
  public:
   forced_pitching(const cascade_case& c, double sigma_deg, double reduced_frequency, double amplitude_deg,
                   double elastic_axis_fraction, ideal_gas gas = ideal_gas{1.4})
+      : forced_pitching(c, make_passage_grid(grid::make_c_grid(c.section, c.grid), c.grid.gap), sigma_deg,
+                        reduced_frequency, amplitude_deg, elastic_axis_fraction, gas) {}
+
+  /// The same on a passage grid already built from `c` (a sweep builds its C-grid once).
+  forced_pitching(const cascade_case& c, passage_grid passage, double sigma_deg, double reduced_frequency,
+                  double amplitude_deg, double elastic_axis_fraction, ideal_gas gas = ideal_gas{1.4})
       : case_(c), gas_(gas), sigma_(sigma_deg * std::numbers::pi / 180.0), amplitude_(amplitude_deg * std::numbers::pi / 180.0),
         omega_(2.0 * reduced_frequency * c.inlet_mach), grids_(cascade::grids_per_group(sigma_deg, c.blades)),
-        passage_(make_passage_grid(grid::make_c_grid(c.section, c.grid), c.grid.gap)),
+        passage_(std::move(passage)),
         inflow_(to_conserved(inlet_state(c.inlet_mach, c.inlet_angle_deg * std::numbers::pi / 180.0, gas), gas)),
         rigid_{motion::elastic_axis(elastic_axis_fraction, c.grid.stagger_deg * std::numbers::pi / 180.0)} {
     if (!(reduced_frequency > 0.0)) throw invalid_input("forced_pitching: k_b must be > 0");

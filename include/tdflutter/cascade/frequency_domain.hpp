@@ -31,13 +31,14 @@ struct aero_coefficient {
   bool periodic = false;
 };
 
-/// One forced run from the steady flow `steady` (the same field in every passage), with the
-/// time scheme of the settings and the dissipation policy `Dissipation`.
+/// One forced run from the steady flow `steady` (the same field in every passage) on the passage
+/// grid `passage` of case `c`, with the time scheme of the settings and the dissipation policy
+/// `Dissipation`.
 template <class Dissipation = flux::limited_dissipation>
-aero_coefficient forced_coefficient(const cascade_case& c, const forced_settings& s, double sigma_deg,
-                                           double reduced_frequency, const structured_field<conserved<2>>& steady,
-                                           ideal_gas gas = ideal_gas{1.4}) {
-  forced_pitching f(c, sigma_deg, reduced_frequency, s.amplitude_deg, s.elastic_axis, gas);
+aero_coefficient forced_coefficient(const cascade_case& c, const passage_grid& passage, const forced_settings& s,
+                                    double sigma_deg, double reduced_frequency,
+                                    const structured_field<conserved<2>>& steady, ideal_gas gas = ideal_gas{1.4}) {
+  forced_pitching f(c, passage, sigma_deg, reduced_frequency, s.amplitude_deg, s.elastic_axis, gas);
   f.set_numerics(s.numerics);
   const auto run = [&](auto g) -> aero_coefficient {
     g.initialize(steady);
@@ -47,6 +48,15 @@ aero_coefficient forced_coefficient(const cascade_case& c, const forced_settings
   if (s.time_scheme == adi::time_scheme_kind::bdf2)
     return run(f.template make_group<adi::beam_warming<adi::block_tridiagonal, adi::bdf2, Dissipation>>());
   return run(f.template make_group<adi::beam_warming<adi::block_tridiagonal, adi::euler_implicit, Dissipation>>());
+}
+
+/// The same, building the passage grid from `c` (a sweep should build it once and pass it).
+template <class Dissipation = flux::limited_dissipation>
+aero_coefficient forced_coefficient(const cascade_case& c, const forced_settings& s, double sigma_deg,
+                                    double reduced_frequency, const structured_field<conserved<2>>& steady,
+                                    ideal_gas gas = ideal_gas{1.4}) {
+  return forced_coefficient<Dissipation>(c, make_passage_grid(grid::make_c_grid(c.section, c.grid), c.grid.gap), s,
+                                         sigma_deg, reduced_frequency, steady, gas);
 }
 
 /// The zero of Im{c_m}(k_b) at one σ between k_lo (Im > 0) and k_hi (Im < 0): the paper's linear

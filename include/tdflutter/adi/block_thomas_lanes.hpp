@@ -1,0 +1,109 @@
+#pragma once
+/// \file block_thomas_lanes.hpp  W independent block tridiagonal systems eliminated side by side,
+///                               one per SIMD lane.
+///
+/// Why: the block Thomas recursion along one line is a serial chain of N × N factorizations
+/// (N dependent reciprocals per block), so one line at a time leaves the core waiting on
+/// latency (bench/RESULTS.md: ≈ 1.4 flops per cycle). The ADI sweeps solve many lines of the
+/// same length, which are independent: stored lane-innermost, W of them go through the same
+/// chain in the same instructions, the innermost loop over the lanes vectorizing.
+
+namespace tdflutter::adi {
+
+/// W doubles in one vector register (GCC/Clang vector extension: arithmetic is element-wise).
+template <int W>
+struct lane_pack {
+  using type __attribute__((vector_size(sizeof(double) * W))) = double;
+};
+template <int W>
+using lanes_t = typename lane_pack<W>::type;
+
+/// W blocks of N × N, element (r, c) of lane w at v[r][c][w].
+template <int N, int W>
+struct lane_matrix {
+  lanes_t<W> v[N][N];
+};
+
+/// W vectors of N, element r of lane w at v[r][w].
+template <int N, int W>
+struct lane_vector {
+  lanes_t<W> v[N];
+};
+
+/// Solves, in every lane w, L_k x_{k−1} + D_k x_k + U_k x_{k+1} = r_k, k = 0 … n−1 (L_0 and
+/// U_{n−1} ignored), with the arithmetic of solve_block_tridiagonal (LU of each reduced diagonal
+/// block without pivoting, applied to [U_k | r_k] by substitution). D and U are overwritten, the
+/// solution is left in r. Returns false, with the arrays in an unspecified state, if any lane
+/// meets a pivot tiny against its column: the caller re-solves those systems one by one (the
+/// scalar routine then pivots).
+template <int N, int W>
+[[nodiscard]] bool solve_block_tridiagonal_lanes(int n, const lane_matrix<N, W>* lower, lane_matrix<N, W>* diag,
+                                                 lane_matrix<N, W>* upper, lane_vector<N, W>* r) {
+  using pack = lanes_t<W>;
+  const auto absolute = [](pack a) { return a < 0.0 ? -a : a; };
+  for (int k = 0; k < n; ++k) {
+    // Local copies: the compiler keeps them in registers (no aliasing with the arrays).
+    pack d[N][N], x[N];
+    for (int i = 0; i < N; ++i) {
+      x[i] = r[k].v[i];
+      for (int j = 0; j < N; ++j) d[i][j] = diag[k].v[i][j];
+    }
+    if (k > 0) {  // D_k −= L_k U'_{k−1}, r_k −= L_k r'_{k−1}
+      const auto& l = lower[k].v;
+      const auto& u = upper[k - 1].v;
+      const auto& p = r[k - 1].v;
+      for (int i = 0; i < N; ++i)
+        for (int m = 0; m < N; ++m) {
+          for (int j = 0; j < N; ++j) d[i][j] -= l[i][m] * u[m][j];
+          x[i] -= l[i][m] * p[m];
+        }
+    }
+    // In-place LU of D_k (Doolittle) with reciprocal pivots; a tiny pivot in any lane stops.
+    pack inverse_pivot[N];
+    for (int c = 0; c < N; ++c) {
+      pack column = absolute(d[c][c]);
+      for (int i = c + 1; i < N; ++i) {
+        const pack a = absolute(d[i][c]);
+        column = a > column ? a : column;
+      }
+      const auto tiny = !(absolute(d[c][c]) > 1e-8 * column);
+      for (int w = 0; w < W; ++w)
+        if (tiny[w]) return false;
+      inverse_pivot[c] = 1.0 / d[c][c];
+      for (int i = c + 1; i < N; ++i) {
+        d[i][c] *= inverse_pivot[c];
+        for (int j = c + 1; j < N; ++j) d[i][j] -= d[i][c] * d[c][j];
+      }
+    }
+    // y ← D_k⁻¹ y for the right-hand side and the N columns of U_k.
+    const auto substitute = [&](pack (&y)[N]) {
+      for (int i = 1; i < N; ++i)
+        for (int j = 0; j < i; ++j) y[i] -= d[i][j] * y[j];
+      for (int i = N - 1; i >= 0; --i) {
+        for (int j = i + 1; j < N; ++j) y[i] -= d[i][j] * y[j];
+        y[i] *= inverse_pivot[i];
+      }
+    };
+    substitute(x);
+    for (int i = 0; i < N; ++i) r[k].v[i] = x[i];
+    if (k + 1 < n)
+      for (int c = 0; c < N; ++c) {
+        pack column[N];
+        for (int i = 0; i < N; ++i) column[i] = upper[k].v[i][c];
+        substitute(column);
+        for (int i = 0; i < N; ++i) upper[k].v[i][c] = column[i];
+      }
+  }
+  for (int k = n - 2; k >= 0; --k) {  // back-substitution: r_k −= U'_k r_{k+1}
+    const auto& u = upper[k].v;
+    const auto& next = r[k + 1].v;
+    for (int i = 0; i < N; ++i) {
+      pack x = r[k].v[i];
+      for (int j = 0; j < N; ++j) x -= u[i][j] * next[j];
+      r[k].v[i] = x;
+    }
+  }
+  return true;
+}
+
+}  // namespace tdflutter::adi
