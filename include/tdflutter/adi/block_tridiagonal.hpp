@@ -17,6 +17,12 @@ namespace tdflutter::adi {
 /// and an implicit second difference e = λ̄(ε₂ + implicit_second·ε₄) that damps what the
 /// explicit fourth difference removes (Pulliam 1986). Cost per node and sweep: one Jacobian,
 /// one N×N inverse and two N×N products.
+/// A flux that can evaluate its Jacobian on vectors of nodes (flux::euler::jacobian_entries).
+template <class Flux>
+concept has_lane_jacobian = requires(const Flux& f, const lanes_t<8>* v, lanes_t<8> t) {
+  f.jacobian_entries(v, v, t, [](int, int, lanes_t<8>) {});
+};
+
 struct block_tridiagonal {
   /// Lines eliminated side by side (block_thomas_lanes.hpp): 8 doubles fill an AVX-512 register;
   /// measured per block row and line, 9.8 ns for 8 lanes, 17 ns for 4, 72 ns one line at a time.
@@ -40,6 +46,7 @@ struct block_tridiagonal {
       lane_diag_.resize(m);
       lane_upper_.resize(m);
       lane_rhs_.resize(m);
+      lane_jacobian_.resize(m);
     }
 
     /// Overwrites rhs at the interior nodes with Δq of [ξ factor][η factor] Δq = rhs: the ξ
@@ -59,10 +66,11 @@ struct block_tridiagonal {
       for (int m = 0; m < count; m += lanes) {
         const int real = std::min(lanes, count - m);
         line group[lanes];
-        for (int w = 0; w < lanes; ++w) {
-          group[w] = line_of(m + std::min(w, real - 1));
-          if (w < real) assemble_lane(sys, rhs, group[w], w);
-          else copy_lane(group[w].length - 2, real - 1, w);
+        for (int w = 0; w < lanes; ++w) group[w] = line_of(m + std::min(w, real - 1));
+        if constexpr (has_lane_jacobian<Flux>) {
+          assemble_lanes(sys, rhs, group);
+        } else {
+          for (int w = 0; w < lanes; ++w) assemble_lane(sys, rhs, group[w], w);
         }
         const int unknowns = group[0].length - 2;
         if (solve_block_tridiagonal_lanes<n, lanes>(unknowns, lane_lower_.data(), lane_diag_.data(), lane_upper_.data(),
@@ -76,18 +84,6 @@ struct block_tridiagonal {
           for (int w = 0; w < real; ++w) solve_line(sys, rhs, group[w]);
         }
       }
-    }
-
-    void copy_lane(int unknowns, int from, int to) {
-      for (int r = 0; r < unknowns; ++r)
-        for (int a = 0; a < n; ++a) {
-          for (int b = 0; b < n; ++b) {
-            lane_lower_[r].v[a][b][to] = lane_lower_[r].v[a][b][from];
-            lane_diag_[r].v[a][b][to] = lane_diag_[r].v[a][b][from];
-            lane_upper_[r].v[a][b][to] = lane_upper_[r].v[a][b][from];
-          }
-          lane_rhs_[r].v[a][to] = lane_rhs_[r].v[a][from];
-        }
     }
 
     /// Row r (node k = r + 1) of a line's system: I + s δ(Â·) − s ∇(e Δ) gives the blocks
@@ -124,7 +120,60 @@ struct block_tridiagonal {
       }
     }
 
-    /// The same blocks, with the same arithmetic, into lane w of the side-by-side arrays.
+    /// The blocks of the group's lines, lane by lane, with the Jacobians evaluated for all lanes
+    /// at once (the flux's jacobian_entries on vectors): the same arithmetic as assemble().
+    void assemble_lanes(const implicit_system<Flux>& sys, const structured_field<state_type>& rhs,
+                        const line (&group)[lanes]) {
+      using pack = lanes_t<lanes>;
+      const auto& second = second_difference(sys, group[0]);
+      const auto& fourth = fourth_difference(sys, group[0]);
+      const int length = group[0].length;
+      for (int k = 0; k < length; ++k) {
+        pack q[n], normal[Flux::dim], speed;
+        for (int w = 0; w < lanes; ++w) {
+          const int idx = group[w].at(k);
+          const auto& node = sys.q[idx];
+          for (int a = 0; a < n; ++a) q[a][w] = node(a);
+          const auto f = group[w].face(sys.grid, k);
+          for (int d = 0; d < Flux::dim; ++d) normal[d][w] = f.normal[d];
+          speed[w] = f.speed;
+        }
+        auto& jac = lane_jacobian_[k].v;
+        sys.flux.jacobian_entries(q, normal, speed, [&](int r, int c, pack v) { jac[r][c] = v; });
+      }
+      for (int r = 0; r < length - 2; ++r) {
+        const int k = r + 1;
+        pack s, e_minus, e_plus, x[n];
+        for (int w = 0; w < lanes; ++w) {
+          const auto c = coefficients(sys, second, fourth, group[w], k);
+          s[w] = c.s;
+          e_minus[w] = c.e_minus;
+          e_plus[w] = c.e_plus;
+          const auto& node = rhs[group[w].at(k)];
+          for (int a = 0; a < n; ++a) x[a][w] = node(a);
+        }
+        const pack diagonal = 1.0 + s * (e_minus + e_plus);
+        const pack half_minus = -0.5 * s, half_plus = 0.5 * s;
+        const auto& below = lane_jacobian_[k - 1].v;
+        const auto& above = lane_jacobian_[k + 1].v;
+        auto& lo = lane_lower_[r].v;
+        auto& d = lane_diag_[r].v;
+        auto& up = lane_upper_[r].v;
+        for (int a = 0; a < n; ++a) {
+          for (int b = 0; b < n; ++b) {
+            lo[a][b] = half_minus * below[a][b];
+            up[a][b] = half_plus * above[a][b];
+            d[a][b] = a == b ? diagonal : pack{};
+          }
+          lo[a][a] -= s * e_minus;
+          up[a][a] -= s * e_plus;
+          lane_rhs_[r].v[a] = x[a];
+        }
+      }
+    }
+
+    /// The same blocks, with the same arithmetic, into lane w of the side-by-side arrays (for a
+    /// flux without jacobian_entries).
     void assemble_lane(const implicit_system<Flux>& sys, const structured_field<state_type>& rhs, const line& l, int w) {
       const auto& second = second_difference(sys, l);
       const auto& fourth = fourth_difference(sys, l);
@@ -159,7 +208,7 @@ struct block_tridiagonal {
 
     std::vector<matrix_type> jacobian_, lower_, diag_, upper_;
     std::vector<state_type> rhs_;
-    std::vector<lane_matrix<n, lanes>> lane_lower_, lane_diag_, lane_upper_;
+    std::vector<lane_matrix<n, lanes>> lane_lower_, lane_diag_, lane_upper_, lane_jacobian_;
     std::vector<lane_vector<n, lanes>> lane_rhs_;
   };
 };

@@ -74,32 +74,40 @@ struct euler : finite_difference_jacobian<euler<Dim>> {
   /// row e:    (θ(2φ² − γe/ρ), (γe/ρ − φ²) kᵀ − (γ−1)θ uᵀ, γθ + k_t)
   /// with θ = k·u, φ² = (γ−1)|u|²/2.
   [[nodiscard]] matrix_type jacobian(const state_type& q, const face_type& f) const {
+    matrix_type a;
+    jacobian_entries<double>(q.data(), f.normal.data(), f.speed, [&](int r, int c, double v) { a(r, c) = v; });
+    return a;
+  }
+
+  /// The entries of A = ∂F̂/∂q as out(r, c, value), for any arithmetic type T: double, or a GCC
+  /// vector of doubles whose lanes are independent nodes (block_tridiagonal evaluates eight lines
+  /// at once). q[0 … nvars−1], normal[0 … Dim−1] and speed as in jacobian().
+  template <class T, class Out>
+  void jacobian_entries(const T* q, const T* normal, T speed, Out&& out) const {
     const double g1 = gas.gamma - 1.0;
-    const double inv_rho = 1.0 / q[0];
-    double u[Dim], theta = 0.0, u2 = 0.0;
+    const T inv_rho = 1.0 / q[0];
+    T u[Dim], theta{}, u2{};
     for (int d = 0; d < Dim; ++d) {
       u[d] = q[1 + d] * inv_rho;
-      theta += f.normal[d] * u[d];
+      theta += normal[d] * u[d];
       u2 += u[d] * u[d];
     }
-    const double big_u = f.speed + theta;
-    const double phi2 = 0.5 * g1 * u2;
-    const double e_rho = q[Dim + 1] * inv_rho;
-    const double energy_normal = gas.gamma * e_rho - phi2;
-    matrix_type a;
-    a(0, 0) = f.speed;
-    a(0, Dim + 1) = 0.0;
+    const T big_u = speed + theta;
+    const T phi2 = 0.5 * g1 * u2;
+    const T e_rho = q[Dim + 1] * inv_rho;
+    const T energy_normal = gas.gamma * e_rho - phi2;
+    out(0, 0, speed);
+    out(0, Dim + 1, T{});
     for (int r = 0; r < Dim; ++r) {
-      const double k = f.normal[r];
-      a(0, 1 + r) = k;
-      a(1 + r, 0) = k * phi2 - u[r] * theta;
-      for (int c = 0; c < Dim; ++c) a(1 + r, 1 + c) = u[r] * f.normal[c] - g1 * k * u[c] + (r == c ? big_u : 0.0);
-      a(1 + r, Dim + 1) = g1 * k;
-      a(Dim + 1, 1 + r) = energy_normal * k - g1 * theta * u[r];
+      const T k = normal[r];
+      out(0, 1 + r, k);
+      out(1 + r, 0, k * phi2 - u[r] * theta);
+      for (int c = 0; c < Dim; ++c) out(1 + r, 1 + c, u[r] * normal[c] - g1 * k * u[c] + (r == c ? big_u : T{}));
+      out(1 + r, Dim + 1, g1 * k);
+      out(Dim + 1, 1 + r, energy_normal * k - g1 * theta * u[r]);
     }
-    a(Dim + 1, 0) = theta * (2.0 * phi2 - gas.gamma * e_rho);
-    a(Dim + 1, Dim + 1) = gas.gamma * theta + f.speed;
-    return a;
+    out(Dim + 1, 0, theta * (2.0 * phi2 - gas.gamma * e_rho));
+    out(Dim + 1, Dim + 1, gas.gamma * theta + speed);
   }
 
   /// Eigenvalues in the order of the eigenvector columns: U, U (×(Dim−1)), U + c|k|, U − c|k|.
