@@ -30,24 +30,19 @@ struct lane_vector {
   lanes_t<W> v[N];
 };
 
-/// Solves, in every lane w, L_k x_{k−1} + D_k x_k + U_k x_{k+1} = r_k, k = 0 … n−1 (L_0 and
-/// U_{n−1} ignored), with the arithmetic of solve_block_tridiagonal (LU of each reduced diagonal
-/// block without pivoting, applied to [U_k | r_k] by substitution). D and U are overwritten, the
-/// solution is left in r. Returns false, with the arrays in an unspecified state, if any lane
-/// meets a pivot tiny against its column: the caller re-solves those systems one by one (the
-/// scalar routine then pivots).
-template <int N, int W>
-[[nodiscard]] bool solve_block_tridiagonal_lanes(int n, const lane_matrix<N, W>* lower, lane_matrix<N, W>* diag,
-                                                 lane_matrix<N, W>* upper, lane_vector<N, W>* r) {
+namespace detail {
+
+/// The elimination of solve_block_tridiagonal_lanes; load(k, d) writes the diagonal block D_k.
+template <int N, int W, class LoadDiagonal>
+[[nodiscard]] bool eliminate_lanes(int n, const lane_matrix<N, W>* lower, LoadDiagonal&& load, lane_matrix<N, W>* upper,
+                                   lane_vector<N, W>* r) {
   using pack = lanes_t<W>;
   const auto absolute = [](pack a) { return a < 0.0 ? -a : a; };
   for (int k = 0; k < n; ++k) {
     // Local copies: the compiler keeps them in registers (no aliasing with the arrays).
     pack d[N][N], x[N];
-    for (int i = 0; i < N; ++i) {
-      x[i] = r[k].v[i];
-      for (int j = 0; j < N; ++j) d[i][j] = diag[k].v[i][j];
-    }
+    load(k, d);
+    for (int i = 0; i < N; ++i) x[i] = r[k].v[i];
     if (k > 0) {  // D_k −= L_k U'_{k−1}, r_k −= L_k r'_{k−1}
       const auto& l = lower[k].v;
       const auto& u = upper[k - 1].v;
@@ -104,6 +99,40 @@ template <int N, int W>
     }
   }
   return true;
+}
+
+}  // namespace detail
+
+/// Solves, in every lane w, L_k x_{k−1} + D_k x_k + U_k x_{k+1} = r_k, k = 0 … n−1 (L_0 and
+/// U_{n−1} ignored), with the arithmetic of solve_block_tridiagonal (LU of each reduced diagonal
+/// block without pivoting, applied to [U_k | r_k] by substitution). U is overwritten, the
+/// solution is left in r. Returns false, with U and r in an unspecified state, if any lane meets
+/// a pivot tiny against its column: the caller re-solves those systems one by one (the scalar
+/// routine then pivots).
+template <int N, int W>
+[[nodiscard]] bool solve_block_tridiagonal_lanes(int n, const lane_matrix<N, W>* lower, const lane_matrix<N, W>* diag,
+                                                 lane_matrix<N, W>* upper, lane_vector<N, W>* r) {
+  return detail::eliminate_lanes<N, W>(
+      n, lower,
+      [&](int k, lanes_t<W> (&d)[N][N]) {
+        for (int i = 0; i < N; ++i)
+          for (int j = 0; j < N; ++j) d[i][j] = diag[k].v[i][j];
+      },
+      upper, r);
+}
+
+/// The same with diagonal blocks D_k = diagonal[k] I (the Beam–Warming factors'), which need a
+/// sixteenth of the storage.
+template <int N, int W>
+[[nodiscard]] bool solve_block_tridiagonal_lanes(int n, const lane_matrix<N, W>* lower, const lanes_t<W>* diagonal,
+                                                 lane_matrix<N, W>* upper, lane_vector<N, W>* r) {
+  return detail::eliminate_lanes<N, W>(
+      n, lower,
+      [&](int k, lanes_t<W> (&d)[N][N]) {
+        for (int i = 0; i < N; ++i)
+          for (int j = 0; j < N; ++j) d[i][j] = i == j ? diagonal[k] : lanes_t<W>{};
+      },
+      upper, r);
 }
 
 }  // namespace tdflutter::adi

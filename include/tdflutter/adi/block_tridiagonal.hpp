@@ -43,10 +43,9 @@ struct block_tridiagonal {
       upper_.resize(m);
       rhs_.resize(m);
       lane_lower_.resize(m);
-      lane_diag_.resize(m);
+      lane_diagonal_.resize(m);
       lane_upper_.resize(m);
       lane_rhs_.resize(m);
-      lane_jacobian_.resize(m);
     }
 
     /// Overwrites rhs at the interior nodes with Δq of [ξ factor][η factor] Δq = rhs: the ξ
@@ -73,7 +72,7 @@ struct block_tridiagonal {
           for (int w = 0; w < lanes; ++w) assemble_lane(sys, rhs, group[w], w);
         }
         const int unknowns = group[0].length - 2;
-        if (solve_block_tridiagonal_lanes<n, lanes>(unknowns, lane_lower_.data(), lane_diag_.data(), lane_upper_.data(),
+        if (solve_block_tridiagonal_lanes<n, lanes>(unknowns, lane_lower_.data(), lane_diagonal_.data(), lane_upper_.data(),
                                                     lane_rhs_.data())) {
           for (int w = 0; w < real; ++w)
             for (int r = 0; r < unknowns; ++r) {
@@ -128,7 +127,9 @@ struct block_tridiagonal {
       const auto& second = second_difference(sys, group[0]);
       const auto& fourth = fourth_difference(sys, group[0]);
       const int length = group[0].length;
-      for (int k = 0; k < length; ++k) {
+      // Jacobians of nodes k−1 and k+1 for row r = k − 1: a window of three, filled in order.
+      lane_matrix<n, lanes> window[3];
+      const auto jacobian_at = [&](int k) {
         pack q[n], normal[Flux::dim], speed;
         for (int w = 0; w < lanes; ++w) {
           const int idx = group[w].at(k);
@@ -138,11 +139,14 @@ struct block_tridiagonal {
           for (int d = 0; d < Flux::dim; ++d) normal[d][w] = f.normal[d];
           speed[w] = f.speed;
         }
-        auto& jac = lane_jacobian_[k].v;
+        auto& jac = window[k % 3].v;
         sys.flux.jacobian_entries(q, normal, speed, [&](int r, int c, pack v) { jac[r][c] = v; });
-      }
+      };
+      jacobian_at(0);
+      jacobian_at(1);
       for (int r = 0; r < length - 2; ++r) {
         const int k = r + 1;
+        jacobian_at(k + 1);
         pack s, e_minus, e_plus, x[n];
         for (int w = 0; w < lanes; ++w) {
           const auto c = coefficients(sys, second, fourth, group[w], k);
@@ -152,18 +156,16 @@ struct block_tridiagonal {
           const auto& node = rhs[group[w].at(k)];
           for (int a = 0; a < n; ++a) x[a][w] = node(a);
         }
-        const pack diagonal = 1.0 + s * (e_minus + e_plus);
+        lane_diagonal_[r] = 1.0 + s * (e_minus + e_plus);
         const pack half_minus = -0.5 * s, half_plus = 0.5 * s;
-        const auto& below = lane_jacobian_[k - 1].v;
-        const auto& above = lane_jacobian_[k + 1].v;
+        const auto& below = window[(k - 1) % 3].v;
+        const auto& above = window[(k + 1) % 3].v;
         auto& lo = lane_lower_[r].v;
-        auto& d = lane_diag_[r].v;
         auto& up = lane_upper_[r].v;
         for (int a = 0; a < n; ++a) {
           for (int b = 0; b < n; ++b) {
             lo[a][b] = half_minus * below[a][b];
             up[a][b] = half_plus * above[a][b];
-            d[a][b] = a == b ? diagonal : pack{};
           }
           lo[a][a] -= s * e_minus;
           up[a][a] -= s * e_plus;
@@ -183,13 +185,12 @@ struct block_tridiagonal {
         const auto [s, e_minus, e_plus] = coefficients(sys, second, fourth, l, k);
         const double diagonal = 1.0 + s * (e_minus + e_plus);
         auto& lo = lane_lower_[r].v;
-        auto& d = lane_diag_[r].v;
         auto& up = lane_upper_[r].v;
+        lane_diagonal_[r][w] = diagonal;
         for (int a = 0; a < n; ++a) {
           for (int b = 0; b < n; ++b) {
             lo[a][b][w] = -0.5 * s * jacobian_[k - 1](a, b);
             up[a][b][w] = 0.5 * s * jacobian_[k + 1](a, b);
-            d[a][b][w] = a == b ? diagonal : 0.0;
           }
           lo[a][a][w] -= s * e_minus;
           up[a][a][w] -= s * e_plus;
@@ -208,7 +209,8 @@ struct block_tridiagonal {
 
     std::vector<matrix_type> jacobian_, lower_, diag_, upper_;
     std::vector<state_type> rhs_;
-    std::vector<lane_matrix<n, lanes>> lane_lower_, lane_diag_, lane_upper_, lane_jacobian_;
+    std::vector<lane_matrix<n, lanes>> lane_lower_, lane_upper_;
+    std::vector<lanes_t<lanes>> lane_diagonal_;  // the diagonal blocks are multiples of I
     std::vector<lane_vector<n, lanes>> lane_rhs_;
   };
 };
