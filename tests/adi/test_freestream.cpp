@@ -81,4 +81,48 @@ TEST(freestream, gcl_volumes_stay_close_to_the_geometric_ones) {
   EXPECT_GT(worst, 0.0) << "the grid did move";
 }
 
+// The block sweep assembles its blocks on vectors when the flux offers jacobian_entries, else
+// line by line with jacobian(); both give the same Δq (to round-off), here on a flow with a
+// pressure bump on a distorted grid.
+struct euler_without_lane_jacobian : flux::euler<2> {
+  using flux::euler<2>::euler;
+  template <class... A>
+  void jacobian_entries(A&&...) const = delete;
+};
+static_assert(adi::has_lane_jacobian<flux::euler<2>> && !adi::has_lane_jacobian<euler_without_lane_jacobian>);
+
+template <class Flux>
+structured_field<state> bump_after_steps(int steps) {
+  const ideal_gas gas{1.4};
+  const state inflow = to_conserved(inlet_state(2.61, 28.0 * std::numbers::pi / 180.0, gas), gas);
+  bc::bc_set conditions{bc::supersonic_inflow<state>(inflow, {{bc::side::i_min}}),
+                        bc::supersonic_outflow({{bc::side::i_max}, {bc::side::j_min}, {bc::side::j_max}})};
+  auto g = grid::smoothly_distorted(grid::rectangle(41, 31, 0.0, 2.0, 0.0, 1.0), 0.04, 9);
+  euler_solver<Flux, adi::beam_warming<adi::block_tridiagonal>, decltype(conditions), motion::stationary> solver(
+      g, Flux{gas}, conditions, {}, motion::stationary{});
+  solver.initialize_with([&](double x, double y) {
+    const double bump = 0.2 * std::exp(-20.0 * ((x - 0.8) * (x - 0.8) + (y - 0.5) * (y - 0.5)));
+    state q = inflow;
+    q[3] *= 1.0 + bump;  // a pressure (energy) bump
+    return q;
+  });
+  for (int n = 0; n < steps; ++n) solver.advance(0.02);
+  return solver.state();
+}
+
+TEST(block_tridiagonal, vector_and_line_by_line_assembly_give_the_same_flow) {
+  const auto lanes = bump_after_steps<flux::euler<2>>(20);
+  const auto lines = bump_after_steps<euler_without_lane_jacobian>(20);
+  double worst = 0.0, moved = 0.0;
+  const state inflow = lanes(0, 0);
+  for (int j = 0; j < lanes.nj(); ++j)
+    for (int i = 0; i < lanes.ni(); ++i) {
+      worst = std::max(worst, (lanes(i, j) - lines(i, j)).cwiseAbs().maxCoeff());
+      moved = std::max(moved, (lanes(i, j) - inflow).cwiseAbs().maxCoeff());
+    }
+  std::printf("20 steps of a pressure bump: largest difference %.3g (flow moved by %.3g)\n", worst, moved);
+  EXPECT_LE(worst, 1e-12);
+  EXPECT_GT(moved, 1e-3);
+}
+
 }  // namespace

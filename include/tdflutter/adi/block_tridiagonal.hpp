@@ -175,28 +175,18 @@ struct block_tridiagonal {
     }
 
     /// The same blocks, with the same arithmetic, into lane w of the side-by-side arrays (for a
-    /// flux without jacobian_entries).
+    /// flux without jacobian_entries): assembled one line at a time, then copied.
     void assemble_lane(const implicit_system<Flux>& sys, const structured_field<state_type>& rhs, const line& l, int w) {
-      const auto& second = second_difference(sys, l);
-      const auto& fourth = fourth_difference(sys, l);
-      line_jacobians(sys, l);
+      assemble(sys, rhs, l);
       for (int r = 0; r < l.length - 2; ++r) {
-        const int k = r + 1;
-        const auto [s, e_minus, e_plus] = coefficients(sys, second, fourth, l, k);
-        const double diagonal = 1.0 + s * (e_minus + e_plus);
-        auto& lo = lane_lower_[r].v;
-        auto& up = lane_upper_[r].v;
-        lane_diagonal_[r][w] = diagonal;
+        lane_diagonal_[r][w] = diag_[r](0, 0);  // D = (1 + s (e₋ + e₊)) I
         for (int a = 0; a < n; ++a) {
           for (int b = 0; b < n; ++b) {
-            lo[a][b][w] = -0.5 * s * jacobian_[k - 1](a, b);
-            up[a][b][w] = 0.5 * s * jacobian_[k + 1](a, b);
+            lane_lower_[r].v[a][b][w] = lower_[r](a, b);
+            lane_upper_[r].v[a][b][w] = upper_[r](a, b);
           }
-          lo[a][a][w] -= s * e_minus;
-          up[a][a][w] -= s * e_plus;
+          lane_rhs_[r].v[a][w] = rhs_[r](a);
         }
-        const auto& q = rhs[l.at(k)];
-        for (int a = 0; a < n; ++a) lane_rhs_[r].v[a][w] = q(a);
       }
     }
 
