@@ -91,15 +91,16 @@ struct euler_without_lane_jacobian : flux::euler<2> {
 };
 static_assert(adi::has_lane_jacobian<flux::euler<2>> && !adi::has_lane_jacobian<euler_without_lane_jacobian>);
 
-template <class Flux>
+template <class Flux, class Dissipation = flux::limited_dissipation>
 structured_field<state> bump_after_steps(int steps) {
   const ideal_gas gas{1.4};
   const state inflow = to_conserved(inlet_state(2.61, 28.0 * std::numbers::pi / 180.0, gas), gas);
   bc::bc_set conditions{bc::supersonic_inflow<state>(inflow, {{bc::side::i_min}}),
                         bc::supersonic_outflow({{bc::side::i_max}, {bc::side::j_min}, {bc::side::j_max}})};
   auto g = grid::smoothly_distorted(grid::rectangle(41, 31, 0.0, 2.0, 0.0, 1.0), 0.04, 9);
-  euler_solver<Flux, adi::beam_warming<adi::block_tridiagonal>, decltype(conditions), motion::stationary> solver(
-      g, Flux{gas}, conditions, {}, motion::stationary{});
+  euler_solver<Flux, adi::beam_warming<adi::block_tridiagonal, adi::euler_implicit, Dissipation>, decltype(conditions),
+               motion::stationary>
+      solver(g, Flux{gas}, conditions, {}, motion::stationary{});
   solver.initialize_with([&](double x, double y) {
     const double bump = 0.2 * std::exp(-20.0 * ((x - 0.8) * (x - 0.8) + (y - 0.5) * (y - 0.5)));
     state q = inflow;
@@ -118,6 +119,31 @@ TEST(block_tridiagonal, vector_and_line_by_line_assembly_give_the_same_flow) {
   for (int j = 0; j < lanes.nj(); ++j)
     for (int i = 0; i < lanes.ni(); ++i) {
       worst = std::max(worst, (lanes(i, j) - lines(i, j)).cwiseAbs().maxCoeff());
+      moved = std::max(moved, (lanes(i, j) - inflow).cwiseAbs().maxCoeff());
+    }
+  std::printf("20 steps of a pressure bump: largest difference %.3g (flow moved by %.3g)\n", worst, moved);
+  EXPECT_LE(worst, 1e-12);
+  EXPECT_GT(moved, 1e-3);
+}
+
+// The solver evaluates the limited dissipation eight faces at a time (apply_lanes); a policy with
+// only the one-face apply takes the face-by-face loop. Both give the same flow (to round-off).
+struct limited_one_face_at_a_time {
+  template <class Flux>
+  static auto apply(const Flux& f, const flux::dissipation_coefficients& c, const flux::face_stencil<Flux>& s) {
+    return flux::limited_dissipation::apply(f, c, s);
+  }
+};
+static_assert(!flux::has_lane_dissipation<limited_one_face_at_a_time, flux::euler<2>>);
+
+TEST(euler_solver, dissipation_on_lanes_and_face_by_face_give_the_same_flow) {
+  const auto lanes = bump_after_steps<flux::euler<2>>(20);
+  const auto faces = bump_after_steps<flux::euler<2>, limited_one_face_at_a_time>(20);
+  double worst = 0.0, moved = 0.0;
+  const state inflow = lanes(0, 0);
+  for (int j = 0; j < lanes.nj(); ++j)
+    for (int i = 0; i < lanes.ni(); ++i) {
+      worst = std::max(worst, (lanes(i, j) - faces(i, j)).cwiseAbs().maxCoeff());
       moved = std::max(moved, (lanes(i, j) - inflow).cwiseAbs().maxCoeff());
     }
   std::printf("20 steps of a pressure bump: largest difference %.3g (flow moved by %.3g)\n", worst, moved);

@@ -1,10 +1,13 @@
 // Dissipation policies: zero for uniform states, first-order upwind limit at a jump, switch.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <random>
 
 #include <tdflutter/flux/dissipation.hpp>
+#include <tdflutter/core/lanes.hpp>
 #include <tdflutter/flux/euler.hpp>
 
 namespace {
@@ -82,6 +85,62 @@ TEST(dissipation, limited_form_is_roe_first_order_at_an_extremum_and_zero_on_a_l
   const state roe = f.right_eigenvectors(mean, face) *
                     (0.5 * f.eigenvalues(mean, face).cwiseAbs()).cwiseProduct(f.left_eigenvectors(mean, face) * dq);
   EXPECT_LE((flux::limited_dissipation::apply(f, c, zigzag).flux - roe).norm(), 1e-14);
+}
+
+// W faces side by side (one per lane) give, lane by lane, what one face at a time gives: the same
+// code on packs, so equal to round-off (the compiler may fuse multiply-adds differently).
+template <int W>
+void expect_lanes_match_face_by_face(unsigned seed) {
+  const flux::euler<2> f{ideal_gas{1.4}};
+  const flux::dissipation_coefficients c;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  flux::lane_face_stencil<2, W> lanes;
+  std::array<state, W> expected;
+  for (int w = 0; w < W; ++w) {
+    const state base = to_conserved(inlet_state(1.2 + std::abs(u(rng)), 0.5 * u(rng), f.gas), f.gas);
+    std::array<state, 4> q;
+    for (auto& qk : q) qk = base + 0.05 * state(u(rng), u(rng), u(rng), u(rng));
+    if (w == 1) q[3] = q[2] - (q[2] - q[1]);  // an extremum: the limiter switches to first order
+    const flux::face<2> face0{Eigen::Vector2d(u(rng), u(rng)), 0.1 * u(rng)}, face1{Eigen::Vector2d(u(rng), u(rng)), 0.1 * u(rng)};
+    const double lambda_bar = 0.5 * (f.spectral_radius(q[1], face0) + f.spectral_radius(q[2], face1));
+    const flux::face_stencil<flux::euler<2>> s{q[0], q[1], q[2], q[3], face0, face1, lambda_bar, 0.0, 0.0};
+    expected[w] = flux::limited_dissipation::apply(f, c, s).flux;
+    for (int a = 0; a < 4; ++a) {
+      lanes.q_m[a][w] = q[0][a], lanes.q_0[a][w] = q[1][a], lanes.q_1[a][w] = q[2][a], lanes.q_2[a][w] = q[3][a];
+    }
+    for (int d = 0; d < 2; ++d) lanes.normal_0[d][w] = face0.normal[d], lanes.normal_1[d][w] = face1.normal[d];
+    lanes.speed_0[w] = face0.speed, lanes.speed_1[w] = face1.speed, lanes.lambda_bar[w] = lambda_bar;
+  }
+  const auto r = flux::limited_dissipation::apply_lanes(f, c, lanes);
+  for (int w = 0; w < W; ++w) {
+    EXPECT_DOUBLE_EQ(r.implicit_second[w], 0.5 * lanes.lambda_bar[w]);
+    EXPECT_EQ(r.implicit_fourth[w], 0.0);
+    for (int a = 0; a < 4; ++a)
+      EXPECT_NEAR(r.flux[a][w], expected[w][a], 1e-14 * (1.0 + expected[w].norm())) << "W = " << W << ", lane " << w;
+  }
+}
+
+TEST(dissipation, limited_form_on_lanes_matches_one_face_at_a_time) {
+  static_assert(flux::has_lane_dissipation<flux::limited_dissipation, flux::euler<2>>);
+  static_assert(!flux::has_lane_dissipation<flux::scalar_dissipation, flux::euler<2>>);
+  expect_lanes_match_face_by_face<8>(5u);
+  expect_lanes_match_face_by_face<4>(6u);
+  expect_lanes_match_face_by_face<1>(7u);
+}
+
+TEST(lanes, square_root_absolute_value_and_maximum_match_the_scalar_functions) {
+  lanes_t<8> a, b;
+  for (int w = 0; w < 8; ++w) a[w] = 0.37 * (w + 1), b[w] = w % 2 ? -1.3 * w : 0.9 * w;
+  const auto r = lanes::sqrt(a), m = lanes::max(a, b), n = lanes::abs(b);
+  for (int w = 0; w < 8; ++w) {
+    EXPECT_EQ(r[w], std::sqrt(a[w]));
+    EXPECT_EQ(m[w], std::max(a[w], b[w]));
+    EXPECT_EQ(n[w], std::abs(b[w]));
+  }
+  lanes_t<2> c = {4.0, 9.0};
+  EXPECT_EQ(lanes::sqrt(c)[1], 3.0);
+  EXPECT_EQ(lanes::sqrt(2.0), std::sqrt(2.0));
 }
 
 TEST(dissipation, pressure_switch_is_small_in_smooth_flow_and_large_at_a_jump) {

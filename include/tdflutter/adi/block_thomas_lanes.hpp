@@ -8,15 +8,12 @@
 /// same length, which are independent: stored lane-innermost, W of them go through the same
 /// chain in the same instructions, the innermost loop over the lanes vectorizing.
 
+#include "tdflutter/core/lanes.hpp"
+
 namespace tdflutter::adi {
 
-/// W doubles in one vector register (GCC/Clang vector extension: arithmetic is element-wise).
-template <int W>
-struct lane_pack {
-  using type __attribute__((vector_size(sizeof(double) * W))) = double;
-};
-template <int W>
-using lanes_t = typename lane_pack<W>::type;
+using tdflutter::lane_pack;
+using tdflutter::lanes_t;
 
 /// W blocks of N × N, element (r, c) of lane w at v[r][c][w].
 template <int N, int W>

@@ -15,6 +15,7 @@
 #include "tdflutter/adi/steady_convergence.hpp"
 #include "tdflutter/core/concepts.hpp"
 #include "tdflutter/core/error.hpp"
+#include "tdflutter/core/lanes.hpp"
 #include "tdflutter/core/structured_field.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
 #include "tdflutter/motion/stationary.hpp"
@@ -85,6 +86,8 @@ class euler_solver {
     x_n_ = x_nm1_ = grid_.x();
     y_n_ = y_nm1_ = grid_.y();
     sensor_.resize(static_cast<std::size_t>(std::max(ni, nj)));
+    line_stride_ = static_cast<std::size_t>(std::max(ni, nj) + dissipation_lanes + 2);
+    line_columns_.assign(line_stride_ * columns, 0.0);
     sweep_.resize(ni, nj);
   }
 
@@ -295,6 +298,14 @@ class euler_solver {
   /// Adds −∇d along one grid line, interior nodes only; stores λ̄ε₂, λ̄ε₄ per face.
   void add_line_dissipation(const adi::line& l, const structured_field<double>& lambda, structured_field<double>& second,
                             structured_field<double>& fourth) {
+    if constexpr (flux::has_lane_dissipation<dissipation_type, Flux>)
+      add_line_dissipation_lanes(l, lambda, second, fourth);
+    else
+      add_line_dissipation_by_face(l, lambda, second, fourth);
+  }
+  /// One face at a time, with the pressure switch of the JST forms.
+  void add_line_dissipation_by_face(const adi::line& l, const structured_field<double>& lambda,
+                                    structured_field<double>& second, structured_field<double>& fourth) {
     const int n = l.length;
     const auto& d = numerics_.dissipation;
     for (int k = 1; k < n - 1; ++k)
@@ -316,6 +327,81 @@ class euler_solver {
       const state_type& flux_d = face_d.flux;
       if (f >= 1) residual_[i0] -= flux_d;
       if (f + 1 <= n - 2) residual_[i1] += flux_d;
+    }
+  }
+
+  /// Faces whose dissipation is evaluated at once (one per lane; 8 doubles fill an AVX-512
+  /// register). Measured on the two-blade group: the face-by-face frame and limiter were 36 % of
+  /// the step, bound by their chain of divisions and square roots (bench/RESULTS.md).
+  static constexpr int dissipation_lanes = 8;
+  /// Columns of the line copy in line_columns_: the state, the face, λ, then the results.
+  enum column : int { q_column = 0, normal_column = Flux::nvars, speed_column = normal_column + Flux::dim,
+                      lambda_column, flux_column, second_column = flux_column + Flux::nvars, fourth_column, columns };
+  [[nodiscard]] double* line_column(int c) { return line_columns_.data() + static_cast<std::size_t>(c) * line_stride_ + 1; }
+
+  /// add_line_dissipation for a policy that evaluates `dissipation_lanes` faces at once: the
+  /// line is copied component by component (so that faces f … f + W − 1 and their neighbours are
+  /// contiguous), each group of faces is one apply_lanes, and the face fluxes are then added to
+  /// the nodes in the order of the face-by-face loop.
+  void add_line_dissipation_lanes(const adi::line& l, const structured_field<double>& lambda,
+                                  structured_field<double>& second, structured_field<double>& fourth) {
+    constexpr int W = dissipation_lanes, nv = Flux::nvars, dim = Flux::dim;
+    const int n = l.length, faces = n - 1, padded = (faces + W - 1) / W * W;
+    double *q[nv], *normal[dim], *d[nv];
+    for (int a = 0; a < nv; ++a) q[a] = line_column(q_column + a), d[a] = line_column(flux_column + a);
+    for (int k = 0; k < dim; ++k) normal[k] = line_column(normal_column + k);
+    double* speed = line_column(speed_column);
+    double* lam = line_column(lambda_column);
+    for (int k = 0; k < n; ++k) {
+      const int idx = l.at(k);
+      const state_type& node = q_[idx];
+      for (int a = 0; a < nv; ++a) q[a][k] = node[a];
+      const auto f = l.face(grid_, k);
+      for (int c = 0; c < dim; ++c) normal[c][k] = f.normal[c];
+      speed[k] = f.speed;
+      lam[k] = lambda[idx];
+    }
+    // Beyond the ends the state is extrapolated linearly (third difference → second), as in the
+    // face-by-face loop; the padding faces of the last group see copies of the last node.
+    for (int a = 0; a < nv; ++a) {
+      q[a][-1] = 2.0 * q[a][0] - q[a][1];
+      q[a][n] = 2.0 * q[a][n - 1] - q[a][n - 2];
+      for (int k = n + 1; k <= padded + 1; ++k) q[a][k] = q[a][n - 1];
+    }
+    for (int k = n; k <= padded; ++k) {
+      for (int c = 0; c < dim; ++c) normal[c][k] = normal[c][n - 1];
+      speed[k] = speed[n - 1];
+      lam[k] = lam[n - 1];
+    }
+    double* implicit_second = line_column(second_column);
+    double* implicit_fourth = line_column(fourth_column);
+    for (int f0 = 0; f0 < faces; f0 += W) {
+      flux::lane_face_stencil<dim, W> s;
+      for (int a = 0; a < nv; ++a) {
+        s.q_m[a] = lanes::load<W>(q[a] + f0 - 1);
+        s.q_0[a] = lanes::load<W>(q[a] + f0);
+        s.q_1[a] = lanes::load<W>(q[a] + f0 + 1);
+        s.q_2[a] = lanes::load<W>(q[a] + f0 + 2);
+      }
+      for (int c = 0; c < dim; ++c) {
+        s.normal_0[c] = lanes::load<W>(normal[c] + f0);
+        s.normal_1[c] = lanes::load<W>(normal[c] + f0 + 1);
+      }
+      s.speed_0 = lanes::load<W>(speed + f0);
+      s.speed_1 = lanes::load<W>(speed + f0 + 1);
+      s.lambda_bar = 0.5 * (lanes::load<W>(lam + f0) + lanes::load<W>(lam + f0 + 1));
+      const auto r = dissipation_type::apply_lanes(flux_, numerics_.dissipation, s);
+      for (int a = 0; a < nv; ++a) lanes::store<W>(d[a] + f0, r.flux[a]);
+      lanes::store<W>(implicit_second + f0, r.implicit_second);
+      lanes::store<W>(implicit_fourth + f0, r.implicit_fourth);
+    }
+    for (int f = 0; f < faces; ++f) {
+      second[l.at(f)] = implicit_second[f];
+      fourth[l.at(f)] = implicit_fourth[f];
+    }
+    for (int k = 1; k < n - 1; ++k) {  // node k: + d of face k − ½, then − d of face k + ½
+      state_type& r = residual_[l.at(k)];
+      for (int a = 0; a < nv; ++a) r[a] = (r[a] + d[a][k - 1]) - d[a][k];
     }
   }
 
@@ -375,6 +461,8 @@ class euler_solver {
   Eigen::ArrayXXd x_n_, y_n_, x_nm1_, y_nm1_;
   structured_field<unsigned char> held_;
   std::vector<double> sensor_;
+  std::vector<double> line_columns_;  ///< one line, component-major, for the lane dissipation
+  std::size_t line_stride_ = 0;
   double tau_ = 0.0;
   long step_ = 0;
   long iteration_ = 0;

@@ -6,7 +6,10 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <concepts>
 #include <utility>
+
+#include "tdflutter/core/lanes.hpp"
 
 namespace tdflutter::flux {
 
@@ -137,6 +140,38 @@ struct matrix_dissipation {
   }
 };
 
+/// The stencils of W faces side by side, lane w holding face w (core/lanes.hpp): q_{i−1} … q_{i+2}
+/// component by component, the two nodes' faces and λ̄. For a dissipation policy that needs no
+/// pressure switch, so that a solver can evaluate whole groups of faces at once.
+template <int Dim, int W>
+struct lane_face_stencil {
+  using pack = lanes_t<W>;
+  pack q_m[Dim + 2], q_0[Dim + 2], q_1[Dim + 2], q_2[Dim + 2];
+  pack normal_0[Dim], normal_1[Dim], speed_0, speed_1;
+  pack lambda_bar;
+};
+
+/// What apply_lanes returns: the W faces' explicit fluxes d and implicit coefficients.
+template <int Dim, int W>
+struct lane_face_dissipation {
+  lanes_t<W> flux[Dim + 2];
+  lanes_t<W> implicit_second, implicit_fourth;
+};
+
+/// Fluxes whose characteristic frame can be built on packs of faces (flux::euler).
+template <class Flux>
+concept has_lane_characteristics = requires(const Flux& f, const lanes_t<8>* v, lanes_t<8> t) {
+  f.characteristics_of(v, v, t);
+};
+
+/// A dissipation policy that evaluates W faces at once (limited_dissipation).
+template <class D, class Flux>
+concept has_lane_dissipation =
+    has_lane_characteristics<Flux> && requires(const Flux& f, const dissipation_coefficients& c,
+                                               const lane_face_stencil<Flux::dim, 8>& s) {
+      { D::apply_lanes(f, c, s) } -> std::convertible_to<lane_face_dissipation<Flux::dim, 8>>;
+    };
+
 /// Symmetric limited dissipation (model of `dissipation_policy`; Jameson's SLIP 1995 in
 /// characteristic variables, i.e. Yee's symmetric TVD form): with w_k = L Δq_k the
 /// characteristic differences across faces i−½, i+½, i+3/2,
@@ -147,31 +182,83 @@ struct matrix_dissipation {
 /// switch and captures supersonic shocks in three to four cells without overshoot, which the
 /// pressure-switched JST forms did not do on the corner-flow grids (overshoots of 5–23 % behind
 /// a 10° ramp shock at M = 2.61; README, "Dissipation"). It is the solver's default.
+///
+/// With a flux that has the closed-form frame, one face (apply) and W faces at once
+/// (apply_lanes, one face per lane) are the same code, face_flux, on doubles or on packs.
 struct limited_dissipation {
   template <class Flux>
   [[nodiscard]] static face_dissipation<typename Flux::state_type> apply(const Flux& flux, const dissipation_coefficients& c,
                                                                          const face_stencil<Flux>& s) {
     using state = typename Flux::state_type;
-    const auto [q, f] = detail::face_average(s);
-    // Whole-vector arithmetic: the N quotients of D(u, v) become one vector division.
-    const auto limit = [&](const state& lambda, const state& w_minus, const state& w_face, const state& w_plus) -> state {
-      const auto u = w_plus.array(), v = w_minus.array();
-      const auto r = ((u - v).abs() / (u.abs() + v.abs() + c.limiter_threshold)).eval();
-      const auto limited = 0.5 * (1.0 - r * r * r) * (u + v);
-      return (0.5 * lambda.array() * (w_face.array() - limited)).matrix();
-    };
     if constexpr (has_characteristic_frame<Flux>) {
-      const auto frame = flux.characteristics(q, f);
-      const state w = limit(detail::limited_abs_eigenvalues<Flux::dim>(frame, c, s.lambda_bar),
-                            frame.to_characteristic(s.q_0 - s.q_m), frame.to_characteristic(s.q_1 - s.q_0),
-                            frame.to_characteristic(s.q_2 - s.q_1));
-      return {frame.from_characteristic(w), 0.5 * s.lambda_bar, 0.0};
+      constexpr int dim = Flux::dim;
+      double normal[dim];
+      for (int d = 0; d < dim; ++d) normal[d] = 0.5 * (s.face_0.normal[d] + s.face_1.normal[d]);
+      state d;
+      face_flux<dim>(flux, c, s.q_m.data(), s.q_0.data(), s.q_1.data(), s.q_2.data(), normal,
+                     0.5 * (s.face_0.speed + s.face_1.speed), s.lambda_bar, d.data());
+      return {d, 0.5 * s.lambda_bar, 0.0};
     } else {
+      const auto [q, f] = detail::face_average(s);
       const auto left = flux.left_eigenvectors(q, f);
-      const state w = limit(detail::limited_abs_eigenvalues(flux, c, q, f, s.lambda_bar), left * (s.q_0 - s.q_m),
-                            left * (s.q_1 - s.q_0), left * (s.q_2 - s.q_1));
+      const state w = limit<state>(detail::limited_abs_eigenvalues(flux, c, q, f, s.lambda_bar), left * (s.q_0 - s.q_m),
+                            left * (s.q_1 - s.q_0), left * (s.q_2 - s.q_1), c.limiter_threshold);
       return {flux.right_eigenvectors(q, f) * w, 0.5 * s.lambda_bar, 0.0};
     }
+  }
+
+  template <class Flux, int W>
+  [[nodiscard]] static lane_face_dissipation<Flux::dim, W> apply_lanes(const Flux& flux, const dissipation_coefficients& c,
+                                                                       const lane_face_stencil<Flux::dim, W>& s) {
+    constexpr int dim = Flux::dim;
+    lanes_t<W> normal[dim];
+    for (int d = 0; d < dim; ++d) normal[d] = 0.5 * (s.normal_0[d] + s.normal_1[d]);
+    lane_face_dissipation<dim, W> r;
+    face_flux<dim>(flux, c, s.q_m, s.q_0, s.q_1, s.q_2, normal, 0.5 * (s.speed_0 + s.speed_1), s.lambda_bar, r.flux);
+    r.implicit_second = 0.5 * s.lambda_bar;
+    r.implicit_fourth = lanes_t<W>{};
+    return r;
+  }
+
+ private:
+  /// d at a face, T = double or a pack of faces: the frame at the arithmetic-mean state, the
+  /// three characteristic differences, the limiter and the back-projection.
+  template <int Dim, class Flux, class T>
+  static void face_flux(const Flux& flux, const dissipation_coefficients& c, const T* q_m, const T* q_0, const T* q_1,
+                        const T* q_2, const T* normal, T speed, T lambda_bar, T* d) {
+    constexpr int n = Dim + 2;
+    T q[n], minus[n], centre[n], plus[n];
+    for (int a = 0; a < n; ++a) {
+      q[a] = 0.5 * (q_0[a] + q_1[a]);
+      minus[a] = q_0[a] - q_m[a];
+      centre[a] = q_1[a] - q_0[a];
+      plus[a] = q_2[a] - q_1[a];
+    }
+    const auto frame = flux.characteristics_of(q, normal, speed);
+    T w_minus[n], w_face[n], w_plus[n], lambda[n];
+    frame.to_characteristic(minus, w_minus);
+    frame.to_characteristic(centre, w_face);
+    frame.to_characteristic(plus, w_plus);
+    frame.abs_eigenvalues(lambda);
+    // Swanson–Turkel floors (R's column order: Dim convective, then the two acoustic).
+    const T convective_floor = c.convective_floor * lambda_bar, acoustic_floor = c.acoustic_floor * lambda_bar;
+    for (int k = 0; k < n; ++k) lambda[k] = lanes::max(lambda[k], k < Dim ? convective_floor : acoustic_floor);
+    T w[n];
+    for (int k = 0; k < n; ++k) {
+      const T u = w_plus[k], v = w_minus[k];
+      const T r = lanes::abs(u - v) / (lanes::abs(u) + lanes::abs(v) + c.limiter_threshold);
+      w[k] = 0.5 * lambda[k] * (w_face[k] - 0.5 * (1.0 - r * r * r) * (u + v));
+    }
+    frame.from_characteristic(w, d);
+  }
+
+  /// The limiter on whole state vectors (the path for fluxes without the closed-form frame).
+  template <class State>
+  static State limit(const State& lambda, const State& w_minus, const State& w_face, const State& w_plus, double threshold) {
+    const auto u = w_plus.array(), v = w_minus.array();
+    const auto r = ((u - v).abs() / (u.abs() + v.abs() + threshold)).eval();
+    const auto limited = 0.5 * (1.0 - r * r * r) * (u + v);
+    return (0.5 * lambda.array() * (w_face.array() - limited)).matrix();
   }
 };
 

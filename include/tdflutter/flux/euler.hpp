@@ -4,8 +4,10 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <type_traits>
 
 #include "tdflutter/core/ideal_gas.hpp"
+#include "tdflutter/core/lanes.hpp"
 #include "tdflutter/core/state.hpp"
 #include "tdflutter/flux/face.hpp"
 #include "tdflutter/flux/finite_difference_jacobian.hpp"
@@ -187,103 +189,130 @@ struct euler : finite_difference_jacobian<euler<Dim>> {
     return l;
   }
 
-  /// The eigen-decomposition of one face in closed form: w = L δq and δq = R w applied without
+  /// The eigen-decomposition of one face in closed form, for any arithmetic type T (double, or a
+  /// pack of lanes = independent faces; core/lanes.hpp): w = L δq and δq = R w applied without
   /// forming L or R, with the same rows/columns and scaling as left_eigenvectors /
-  /// right_eigenvectors; the dissipation policies use it when the flux has it. Plain scalars on
+  /// right_eigenvectors. The dissipation policies use it when the flux has it. Plain arrays on
   /// purpose: Eigen's segment<Dim>(1) of a 4-vector is an unaligned sub-vector that g++ moves
   /// through the stack (a store-forwarding stall per use), which cost more than the arithmetic.
-  struct characteristic_frame {
-    double g1, rho, c, un, enthalpy, half_u2;
-    double inv_rho, inv_c2, inv_rho_c;  ///< reciprocals, so that each application has no division
-    double big_u, ck;  ///< U = k_t + k·u and c|k|: the eigenvalues are U, …, U, U + ck, U − ck
-    double u[Dim];
-    double frame[Dim][Dim];  ///< frame[m]: n (m = 0), then the tangents t₁ … t_{Dim−1}
+  template <class T>
+  struct characteristic_frame_of {
+    double g1;
+    T rho, c, un, enthalpy, half_u2;
+    T inv_rho, inv_c2, inv_rho_c;  ///< reciprocals, so that each application has no division
+    T big_u, ck;  ///< U = k_t + k·u and c|k|: the eigenvalues are U, …, U, U + ck, U − ck
+    T u[Dim];
+    T frame[Dim][Dim];  ///< frame[m]: n (m = 0), then the tangents t₁ … t_{Dim−1}
 
-    /// In the order of R's columns: U, …, U, U + c|k|, U − c|k|.
-    [[nodiscard]] state_type eigenvalues() const {
-      state_type lambda = state_type::Constant(big_u);
-      lambda[Dim] = big_u + ck;
-      lambda[Dim + 1] = big_u - ck;
-      return lambda;
+    /// |λ| in the order of R's columns: |U|, …, |U|, |U + c|k||, |U − c|k||.
+    void abs_eigenvalues(T (&lambda)[nvars]) const {
+      const T convective = lanes::abs(big_u);
+      for (int m = 0; m < Dim; ++m) lambda[m] = convective;
+      lambda[Dim] = lanes::abs(big_u + ck);
+      lambda[Dim + 1] = lanes::abs(big_u - ck);
     }
-    [[nodiscard]] state_type abs_eigenvalues() const { return eigenvalues().cwiseAbs(); }
     /// w = L δq: entropy δρ − δp/c², shear δu·t_m, acoustic ±δu_n + δp/(ρc), with the
     /// linearized δp = (γ−1)(|u|²/2 δρ − u·δm + δe) and δu = (δm − u δρ)/ρ.
-    [[nodiscard]] state_type to_characteristic(const state_type& dq) const {
-      double du[Dim], u_dm = 0.0;
-      for (int d = 0; d < Dim; ++d) {
-        u_dm += u[d] * dq[1 + d];
-        du[d] = (dq[1 + d] - u[d] * dq[0]) * inv_rho;
-      }
-      const double dp = g1 * (half_u2 * dq[0] - u_dm + dq[Dim + 1]);
-      state_type w;
+    void to_characteristic(const T* dq, T* w) const {
+      T du[Dim], u_dm = u[0] * dq[1];
+      for (int d = 1; d < Dim; ++d) u_dm += u[d] * dq[1 + d];
+      for (int d = 0; d < Dim; ++d) du[d] = (dq[1 + d] - u[d] * dq[0]) * inv_rho;
+      const T dp = g1 * (half_u2 * dq[0] - u_dm + dq[Dim + 1]);
       w[0] = dq[0] - dp * inv_c2;
-      double dun = 0.0;
-      for (int d = 0; d < Dim; ++d) dun += frame[0][d] * du[d];
+      T dun = frame[0][0] * du[0];
+      for (int d = 1; d < Dim; ++d) dun += frame[0][d] * du[d];
       for (int m = 1; m < Dim; ++m) {
-        double dut = 0.0;
-        for (int d = 0; d < Dim; ++d) dut += frame[m][d] * du[d];
+        T dut = frame[m][0] * du[0];
+        for (int d = 1; d < Dim; ++d) dut += frame[m][d] * du[d];
         w[m] = dut;
       }
-      const double acoustic = dp * inv_rho_c;
+      const T acoustic = dp * inv_rho_c;
       w[Dim] = dun + acoustic;
       w[Dim + 1] = -dun + acoustic;
-      return w;
     }
     /// δq = R w with R's columns (1, u, |u|²/2), ρ(0, t_m, u·t_m), ρ/(2c)(1, u ± c n, H ± c u_n).
-    [[nodiscard]] state_type from_characteristic(const state_type& w) const {
-      const double a = 0.5 * rho * c * inv_c2;
-      const double sum = a * (w[Dim] + w[Dim + 1]), difference = a * c * (w[Dim] - w[Dim + 1]);
-      const double mass = w[0] + sum;
-      state_type dq;
+    void from_characteristic(const T* w, T* dq) const {
+      const T a = 0.5 * rho * c * inv_c2;
+      const T sum = a * (w[Dim] + w[Dim + 1]), difference = a * c * (w[Dim] - w[Dim + 1]);
+      const T mass = w[0] + sum;
       dq[0] = mass;
-      double energy = w[0] * half_u2 + sum * enthalpy + difference * un;
+      T energy = w[0] * half_u2 + sum * enthalpy + difference * un;
       for (int d = 0; d < Dim; ++d) {
-        double shear = 0.0;
+        T shear{};
         for (int m = 1; m < Dim; ++m) shear += rho * w[m] * frame[m][d];
         dq[1 + d] = mass * u[d] + shear + difference * frame[0][d];
         energy += u[d] * shear;
       }
       dq[Dim + 1] = energy;
+    }
+  };
+
+  /// The frame of one face on doubles, with state-vector forms of the applications.
+  struct characteristic_frame : characteristic_frame_of<double> {
+    using base = characteristic_frame_of<double>;
+    using base::abs_eigenvalues, base::from_characteristic, base::to_characteristic;
+    /// In the order of R's columns: U, …, U, U + c|k|, U − c|k|.
+    [[nodiscard]] state_type eigenvalues() const {
+      state_type lambda = state_type::Constant(this->big_u);
+      lambda[Dim] = this->big_u + this->ck;
+      lambda[Dim + 1] = this->big_u - this->ck;
+      return lambda;
+    }
+    [[nodiscard]] state_type abs_eigenvalues() const { return eigenvalues().cwiseAbs(); }
+    [[nodiscard]] state_type to_characteristic(const state_type& dq) const {
+      state_type w;
+      to_characteristic(dq.data(), w.data());
+      return w;
+    }
+    [[nodiscard]] state_type from_characteristic(const state_type& w) const {
+      state_type dq;
+      from_characteristic(w.data(), dq.data());
       return dq;
     }
   };
 
-  /// Two divisions and two square roots per face (ρ⁻¹, c, c⁻², |k|): with the limiter's, they
-  /// set the cost of a face's dissipation, so every other quotient is a product with these.
   [[nodiscard]] characteristic_frame characteristics(const state_type& q, const face_type& f) const {
-    characteristic_frame r;
+    return {characteristics_of<double>(q.data(), f.normal.data(), f.speed)};
+  }
+
+  /// The frame of a face (or of a pack of faces) with state q, normal k and speed k_t. Two
+  /// divisions and two square roots per face (ρ⁻¹, c, c⁻², |k|): with the limiter's, they set
+  /// the cost of a face's dissipation, so every other quotient is a product with these.
+  template <class T>
+  [[nodiscard]] characteristic_frame_of<T> characteristics_of(const T* q, const T* normal, T speed) const {
+    characteristic_frame_of<T> r;
     r.g1 = gas.gamma - 1.0;
     r.rho = q[0];
     r.inv_rho = 1.0 / r.rho;
-    double u2 = 0.0, k2 = 0.0;
+    T u2{}, k2{};
     for (int d = 0; d < Dim; ++d) {
       r.u[d] = q[1 + d] * r.inv_rho;
       u2 += r.u[d] * r.u[d];
-      k2 += f.normal[d] * f.normal[d];
+      k2 += normal[d] * normal[d];
     }
     r.half_u2 = 0.5 * u2;
-    const double p = r.g1 * (q[Dim + 1] - r.rho * r.half_u2);
-    const double c2 = gas.gamma * p * r.inv_rho;
-    r.c = std::sqrt(c2);
+    const T p = r.g1 * (q[Dim + 1] - r.rho * r.half_u2);
+    const T c2 = gas.gamma * p * r.inv_rho;
+    r.c = lanes::sqrt(c2);
     r.inv_c2 = 1.0 / c2;
     r.inv_rho_c = r.inv_rho * r.c * r.inv_c2;
     r.enthalpy = (q[Dim + 1] + p) * r.inv_rho;
-    const double k = std::sqrt(k2), inv_k = k / k2;
-    double n[Dim];
-    for (int d = 0; d < Dim; ++d) n[d] = f.normal[d] * inv_k;
+    const T k = lanes::sqrt(k2), inv_k = k / k2;
+    T n[Dim];
+    for (int d = 0; d < Dim; ++d) n[d] = normal[d] * inv_k;
     if constexpr (Dim == 1) {
       r.frame[0][0] = n[0];
     } else if constexpr (Dim == 2) {
       r.frame[0][0] = n[0], r.frame[0][1] = n[1], r.frame[1][0] = -n[1], r.frame[1][1] = n[0];
     } else {
+      static_assert(std::is_floating_point_v<T>, "euler<3>::characteristics_of: the Householder frame is scalar only");
       const auto m = unit_normal_frame(vector_type(n[0], n[1], n[2]));
       for (int c = 0; c < Dim; ++c)
         for (int d = 0; d < Dim; ++d) r.frame[c][d] = m(d, c);
     }
-    r.un = 0.0;
-    for (int d = 0; d < Dim; ++d) r.un += r.u[d] * n[d];
-    r.big_u = f.speed + k * r.un;
+    r.un = r.u[0] * n[0];
+    for (int d = 1; d < Dim; ++d) r.un += r.u[d] * n[d];
+    r.big_u = speed + k * r.un;
     r.ck = r.c * k;
     return r;
   }

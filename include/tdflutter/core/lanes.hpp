@@ -1,0 +1,83 @@
+#pragma once
+/// \file lanes.hpp  W doubles handled as one value (GCC/Clang vector extension), and the few
+///                  functions the kernels need on such packs and on plain doubles alike.
+///
+/// Why: the hot kernels (the Jacobian, the characteristic frame, the limiter, the block Thomas
+/// recursion) are chains of dependent divisions and square roots per face or line. Written once
+/// for an arithmetic type T, the same code runs on one double or on W independent faces/lines,
+/// one per lane; arithmetic between a pack and a double broadcasts the double.
+
+#include <cmath>
+#include <cstring>
+#include <type_traits>
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
+namespace tdflutter {
+
+/// W doubles in one vector register: arithmetic and comparisons are element-wise.
+template <int W>
+struct lane_pack {
+  using type __attribute__((vector_size(sizeof(double) * W))) = double;
+};
+template <int W>
+using lanes_t = typename lane_pack<W>::type;
+
+namespace lanes {
+
+/// Lanes in T: 1 for a double.
+template <class T>
+inline constexpr int width = std::is_floating_point_v<T> ? 1 : static_cast<int>(sizeof(T) / sizeof(double));
+
+/// W doubles from p (no alignment needed) into a pack.
+template <int W>
+[[nodiscard]] inline lanes_t<W> load(const double* p) {
+  lanes_t<W> v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+template <int W>
+inline void store(double* p, lanes_t<W> v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
+/// √v lane by lane. GCC does not vectorize std::sqrt over a pack's lanes (errno), so the
+/// packs that fill a register use the instruction directly.
+template <class T>
+[[nodiscard]] inline T sqrt(T v) {
+  if constexpr (std::is_floating_point_v<T>) {
+    return std::sqrt(v);
+  } else {
+#if defined(__AVX512F__)
+    if constexpr (sizeof(T) == 64) return reinterpret_cast<T>(_mm512_sqrt_pd(reinterpret_cast<__m512d>(v)));
+#endif
+#if defined(__AVX__)
+    if constexpr (sizeof(T) == 32) return reinterpret_cast<T>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(v)));
+#endif
+#if defined(__SSE2__)
+    if constexpr (sizeof(T) == 16) return reinterpret_cast<T>(_mm_sqrt_pd(reinterpret_cast<__m128d>(v)));
+#endif
+    T r;
+    for (int w = 0; w < width<T>; ++w) r[w] = std::sqrt(v[w]);
+    return r;
+  }
+}
+
+/// |v| lane by lane.
+template <class T>
+[[nodiscard]] inline T abs(T v) {
+  if constexpr (std::is_floating_point_v<T>)
+    return std::abs(v);
+  else
+    return v < 0.0 ? -v : v;
+}
+
+/// std::max(a, b) lane by lane (b where a < b, else a: the same choice for equal or NaN values).
+template <class T>
+[[nodiscard]] inline T max(T a, T b) {
+  return a < b ? b : a;  // a vector condition selects lane by lane
+}
+
+}  // namespace lanes
+}  // namespace tdflutter
