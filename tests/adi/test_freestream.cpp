@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <numbers>
+#include <utility>
 
 #include <tdflutter/tdflutter.hpp>
 
@@ -92,12 +93,12 @@ struct euler_without_lane_jacobian : flux::euler<2> {
 static_assert(adi::has_lane_jacobian<flux::euler<2>> && !adi::has_lane_jacobian<euler_without_lane_jacobian>);
 
 template <class Flux, class Dissipation = flux::limited_dissipation>
-structured_field<state> bump_after_steps(int steps) {
+structured_field<state> bump_after_steps(int steps, int ni = 41, int nj = 31) {
   const ideal_gas gas{1.4};
   const state inflow = to_conserved(inlet_state(2.61, 28.0 * std::numbers::pi / 180.0, gas), gas);
   bc::bc_set conditions{bc::supersonic_inflow<state>(inflow, {{bc::side::i_min}}),
                         bc::supersonic_outflow({{bc::side::i_max}, {bc::side::j_min}, {bc::side::j_max}})};
-  auto g = grid::smoothly_distorted(grid::rectangle(41, 31, 0.0, 2.0, 0.0, 1.0), 0.04, 9);
+  auto g = grid::smoothly_distorted(grid::rectangle(ni, nj, 0.0, 2.0, 0.0, 1.0), 0.04, 9);
   euler_solver<Flux, adi::beam_warming<adi::block_tridiagonal, adi::euler_implicit, Dissipation>, decltype(conditions),
                motion::stationary>
       solver(g, Flux{gas}, conditions, {}, motion::stationary{});
@@ -137,18 +138,21 @@ struct limited_one_face_at_a_time {
 static_assert(!flux::has_lane_dissipation<limited_one_face_at_a_time, flux::euler<2>>);
 
 TEST(euler_solver, dissipation_on_lanes_and_face_by_face_give_the_same_flow) {
-  const auto lanes = bump_after_steps<flux::euler<2>>(20);
-  const auto faces = bump_after_steps<flux::euler<2>, limited_one_face_at_a_time>(20);
-  double worst = 0.0, moved = 0.0;
-  const state inflow = lanes(0, 0);
-  for (int j = 0; j < lanes.nj(); ++j)
-    for (int i = 0; i < lanes.ni(); ++i) {
-      worst = std::max(worst, (lanes(i, j) - faces(i, j)).cwiseAbs().maxCoeff());
-      moved = std::max(moved, (lanes(i, j) - inflow).cwiseAbs().maxCoeff());
-    }
-  std::printf("20 steps of a pressure bump: largest difference %.3g (flow moved by %.3g)\n", worst, moved);
-  EXPECT_LE(worst, 1e-12);
-  EXPECT_GT(moved, 1e-3);
+  // Sizes with full groups, partial groups and lines shorter than one group of eight.
+  for (const auto [ni, nj] : {std::pair{41, 31}, std::pair{18, 10}, std::pair{5, 4}, std::pair{9, 17}}) {
+    const auto lanes = bump_after_steps<flux::euler<2>>(20, ni, nj);
+    const auto faces = bump_after_steps<flux::euler<2>, limited_one_face_at_a_time>(20, ni, nj);
+    double worst = 0.0, moved = 0.0;
+    const state inflow = lanes(0, 0);
+    for (int j = 0; j < lanes.nj(); ++j)
+      for (int i = 0; i < lanes.ni(); ++i) {
+        worst = std::max(worst, (lanes(i, j) - faces(i, j)).cwiseAbs().maxCoeff());
+        moved = std::max(moved, (lanes(i, j) - inflow).cwiseAbs().maxCoeff());
+      }
+    std::printf("%d x %d, 20 steps of a pressure bump: largest difference %.3g (flow moved by %.3g)\n", ni, nj, worst, moved);
+    EXPECT_LE(worst, 1e-12) << ni << " x " << nj;
+    EXPECT_GT(moved, 1e-3) << ni << " x " << nj;
+  }
 }
 
 }  // namespace

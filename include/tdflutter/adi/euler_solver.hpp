@@ -77,17 +77,16 @@ class euler_solver {
     }
     const int ni = grid_.ni(), nj = grid_.nj();
     for (auto* f : {&q_, &q_n_, &q_nm1_, &rhs_, &residual_, &flux_xi_, &flux_eta_}) f->resize(ni, nj, state_type::Zero());
-    for (auto* f : {&pressure_, &lambda_xi_, &lambda_eta_, &scale_, &second_xi_, &fourth_xi_, &second_eta_,
-                    &fourth_eta_, &volume_, &volume_n_, &volume_nm1_})
+    for (auto* f : {&lambda_xi_, &lambda_eta_, &scale_, &second_xi_, &fourth_xi_, &second_eta_, &fourth_eta_, &volume_,
+                    &volume_n_, &volume_nm1_})
       f->resize(ni, nj, 0.0);
+    if constexpr (!on_lanes) pressure_.resize(ni, nj, 0.0);  // for the pressure switch
     for (std::size_t k = 0; k < volume_.size(); ++k) volume_[k] = grid_.volume().data()[k];
     volume_n_ = volume_;
     volume_nm1_ = volume_;
     x_n_ = x_nm1_ = grid_.x();
     y_n_ = y_nm1_ = grid_.y();
     sensor_.resize(static_cast<std::size_t>(std::max(ni, nj)));
-    line_stride_ = static_cast<std::size_t>(std::max(ni, nj) + dissipation_lanes + 2);
-    line_columns_.assign(line_stride_ * columns, 0.0);
     sweep_.resize(ni, nj);
   }
 
@@ -270,8 +269,28 @@ class euler_solver {
       }
   }
 
-  /// R at interior nodes; also leaves p, spectral radii and face dissipation coefficients.
+  /// R at interior nodes; also leaves the spectral radii and face dissipation coefficients (and
+  /// p, for the pressure switch of the face-by-face path).
   void compute_spatial_residual() {
+    const int ni = grid_.ni(), nj = grid_.nj();
+    if constexpr (on_lanes) node_terms_on_lanes();
+    else node_terms_by_node();
+    for (int j = 1; j < nj - 1; ++j)
+      for (int i = 1; i < ni - 1; ++i)
+        residual_(i, j) = 0.5 * (flux_xi_(i + 1, j) - flux_xi_(i - 1, j) + flux_eta_(i, j + 1) - flux_eta_(i, j - 1));
+    if constexpr (on_lanes) {
+      for (int j = 1; j < nj - 1; ++j) add_xi_dissipation_on_lanes(j);
+      for (int i = 1; i < ni - 1; i += lanes_per_group) add_eta_dissipation_on_lanes(i, std::min(lanes_per_group, ni - 1 - i));
+    } else {
+      for (int j = 1; j < nj - 1; ++j) add_line_dissipation(adi::line::xi_line(grid_, j), lambda_xi_, second_xi_, fourth_xi_);
+      for (int i = 1; i < ni - 1; ++i) add_line_dissipation(adi::line::eta_line(grid_, i), lambda_eta_, second_eta_, fourth_eta_);
+    }
+    if (source_.size() != 0)
+      for (int j = 1; j < nj - 1; ++j)
+        for (int i = 1; i < ni - 1; ++i) residual_(i, j) -= volume_(i, j) * source_(i, j);
+  }
+
+  void node_terms_by_node() {
     const int ni = grid_.ni(), nj = grid_.nj();
     const auto& g = grid_;
     for (int j = 0; j < nj; ++j)
@@ -285,26 +304,170 @@ class euler_solver {
         lambda_xi_(i, j) = flux_.spectral_radius(q, fx);
         lambda_eta_(i, j) = flux_.spectral_radius(q, fe);
       }
-    for (int j = 1; j < nj - 1; ++j)
-      for (int i = 1; i < ni - 1; ++i)
-        residual_(i, j) = 0.5 * (flux_xi_(i + 1, j) - flux_xi_(i - 1, j) + flux_eta_(i, j + 1) - flux_eta_(i, j - 1));
-    for (int j = 1; j < nj - 1; ++j) add_line_dissipation(adi::line::xi_line(grid_, j), lambda_xi_, second_xi_, fourth_xi_);
-    for (int i = 1; i < ni - 1; ++i) add_line_dissipation(adi::line::eta_line(grid_, i), lambda_eta_, second_eta_, fourth_eta_);
-    if (source_.size() != 0)
-      for (int j = 1; j < nj - 1; ++j)
-        for (int i = 1; i < ni - 1; ++i) residual_(i, j) -= volume_(i, j) * source_(i, j);
   }
 
-  /// Adds −∇d along one grid line, interior nodes only; stores λ̄ε₂, λ̄ε₄ per face.
-  void add_line_dissipation(const adi::line& l, const structured_field<double>& lambda, structured_field<double>& second,
-                            structured_field<double>& fourth) {
-    if constexpr (flux::has_lane_dissipation<dissipation_type, Flux>)
-      add_line_dissipation_lanes(l, lambda, second, fourth);
-    else
-      add_line_dissipation_by_face(l, lambda, second, fourth);
+  // ---- The lane path: the flux and a dissipation policy that evaluate packs of nodes/faces ----
+
+  /// Nodes or faces evaluated at once (one per lane; 8 doubles fill an AVX-512 register). The
+  /// face-by-face frame and limiter were 36 % of the step, bound by their chain of divisions and
+  /// square roots; on packs they run side by side (bench/RESULTS.md).
+  static constexpr int lanes_per_group = 8;
+  static constexpr bool on_lanes = flux::has_lane_dissipation<dissipation_type, Flux> &&
+                                   requires(const Flux& f, const lanes_t<lanes_per_group>* v, lanes_t<lanes_per_group> t,
+                                            lanes_t<lanes_per_group>* out) {
+                                     f.flux_of(v, v, t, out);
+                                     f.spectral_radius_of(v, v, t);
+                                   };
+  using pack = lanes_t<lanes_per_group>;
+  static constexpr int nv = Flux::nvars;
+  [[nodiscard]] const double* node_data(int flat) const { return q_.data()->data() + static_cast<std::ptrdiff_t>(nv) * flat; }
+  static double* record(structured_field<state_type>& f, int flat) { return f.data()->data() + static_cast<std::ptrdiff_t>(nv) * flat; }
+
+  /// F̂, Ĝ, λ_ξ, λ_η at every node, lanes_per_group consecutive nodes at a time (the rest one by
+  /// one, with the same code on doubles). p is not kept: the limited policy has no switch.
+  void node_terms_on_lanes() {
+    constexpr int W = lanes_per_group;
+    const auto& g = grid_;
+    const int count = g.size();
+    const double *xx = g.xi_x().data(), *xy = g.xi_y().data(), *xt = g.xi_t().data();
+    const double *ex = g.eta_x().data(), *ey = g.eta_y().data(), *et = g.eta_t().data();
+    int k = 0;
+    for (; k + W <= count; k += W) {
+      pack q[nv], f[nv];
+      lanes::load_records<W, nv>(node_data(k), q);
+      const pack xi_normal[2] = {lanes::load<W>(xx + k), lanes::load<W>(xy + k)}, xi_speed = lanes::load<W>(xt + k);
+      const pack eta_normal[2] = {lanes::load<W>(ex + k), lanes::load<W>(ey + k)}, eta_speed = lanes::load<W>(et + k);
+      flux_.flux_of(q, xi_normal, xi_speed, f);
+      lanes::store_records<W, nv>(record(flux_xi_, k), f);
+      flux_.flux_of(q, eta_normal, eta_speed, f);
+      lanes::store_records<W, nv>(record(flux_eta_, k), f);
+      lanes::store<W>(&lambda_xi_[k], flux_.spectral_radius_of(q, xi_normal, xi_speed));
+      lanes::store<W>(&lambda_eta_[k], flux_.spectral_radius_of(q, eta_normal, eta_speed));
+    }
+    for (; k < count; ++k) {
+      const double* q = node_data(k);
+      const double xi_normal[2] = {xx[k], xy[k]}, eta_normal[2] = {ex[k], ey[k]};
+      flux_.flux_of(q, xi_normal, xt[k], record(flux_xi_, k));
+      flux_.flux_of(q, eta_normal, et[k], record(flux_eta_, k));
+      lambda_xi_[k] = flux_.spectral_radius_of(q, xi_normal, xt[k]);
+      lambda_eta_[k] = flux_.spectral_radius_of(q, eta_normal, et[k]);
+    }
   }
-  /// One face at a time, with the pressure switch of the JST forms.
-  void add_line_dissipation_by_face(const adi::line& l, const structured_field<double>& lambda,
+
+  /// The implicit coefficients of `count` faces whose nodes are consecutive from `flat`.
+  static void store_face_coefficients(const flux::lane_face_dissipation<Flux::dim, lanes_per_group>& r,
+                                      structured_field<double>& second, structured_field<double>& fourth, int flat,
+                                      int count) {
+    lanes::store_first<lanes_per_group>(&second[flat], r.implicit_second, count);
+    lanes::store_first<lanes_per_group>(&fourth[flat], r.implicit_fourth, count);
+  }
+
+  /// −∇_ξ d along ξ-line j, faces in groups of lanes_per_group along the line. Beyond the ends
+  /// the state is extrapolated linearly (third difference → second), as in the face-by-face loop.
+  void add_xi_dissipation_on_lanes(int j) {
+    constexpr int W = lanes_per_group;
+    const auto& g = grid_;
+    const int ni = g.ni(), faces = ni - 1, row = j * ni;
+    const double* line = node_data(row);
+    const double *xx = g.xi_x().data() + row, *xy = g.xi_y().data() + row, *xt = g.xi_t().data() + row;
+    const double* lam = lambda_xi_.data() + row;
+    const auto ghost = [&](pack (&q)[nv], int first) {  // lanes at node −1 or ni: the extrapolation
+      for (int w = 0; w < W; ++w) {
+        const int k = first + w;
+        if (k != -1 && k != ni) continue;
+        const int end = k < 0 ? 0 : ni - 1, inner = k < 0 ? 1 : ni - 2;
+        for (int a = 0; a < nv; ++a) q[a][w] = 2.0 * line[nv * end + a] - line[nv * inner + a];
+      }
+    };
+    for (int f0 = 0; f0 < faces; f0 += W) {
+      const int count = std::min(W, faces - f0);
+      flux::lane_face_stencil<Flux::dim, W> s;
+      lanes::load_records_clamped<W, nv>(line, f0 - 1, ni, s.q_m);
+      lanes::load_records_clamped<W, nv>(line, f0, ni, s.q_0);
+      lanes::load_records_clamped<W, nv>(line, f0 + 1, ni, s.q_1);
+      lanes::load_records_clamped<W, nv>(line, f0 + 2, ni, s.q_2);
+      if (f0 == 0) ghost(s.q_m, f0 - 1);
+      if (f0 + W + 1 >= ni) ghost(s.q_2, f0 + 2);
+      s.normal_0[0] = lanes::load_clamped<W>(xx, f0, ni), s.normal_1[0] = lanes::load_clamped<W>(xx, f0 + 1, ni);
+      s.normal_0[1] = lanes::load_clamped<W>(xy, f0, ni), s.normal_1[1] = lanes::load_clamped<W>(xy, f0 + 1, ni);
+      s.speed_0 = lanes::load_clamped<W>(xt, f0, ni), s.speed_1 = lanes::load_clamped<W>(xt, f0 + 1, ni);
+      s.lambda_bar = 0.5 * (lanes::load_clamped<W>(lam, f0, ni) + lanes::load_clamped<W>(lam, f0 + 1, ni));
+      const auto r = dissipation_type::apply_lanes(flux_, numerics_.dissipation, s);
+      store_face_coefficients(r, second_xi_, fourth_xi_, row + f0, count);
+      // Node k receives + d_{k−½}, then − d_{k+½} (the order of the face-by-face loop); only
+      // interior nodes receive.
+      if (f0 >= 1 && f0 + W <= ni - 2) {
+        add_records<true>(row + f0 + 1, r.flux);
+        add_records<false>(row + f0, r.flux);
+      } else {
+        for (int w = 0; w < count; ++w) {
+          const int f = f0 + w;
+          if (f + 1 <= ni - 2)
+            for (int a = 0; a < nv; ++a) residual_[row + f + 1][a] += r.flux[a][w];
+          if (f >= 1)
+            for (int a = 0; a < nv; ++a) residual_[row + f][a] -= r.flux[a][w];
+        }
+      }
+    }
+  }
+
+  /// residual_ at the consecutive nodes flat, …, flat + count − 1 += d (Add) or −= d, lane w to
+  /// node flat + w.
+  template <bool Add>
+  void add_records(int flat, const pack (&d)[nv], int count = lanes_per_group) {
+    if (count < lanes_per_group) {
+      for (int w = 0; w < count; ++w)
+        for (int a = 0; a < nv; ++a) residual_[flat + w][a] = Add ? residual_[flat + w][a] + d[a][w] : residual_[flat + w][a] - d[a][w];
+      return;
+    }
+    pack r[nv];
+    double* p = record(residual_, flat);
+    lanes::load_records<lanes_per_group, nv>(p, r);
+    for (int a = 0; a < nv; ++a) r[a] = Add ? r[a] + d[a] : r[a] - d[a];
+    lanes::store_records<lanes_per_group, nv>(p, r);
+  }
+
+  /// −∇_η d along the η-lines i0 … i0 + count − 1 side by side (lane w = line i0 + w): their nodes
+  /// at one j are consecutive in memory, so every stencil is whole-register loads.
+  void add_eta_dissipation_on_lanes(int i0, int count) {
+    constexpr int W = lanes_per_group;
+    const auto& g = grid_;
+    const int ni = g.ni(), nj = g.nj();
+    const auto row_of = [&](int j, pack (&q)[nv]) {
+      if (j < 0 || j >= nj) {  // beyond the ends: the linear extrapolation
+        const int end = j < 0 ? 0 : nj - 1, inner = j < 0 ? 1 : nj - 2;
+        pack qe[nv], qi[nv];
+        lanes::load_records_clamped<W, nv>(node_data(end * ni), i0, ni, qe);
+        lanes::load_records_clamped<W, nv>(node_data(inner * ni), i0, ni, qi);
+        for (int a = 0; a < nv; ++a) q[a] = 2.0 * qe[a] - qi[a];
+      } else {
+        lanes::load_records_clamped<W, nv>(node_data(j * ni), i0, ni, q);
+      }
+    };
+    const auto load_row = [&](const double* field, int j) { return lanes::load_clamped<W>(field + j * ni, i0, ni); };
+    const double *ex = g.eta_x().data(), *ey = g.eta_y().data(), *et = g.eta_t().data();
+    const double* lam = lambda_eta_.data();
+    flux::lane_face_stencil<Flux::dim, W> s;
+    row_of(-1, s.q_m);
+    row_of(0, s.q_0);
+    row_of(1, s.q_1);
+    for (int j = 0; j < nj - 1; ++j) {
+      row_of(j + 2, s.q_2);
+      s.normal_0[0] = load_row(ex, j), s.normal_1[0] = load_row(ex, j + 1);
+      s.normal_0[1] = load_row(ey, j), s.normal_1[1] = load_row(ey, j + 1);
+      s.speed_0 = load_row(et, j), s.speed_1 = load_row(et, j + 1);
+      s.lambda_bar = 0.5 * (load_row(lam, j) + load_row(lam, j + 1));
+      const auto r = dissipation_type::apply_lanes(flux_, numerics_.dissipation, s);
+      store_face_coefficients(r, second_eta_, fourth_eta_, j * ni + i0, count);
+      if (j + 1 <= nj - 2) add_records<true>((j + 1) * ni + i0, r.flux, count);
+      if (j >= 1) add_records<false>(j * ni + i0, r.flux, count);
+      for (int a = 0; a < nv; ++a) s.q_m[a] = s.q_0[a], s.q_0[a] = s.q_1[a], s.q_1[a] = s.q_2[a];
+    }
+  }
+
+  /// Adds −∇d along one grid line, interior nodes only, one face at a time (with the pressure
+  /// switch of the JST forms); stores λ̄ε₂, λ̄ε₄ per face.
+  void add_line_dissipation(const adi::line& l, const structured_field<double>& lambda,
                                     structured_field<double>& second, structured_field<double>& fourth) {
     const int n = l.length;
     const auto& d = numerics_.dissipation;
@@ -327,81 +490,6 @@ class euler_solver {
       const state_type& flux_d = face_d.flux;
       if (f >= 1) residual_[i0] -= flux_d;
       if (f + 1 <= n - 2) residual_[i1] += flux_d;
-    }
-  }
-
-  /// Faces whose dissipation is evaluated at once (one per lane; 8 doubles fill an AVX-512
-  /// register). Measured on the two-blade group: the face-by-face frame and limiter were 36 % of
-  /// the step, bound by their chain of divisions and square roots (bench/RESULTS.md).
-  static constexpr int dissipation_lanes = 8;
-  /// Columns of the line copy in line_columns_: the state, the face, λ, then the results.
-  enum column : int { q_column = 0, normal_column = Flux::nvars, speed_column = normal_column + Flux::dim,
-                      lambda_column, flux_column, second_column = flux_column + Flux::nvars, fourth_column, columns };
-  [[nodiscard]] double* line_column(int c) { return line_columns_.data() + static_cast<std::size_t>(c) * line_stride_ + 1; }
-
-  /// add_line_dissipation for a policy that evaluates `dissipation_lanes` faces at once: the
-  /// line is copied component by component (so that faces f … f + W − 1 and their neighbours are
-  /// contiguous), each group of faces is one apply_lanes, and the face fluxes are then added to
-  /// the nodes in the order of the face-by-face loop.
-  void add_line_dissipation_lanes(const adi::line& l, const structured_field<double>& lambda,
-                                  structured_field<double>& second, structured_field<double>& fourth) {
-    constexpr int W = dissipation_lanes, nv = Flux::nvars, dim = Flux::dim;
-    const int n = l.length, faces = n - 1, padded = (faces + W - 1) / W * W;
-    double *q[nv], *normal[dim], *d[nv];
-    for (int a = 0; a < nv; ++a) q[a] = line_column(q_column + a), d[a] = line_column(flux_column + a);
-    for (int k = 0; k < dim; ++k) normal[k] = line_column(normal_column + k);
-    double* speed = line_column(speed_column);
-    double* lam = line_column(lambda_column);
-    for (int k = 0; k < n; ++k) {
-      const int idx = l.at(k);
-      const state_type& node = q_[idx];
-      for (int a = 0; a < nv; ++a) q[a][k] = node[a];
-      const auto f = l.face(grid_, k);
-      for (int c = 0; c < dim; ++c) normal[c][k] = f.normal[c];
-      speed[k] = f.speed;
-      lam[k] = lambda[idx];
-    }
-    // Beyond the ends the state is extrapolated linearly (third difference → second), as in the
-    // face-by-face loop; the padding faces of the last group see copies of the last node.
-    for (int a = 0; a < nv; ++a) {
-      q[a][-1] = 2.0 * q[a][0] - q[a][1];
-      q[a][n] = 2.0 * q[a][n - 1] - q[a][n - 2];
-      for (int k = n + 1; k <= padded + 1; ++k) q[a][k] = q[a][n - 1];
-    }
-    for (int k = n; k <= padded; ++k) {
-      for (int c = 0; c < dim; ++c) normal[c][k] = normal[c][n - 1];
-      speed[k] = speed[n - 1];
-      lam[k] = lam[n - 1];
-    }
-    double* implicit_second = line_column(second_column);
-    double* implicit_fourth = line_column(fourth_column);
-    for (int f0 = 0; f0 < faces; f0 += W) {
-      flux::lane_face_stencil<dim, W> s;
-      for (int a = 0; a < nv; ++a) {
-        s.q_m[a] = lanes::load<W>(q[a] + f0 - 1);
-        s.q_0[a] = lanes::load<W>(q[a] + f0);
-        s.q_1[a] = lanes::load<W>(q[a] + f0 + 1);
-        s.q_2[a] = lanes::load<W>(q[a] + f0 + 2);
-      }
-      for (int c = 0; c < dim; ++c) {
-        s.normal_0[c] = lanes::load<W>(normal[c] + f0);
-        s.normal_1[c] = lanes::load<W>(normal[c] + f0 + 1);
-      }
-      s.speed_0 = lanes::load<W>(speed + f0);
-      s.speed_1 = lanes::load<W>(speed + f0 + 1);
-      s.lambda_bar = 0.5 * (lanes::load<W>(lam + f0) + lanes::load<W>(lam + f0 + 1));
-      const auto r = dissipation_type::apply_lanes(flux_, numerics_.dissipation, s);
-      for (int a = 0; a < nv; ++a) lanes::store<W>(d[a] + f0, r.flux[a]);
-      lanes::store<W>(implicit_second + f0, r.implicit_second);
-      lanes::store<W>(implicit_fourth + f0, r.implicit_fourth);
-    }
-    for (int f = 0; f < faces; ++f) {
-      second[l.at(f)] = implicit_second[f];
-      fourth[l.at(f)] = implicit_fourth[f];
-    }
-    for (int k = 1; k < n - 1; ++k) {  // node k: + d of face k − ½, then − d of face k + ½
-      state_type& r = residual_[l.at(k)];
-      for (int a = 0; a < nv; ++a) r[a] = (r[a] + d[a][k - 1]) - d[a][k];
     }
   }
 
@@ -461,8 +549,6 @@ class euler_solver {
   Eigen::ArrayXXd x_n_, y_n_, x_nm1_, y_nm1_;
   structured_field<unsigned char> held_;
   std::vector<double> sensor_;
-  std::vector<double> line_columns_;  ///< one line, component-major, for the lane dissipation
-  std::size_t line_stride_ = 0;
   double tau_ = 0.0;
   long step_ = 0;
   long iteration_ = 0;

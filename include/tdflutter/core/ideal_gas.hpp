@@ -23,7 +23,9 @@ struct ideal_gas {
   }
 
   /// p from the total energy e and the kinetic energy density ρ|u|²/2.
-  [[nodiscard]] double pressure(double e, double kinetic_energy_density) const {
+  /// (T = double, or a pack of nodes; core/lanes.hpp)
+  template <class T>
+  [[nodiscard]] T pressure(T e, T kinetic_energy_density) const {
     return (gamma - 1.0) * (e - kinetic_energy_density);
   }
   [[nodiscard]] double sound_speed(double rho, double p) const { return std::sqrt(gamma * p / rho); }

@@ -8,6 +8,7 @@
 /// one per lane; arithmetic between a pack and a double broadcasts the double.
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <type_traits>
 #if defined(__SSE2__)
@@ -40,6 +41,49 @@ template <int W>
 template <int W>
 inline void store(double* p, lanes_t<W> v) {
   std::memcpy(p, &v, sizeof v);
+}
+
+/// W doubles p[first … first + W − 1] with the indices clamped to 0 … n − 1 (a group that
+/// overhangs the end of a line repeats its last entry).
+template <int W>
+[[nodiscard]] inline lanes_t<W> load_clamped(const double* p, int first, int n) {
+  if (first >= 0 && first + W <= n) return load<W>(p + first);
+  lanes_t<W> v;
+  for (int w = 0; w < W; ++w) v[w] = p[first + w < 0 ? 0 : (first + w >= n ? n - 1 : first + w)];
+  return v;
+}
+
+/// W consecutive records of N doubles (an array of states) from p into N packs, lane w holding
+/// record w: out[a][w] = p[N w + a]. g++ turns the copy into whole-register loads and permutes.
+template <int W, int N>
+inline void load_records(const double* p, lanes_t<W> (&out)[N]) {
+  double t[W * N];
+  std::memcpy(t, p, sizeof t);
+  for (int w = 0; w < W; ++w)
+    for (int a = 0; a < N; ++a) out[a][w] = t[N * w + a];
+}
+/// The same for records first … first + W − 1 of 0 … n − 1, clamped as load_clamped.
+template <int W, int N>
+inline void load_records_clamped(const double* p, int first, int n, lanes_t<W> (&out)[N]) {
+  if (first >= 0 && first + W <= n) return load_records<W, N>(p + static_cast<std::ptrdiff_t>(N) * first, out);
+  for (int w = 0; w < W; ++w) {
+    const int k = first + w < 0 ? 0 : (first + w >= n ? n - 1 : first + w);
+    for (int a = 0; a < N; ++a) out[a][w] = p[static_cast<std::ptrdiff_t>(N) * k + a];
+  }
+}
+/// The first `count` lanes of N packs into records: p[N w + a] = in[a][w], w < count.
+template <int W, int N>
+inline void store_records(double* p, const lanes_t<W> (&in)[N], int count = W) {
+  double t[W * N];
+  for (int w = 0; w < W; ++w)
+    for (int a = 0; a < N; ++a) t[N * w + a] = in[a][w];
+  std::memcpy(p, t, sizeof(double) * static_cast<std::size_t>(N * (count < W ? count : W)));
+}
+/// The first `count` lanes of v into p.
+template <int W>
+inline void store_first(double* p, lanes_t<W> v, int count) {
+  if (count >= W) return store<W>(p, v);
+  for (int w = 0; w < count; ++w) p[w] = v[w];
 }
 
 /// √v lane by lane. GCC does not vectorize std::sqrt over a pack's lanes (errno), so the

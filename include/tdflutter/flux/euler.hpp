@@ -61,13 +61,23 @@ struct euler : finite_difference_jacobian<euler<Dim>> {
   }
 
   [[nodiscard]] state_type flux(const state_type& q, const face_type& f) const {
-    const double p = pressure(q);
-    const double big_u = contravariant_velocity(q, f);
     state_type r;
-    r[0] = q[0] * big_u;
-    for (int d = 0; d < Dim; ++d) r[1 + d] = q[1 + d] * big_u + f.normal[d] * p;
-    r[Dim + 1] = (q[Dim + 1] + p) * big_u - f.speed * p;
+    flux_of<double>(q.data(), f.normal.data(), f.speed, r.data());
     return r;
+  }
+
+  /// F̂ through a face for any arithmetic type T (double, or a pack of nodes: core/lanes.hpp):
+  /// q[0 … nvars−1], normal[0 … Dim−1] and speed as in flux(); F̂ into out, p returned.
+  template <class T>
+  T flux_of(const T* q, const T* normal, T speed, T* out) const {
+    T m2 = q[1] * q[1], km = normal[0] * q[1];
+    for (int d = 1; d < Dim; ++d) m2 += q[1 + d] * q[1 + d], km += normal[d] * q[1 + d];
+    const T p = gas.pressure(q[Dim + 1], 0.5 * m2 / q[0]);
+    const T big_u = speed + km / q[0];
+    out[0] = q[0] * big_u;
+    for (int d = 0; d < Dim; ++d) out[1 + d] = q[1 + d] * big_u + normal[d] * p;
+    out[Dim + 1] = (q[Dim + 1] + p) * big_u - speed * p;
+    return p;
   }
 
   /// A = ∂F̂/∂q (Pulliam & Steger 1980 form, generalized to Dim):
@@ -124,9 +134,16 @@ struct euler : finite_difference_jacobian<euler<Dim>> {
 
   /// Spectral radius |U| + c|k|: the largest wave speed through the face.
   [[nodiscard]] double spectral_radius(const state_type& q, const face_type& f) const {
-    const double inv_rho = 1.0 / q[0];
-    const double p = gas.pressure(q[Dim + 1], 0.5 * momentum_squared(q) * inv_rho);
-    return std::abs(f.speed + normal_momentum(q, f) * inv_rho) + std::sqrt(gas.gamma * p * inv_rho * f.normal.squaredNorm());
+    return spectral_radius_of<double>(q.data(), f.normal.data(), f.speed);
+  }
+  /// The same for any arithmetic type T, with the arguments of flux_of.
+  template <class T>
+  [[nodiscard]] T spectral_radius_of(const T* q, const T* normal, T speed) const {
+    const T inv_rho = 1.0 / q[0];
+    T m2 = q[1] * q[1], km = normal[0] * q[1], k2 = normal[0] * normal[0];
+    for (int d = 1; d < Dim; ++d) m2 += q[1 + d] * q[1 + d], km += normal[d] * q[1 + d], k2 += normal[d] * normal[d];
+    const T p = gas.pressure(q[Dim + 1], 0.5 * m2 * inv_rho);
+    return lanes::abs(speed + km * inv_rho) + lanes::sqrt(gas.gamma * p * inv_rho * k2);
   }
 
   /// Columns: entropy (1, u, |u|²/2); shear ρ(0, t_m, u·t_m); acoustic ρ/(2c)(1, u ± c n, H ± c u·n).
