@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <numbers>
+#include <type_traits>
 #include <utility>
 
 #include <tdflutter/tdflutter.hpp>
@@ -92,14 +93,14 @@ struct euler_without_lane_jacobian : flux::euler<2> {
 };
 static_assert(adi::has_lane_jacobian<flux::euler<2>> && !adi::has_lane_jacobian<euler_without_lane_jacobian>);
 
-template <class Flux, class Dissipation = flux::limited_dissipation>
+template <class Flux, class Dissipation = flux::limited_dissipation, class Sweep = adi::block_tridiagonal>
 structured_field<state> bump_after_steps(int steps, int ni = 41, int nj = 31) {
   const ideal_gas gas{1.4};
   const state inflow = to_conserved(inlet_state(2.61, 28.0 * std::numbers::pi / 180.0, gas), gas);
   bc::bc_set conditions{bc::supersonic_inflow<state>(inflow, {{bc::side::i_min}}),
                         bc::supersonic_outflow({{bc::side::i_max}, {bc::side::j_min}, {bc::side::j_max}})};
   auto g = grid::smoothly_distorted(grid::rectangle(ni, nj, 0.0, 2.0, 0.0, 1.0), 0.04, 9);
-  euler_solver<Flux, adi::beam_warming<adi::block_tridiagonal, adi::euler_implicit, Dissipation>, decltype(conditions),
+  euler_solver<Flux, adi::beam_warming<Sweep, adi::euler_implicit, Dissipation>, decltype(conditions),
                motion::stationary>
       solver(g, Flux{gas}, conditions, {}, motion::stationary{});
   solver.initialize_with([&](double x, double y) {
@@ -137,19 +138,46 @@ struct limited_one_face_at_a_time {
 };
 static_assert(!flux::has_lane_dissipation<limited_one_face_at_a_time, flux::euler<2>>);
 
+/// The largest difference of two flows, and how far the first moved from its inflow.
+std::pair<double, double> difference(const structured_field<state>& a, const structured_field<state>& b) {
+  double worst = 0.0, moved = 0.0;
+  for (int j = 0; j < a.nj(); ++j)
+    for (int i = 0; i < a.ni(); ++i) {
+      worst = std::max(worst, (a(i, j) - b(i, j)).cwiseAbs().maxCoeff());
+      moved = std::max(moved, (a(i, j) - a(0, 0)).cwiseAbs().maxCoeff());
+    }
+  return {worst, moved};
+}
+
 TEST(euler_solver, dissipation_on_lanes_and_face_by_face_give_the_same_flow) {
   // Sizes with full groups, partial groups and lines shorter than one group of eight.
   for (const auto [ni, nj] : {std::pair{41, 31}, std::pair{18, 10}, std::pair{5, 4}, std::pair{9, 17}}) {
-    const auto lanes = bump_after_steps<flux::euler<2>>(20, ni, nj);
-    const auto faces = bump_after_steps<flux::euler<2>, limited_one_face_at_a_time>(20, ni, nj);
-    double worst = 0.0, moved = 0.0;
-    const state inflow = lanes(0, 0);
-    for (int j = 0; j < lanes.nj(); ++j)
-      for (int i = 0; i < lanes.ni(); ++i) {
-        worst = std::max(worst, (lanes(i, j) - faces(i, j)).cwiseAbs().maxCoeff());
-        moved = std::max(moved, (lanes(i, j) - inflow).cwiseAbs().maxCoeff());
-      }
+    const auto [worst, moved] = difference(bump_after_steps<flux::euler<2>>(20, ni, nj),
+                                           bump_after_steps<flux::euler<2>, limited_one_face_at_a_time>(20, ni, nj));
     std::printf("%d x %d, 20 steps of a pressure bump: largest difference %.3g (flow moved by %.3g)\n", ni, nj, worst, moved);
+    EXPECT_LE(worst, 1e-12) << ni << " x " << nj;
+    EXPECT_GT(moved, 1e-3) << ni << " x " << nj;
+  }
+}
+
+// The diagonal sweep solves eight lines side by side and transforms eight nodes at once when the
+// flux builds its characteristic frame on packs; without that it goes one line at a time.
+struct euler_without_lane_frame : flux::euler<2> {
+  using flux::euler<2>::euler;
+  using flux::euler<2>::characteristics_of;
+  template <class T>
+    requires(!std::is_floating_point_v<T>)
+  auto characteristics_of(const T*, const T*, T) const = delete;
+};
+static_assert(flux::has_lane_characteristics<flux::euler<2>> && !flux::has_lane_characteristics<euler_without_lane_frame>);
+
+TEST(diagonal_pentadiagonal, lanes_and_one_line_at_a_time_give_the_same_flow) {
+  for (const auto [ni, nj] : {std::pair{41, 31}, std::pair{18, 10}, std::pair{5, 4}}) {
+    const auto [worst, moved] =
+        difference(bump_after_steps<flux::euler<2>, flux::limited_dissipation, adi::diagonal_pentadiagonal>(20, ni, nj),
+                   bump_after_steps<euler_without_lane_frame, flux::limited_dissipation, adi::diagonal_pentadiagonal>(20, ni, nj));
+    std::printf("%d x %d, diagonal sweep, 20 steps of a pressure bump: largest difference %.3g (flow moved by %.3g)\n", ni, nj,
+                worst, moved);
     EXPECT_LE(worst, 1e-12) << ni << " x " << nj;
     EXPECT_GT(moved, 1e-3) << ni << " x " << nj;
   }

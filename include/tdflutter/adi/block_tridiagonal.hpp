@@ -66,19 +66,19 @@ struct block_tridiagonal {
         const int real = std::min(lanes, count - m);
         line group[lanes];
         for (int w = 0; w < lanes; ++w) group[w] = line_of(m + std::min(w, real - 1));
+        // Node k of lane w is at flat index group[0].at(k) + w·s: the η-lines of a group are
+        // adjacent in memory (s = 1), the ξ-lines ni apart.
+        const std::ptrdiff_t s = real > 1 ? group[1].first - group[0].first : 0;
         if constexpr (has_lane_jacobian<Flux>) {
-          assemble_lanes(sys, rhs, group);
+          assemble_lanes(sys, rhs, group[0], s, real);
         } else {
           for (int w = 0; w < lanes; ++w) assemble_lane(sys, rhs, group[w], w);
         }
         const int unknowns = group[0].length - 2;
         if (solve_block_tridiagonal_lanes<n, lanes>(unknowns, lane_lower_.data(), lane_diagonal_.data(), lane_upper_.data(),
                                                     lane_rhs_.data())) {
-          for (int w = 0; w < real; ++w)
-            for (int r = 0; r < unknowns; ++r) {
-              auto& out = rhs[group[w].at(r + 1)];
-              for (int a = 0; a < n; ++a) out(a) = lane_rhs_[r].v[a][w];
-            }
+          for (int r = 0; r < unknowns; ++r)
+            lanes::store_records_strided<lanes, n>(record(rhs, group[0].at(r + 1)), s, lane_rhs_[r].v, real);
         } else {
           for (int w = 0; w < real; ++w) solve_line(sys, rhs, group[w]);
         }
@@ -119,45 +119,46 @@ struct block_tridiagonal {
       }
     }
 
-    /// The blocks of the group's lines, lane by lane, with the Jacobians evaluated for all lanes
-    /// at once (the flux's jacobian_entries on vectors): the same arithmetic as assemble().
-    void assemble_lanes(const implicit_system<Flux>& sys, const structured_field<state_type>& rhs,
-                        const line (&group)[lanes]) {
+    static double* record(structured_field<state_type>& f, int flat) { return f.data()->data() + std::ptrdiff_t{n} * flat; }
+    static const double* record(const structured_field<state_type>& f, int flat) {
+      return f.data()->data() + std::ptrdiff_t{n} * flat;
+    }
+
+    /// The blocks of a group's lines (lane w: the line through lead.at(k) + w·s, the lanes from
+    /// `real` on repeating the last line), with the Jacobians evaluated for all lanes at once (the
+    /// flux's jacobian_entries on vectors): the same arithmetic as assemble().
+    void assemble_lanes(const implicit_system<Flux>& sys, const structured_field<state_type>& rhs, const line& lead,
+                        std::ptrdiff_t s, int real) {
       using pack = lanes_t<lanes>;
-      const auto& second = second_difference(sys, group[0]);
-      const auto& fourth = fourth_difference(sys, group[0]);
-      const int length = group[0].length;
+      const auto& second = second_difference(sys, lead);
+      const auto& fourth = fourth_difference(sys, lead);
+      const auto& g = sys.grid;
+      const bool xi = lead.along == direction::xi;
+      const double* normal_x = xi ? g.xi_x().data() : g.eta_x().data();
+      const double* normal_y = xi ? g.xi_y().data() : g.eta_y().data();
+      const double* speed_of = xi ? g.xi_t().data() : g.eta_t().data();
+      static_assert(Flux::dim == 2, "block_tridiagonal: the grid's faces are two-dimensional");
+      const auto lanes_of = [&](const double* field, int k) { return lanes::load_strided<lanes>(field + lead.at(k), s, real); };
+      const int length = lead.length;
       // Jacobians of nodes k−1 and k+1 for row r = k − 1: a window of three, filled in order.
       lane_matrix<n, lanes> window[3];
       const auto jacobian_at = [&](int k) {
-        pack q[n], normal[Flux::dim], speed;
-        for (int w = 0; w < lanes; ++w) {
-          const int idx = group[w].at(k);
-          const auto& node = sys.q[idx];
-          for (int a = 0; a < n; ++a) q[a][w] = node(a);
-          const auto f = group[w].face(sys.grid, k);
-          for (int d = 0; d < Flux::dim; ++d) normal[d][w] = f.normal[d];
-          speed[w] = f.speed;
-        }
+        pack q[n];
+        lanes::load_records_strided<lanes, n>(record(sys.q, lead.at(k)), s, real, q);
+        const pack normal[2] = {lanes_of(normal_x, k), lanes_of(normal_y, k)};
         auto& jac = window[k % 3].v;
-        sys.flux.jacobian_entries(q, normal, speed, [&](int r, int c, pack v) { jac[r][c] = v; });
+        sys.flux.jacobian_entries(q, normal, lanes_of(speed_of, k), [&](int r, int c, pack v) { jac[r][c] = v; });
       };
       jacobian_at(0);
       jacobian_at(1);
       for (int r = 0; r < length - 2; ++r) {
         const int k = r + 1;
         jacobian_at(k + 1);
-        pack s, e_minus, e_plus, x[n];
-        for (int w = 0; w < lanes; ++w) {
-          const auto c = coefficients(sys, second, fourth, group[w], k);
-          s[w] = c.s;
-          e_minus[w] = c.e_minus;
-          e_plus[w] = c.e_plus;
-          const auto& node = rhs[group[w].at(k)];
-          for (int a = 0; a < n; ++a) x[a][w] = node(a);
-        }
-        lane_diagonal_[r] = 1.0 + s * (e_minus + e_plus);
-        const pack half_minus = -0.5 * s, half_plus = 0.5 * s;
+        const pack s_k = lanes_of(sys.scale.data(), k);
+        const pack e_minus = lanes_of(second.data(), k - 1) + sys.implicit_second * lanes_of(fourth.data(), k - 1);
+        const pack e_plus = lanes_of(second.data(), k) + sys.implicit_second * lanes_of(fourth.data(), k);
+        lane_diagonal_[r] = 1.0 + s_k * (e_minus + e_plus);
+        const pack half_minus = -0.5 * s_k, half_plus = 0.5 * s_k;
         const auto& below = window[(k - 1) % 3].v;
         const auto& above = window[(k + 1) % 3].v;
         auto& lo = lane_lower_[r].v;
@@ -167,10 +168,10 @@ struct block_tridiagonal {
             lo[a][b] = half_minus * below[a][b];
             up[a][b] = half_plus * above[a][b];
           }
-          lo[a][a] -= s * e_minus;
-          up[a][a] -= s * e_plus;
-          lane_rhs_[r].v[a] = x[a];
+          lo[a][a] -= s_k * e_minus;
+          up[a][a] -= s_k * e_plus;
         }
+        lanes::load_records_strided<lanes, n>(record(rhs, lead.at(k)), s, real, lane_rhs_[r].v);
       }
     }
 

@@ -79,6 +79,35 @@ inline void store_records(double* p, const lanes_t<W> (&in)[N], int count = W) {
     for (int a = 0; a < N; ++a) t[N * w + a] = in[a][w];
   std::memcpy(p, t, sizeof(double) * static_cast<std::size_t>(N * (count < W ? count : W)));
 }
+/// Records p + N·s·w (s in records), w = 0 … count − 1, into N packs; lanes from count on repeat
+/// the last record. With s = 1 and a full group this is load_records; otherwise each record is
+/// copied whole and the copy transposed the same way.
+template <int W, int N>
+inline void load_records_strided(const double* p, std::ptrdiff_t s, int count, lanes_t<W> (&out)[N]) {
+  if (s == 1 && count == W) return load_records<W, N>(p, out);
+  double t[W * N];
+  for (int w = 0; w < W; ++w) std::memcpy(t + N * w, p + N * s * (w < count ? w : count - 1), sizeof(double) * N);
+  for (int w = 0; w < W; ++w)
+    for (int a = 0; a < N; ++a) out[a][w] = t[N * w + a];
+}
+/// p[s·w], w = 0 … count − 1, lanes from count on repeating the last.
+template <int W>
+[[nodiscard]] inline lanes_t<W> load_strided(const double* p, std::ptrdiff_t s, int count) {
+  if (s == 1 && count == W) return load<W>(p);
+  lanes_t<W> v;
+  for (int w = 0; w < W; ++w) v[w] = p[s * (w < count ? w : count - 1)];
+  return v;
+}
+/// The first `count` lanes of N packs into the records p + N·s·w.
+template <int W, int N>
+inline void store_records_strided(double* p, std::ptrdiff_t s, const lanes_t<W> (&in)[N], int count) {
+  if (s == 1) return store_records<W, N>(p, in, count);
+  double t[W * N];
+  for (int w = 0; w < W; ++w)
+    for (int a = 0; a < N; ++a) t[N * w + a] = in[a][w];
+  for (int w = 0; w < count; ++w) std::memcpy(p + N * s * w, t + N * w, sizeof(double) * N);
+}
+
 /// The first `count` lanes of v into p.
 template <int W>
 inline void store_first(double* p, lanes_t<W> v, int count) {
