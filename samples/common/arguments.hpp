@@ -1,10 +1,11 @@
 #pragma once
-// samples/common/arguments.hpp — the one piece of flag parsing the samples share (the
-// `tdflutter` command line of the CLI issue replaces it with CLI11).
+// samples/common/arguments.hpp — the flag parsing the small samples share (the `tdflutter`
+// command line uses CLI11): one cursor over argv, so each sample lists only its flags.
 
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <utility>
 
 namespace samples {
 
@@ -17,5 +18,49 @@ double parse_number(const std::string& key, const char* text, Fail&& fail) {
   if (end == text || *end != '\0' || !std::isfinite(v)) fail(key + ": '" + text + "' is not a number");
   return v;
 }
+
+/// argv read flag by flag from argv[first]:
+///   samples::arguments args(argc, argv, 2, usage);
+///   while (args.next())
+///     if (args.key() == "--kb") o.kb = args.number();
+///     else args.unknown();
+/// A flag's value is the next word; a missing or malformed one goes to `fail` with the flag
+/// named, as above.
+template <class Fail>
+class arguments {
+ public:
+  arguments(int argc, char** argv, int first, Fail fail) : argc_(argc), argv_(argv), k_(first - 1), fail_(std::move(fail)) {}
+
+  /// Moves to the next flag; false when none is left.
+  bool next() {
+    if (++k_ >= argc_) return false;
+    key_ = argv_[k_];
+    return true;
+  }
+  [[nodiscard]] const std::string& key() const { return key_; }
+  /// The word after the flag (consumed).
+  const char* value() {
+    if (k_ + 1 >= argc_) fail_(key_ + ": missing value");
+    return argv_[++k_];
+  }
+  double number() { return parse_number(key_, value(), fail_); }
+  /// A whole number ≥ minimum.
+  int integer(int minimum) {
+    const double v = number();
+    if (v != std::floor(v) || v < minimum || v > 2e9) fail_(key_ + " must be an integer >= " + std::to_string(minimum));
+    return static_cast<int>(v);
+  }
+  [[noreturn]] void unknown() {
+    fail_("unknown option '" + key_ + "'");
+    std::exit(2);  // fail_ does not return; this keeps [[noreturn]] true if it did
+  }
+
+ private:
+  int argc_;
+  char** argv_;
+  int k_;
+  Fail fail_;
+  std::string key_;
+};
 
 }  // namespace samples

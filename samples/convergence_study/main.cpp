@@ -52,25 +52,21 @@ struct options {
                "[--sigma DEG] [--kb K1 K2] [--crossing] [--only LABEL-PART] [--output FILE.csv]\n", why.c_str());
   std::exit(2);
 }
-double number(const std::string& key, const char* text) { return samples::parse_number(key, text, usage); }
 
 options parse(int argc, char** argv) {
   if (argc < 2) usage("missing case file");
   options o;
   o.case_file = argv[1];
-  for (int k = 2; k < argc; ++k) {
-    const std::string key = argv[k];
-    const auto value = [&] {
-      if (k + 1 >= argc) usage(key + ": missing value");
-      return argv[++k];
-    };
-    if (key == "--study") o.study = value();
-    else if (key == "--sigma") o.sigma = number(key, value());
-    else if (key == "--kb") { o.kb[0] = number(key, value()); o.kb[1] = number(key, value()); }
+  samples::arguments args(argc, argv, 2, usage);
+  while (args.next()) {
+    const std::string& key = args.key();
+    if (key == "--study") o.study = args.value();
+    else if (key == "--sigma") o.sigma = args.number();
+    else if (key == "--kb") { o.kb[0] = args.number(); o.kb[1] = args.number(); }
     else if (key == "--crossing") o.crossing = true;
-    else if (key == "--only") o.only = value();
-    else if (key == "--output") o.output = value();
-    else usage("unknown option '" + key + "'");
+    else if (key == "--only") o.only = args.value();
+    else if (key == "--output") o.output = args.value();
+    else args.unknown();
   }
   if (o.study != "time" && o.study != "grid" && o.study != "amplitude" && o.study != "dissipation")
     usage("--study must be time, grid, amplitude or dissipation, got '" + o.study + "'");

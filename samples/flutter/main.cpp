@@ -29,30 +29,22 @@ options parse(int argc, char** argv) {
   if (argc < 2) usage("missing case file");
   options o;
   o.case_file = argv[1];
-  for (int k = 2; k < argc; ++k) {
-    const std::string key = argv[k];
-    const auto value = [&] {
-      if (k + 1 >= argc) usage(key + ": missing value");
-      return argv[++k];
-    };
-    const auto integer = [&](int minimum) {
-      const double v = samples::parse_number(key, value(), usage);
-      if (v != std::floor(v) || v < minimum) usage(key + " must be an integer >= " + std::to_string(minimum));
-      return static_cast<int>(v);
-    };
-    if (key == "--output") o.output = value();
-    else if (key == "--steps-per-cycle") o.steps_per_cycle = integer(20);
-    else if (key == "--free-cycles") o.free_cycles = integer(3);
-    else if (key == "--sigma-step") o.sigma_step = samples::parse_number(key, value(), usage);
-    else if (key == "--ni") o.ni = integer(21);
-    else if (key == "--nj") o.nj = integer(6);
-    else if (key == "--threads") o.threads = integer(1);
+  samples::arguments args(argc, argv, 2, usage);
+  while (args.next()) {
+    const std::string& key = args.key();
+    if (key == "--output") o.output = args.value();
+    else if (key == "--steps-per-cycle") o.steps_per_cycle = args.integer(20);
+    else if (key == "--free-cycles") o.free_cycles = args.integer(3);
+    else if (key == "--sigma-step") o.sigma_step = args.number();
+    else if (key == "--ni") o.ni = args.integer(21);
+    else if (key == "--nj") o.nj = args.integer(6);
+    else if (key == "--threads") o.threads = args.integer(1);
     else if (key == "--no-frequency-domain") o.frequency_domain = false;
     else if (key == "--no-search") o.search = false;
     else if (key == "--no-render") o.render = false;
     else if (key == "--restart") o.restart = true;
-    else if (key == "--checkpoint-every") o.checkpoint_every = integer(0);
-    else usage("unknown option '" + key + "'");
+    else if (key == "--checkpoint-every") o.checkpoint_every = args.integer(0);
+    else args.unknown();
   }
   if (o.sigma_step != 0.0 && !(o.sigma_step > 0.0 && o.sigma_step <= 180.0)) usage("--sigma-step must lie in (0, 180]");
   return o;

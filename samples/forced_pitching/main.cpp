@@ -46,24 +46,22 @@ struct options {
   std::exit(2);
 }
 
-double number(const std::string& key, const char* text) { return samples::parse_number(key, text, usage); }
 
 options parse(int argc, char** argv) {
   if (argc < 2) usage("missing case file");
   options o;
   o.case_file = argv[1];
-  for (int k = 2; k < argc; k += 2) {
-    const std::string key = argv[k];
-    if (k + 1 >= argc) usage(key + ": missing value");
-    const char* v = argv[k + 1];
-    if (key == "--sigma") o.sigma_deg = number(key, v);
-    else if (key == "--kb") o.kb = number(key, v);
-    else if (key == "--amplitude") o.amplitude_deg = number(key, v);
-    else if (key == "--steps-per-cycle") o.steps_per_cycle = static_cast<int>(number(key, v));
-    else if (key == "--max-cycles") o.max_cycles = static_cast<int>(number(key, v));
-    else if (key == "--elastic-axis") o.elastic_axis = number(key, v);
-    else if (key == "--output") o.output = v;
-    else usage("unknown option '" + key + "'");
+  samples::arguments args(argc, argv, 2, usage);
+  while (args.next()) {
+    const std::string& key = args.key();
+    if (key == "--sigma") o.sigma_deg = args.number();
+    else if (key == "--kb") o.kb = args.number();
+    else if (key == "--amplitude") o.amplitude_deg = args.number();
+    else if (key == "--steps-per-cycle") o.steps_per_cycle = static_cast<int>(args.number());
+    else if (key == "--max-cycles") o.max_cycles = static_cast<int>(args.number());
+    else if (key == "--elastic-axis") o.elastic_axis = args.number();
+    else if (key == "--output") o.output = args.value();
+    else args.unknown();
   }
   if (!(o.kb > 0.0)) usage("--kb must be > 0");
   if (!(o.amplitude_deg > 0.0 && o.amplitude_deg <= 5.0)) usage("--amplitude must be in (0, 5] degrees");

@@ -45,28 +45,24 @@ struct options {
                "[--time-scheme bdf2|euler_implicit] [--subiterations N>=1]\n", why.c_str());
   std::exit(2);
 }
-double number(const std::string& key, const char* text) { return samples::parse_number(key, text, usage); }
 
 options parse(int argc, char** argv) {
   if (argc < 2) usage("missing case file");
   options o;
   o.case_file = argv[1];
-  for (int k = 2; k < argc; ++k) {
-    const std::string key = argv[k];
-    const auto value = [&] {
-      if (k + 1 >= argc) usage(key + ": missing value");
-      return argv[++k];
-    };
-    if (key == "--kb") { o.kb[0] = number(key, value()); o.kb[1] = number(key, value()); }
-    else if (key == "--sigma-step") o.sigma_step = number(key, value());
-    else if (key == "--steps-per-cycle") o.steps_per_cycle = static_cast<int>(number(key, value()));
-    else if (key == "--max-cycles") o.max_cycles = static_cast<int>(number(key, value()));
-    else if (key == "--amplitude") o.amplitude_deg = number(key, value());
-    else if (key == "--elastic-axis") o.elastic_axis = number(key, value());
-    else if (key == "--output") o.output = value();
-    else if (key == "--time-scheme") o.time_scheme = value();
-    else if (key == "--subiterations") o.subiterations = static_cast<int>(number(key, value()));
-    else usage("unknown option '" + key + "'");
+  samples::arguments args(argc, argv, 2, usage);
+  while (args.next()) {
+    const std::string& key = args.key();
+    if (key == "--kb") { o.kb[0] = args.number(); o.kb[1] = args.number(); }
+    else if (key == "--sigma-step") o.sigma_step = args.number();
+    else if (key == "--steps-per-cycle") o.steps_per_cycle = static_cast<int>(args.number());
+    else if (key == "--max-cycles") o.max_cycles = static_cast<int>(args.number());
+    else if (key == "--amplitude") o.amplitude_deg = args.number();
+    else if (key == "--elastic-axis") o.elastic_axis = args.number();
+    else if (key == "--output") o.output = args.value();
+    else if (key == "--time-scheme") o.time_scheme = args.value();
+    else if (key == "--subiterations") o.subiterations = static_cast<int>(args.number());
+    else args.unknown();
   }
   if (!(o.kb[0] > 0.0 && o.kb[1] > o.kb[0])) usage("--kb needs 0 < K1 < K2");
   if (!(o.sigma_step > 0.0 && o.sigma_step <= 180.0)) usage("--sigma-step must be in (0, 180]");

@@ -42,23 +42,21 @@ struct options {
   std::exit(2);
 }
 
-double number(const std::string& key, const char* text) { return samples::parse_number(key, text, usage_error); }
 
 options parse(int argc, char** argv) {
   options o;
-  for (int k = 1; k < argc; k += 2) {
-    const std::string key = argv[k];
-    if (k + 1 >= argc) usage_error(key + ": missing value");
-    const char* value = argv[k + 1];
-    if (key == "--mach") o.mach = number(key, value);
-    else if (key == "--deflection") o.deflection_deg = number(key, value);
-    else if (key == "--ni") o.ni = static_cast<int>(number(key, value));
-    else if (key == "--nj") o.nj = static_cast<int>(number(key, value));
-    else if (key == "--sweep") o.sweep = value;
-    else if (key == "--cfl") o.cfl = number(key, value);
-    else if (key == "--orders") o.orders = number(key, value);
-    else if (key == "--max-iterations") o.max_iterations = static_cast<long>(number(key, value));
-    else usage_error("unknown option '" + key + "'");
+  samples::arguments args(argc, argv, 1, usage_error);
+  while (args.next()) {
+    const std::string& key = args.key();
+    if (key == "--mach") o.mach = args.number();
+    else if (key == "--deflection") o.deflection_deg = args.number();
+    else if (key == "--ni") o.ni = static_cast<int>(args.number());
+    else if (key == "--nj") o.nj = static_cast<int>(args.number());
+    else if (key == "--sweep") o.sweep = args.value();
+    else if (key == "--cfl") o.cfl = args.number();
+    else if (key == "--orders") o.orders = args.number();
+    else if (key == "--max-iterations") o.max_iterations = static_cast<long>(args.number());
+    else args.unknown();
   }
   if (!(o.mach > 1.0)) usage_error("--mach must be > 1 (supersonic inflow), got " + std::to_string(o.mach));
   if (!(std::abs(o.deflection_deg) < 30.0 && o.deflection_deg != 0.0))
