@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include <tdflutter/flux/dissipation.hpp>
 #include <tdflutter/core/lanes.hpp>
@@ -141,6 +142,39 @@ TEST(lanes, square_root_absolute_value_and_maximum_match_the_scalar_functions) {
   lanes_t<2> c = {4.0, 9.0};
   EXPECT_EQ(lanes::sqrt(c)[1], 3.0);
   EXPECT_EQ(lanes::sqrt(2.0), std::sqrt(2.0));
+}
+
+// Records (states) to packs and back: the permutes of the 8 × 4 case and the generic copy give
+// out[a][w] = record w's component a, consecutive or strided, whole groups or the first few.
+template <int W, int N>
+void expect_records_transpose(std::ptrdiff_t stride, int count) {
+  std::vector<double> records(static_cast<std::size_t>(N * stride * W + N));
+  for (std::size_t k = 0; k < records.size(); ++k) records[k] = 0.5 + static_cast<double>(k);
+  lanes_t<W> packs[N];
+  lanes::load_records_strided<W, N>(records.data(), stride, count, packs);
+  for (int w = 0; w < W; ++w)
+    for (int a = 0; a < N; ++a)
+      ASSERT_EQ(packs[a][w], records[static_cast<std::size_t>(N * stride * std::min(w, count - 1) + a)])
+          << "W = " << W << ", N = " << N << ", stride " << stride << ", lane " << w;
+  for (auto& p : packs) p = -p;
+  std::vector<double> back = records;
+  lanes::store_records_strided<W, N>(back.data(), stride, packs, count);
+  for (std::size_t k = 0; k < back.size(); ++k) {
+    const std::ptrdiff_t record = static_cast<std::ptrdiff_t>(k) / N;
+    const bool written = record % stride == 0 && record / stride < count;
+    ASSERT_EQ(back[k], written ? -records[k] : records[k]) << "W = " << W << ", stride " << stride << ", entry " << k;
+  }
+}
+
+TEST(lanes, records_load_and_store_transposed) {
+  for (const int count : {8, 5, 1}) {
+    expect_records_transpose<8, 4>(1, count);
+    expect_records_transpose<8, 4>(7, count);
+    expect_records_transpose<8, 3>(1, count);
+    expect_records_transpose<8, 3>(5, count);
+  }
+  expect_records_transpose<4, 4>(1, 4);
+  expect_records_transpose<4, 4>(3, 2);
 }
 
 TEST(dissipation, pressure_switch_is_small_in_smooth_flow_and_large_at_a_jump) {

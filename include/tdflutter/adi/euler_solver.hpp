@@ -128,6 +128,7 @@ class euler_solver {
     held_(i, j) = 1;
   }
   [[nodiscard]] bool held(int i, int j) const { return held_.size() != 0 && held_(i, j) != 0; }
+  [[nodiscard]] bool held(std::size_t flat) const { return held_.size() != 0 && held_[flat] != 0; }
 
   /// One steady-state iteration with local time steps (Euler implicit in pseudo-time).
   /// Returns the L2 norm of the density residual R_ρ/V over the interior before the update.
@@ -172,7 +173,7 @@ class euler_solver {
   void begin_step(double dtau) {
     if (!(dtau > 0.0)) throw invalid_input("euler_solver::advance: dtau must be > 0");
     if constexpr (Motion::moves) move_grid(dtau, time_scheme_type::coefficients(step_));
-    q_nm1_ = q_n_;
+    std::swap(q_nm1_, q_n_);  // qⁿ⁻¹ ← qⁿ without a copy; qⁿ is overwritten next
     q_n_ = q_;
   }
   double subiterate(double dtau) {
@@ -180,14 +181,14 @@ class euler_solver {
     const int ni = grid_.ni(), nj = grid_.nj();
     compute_spatial_residual();
     for (int j = 1; j < nj - 1; ++j)
-      for (int i = 1; i < ni - 1; ++i) {
-        const double v = volume_(i, j);
-        scale_(i, j) = dtau / (a.a0 * v);
-        rhs_(i, j) = held(i, j) ? state_type::Zero().eval()
-                                : ((dtau * residual_(i, j) + a.a0 * v * q_(i, j) + a.a1 * volume_n_(i, j) * q_n_(i, j) +
-                                    a.a2 * volume_nm1_(i, j) * q_nm1_(i, j)) /
-                                   (-a.a0 * v))
-                                      .eval();
+      for (int k = j * ni + 1; k < (j + 1) * ni - 1; ++k) {  // interior nodes of row j, by flat index
+        const double v = volume_[k];
+        scale_[k] = dtau / (a.a0 * v);
+        rhs_[k] = held(k) ? state_type::Zero().eval()
+                          : ((dtau * residual_[k] + a.a0 * v * q_[k] + a.a1 * volume_n_[k] * q_n_[k] +
+                              a.a2 * volume_nm1_[k] * q_nm1_[k]) /
+                             (-a.a0 * v))
+                                .eval();
       }
     return solve_and_update();
   }
@@ -244,15 +245,15 @@ class euler_solver {
   }
 
   void move_grid(double dtau, const adi::time_coefficients& a) {
-    x_nm1_ = x_n_;
-    y_nm1_ = y_n_;
+    x_nm1_.swap(x_n_);
+    y_nm1_.swap(y_n_);
     x_n_ = grid_.x();
     y_n_ = grid_.y();
     motion_.displace(grid_, tau_ + dtau);
     grid_.x_velocity() = (a.a0 * grid_.x() + a.a1 * x_n_ + a.a2 * x_nm1_) / dtau;
     grid_.y_velocity() = (a.a0 * grid_.y() + a.a1 * y_n_ + a.a2 * y_nm1_) / dtau;
     grid_.update_metrics();
-    volume_nm1_ = volume_n_;
+    std::swap(volume_nm1_, volume_n_);
     volume_n_ = volume_;
     const auto& xt = grid_.xi_t();
     const auto& et = grid_.eta_t();
@@ -276,8 +277,8 @@ class euler_solver {
     if constexpr (on_lanes) node_terms_on_lanes();
     else node_terms_by_node();
     for (int j = 1; j < nj - 1; ++j)
-      for (int i = 1; i < ni - 1; ++i)
-        residual_(i, j) = 0.5 * (flux_xi_(i + 1, j) - flux_xi_(i - 1, j) + flux_eta_(i, j + 1) - flux_eta_(i, j - 1));
+      for (int k = j * ni + 1; k < (j + 1) * ni - 1; ++k)
+        residual_[k] = 0.5 * (flux_xi_[k + 1] - flux_xi_[k - 1] + flux_eta_[k + ni] - flux_eta_[k - ni]);
     if constexpr (on_lanes) {
       for (int j = 1; j < nj - 1; ++j) add_xi_dissipation_on_lanes(j);
       for (int i = 1; i < ni - 1; i += lanes_per_group) add_eta_dissipation_on_lanes(i, std::min(lanes_per_group, ni - 1 - i));
@@ -516,12 +517,12 @@ class euler_solver {
     double change = 0.0;
     const int ni = grid_.ni(), nj = grid_.nj();
     for (int j = 1; j < nj - 1; ++j)
-      for (int i = 1; i < ni - 1; ++i) {
-        if (held(i, j)) continue;
-        state_type& q = q_(i, j);
-        q += rhs_(i, j);
-        change = std::max(change, rhs_(i, j).cwiseAbs().maxCoeff());
-        if (!(q[0] > 0.0 && flux_.pressure(q) > 0.0)) unphysical(i, j);
+      for (int k = j * ni + 1; k < (j + 1) * ni - 1; ++k) {
+        if (held(k)) continue;
+        state_type& q = q_[k];
+        q += rhs_[k];
+        change = std::max(change, rhs_[k].cwiseAbs().maxCoeff());
+        if (!(q[0] > 0.0 && flux_.pressure(q) > 0.0)) unphysical(k % ni, k / ni);
       }
     conditions_.apply(q_, grid_, flux_);
     return change;

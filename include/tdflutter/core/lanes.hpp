@@ -53,14 +53,54 @@ template <int W>
   return v;
 }
 
+namespace detail {
+/// Eight records of four doubles, two per register (r[m] = records 2m and 2m + 1), transposed
+/// into four packs of eight (out[a][w] = component a of record w) by eight two-register
+/// permutes; and back. g++ does not find this itself once the copy is inlined into a kernel.
+inline void transpose_4x8(const lanes_t<8> (&r)[4], lanes_t<8> (&out)[4]) {
+#if defined(__GNUC__) && !defined(__clang__)
+  using index = long __attribute__((vector_size(64)));
+  const index low = {0, 4, 8, 12, 1, 5, 9, 13}, high = {2, 6, 10, 14, 3, 7, 11, 15};
+  const index first = {0, 1, 2, 3, 8, 9, 10, 11}, second = {4, 5, 6, 7, 12, 13, 14, 15};
+  const lanes_t<8> c01a = __builtin_shuffle(r[0], r[1], low), c23a = __builtin_shuffle(r[0], r[1], high);
+  const lanes_t<8> c01b = __builtin_shuffle(r[2], r[3], low), c23b = __builtin_shuffle(r[2], r[3], high);
+  out[0] = __builtin_shuffle(c01a, c01b, first), out[1] = __builtin_shuffle(c01a, c01b, second);
+  out[2] = __builtin_shuffle(c23a, c23b, first), out[3] = __builtin_shuffle(c23a, c23b, second);
+#else
+  for (int w = 0; w < 8; ++w)
+    for (int a = 0; a < 4; ++a) out[a][w] = r[w / 2][4 * (w % 2) + a];
+#endif
+}
+inline void transpose_8x4(const lanes_t<8> (&in)[4], lanes_t<8> (&r)[4]) {
+#if defined(__GNUC__) && !defined(__clang__)
+  using index = long __attribute__((vector_size(64)));
+  const index first = {0, 1, 2, 3, 8, 9, 10, 11}, second = {4, 5, 6, 7, 12, 13, 14, 15};
+  const index pair01 = {0, 4, 8, 12, 1, 5, 9, 13}, pair23 = {2, 6, 10, 14, 3, 7, 11, 15};
+  const lanes_t<8> c01a = __builtin_shuffle(in[0], in[1], first), c01b = __builtin_shuffle(in[0], in[1], second);
+  const lanes_t<8> c23a = __builtin_shuffle(in[2], in[3], first), c23b = __builtin_shuffle(in[2], in[3], second);
+  r[0] = __builtin_shuffle(c01a, c23a, pair01), r[1] = __builtin_shuffle(c01a, c23a, pair23);
+  r[2] = __builtin_shuffle(c01b, c23b, pair01), r[3] = __builtin_shuffle(c01b, c23b, pair23);
+#else
+  for (int w = 0; w < 8; ++w)
+    for (int a = 0; a < 4; ++a) r[w / 2][4 * (w % 2) + a] = in[a][w];
+#endif
+}
+}  // namespace detail
+
 /// W consecutive records of N doubles (an array of states) from p into N packs, lane w holding
-/// record w: out[a][w] = p[N w + a]. g++ turns the copy into whole-register loads and permutes.
+/// record w: out[a][w] = p[N w + a].
 template <int W, int N>
 inline void load_records(const double* p, lanes_t<W> (&out)[N]) {
-  double t[W * N];
-  std::memcpy(t, p, sizeof t);
-  for (int w = 0; w < W; ++w)
-    for (int a = 0; a < N; ++a) out[a][w] = t[N * w + a];
+  if constexpr (W == 8 && N == 4) {
+    lanes_t<8> r[4];
+    for (int m = 0; m < 4; ++m) r[m] = load<8>(p + 8 * m);
+    detail::transpose_4x8(r, out);
+  } else {
+    double t[W * N];
+    std::memcpy(t, p, sizeof t);
+    for (int w = 0; w < W; ++w)
+      for (int a = 0; a < N; ++a) out[a][w] = t[N * w + a];
+  }
 }
 /// The same for records first … first + W − 1 of 0 … n − 1, clamped as load_clamped.
 template <int W, int N>
@@ -74,21 +114,40 @@ inline void load_records_clamped(const double* p, int first, int n, lanes_t<W> (
 /// The first `count` lanes of N packs into records: p[N w + a] = in[a][w], w < count.
 template <int W, int N>
 inline void store_records(double* p, const lanes_t<W> (&in)[N], int count = W) {
+  if constexpr (W == 8 && N == 4) {
+    if (count >= W) {
+      lanes_t<8> r[4];
+      detail::transpose_8x4(in, r);
+      for (int m = 0; m < 4; ++m) store<8>(p + 8 * m, r[m]);
+      return;
+    }
+  }
   double t[W * N];
   for (int w = 0; w < W; ++w)
     for (int a = 0; a < N; ++a) t[N * w + a] = in[a][w];
   std::memcpy(p, t, sizeof(double) * static_cast<std::size_t>(N * (count < W ? count : W)));
 }
+
 /// Records p + N·s·w (s in records), w = 0 … count − 1, into N packs; lanes from count on repeat
 /// the last record. With s = 1 and a full group this is load_records; otherwise each record is
 /// copied whole and the copy transposed the same way.
 template <int W, int N>
 inline void load_records_strided(const double* p, std::ptrdiff_t s, int count, lanes_t<W> (&out)[N]) {
   if (s == 1 && count == W) return load_records<W, N>(p, out);
-  double t[W * N];
-  for (int w = 0; w < W; ++w) std::memcpy(t + N * w, p + N * s * (w < count ? w : count - 1), sizeof(double) * N);
-  for (int w = 0; w < W; ++w)
-    for (int a = 0; a < N; ++a) out[a][w] = t[N * w + a];
+  const auto at = [&](int w) { return p + N * s * (w < count ? w : count - 1); };
+  if constexpr (W == 8 && N == 4) {
+    lanes_t<8> r[4];  // two records per register, then the same permutes
+    for (int m = 0; m < 4; ++m) {
+      std::memcpy(&r[m], at(2 * m), sizeof(double) * 4);
+      std::memcpy(reinterpret_cast<double*>(&r[m]) + 4, at(2 * m + 1), sizeof(double) * 4);
+    }
+    detail::transpose_4x8(r, out);
+  } else {
+    double t[W * N];
+    for (int w = 0; w < W; ++w) std::memcpy(t + N * w, at(w), sizeof(double) * N);
+    for (int w = 0; w < W; ++w)
+      for (int a = 0; a < N; ++a) out[a][w] = t[N * w + a];
+  }
 }
 /// p[s·w], w = 0 … count − 1, lanes from count on repeating the last.
 template <int W>
@@ -102,6 +161,12 @@ template <int W>
 template <int W, int N>
 inline void store_records_strided(double* p, std::ptrdiff_t s, const lanes_t<W> (&in)[N], int count) {
   if (s == 1) return store_records<W, N>(p, in, count);
+  if constexpr (W == 8 && N == 4) {
+    lanes_t<8> r[4];
+    detail::transpose_8x4(in, r);
+    for (int w = 0; w < count; ++w) std::memcpy(p + N * s * w, reinterpret_cast<const double*>(&r[w / 2]) + 4 * (w % 2), sizeof(double) * 4);
+    return;
+  }
   double t[W * N];
   for (int w = 0; w < W; ++w)
     for (int a = 0; a < N; ++a) t[N * w + a] = in[a][w];
