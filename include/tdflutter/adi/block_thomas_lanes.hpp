@@ -35,6 +35,10 @@ template <int N, int W, class LoadDiagonal>
                                    lane_vector<N, W>* r) {
   using pack = lanes_t<W>;
   const auto absolute = [](pack a) { return a < 0.0 ? -a : a; };
+  // Tiny pivots are collected lane-wise and tested once per line: a per-pivot test reads the
+  // W lanes of a mask one by one (N × W scalar tests per row), which cost as much as the row's
+  // LU. A line with a tiny pivot may run on into Inf/NaN; the caller discards it and re-solves.
+  auto tiny = pack{} != pack{};
   for (int k = 0; k < n; ++k) {
     // Local copies: the compiler keeps them in registers (no aliasing with the arrays).
     pack d[N][N], x[N];
@@ -50,7 +54,7 @@ template <int N, int W, class LoadDiagonal>
           x[i] -= l[i][m] * p[m];
         }
     }
-    // In-place LU of D_k (Doolittle) with reciprocal pivots; a tiny pivot in any lane stops.
+    // In-place LU of D_k (Doolittle) with reciprocal pivots; tiny pivots are recorded.
     pack inverse_pivot[N];
     for (int c = 0; c < N; ++c) {
       pack column = absolute(d[c][c]);
@@ -58,9 +62,7 @@ template <int N, int W, class LoadDiagonal>
         const pack a = absolute(d[i][c]);
         column = a > column ? a : column;
       }
-      const auto tiny = !(absolute(d[c][c]) > 1e-8 * column);
-      for (int w = 0; w < W; ++w)
-        if (tiny[w]) return false;
+      tiny |= !(absolute(d[c][c]) > 1e-8 * column);
       inverse_pivot[c] = 1.0 / d[c][c];
       for (int i = c + 1; i < N; ++i) {
         d[i][c] *= inverse_pivot[c];
@@ -86,6 +88,8 @@ template <int N, int W, class LoadDiagonal>
         for (int i = 0; i < N; ++i) upper[k].v[i][c] = column[i];
       }
   }
+  for (int w = 0; w < W; ++w)
+    if (tiny[w]) return false;
   for (int k = n - 2; k >= 0; --k) {  // back-substitution: r_k −= U'_k r_{k+1}
     const auto& u = upper[k].v;
     const auto& next = r[k + 1].v;
