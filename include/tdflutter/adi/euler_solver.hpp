@@ -257,17 +257,21 @@ class euler_solver {
     volume_n_ = volume_;
     const auto& xt = grid_.xi_t();
     const auto& et = grid_.eta_t();
-    for (int j = 1; j < grid_.nj() - 1; ++j)
-      for (int i = 1; i < grid_.ni() - 1; ++i) {
-        const double divergence = 0.5 * (xt(i + 1, j) - xt(i - 1, j)) + 0.5 * (et(i, j + 1) - et(i, j - 1));
-        volume_(i, j) = (-a.a1 * volume_n_(i, j) - a.a2 * volume_nm1_(i, j) - dtau * divergence) / a.a0;
+    const int ni = grid_.ni(), nj = grid_.nj();
+    const double *x_t = xt.data(), *e_t = et.data();
+    for (int j = 1; j < nj - 1; ++j)
+      for (int k = j * ni + 1; k < (j + 1) * ni - 1; ++k) {
+        const double divergence = 0.5 * (x_t[k + 1] - x_t[k - 1]) + 0.5 * (e_t[k + ni] - e_t[k - ni]);
+        volume_[k] = (-a.a1 * volume_n_[k] - a.a2 * volume_nm1_[k] - dtau * divergence) / a.a0;
+      }
+    for (int j = 1; j < nj - 1; ++j)  // checked after the loop above, which then vectorizes
+      for (int i = 1; i < ni - 1; ++i)
         if (!(volume_(i, j) > 0.0)) {
           std::ostringstream m;
           m << "euler_solver: the moving grid folded: GCL volume " << volume_(i, j) << " at node (" << i << ", " << j
             << ") at tau = " << tau_ + dtau;
           throw divergence_error(m.str());
         }
-      }
   }
 
   /// R at interior nodes; also leaves the spectral radii and face dissipation coefficients (and

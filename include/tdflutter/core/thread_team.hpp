@@ -4,6 +4,7 @@
 ///                        passages of a group in parallel between two interface exchanges.
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
@@ -16,6 +17,10 @@ namespace tdflutter {
 /// which thread runs which task varies, but each task's work is the same sequential code: results
 /// do not depend on the number of threads. run() allocates nothing; the first exception thrown by
 /// a task is rethrown by run() after every task has finished.
+///
+/// Waiting spins for up to `spin` before it sleeps on a condition variable: a passage's step takes
+/// a few hundred µs and a group forks twice per step, while waking a sleeping thread on this VM
+/// takes tens of µs (measured: 2 threads gave 1.26× on the two-blade group with sleeping workers).
 class thread_team {
  public:
   explicit thread_team(int threads) {
@@ -46,15 +51,20 @@ class thread_team {
       invoke_ = [](void* context, int k) { (*static_cast<F*>(context))(k); };
       context_ = &f;
       tasks_ = tasks;
-      next_ = 0;
       pending_ = tasks;
       failure_ = nullptr;
+      // Last: a worker still leaving the previous claim() loop may take task 0 the moment next_
+      // is reset, which is then a claim of this run with everything above in place.
+      next_ = 0;
       ++generation_;
     }
     wake_.notify_all();
     claim();
-    std::unique_lock lock(mutex_);
-    done_.wait(lock, [this] { return pending_ == 0; });
+    if (!spin_until([this] { return pending_.load(std::memory_order_acquire) == 0; })) {
+      std::unique_lock lock(mutex_);
+      done_.wait(lock, [this] { return pending_ == 0; });
+    }
+    std::lock_guard lock(mutex_);
     if (failure_) std::rethrow_exception(failure_);
   }
 
@@ -71,12 +81,24 @@ class thread_team {
       if (--pending_ == 0) done_.notify_one();
     }
   }
+  /// Polls `ready` for up to spin; true once it holds.
+  template <class Ready>
+  static bool spin_until(Ready&& ready) {
+    const auto until = std::chrono::steady_clock::now() + spin;
+    for (int k = 0;; ++k) {
+      if (ready()) return true;
+      if (k % 64 == 63 && std::chrono::steady_clock::now() > until) return false;
+    }
+  }
   void work() {
     unsigned long seen = 0;
     for (;;) {
-      {
+      if (!spin_until([&] { return generation_.load(std::memory_order_acquire) != seen; })) {
         std::unique_lock lock(mutex_);
         wake_.wait(lock, [&] { return generation_ != seen; });
+      }
+      {
+        std::lock_guard lock(mutex_);
         seen = generation_;
         if (stop_) return;
       }
@@ -84,15 +106,17 @@ class thread_team {
     }
   }
 
+  static constexpr std::chrono::microseconds spin{200};
+
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable wake_, done_;
-  unsigned long generation_ = 0;
+  std::atomic<unsigned long> generation_{0};
   bool stop_ = false;
   void (*invoke_)(void*, int) = nullptr;
   void* context_ = nullptr;
   std::atomic<int> tasks_{0};
-  int pending_ = 0;
+  std::atomic<int> pending_{0};
   std::atomic<int> next_{0};
   std::exception_ptr failure_;
 };

@@ -78,16 +78,28 @@ class curvilinear_grid {
   /// Recomputes ξ̂_x … 1/J from the current positions and ξ̂_t, η̂_t from the current velocities.
   void update_metrics() {
     const int n_i = ni(), n_j = nj();
-    for (int j = 0; j < n_j; ++j)
-      for (int i = 0; i < n_i; ++i) {
-        const double x_xi = d_xi(x_, i, j), y_xi = d_xi(y_, i, j);
-        const double x_eta = d_eta(x_, i, j), y_eta = d_eta(y_, i, j);
-        xi_x_(i, j) = y_eta;
-        xi_y_(i, j) = -x_eta;
-        eta_x_(i, j) = -y_xi;
-        eta_y_(i, j) = x_xi;
-        volume_(i, j) = x_xi * y_eta - x_eta * y_xi;
+    const auto set = [&](int i, int j, double x_xi, double y_xi, double x_eta, double y_eta) {
+      xi_x_(i, j) = y_eta;
+      xi_y_(i, j) = -x_eta;
+      eta_x_(i, j) = -y_xi;
+      eta_y_(i, j) = x_xi;
+      volume_(i, j) = x_xi * y_eta - x_eta * y_xi;
+    };
+    const auto at_node = [&](int i, int j) { set(i, j, d_xi(x_, i, j), d_xi(y_, i, j), d_eta(x_, i, j), d_eta(y_, i, j)); };
+    for (int j = 0; j < n_j; ++j) {
+      if (j == 0 || j == n_j - 1) {  // one-sided in η: node by node
+        for (int i = 0; i < n_i; ++i) at_node(i, j);
+        continue;
       }
+      at_node(0, j);
+      // Interior: central in both directions, the same arithmetic as d_xi / d_eta without their
+      // branches, so that the loop vectorizes.
+      const double *x = x_.data() + j * n_i, *y = y_.data() + j * n_i;
+      for (int i = 1; i < n_i - 1; ++i)
+        set(i, j, 0.5 * (x[i + 1] - x[i - 1]), 0.5 * (y[i + 1] - y[i - 1]), 0.5 * (x[i + n_i] - x[i - n_i]),
+            0.5 * (y[i + n_i] - y[i - n_i]));
+      at_node(n_i - 1, j);
+    }
     update_time_metrics();
   }
 
