@@ -58,6 +58,14 @@ void grid_sizes(benchmark::internal::Benchmark* b) {
 BENCHMARK(unsteady_step<adi::block_tridiagonal>)->Apply(grid_sizes);
 BENCHMARK(unsteady_step<adi::diagonal_pentadiagonal>)->Apply(grid_sizes);
 
+/// Where the per-point cost grows with size: 800 × 11 has the long lines of 800 × 88 with the
+/// node count of 100 × 88 (short lines), so line length and field size are told apart.
+void shape_probes(benchmark::internal::Benchmark* b) {
+  for (const auto& [ni, nj] : {std::pair{800, 11}, {100, 88}}) b->Args({ni, nj});
+  b->Unit(benchmark::kMillisecond);
+}
+BENCHMARK(unsteady_step<adi::block_tridiagonal>)->Name("shape_probe<block>")->Apply(shape_probes);
+
 /// A two-blade flat-plate group at σ = 180°, 199 × 22 per blade (plus 2 ghost lines), pitching
 /// at k_b = 1: one group step is both passages' full unsteady steps and the interface exchange.
 void pitching_group_step(benchmark::State& st) {
