@@ -14,7 +14,7 @@ tdflutter_test(test_grid grid/test_metrics.cpp grid/test_airfoil.cpp grid/test_c
 tdflutter_test(test_cascade cascade/test_interblade_phase.cpp cascade/test_steady_cascade.cpp
                cascade/test_loads_and_harmonics.cpp cascade/test_forced_pitching.cpp)
 tdflutter_test(test_aeroelastic cascade/test_aeroelastic.cpp cascade/test_restart.cpp)
-tdflutter_test(test_adi adi/test_line_solvers.cpp adi/test_freestream.cpp)
+tdflutter_test(test_adi adi/test_line_solvers.cpp adi/test_freestream.cpp core/test_thread_team.cpp)
 tdflutter_test(test_structure structure/test_newmark.cpp structure/test_response.cpp)
 tdflutter_test(test_allocation adi/test_no_allocation.cpp)
 tdflutter_test(test_verification verification/test_gas_dynamics.cpp verification/test_corner_flows.cpp

@@ -7,9 +7,11 @@
 set -euo pipefail
 program=$1 case_file=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
+# 31 cycles: the signal comes up to 0.7 s after the first checkpoint and must find the run still
+# going (7 cycles stopped being enough once the step became twice as fast).
 args=(respond "$case_file" --v-star 0.8 --no-render --threads 1 --checkpoint-every 20
       --set grid.ni=151 --set grid.nj=18 --set unsteady.steps_per_cycle=60
-      --set unsteady.forced_cycles=1 --set unsteady.free_cycles=6)
+      --set unsteady.forced_cycles=1 --set unsteady.free_cycles=30)
 csv=responses/response_v0.8000.csv
 
 "$program" "${args[@]}" -o "$work/reference" > "$work/reference.log"

@@ -54,18 +54,27 @@ template <int W>
 }
 
 namespace detail {
+#if defined(__GNUC__) && !defined(__clang__)
+using permutation = long __attribute__((vector_size(64)));
+/// Interleave the four-lane halves' lanes (0 4 1 5 …) / keep the halves together (0–3, 8–11 …):
+/// applied one after the other to pairs of registers, they transpose 8 × 4 ↔ 4 × 8.
+inline constexpr permutation interleave_low = {0, 4, 8, 12, 1, 5, 9, 13}, interleave_high = {2, 6, 10, 14, 3, 7, 11, 15};
+inline constexpr permutation halves_low = {0, 1, 2, 3, 8, 9, 10, 11}, halves_high = {4, 5, 6, 7, 12, 13, 14, 15};
+/// y = the second-stage permutes (s2) of the first-stage permutes (s1) of (x0, x1) and (x2, x3).
+inline void permute_twice(const lanes_t<8> (&x)[4], permutation s1a, permutation s1b, permutation s2a, permutation s2b,
+                          lanes_t<8> (&y)[4]) {
+  const lanes_t<8> a0 = __builtin_shuffle(x[0], x[1], s1a), a1 = __builtin_shuffle(x[2], x[3], s1a);
+  const lanes_t<8> b0 = __builtin_shuffle(x[0], x[1], s1b), b1 = __builtin_shuffle(x[2], x[3], s1b);
+  y[0] = __builtin_shuffle(a0, a1, s2a), y[1] = __builtin_shuffle(a0, a1, s2b);
+  y[2] = __builtin_shuffle(b0, b1, s2a), y[3] = __builtin_shuffle(b0, b1, s2b);
+}
+#endif
 /// Eight records of four doubles, two per register (r[m] = records 2m and 2m + 1), transposed
 /// into four packs of eight (out[a][w] = component a of record w) by eight two-register
 /// permutes; and back. g++ does not find this itself once the copy is inlined into a kernel.
 inline void transpose_4x8(const lanes_t<8> (&r)[4], lanes_t<8> (&out)[4]) {
 #if defined(__GNUC__) && !defined(__clang__)
-  using index = long __attribute__((vector_size(64)));
-  const index low = {0, 4, 8, 12, 1, 5, 9, 13}, high = {2, 6, 10, 14, 3, 7, 11, 15};
-  const index first = {0, 1, 2, 3, 8, 9, 10, 11}, second = {4, 5, 6, 7, 12, 13, 14, 15};
-  const lanes_t<8> c01a = __builtin_shuffle(r[0], r[1], low), c23a = __builtin_shuffle(r[0], r[1], high);
-  const lanes_t<8> c01b = __builtin_shuffle(r[2], r[3], low), c23b = __builtin_shuffle(r[2], r[3], high);
-  out[0] = __builtin_shuffle(c01a, c01b, first), out[1] = __builtin_shuffle(c01a, c01b, second);
-  out[2] = __builtin_shuffle(c23a, c23b, first), out[3] = __builtin_shuffle(c23a, c23b, second);
+  permute_twice(r, interleave_low, interleave_high, halves_low, halves_high, out);
 #else
   for (int w = 0; w < 8; ++w)
     for (int a = 0; a < 4; ++a) out[a][w] = r[w / 2][4 * (w % 2) + a];
@@ -73,13 +82,7 @@ inline void transpose_4x8(const lanes_t<8> (&r)[4], lanes_t<8> (&out)[4]) {
 }
 inline void transpose_8x4(const lanes_t<8> (&in)[4], lanes_t<8> (&r)[4]) {
 #if defined(__GNUC__) && !defined(__clang__)
-  using index = long __attribute__((vector_size(64)));
-  const index first = {0, 1, 2, 3, 8, 9, 10, 11}, second = {4, 5, 6, 7, 12, 13, 14, 15};
-  const index pair01 = {0, 4, 8, 12, 1, 5, 9, 13}, pair23 = {2, 6, 10, 14, 3, 7, 11, 15};
-  const lanes_t<8> c01a = __builtin_shuffle(in[0], in[1], first), c01b = __builtin_shuffle(in[0], in[1], second);
-  const lanes_t<8> c23a = __builtin_shuffle(in[2], in[3], first), c23b = __builtin_shuffle(in[2], in[3], second);
-  r[0] = __builtin_shuffle(c01a, c23a, pair01), r[1] = __builtin_shuffle(c01a, c23a, pair23);
-  r[2] = __builtin_shuffle(c01b, c23b, pair01), r[3] = __builtin_shuffle(c01b, c23b, pair23);
+  permute_twice(in, halves_low, halves_high, interleave_low, interleave_high, r);
 #else
   for (int w = 0; w < 8; ++w)
     for (int a = 0; a < 4; ++a) r[w / 2][4 * (w % 2) + a] = in[a][w];

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -50,12 +51,12 @@ class thread_team {
       std::lock_guard lock(mutex_);
       invoke_ = [](void* context, int k) { (*static_cast<F*>(context))(k); };
       context_ = &f;
-      tasks_ = tasks;
       pending_ = tasks;
       failure_ = nullptr;
-      // Last: a worker still leaving the previous claim() loop may take task 0 the moment next_
-      // is reset, which is then a claim of this run with everything above in place.
-      next_ = 0;
+      // Last, in one word: a worker still leaving the previous run's claim() may take a task the
+      // moment it is stored, which is then a claim of this run with everything above in place
+      // (the count and the next index change together, so no claim mixes two runs).
+      work_.store(static_cast<std::uint64_t>(tasks) << index_bits, std::memory_order_release);
       ++generation_;
     }
     wake_.notify_all();
@@ -70,7 +71,12 @@ class thread_team {
 
  private:
   void claim() {
-    for (int k; (k = next_.fetch_add(1)) < tasks_;) {
+    for (;;) {
+      std::uint64_t v = work_.load(std::memory_order_acquire);
+      do {
+        if ((v & index_mask) >= (v >> index_bits)) return;  // every task of the run is taken
+      } while (!work_.compare_exchange_weak(v, v + 1, std::memory_order_acq_rel, std::memory_order_acquire));
+      const int k = static_cast<int>(v & index_mask);
       try {
         invoke_(context_, k);
       } catch (...) {
@@ -115,9 +121,11 @@ class thread_team {
   bool stop_ = false;
   void (*invoke_)(void*, int) = nullptr;
   void* context_ = nullptr;
-  std::atomic<int> tasks_{0};
+  /// The running task set: (task count << index_bits) | next task index.
+  static constexpr int index_bits = 32;
+  static constexpr std::uint64_t index_mask = (std::uint64_t{1} << index_bits) - 1;
+  std::atomic<std::uint64_t> work_{0};
   std::atomic<int> pending_{0};
-  std::atomic<int> next_{0};
   std::exception_ptr failure_;
 };
 
