@@ -151,12 +151,16 @@ struct block_tridiagonal {
       };
       jacobian_at(0);
       jacobian_at(1);
+      // e of face k + ½ is row k's e₊ and row k + 1's e₋: evaluated once, carried to the next row.
+      const auto face_e = [&](int k) {
+        return lanes_of(second.data(), k) + sys.implicit_second * lanes_of(fourth.data(), k);
+      };
+      pack e_minus = face_e(0);
       for (int r = 0; r < length - 2; ++r) {
         const int k = r + 1;
         jacobian_at(k + 1);
         const pack s_k = lanes_of(sys.scale.data(), k);
-        const pack e_minus = lanes_of(second.data(), k - 1) + sys.implicit_second * lanes_of(fourth.data(), k - 1);
-        const pack e_plus = lanes_of(second.data(), k) + sys.implicit_second * lanes_of(fourth.data(), k);
+        const pack e_plus = face_e(k);
         lane_diagonal_[r] = 1.0 + s_k * (e_minus + e_plus);
         const pack half_minus = -0.5 * s_k, half_plus = 0.5 * s_k;
         const auto& below = window[(k - 1) % 3].v;
@@ -172,6 +176,7 @@ struct block_tridiagonal {
           up[a][a] -= s_k * e_plus;
         }
         lanes::load_records_strided<lanes, n>(record(rhs, lead.at(k)), s, real, lane_rhs_[r].v);
+        e_minus = e_plus;
       }
     }
 

@@ -36,15 +36,10 @@ struct diagonal_pentadiagonal {
 
     void resize(int ni, int nj) {
       const auto m = static_cast<std::size_t>(std::max(ni, nj));
-      lambda_.resize(m);
-      a_.resize(m);
-      b_.resize(m);
-      c_.resize(m);
-      d_.resize(m);
-      e_.resize(m);
-      r_.resize(m);
-      if constexpr (on_lanes)
+      if constexpr (on_lanes)  // only the path in use gets work arrays
         for (auto* v : {&lane_lambda_, &lane_a_, &lane_b_, &lane_c_, &lane_d_, &lane_e_, &lane_r_}) v->resize(m);
+      else
+        for (auto* v : {&lambda_, &a_, &b_, &c_, &d_, &e_, &r_}) v->resize(m);
     }
 
     void solve(const implicit_system<Flux>& sys, structured_field<state_type>& rhs) {

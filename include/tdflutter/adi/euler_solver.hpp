@@ -472,8 +472,8 @@ class euler_solver {
 
   /// Adds −∇d along one grid line, interior nodes only, one face at a time (with the pressure
   /// switch of the JST forms); stores λ̄ε₂, λ̄ε₄ per face.
-  void add_line_dissipation(const adi::line& l, const structured_field<double>& lambda,
-                                    structured_field<double>& second, structured_field<double>& fourth) {
+  void add_line_dissipation(const adi::line& l, const structured_field<double>& lambda, structured_field<double>& second,
+                            structured_field<double>& fourth) {
     const int n = l.length;
     const auto& d = numerics_.dissipation;
     for (int k = 1; k < n - 1; ++k)

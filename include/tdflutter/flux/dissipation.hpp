@@ -99,12 +99,16 @@ std::pair<typename Flux::state_type, typename Flux::face_type> face_average(cons
   f.speed = 0.5 * (s.face_0.speed + s.face_1.speed);
   return {0.5 * (s.q_0 + s.q_1), f};
 }
-/// Swanson–Turkel floors on |λ| (in R's column order: Dim convective, then the two acoustic).
+/// Swanson–Turkel floors on |λ| in place, for a state vector or an array of doubles or packs (in
+/// R's column order: Dim convective, then the two acoustic).
+template <int Dim, class Lambda, class T>
+void floor_eigenvalues(Lambda& lambda, const dissipation_coefficients& c, T lambda_bar) {
+  const T convective = c.convective_floor * lambda_bar, acoustic = c.acoustic_floor * lambda_bar;
+  for (int k = 0; k < Dim + 2; ++k) lambda[k] = lanes::max<T>(lambda[k], k < Dim ? convective : acoustic);
+}
 template <int Dim, class State>
 State floored(State lambda, const dissipation_coefficients& c, double lambda_bar) {
-  for (int k = 0; k < Dim; ++k) lambda[k] = std::max(lambda[k], c.convective_floor * lambda_bar);
-  lambda[Dim] = std::max(lambda[Dim], c.acoustic_floor * lambda_bar);
-  lambda[Dim + 1] = std::max(lambda[Dim + 1], c.acoustic_floor * lambda_bar);
+  floor_eigenvalues<Dim>(lambda, c, lambda_bar);
   return lambda;
 }
 /// |λ| with the floors, from the flux's eigenvalues or from a characteristic frame.
@@ -202,7 +206,7 @@ struct limited_dissipation {
       const auto [q, f] = detail::face_average(s);
       const auto left = flux.left_eigenvectors(q, f);
       const state w = limit<state>(detail::limited_abs_eigenvalues(flux, c, q, f, s.lambda_bar), left * (s.q_0 - s.q_m),
-                            left * (s.q_1 - s.q_0), left * (s.q_2 - s.q_1), c.limiter_threshold);
+                                   left * (s.q_1 - s.q_0), left * (s.q_2 - s.q_1), c.limiter_threshold);
       return {flux.right_eigenvectors(q, f) * w, 0.5 * s.lambda_bar, 0.0};
     }
   }
@@ -240,9 +244,7 @@ struct limited_dissipation {
     frame.to_characteristic(centre, w_face);
     frame.to_characteristic(plus, w_plus);
     frame.abs_eigenvalues(lambda);
-    // Swanson–Turkel floors (R's column order: Dim convective, then the two acoustic).
-    const T convective_floor = c.convective_floor * lambda_bar, acoustic_floor = c.acoustic_floor * lambda_bar;
-    for (int k = 0; k < n; ++k) lambda[k] = lanes::max(lambda[k], k < Dim ? convective_floor : acoustic_floor);
+    detail::floor_eigenvalues<Dim>(lambda, c, lambda_bar);
     T w[n];
     for (int k = 0; k < n; ++k) {
       const T u = w_plus[k], v = w_minus[k];
