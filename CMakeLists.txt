@@ -12,6 +12,7 @@ option(TDFLUTTER_BUILD_BENCH   "Build the benchmarks"        ${PROJECT_IS_TOP_LE
 option(TDFLUTTER_BUILD_RENDER  "Build the OSMesa/OpenCV renderer (optional)" ${PROJECT_IS_TOP_LEVEL})
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
 
 # ---- the library: header-only INTERFACE target ------------------------------------------------
 add_library(tdflutter INTERFACE)
@@ -20,12 +21,26 @@ target_include_directories(tdflutter INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(tdflutter INTERFACE cxx_std_20)
-target_link_libraries(tdflutter INTERFACE Eigen3::Eigen)
+target_link_libraries(tdflutter INTERFACE Eigen3::Eigen Threads::Threads)
 
 install(TARGETS tdflutter EXPORT tdflutterTargets)
 install(DIRECTORY include/tdflutter DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT tdflutterTargets NAMESPACE tdflutter::
         DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/tdflutter)
+
+# ---- tdflutter::case_file: the TOML case files (optional, header-only like the core) ---------
+find_package(tomlplusplus 3 QUIET)
+if(tomlplusplus_FOUND)
+  add_library(tdflutter_case_file INTERFACE)
+  add_library(tdflutter::case_file ALIAS tdflutter_case_file)
+  set_target_properties(tdflutter_case_file PROPERTIES EXPORT_NAME case_file)
+  target_link_libraries(tdflutter_case_file INTERFACE tdflutter::tdflutter tomlplusplus::tomlplusplus)
+  install(TARGETS tdflutter_case_file EXPORT tdflutterCaseFileTargets)
+  install(EXPORT tdflutterCaseFileTargets NAMESPACE tdflutter::
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/tdflutter)
+else()
+  message(STATUS "tdflutter: case files disabled (needs toml++: apt-get install libtomlplusplus-dev)")
+endif()
 configure_package_config_file(cmake/tdflutterConfig.cmake.in
   ${PROJECT_BINARY_DIR}/tdflutterConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/tdflutter)
@@ -46,6 +61,15 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
     # two warnings are off only in native builds; debug and sanitizer builds keep them.
     target_compile_options(tdflutter_build_flags INTERFACE -march=native -Wno-maybe-uninitialized -Wno-uninitialized)
   endif()
+endif()
+
+# The passage solvers and study stages the programs of this project share, compiled once
+# (samples/common/instances.cpp; with TDFLUTTER_PRECOMPILED_STAGES the headers declare them
+# extern). Internal: not installed, users of the headers instantiate what they use.
+if(TDFLUTTER_BUILD_TESTS OR TDFLUTTER_BUILD_SAMPLES OR TDFLUTTER_BUILD_BENCH)
+  add_library(tdflutter_instances STATIC samples/common/instances.cpp)
+  target_link_libraries(tdflutter_instances PUBLIC tdflutter::tdflutter tdflutter_build_flags)
+  target_compile_definitions(tdflutter_instances PUBLIC TDFLUTTER_PRECOMPILED_STAGES)
 endif()
 
 # The renderer first: samples and tests use tdflutter::render when it is there.

@@ -9,10 +9,10 @@ static long rss_kb() { std::ifstream f("/proc/self/status"); std::string k; long
 int main() {
   auto c = cascade::flat_plate_case();
   cascade::aeroelastic_settings s; s.section.reduced_speed = 0.8; s.steps_per_cycle = 400;
-  const cascade::forced_pitching base(c, 0.0, 1.0, 1.0, 0.3);
-  auto steady = base.steady_flow(200, 3.0);
+  const cascade::cascade_flow flow(c);
+  auto steady = flow.steady(200, 3.0).state;
   const long before = rss_kb();
-  auto* a = new cascade::aeroelastic_cascade<>(c, s);
+  auto* a = new cascade::aeroelastic_cascade<>(flow, s);
   a->initialize(steady);
   for (int n = 0; n < 50; ++n) a->step();
   const long after = rss_kb();

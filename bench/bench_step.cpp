@@ -6,6 +6,7 @@
 #include <numbers>
 #include <vector>
 
+#include <tdflutter/cascade/forced_motion.hpp>
 #include <tdflutter/tdflutter.hpp>
 #include <tdflutter/cascade/passage_motion.hpp>
 
@@ -69,17 +70,11 @@ BENCHMARK(unsteady_step<adi::block_tridiagonal>)->Name("shape_probe<block>")->Ap
 /// A two-blade flat-plate group at σ = 180°, 199 × 22 per blade (plus 2 ghost lines), pitching
 /// at k_b = 1: one group step is both passages' full unsteady steps and the interface exchange.
 void pitching_group_step(benchmark::State& st) {
-  using motion_type = cascade::passage_motion<cascade::harmonic_pitch>;
-  const auto c = cascade::flat_plate_case();
-  const auto passage = cascade::make_passage_grid(grid::make_c_grid(c.section, c.grid), c.grid.gap);
-  const ideal_gas gas{1.4};
-  const state inflow = to_conserved(inlet_state(c.inlet_mach, c.inlet_angle_deg * std::numbers::pi / 180.0, gas), gas);
-  const motion::pitch_about rigid{motion::elastic_axis(0.3, c.grid.stagger_deg * std::numbers::pi / 180.0)};
-  const double omega = 2.0 * 1.0 * c.inlet_mach;
-  const auto pitch = [&](int k) { return cascade::harmonic_pitch{std::numbers::pi / 180.0, omega, k * std::numbers::pi}; };
-  cascade::passage_group<flux::euler<2>, adi::beam_warming<>, motion_type> group(
-      passage, 2, flux::euler<2>{gas}, inflow, {}, true,
-      [&](int k) { return motion_type(passage, rigid, pitch(k), pitch(1 - k), pitch(1 - k)); });
+  const auto forced = cascade::forced_pitching(cascade::flat_plate_case(), 180.0, 1.0, 1.0, 0.3);
+  const auto& passage = forced.passage();
+  const auto& inflow = forced.flow().inflow();
+  const double omega = forced.omega();
+  auto group = forced.make_group();
   group.initialize(inflow);
   group.set_threads(static_cast<int>(st.range(0)));
   for (auto _ : st) group.advance(2.0 * std::numbers::pi / omega / 400.0);
@@ -98,7 +93,7 @@ void flux_kernel(benchmark::State& st) {
   const flux::euler<2> f{ideal_gas{1.4}};
   const std::size_t n = 4096;
   std::vector<state> q(n, to_conserved(inlet_state(2.61, 0.5, f.gas), f.gas)), out(n);
-  std::vector<flux::face<2>> faces(n, flux::face<2>{Eigen::Vector2d(0.01, -0.002), 0.001});
+  std::vector<tdflutter::face<2>> faces(n, tdflutter::face<2>{Eigen::Vector2d(0.01, -0.002), 0.001});
   for (auto _ : st) {
     for (std::size_t k = 0; k < n; ++k) out[k] = f.flux(q[k], faces[k]);
     benchmark::DoNotOptimize(out.data());

@@ -15,12 +15,11 @@
 #include <numbers>
 
 #include <tdflutter/tdflutter.hpp>
-#include <tdflutter/cascade/passage_motion.hpp>
+#include <tdflutter/cascade/forced_motion.hpp>
 
 int main() {
   using namespace tdflutter;
   using state = conserved<2>;
-  using motion_type = cascade::passage_motion<cascade::harmonic_pitch>;
   const auto c = cascade::flat_plate_case();
   const auto passage = cascade::make_passage_grid(grid::make_c_grid(c.section, c.grid), c.grid.gap);
   const ideal_gas gas{1.4};
@@ -42,22 +41,20 @@ int main() {
   // tdflutter's cycle converged in Δτ: BDF2 with 3 sub-iterations at 200 steps per cycle (Im{c_m}
   // within 0.2 % of the Δτ → 0 limit, README "Convergence"); and the paper's Euler implicit at
   // the time domain's 400 steps (2 % off).
-  const auto time_cycle = [&](auto scheme, int steps, int subiterations) {
-    using scheme_type = decltype(scheme);
+  const auto time_cycle = [&]<class Model>(Model, int steps, int subiterations) {
     adi::numerics numerics;
     numerics.subiterations = subiterations;
-    const motion::pitch_about rigid{motion::elastic_axis(0.3, c.grid.stagger_deg * std::numbers::pi / 180.0)};
-    const auto pitch = [&](int k) { return cascade::harmonic_pitch{std::numbers::pi / 180.0, omega, k * std::numbers::pi}; };
-    cascade::passage_group<flux::euler<2>, scheme_type, motion_type> group(
-        passage, 2, flux, inflow, numerics, true, [&](int k) { return motion_type(passage, rigid, pitch(k), pitch(1 - k), pitch(1 - k)); });
+    auto forced = cascade::forced_motion(cascade::cascade_flow(c, passage), {180.0, k_b, 1.0, 0.0, 0.0, 0.3});
+    forced.set_numerics(numerics);
+    auto group = forced.template make_group<Model>();
     group.initialize(inflow);
     group.advance(period / steps);  // first step outside the clock (page faults, caches)
     const auto start = std::chrono::steady_clock::now();
     for (int n = 0; n < steps; ++n) group.advance(period / steps);
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
-  const double euler_seconds = time_cycle(adi::beam_warming<>{}, 400, 1);
-  const double bdf2_seconds = time_cycle(adi::beam_warming<adi::block_tridiagonal, adi::bdf2>{}, 200, 3);
+  const double euler_seconds = time_cycle(cascade::paper_flow{}, 400, 1);
+  const double bdf2_seconds = time_cycle(cascade::bdf2_flow{}, 200, 3);
 
   const long unknowns = 2L * 199 * 22;
   std::printf("cycle period %.5f (tau), smallest V/(lambda_xi + lambda_eta) %.3e\n", period, smallest);

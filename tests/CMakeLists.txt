@@ -1,10 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One executable per module keeps the build short on two cores; each test is a ctest test.
+# One executable per module keeps the build short on two cores; each test is a ctest test. The
+# cascade solvers and study stages come precompiled from tdflutter_instances.
 function(tdflutter_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE tdflutter::tdflutter tdflutter_build_flags GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE tdflutter_instances GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -27,93 +28,85 @@ endif()
 
 add_subdirectory(compile)
 
-# A consumer project built against the *installed* package (find_package(tdflutter CONFIG)).
-add_test(NAME downstream_find_package
-         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
-                 -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
-set_tests_properties(downstream_find_package PROPERTIES TIMEOUT 300)
+if(NOT TARGET tdflutter::case_file)
+  return()
+endif()
+tdflutter_test(test_case_file case_file/test_case_file.cpp)
+target_link_libraries(test_case_file PRIVATE tdflutter::case_file)
+target_compile_definitions(test_case_file PRIVATE TDFLUTTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The fuzz target's inputs (seed corpus and every crash found) replayed with the normal compiler.
+add_executable(fuzz_case_file_replay fuzz/replay.cpp fuzz/fuzz_case_file.cpp)
+target_link_libraries(fuzz_case_file_replay PRIVATE tdflutter::case_file tdflutter_build_flags)
+add_test(NAME reliability.fuzz_corpus_replay
+         COMMAND fuzz_case_file_replay ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_SOURCE_DIR}/cases
+                 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions)
+
+set(cases ${CMAKE_CURRENT_SOURCE_DIR}/cases)
+# A program on a bad case file: exit status 2 and a message matching `expect`.
+function(expect_exit_2 test program case expect)
+  add_test(NAME ${test} COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${program}> "-DCASE=${case}" "-DEXPECT=${expect}"
+                                -P ${cases}/expect_exit_2.cmake)
+endfunction()
 
 # The steady_cascade sample: a reduced case runs and writes its files; bad case files are
 # refused with the file, line and key named (exit status 2).
-if(TARGET steady_cascade)
-  add_test(NAME samples.steady_cascade.runs
-           COMMAND steady_cascade ${CMAKE_CURRENT_SOURCE_DIR}/cases/small.toml --output ${CMAKE_CURRENT_BINARY_DIR}/steady_small)
-  set_tests_properties(samples.steady_cascade.runs PROPERTIES PASS_REGULAR_EXPRESSION "converged 8.[0-9]+ orders.*wrote")
-  set(expect_unknown_key "unknown_key.toml:3: unknown key 'flow.mahc'")
-  set(expect_wrong_type "wrong_type.toml:3: key 'grid.ni' has the wrong type")
-  set(expect_subsonic "subsonic.toml: flow.mach = 0.9[0-9]* must be > 1")
-  set(expect_bad_gap "bad_gap.toml: c_grid: gap g/c = -0.3[0-9]* must be > 0")
-  foreach(bad IN ITEMS unknown_key wrong_type subsonic bad_gap)
-    add_test(NAME samples.steady_cascade.rejects_${bad}
-             COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:steady_cascade> -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/${bad}.toml
-                     "-DEXPECT=${expect_${bad}}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_exit_2.cmake)
-  endforeach()
-endif()
+add_test(NAME samples.steady_cascade.runs COMMAND steady_cascade ${cases}/small.toml --output ${CMAKE_CURRENT_BINARY_DIR}/steady_small)
+set_tests_properties(samples.steady_cascade.runs PROPERTIES PASS_REGULAR_EXPRESSION "converged 8.[0-9]+ orders.*wrote")
+expect_exit_2(samples.steady_cascade.rejects_unknown_key steady_cascade ${cases}/unknown_key.toml "unknown_key.toml:3: unknown key 'flow.mahc'")
+expect_exit_2(samples.steady_cascade.rejects_wrong_type steady_cascade ${cases}/wrong_type.toml "wrong_type.toml:3: key 'grid.ni' has the wrong type")
+expect_exit_2(samples.steady_cascade.rejects_subsonic steady_cascade ${cases}/subsonic.toml "subsonic.toml: flow.mach = 0.9[0-9]* must be > 1")
+expect_exit_2(samples.steady_cascade.rejects_bad_gap steady_cascade ${cases}/bad_gap.toml "bad_gap.toml: c_grid: gap g/c = -0.3[0-9]* must be > 0")
 
-if(TARGET forced_pitching)
-  # σ = 180° on a reduced grid: periodic within the cycle cap, Im{c_m} > 0 (the paper's fig. 6
-  # has the flat plate unstable at σ = 180°, k_b = 1), and the same coefficient for both blades.
-  add_test(NAME samples.forced_pitching.runs
-           COMMAND forced_pitching ${CMAKE_CURRENT_SOURCE_DIR}/cases/small_flat_plate.toml --sigma 180 --kb 1.0
-                   --steps-per-cycle 100 --max-cycles 6 --output ${CMAKE_CURRENT_BINARY_DIR}/forced_small)
-  set_tests_properties(samples.forced_pitching.runs PROPERTIES
-                       PASS_REGULAR_EXPRESSION "periodic after [0-9]+ cycles.*blade 0: Re\\{c_m\\} = [-+0-9.]+, Im\\{c_m\\} = \\+[0-9.]+ per radian  \\(unstable\\)")
-  add_test(NAME samples.forced_pitching.rejects_a_phase_that_does_not_close
-           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:forced_pitching> "-DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/small_flat_plate.toml;--sigma;7.3;--kb;1"
-                   "-DEXPECT=sigma = 7.3 deg does not close within N = 44" -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_exit_2.cmake)
-endif()
+# σ = 180° on a reduced grid: periodic within the cycle cap, Im{c_m} > 0 (the paper's fig. 6
+# has the flat plate unstable at σ = 180°, k_b = 1), and the same coefficient for both blades.
+add_test(NAME samples.forced_pitching.runs
+         COMMAND forced_pitching ${cases}/small_flat_plate.toml --sigma 180 --kb 1.0 --steps-per-cycle 100 --max-cycles 6
+                 --output ${CMAKE_CURRENT_BINARY_DIR}/forced_small)
+set_tests_properties(samples.forced_pitching.runs PROPERTIES
+                     PASS_REGULAR_EXPRESSION "periodic after [0-9]+ cycles.*blade 0: Re\\{c_m\\} = [-+0-9.]+, Im\\{c_m\\} = \\+[0-9.]+ per radian  \\(unstable\\)")
+expect_exit_2(samples.forced_pitching.rejects_a_phase_that_does_not_close forced_pitching
+              "${cases}/small_flat_plate.toml;--sigma;7.3;--kb;1" "sigma = 7.3 deg does not close within N = 44")
 
-if(TARGET frequency_domain)
-  # A reduced sweep (σ = 0, 90, 180, 270 at k_b = 1 and 1.5): the crossing is bracketed at the
-  # critical σ and found by regula falsi.
-  add_test(NAME samples.frequency_domain.runs
-           COMMAND frequency_domain ${CMAKE_CURRENT_SOURCE_DIR}/cases/small_flat_plate.toml --steps-per-cycle 60
-                   --sigma-step 90 --output ${CMAKE_CURRENT_BINARY_DIR}/frequency_domain_small)
-  set_tests_properties(samples.frequency_domain.runs PROPERTIES
-                       PASS_REGULAR_EXPRESSION "critical sigma = 180.0 deg.*zero crossing of Im\\{c_m\\} at sigma = 180.0 deg: k_b = 1\\.[0-9]+")
-endif()
+# A reduced sweep (σ = 0, 90, 180, 270 at k_b = 1 and 1.5): the crossing is bracketed at the
+# critical σ and found by regula falsi.
+add_test(NAME samples.frequency_domain.runs
+         COMMAND frequency_domain ${cases}/small_flat_plate.toml --sigma-step 90 --output ${CMAKE_CURRENT_BINARY_DIR}/frequency_domain_small)
+set_tests_properties(samples.frequency_domain.runs PROPERTIES
+                     PASS_REGULAR_EXPRESSION "critical sigma = 180.0 deg.*sigma = 180.0 deg: Im\\{c_m\\} = 0 at k_b = 1\\.[0-9]+ \\(linear")
 
-find_package(tomlplusplus 3 QUIET)
-if(TARGET flutter AND tomlplusplus_FOUND)
-  tdflutter_test(test_case_file samples/test_case_file.cpp)
-  target_link_libraries(test_case_file PRIVATE tomlplusplus::tomlplusplus)
-  target_compile_definitions(test_case_file PRIVATE TDFLUTTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  # The fuzz target's inputs (seed corpus and every crash found) replayed with the normal compiler.
-  add_executable(fuzz_case_file_replay fuzz/replay.cpp fuzz/fuzz_case_file.cpp)
-  target_link_libraries(fuzz_case_file_replay PRIVATE tdflutter::tdflutter tdflutter_build_flags tomlplusplus::tomlplusplus)
-  add_test(NAME reliability.fuzz_corpus_replay
-           COMMAND fuzz_case_file_replay ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_SOURCE_DIR}/cases
-                   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions)
+if(NOT TARGET tdflutter_cli)
+  return()
 endif()
-if(TARGET flutter)
-  # The whole analysis on a reduced grid and time step: the two V* bracket zero damping, the
-  # search ends, and the plots, animation and ParaView series are written.
-  set(flutter_out ${CMAKE_CURRENT_BINARY_DIR}/flutter_small)
-  add_test(NAME samples.flutter.runs
-           COMMAND flutter ${CMAKE_CURRENT_SOURCE_DIR}/cases/small_flat_plate.toml --steps-per-cycle 60 --free-cycles 5
-                   --sigma-step 90 --output ${flutter_out})
-  set(flutter_expect "paper's method \\(linear between V\\* = 0.600 and 1.000\\): V\\*_F = 0\\.[0-9]+.*automatic search")
-  if(TDFLUTTER_HAS_RENDER)
-    string(APPEND flutter_expect ".*animation: [0-9]+ frames")
-  endif()
-  set_tests_properties(samples.flutter.runs PROPERTIES PASS_REGULAR_EXPRESSION "${flutter_expect}" TIMEOUT 300)
+# A consumer project built against the *installed* package (find_package(tdflutter CONFIG)): a
+# ~30-line flat-plate analysis gives the command line's summary.json.
+add_test(NAME downstream_find_package
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
+                 -DGENERATOR=${CMAKE_GENERATOR} -DCLI=$<TARGET_FILE:tdflutter_cli> -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
+set_tests_properties(downstream_find_package PROPERTIES TIMEOUT 400)
+
+# The whole analysis on a reduced grid and time step: the two V* bracket zero damping, the
+# search ends, and the plots, animation and ParaView series are written.
+set(small_flutter ${cases}/small_flat_plate.toml --set unsteady.steps_per_cycle=60 --set unsteady.free_cycles=5
+                  --set frequency_domain.sigma_step_deg=90)
+add_test(NAME cli.flutter.runs COMMAND tdflutter_cli flutter ${small_flutter} --output ${CMAKE_CURRENT_BINARY_DIR}/flutter_small)
+set(flutter_expect "paper's method \\(linear between V\\* = 0.600 and 1.000\\): V\\*_F = 0\\.[0-9]+.*automatic search")
+if(TDFLUTTER_HAS_RENDER)
+  string(APPEND flutter_expect ".*animation: [0-9]+ frames")
+endif()
+set_tests_properties(cli.flutter.runs PROPERTIES PASS_REGULAR_EXPRESSION "${flutter_expect}" TIMEOUT 300)
+foreach(bad IN ITEMS bad_sigma bad_coupling bad_speeds bad_time_scheme)
+  set(case "flutter;${cases}/${bad}.toml")
   set(expect_bad_sigma "bad_sigma.toml: unsteady.sigma_deg: .*7.3")
   set(expect_bad_coupling "bad_coupling.toml:3: unsteady.coupling = 'implicit' \\(allowed: sequential, extrapolated\\)")
   set(expect_bad_speeds "bad_speeds.toml: flutter.reduced_speeds must be \\[V1, V2\\] with 0 < V1 < V2")
   set(expect_bad_time_scheme "bad_time_scheme.toml:3: frequency_domain.time_scheme = 'crank_nicolson' \\(allowed: bdf2, euler_implicit\\)")
-  foreach(bad IN ITEMS bad_sigma bad_coupling bad_speeds bad_time_scheme)
-    add_test(NAME samples.flutter.rejects_${bad}
-             COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:flutter> -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/${bad}.toml
-                     "-DEXPECT=${expect_${bad}}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/expect_exit_2.cmake)
-  endforeach()
-endif()
+  expect_exit_2(cli.flutter.rejects_${bad} tdflutter_cli "${case}" "${expect_${bad}}")
+endforeach()
 
-if(TARGET tdflutter_cli)
-  # A response killed for real (SIGKILL) and one stopped by SIGTERM, each restarted from its
-  # checkpoint: the history must be byte-identical to an uninterrupted run's.
-  add_test(NAME reliability.kill_and_restart
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/kill_and_restart.sh $<TARGET_FILE:tdflutter_cli>
-                   ${PROJECT_SOURCE_DIR}/cases/flat_plate.toml ${CMAKE_CURRENT_BINARY_DIR}/kill_and_restart)
-  set_tests_properties(reliability.kill_and_restart PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
-                       PASS_REGULAR_EXPRESSION "SIGKILL: restarted run identical.*SIGTERM: restarted run identical.*restarted sweep identical")
-endif()
+# A response killed for real (SIGKILL) and one stopped by SIGTERM at a given step, each
+# restarted from its checkpoint: the history must be byte-identical to an uninterrupted run's.
+add_test(NAME reliability.kill_and_restart
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/kill_and_restart.sh $<TARGET_FILE:tdflutter_cli>
+                 ${PROJECT_SOURCE_DIR}/cases/flat_plate.toml ${CMAKE_CURRENT_BINARY_DIR}/kill_and_restart)
+set_tests_properties(reliability.kill_and_restart PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
+                     PASS_REGULAR_EXPRESSION "SIGKILL: restarted run identical.*SIGTERM: restarted run identical.*restarted sweep identical")

@@ -58,7 +58,7 @@ void draw_rotor_cp(const std::filesystem::path& file) {
   const ideal_gas gas{1.4};
   const auto g = grid::make_c_grid(c.section, c.grid);
   const auto inflow = to_conserved(inlet_state(c.inlet_mach, c.inlet_angle_deg * degree, gas), gas);
-  cascade::passage_group<flux::euler<2>, adi::beam_warming<>> group(cascade::make_passage_grid(g, c.grid.gap), 1,
+  cascade::passage_group<> group(cascade::make_passage_grid(g, c.grid.gap), 1,
                                                                     flux::euler<2>{gas}, inflow);
   group.initialize(inflow);
   const auto conv = group.converge(20000, 10.0);

@@ -8,7 +8,7 @@
 
 #include <tdflutter/core/error.hpp>
 
-#include "case_file.hpp"
+#include <tdflutter/case_file/toml_reader.hpp>
 
 namespace samples {
 
@@ -18,7 +18,7 @@ template <class Body>
 int exit_status_of(const char* program, const std::string& case_file, Body&& body) {
   try {
     return body();
-  } catch (const case_file_error& e) {
+  } catch (const tdflutter::case_file::case_file_error& e) {
     std::fprintf(stderr, "%s: %s\n", program, e.what());
     return 2;
   } catch (const tdflutter::run_interrupted& e) {

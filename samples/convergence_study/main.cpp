@@ -30,11 +30,11 @@
 #include <tuple>
 #include <vector>
 
+#include <tdflutter/case_file/case_file.hpp>
 #include <tdflutter/cascade/frequency_domain.hpp>
-#include <tdflutter/tdflutter.hpp>
 
 #include "../common/arguments.hpp"
-#include "../common/case_file.hpp"
+#include "../common/exit_status.hpp"
 
 namespace {
 
@@ -79,8 +79,12 @@ struct variant {
   std::string label;
   cascade::cascade_case c;
   cascade::forced_settings s;
-  bool matrix_jst = false;  ///< matrix JST dissipation instead of SLIP (a compile-time policy)
+  bool euler_implicit = false;  ///< the paper's scheme instead of BDF2 (a compile-time policy)
+  bool matrix_jst = false;      ///< matrix JST dissipation instead of SLIP (a compile-time policy)
 };
+
+/// BDF2 with the matrix JST dissipation (the third flow model of the dissipation study).
+using matrix_jst_flow = cascade::flow_model<flux::euler<2>, adi::beam_warming<adi::block_tridiagonal, adi::bdf2, flux::matrix_dissipation>>;
 
 struct result {
   double im[2] = {0.0, 0.0}, re[2] = {0.0, 0.0};
@@ -89,16 +93,13 @@ struct result {
   double seconds = 0.0;
 };
 
-template <class Dissipation>
+template <class Model>
 result run_variant(const variant& v, const options& o, double gamma) {
   const auto start = std::chrono::steady_clock::now();
-  cascade::forced_pitching base(v.c, 0.0, o.kb[0], v.s.amplitude_deg, v.s.elastic_axis, ideal_gas{gamma});
-  base.set_numerics(v.s.numerics);
-  const auto steady = base.steady_flow(20000, 10.0);
+  const cascade::cascade_flow flow(v.c, ideal_gas{gamma});
+  const auto steady = flow.steady(20000, 10.0, v.s.numerics).state;
   result r;
-  const auto coefficient = [&](double kb) {
-    return cascade::forced_coefficient<Dissipation>(v.c, base.passage(), v.s, o.sigma, kb, steady, ideal_gas{gamma});
-  };
+  const auto coefficient = [&](double kb) { return cascade::forced_coefficient<Model>(flow, v.s, o.sigma, kb, steady); };
   for (int b = 0; b < 2; ++b) {
     const auto a = coefficient(o.kb[b]);
     r.im[b] = a.cm.imag(), r.re[b] = a.cm.real(), r.cycles[b] = a.cycles;
@@ -112,15 +113,14 @@ result run_variant(const variant& v, const options& o, double gamma) {
   return r;
 }
 
-std::vector<variant> variants(const options& o, const samples::case_file& cf) {
+std::vector<variant> variants(const options& o, const case_file::case_file& cf) {
   variant base;
-  base.c = cf.cascade;
-  base.s.amplitude_deg = cf.unsteady.amplitude_deg;
-  base.s.elastic_axis = cf.structure.elastic_axis;
+  base.c = cf.analysis.cascade;
+  base.s.amplitude_deg = cf.analysis.unsteady.amplitude_deg;
+  base.s.elastic_axis = cf.analysis.structure.elastic_axis;
   // Outside the time study: BDF2 with 3 sub-iterations at 200 steps per cycle, within 0.15 % of
   // its Δτ → 0 limit (the time study), so what moves is the spatial discretization alone.
   base.s.steps_per_cycle = 200;
-  base.s.time_scheme = adi::time_scheme_kind::bdf2;
   base.s.numerics.subiterations = 3;
   base.s.max_cycles = 12;
   base.s.tolerance = 0.001;
@@ -135,7 +135,7 @@ std::vector<variant> variants(const options& o, const samples::case_file& cf) {
     for (int n : {200, 400, 800, 1600})
       add("euler_implicit steps=" + std::to_string(n), [n](variant& v) {
         v.s.steps_per_cycle = n;
-        v.s.time_scheme = adi::time_scheme_kind::euler_implicit;
+        v.euler_implicit = true;
         v.s.numerics.subiterations = 1;
       });
     for (int subiterations : {2, 3})
@@ -169,45 +169,45 @@ std::vector<variant> variants(const options& o, const samples::case_file& cf) {
   return list;
 }
 
+/// One line per variant on stdout and, with --output, in the CSV.
+void run_study(const options& o, const case_file::case_file& cf, std::FILE* csv) {
+  const auto& a = cf.analysis;
+  std::printf("%s, sigma = %g deg, k_b = %g and %g (study: %s)\n", a.cascade.name.c_str(), o.sigma, o.kb[0], o.kb[1], o.study.c_str());
+  const auto all = variants(o, cf);
+  if (!o.only.empty() && std::none_of(all.begin(), all.end(), [&](const variant& v) { return v.label.find(o.only) != std::string::npos; }))
+    usage("--only '" + o.only + "' matches no variant of the " + o.study + " study");
+  for (const auto& v : all) {
+    if (!o.only.empty() && v.label.find(o.only) == std::string::npos) continue;
+    const result r = v.matrix_jst       ? run_variant<matrix_jst_flow>(v, o, a.gamma)
+                     : v.euler_implicit ? run_variant<cascade::paper_flow>(v, o, a.gamma)
+                                        : run_variant<cascade::bdf2_flow>(v, o, a.gamma);
+    std::printf("  %-28s Im{c_m} %+.5f %+.5f  Re{c_m} %+.5f %+.5f  cycles %d %d", v.label.c_str(), r.im[0], r.im[1], r.re[0],
+                r.re[1], r.cycles[0], r.cycles[1]);
+    if (o.crossing) std::printf("  crossing k_b %.4f (linear %.4f)", r.crossing, r.crossing_linear);
+    std::printf("  %.0f s\n", r.seconds);
+    std::fflush(stdout);
+    if (csv) {
+      std::fprintf(csv, "%s,%.7f,%.7f,%.7f,%.7f,%d,%d,%.6f,%.6f,%.1f\n", v.label.c_str(), r.im[0], r.im[1], r.re[0], r.re[1],
+                   r.cycles[0], r.cycles[1], r.crossing_linear, r.crossing, r.seconds);
+      std::fflush(csv);
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const options o = parse(argc, argv);
-  const samples::case_file cf = samples::read_case_file_or_exit("convergence_study", o.case_file);
-  try {
+  return samples::exit_status_of("convergence_study", o.case_file, [&] {
+    const auto cf = case_file::read(o.case_file);
     std::FILE* csv = o.output.empty() ? nullptr : std::fopen(o.output.c_str(), "w");
-    if (!o.output.empty() && csv == nullptr) {
-      std::fprintf(stderr, "convergence_study: cannot write '%s'\n", o.output.c_str());
-      return 2;
-    }
+    if (!o.output.empty() && csv == nullptr) throw invalid_input("cannot write '" + o.output + "'");
     if (csv)
       std::fprintf(csv, "# %s, sigma = %g deg; c_m per radian about x'/c, nose-up positive, Im > 0 unstable\n"
                         "variant,im_cm_kb1,im_cm_kb2,re_cm_kb1,re_cm_kb2,cycles_kb1,cycles_kb2,crossing_linear,crossing,seconds\n",
-                   cf.cascade.name.c_str(), o.sigma);
-    std::printf("%s, sigma = %g deg, k_b = %g and %g (study: %s)\n", cf.cascade.name.c_str(), o.sigma, o.kb[0], o.kb[1],
-                o.study.c_str());
-    const auto all = variants(o, cf);
-    if (!o.only.empty() && std::none_of(all.begin(), all.end(), [&](const variant& v) { return v.label.find(o.only) != std::string::npos; }))
-      usage("--only '" + o.only + "' matches no variant of the " + o.study + " study");
-    for (const auto& v : all) {
-      if (!o.only.empty() && v.label.find(o.only) == std::string::npos) continue;
-      const result r = v.matrix_jst ? run_variant<flux::matrix_dissipation>(v, o, cf.gamma)
-                                    : run_variant<flux::limited_dissipation>(v, o, cf.gamma);
-      std::printf("  %-28s Im{c_m} %+.5f %+.5f  Re{c_m} %+.5f %+.5f  cycles %d %d", v.label.c_str(), r.im[0], r.im[1], r.re[0],
-                  r.re[1], r.cycles[0], r.cycles[1]);
-      if (o.crossing) std::printf("  crossing k_b %.4f (linear %.4f)", r.crossing, r.crossing_linear);
-      std::printf("  %.0f s\n", r.seconds);
-      std::fflush(stdout);
-      if (csv) {
-        std::fprintf(csv, "%s,%.7f,%.7f,%.7f,%.7f,%d,%d,%.6f,%.6f,%.1f\n", v.label.c_str(), r.im[0], r.im[1], r.re[0], r.re[1],
-                     r.cycles[0], r.cycles[1], r.crossing_linear, r.crossing, r.seconds);
-        std::fflush(csv);
-      }
-    }
+                   cf.analysis.cascade.name.c_str(), o.sigma);
+    run_study(o, cf, csv);
     if (csv) std::fclose(csv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "convergence_study: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

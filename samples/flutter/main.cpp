@@ -1,59 +1,29 @@
-// samples/flutter — the whole aeroelastic analysis of one case file (see
-// samples/common/flutter_analysis.hpp for the stages), written to an output folder.
+// samples/flutter — the paper's whole flutter analysis of one cascade through the library's
+// study API, in the order of NASA TM-105625's "Procedure for aeroelastic analysis".
 //
-//   flutter CASE.toml [--output DIR] [--steps-per-cycle N] [--free-cycles N] [--sigma-step DEG]
-//                     [--ni N --nj N] [--threads N] [--no-frequency-domain] [--no-search] [--no-render]
-//                     [--checkpoint-every STEPS] [--restart]
-
+//   flutter [CASE.toml] [OUTPUT_DIR]     (default: cases/flat_plate.toml, out/flat_plate/sample)
+//
+// The command line (`tdflutter flutter`) does the same with checkpoints, plots and animation.
 #include <cstdio>
-#include <cstdlib>
-#include <string>
-
-#include "../common/arguments.hpp"
-#include "../common/flutter_analysis.hpp"
-
-namespace {
-
-using samples::flutter_analysis::options;
-
-[[noreturn]] void usage(const std::string& why) {
-  std::fprintf(stderr,
-               "flutter: %s\nusage: flutter CASE.toml [--output DIR] [--steps-per-cycle N>=20] [--free-cycles N] "
-               "[--sigma-step DEG] [--ni N --nj N] [--threads N] [--no-frequency-domain] [--no-search] [--no-render] "
-               "[--checkpoint-every STEPS] [--restart]\n",
-               why.c_str());
-  std::exit(2);
-}
-
-options parse(int argc, char** argv) {
-  if (argc < 2) usage("missing case file");
-  options o;
-  o.case_file = argv[1];
-  samples::arguments args(argc, argv, 2, usage);
-  while (args.next()) {
-    const std::string& key = args.key();
-    if (key == "--output") o.output = args.value();
-    else if (key == "--steps-per-cycle") o.steps_per_cycle = args.integer(20);
-    else if (key == "--free-cycles") o.free_cycles = args.integer(3);
-    else if (key == "--sigma-step") o.sigma_step = args.number();
-    else if (key == "--ni") o.ni = args.integer(21);
-    else if (key == "--nj") o.nj = args.integer(6);
-    else if (key == "--threads") o.threads = args.integer(1);
-    else if (key == "--no-frequency-domain") o.frequency_domain = false;
-    else if (key == "--no-search") o.search = false;
-    else if (key == "--no-render") o.render = false;
-    else if (key == "--restart") o.restart = true;
-    else if (key == "--checkpoint-every") o.checkpoint_every = args.integer(0);
-    else args.unknown();
-  }
-  if (o.sigma_step != 0.0 && !(o.sigma_step > 0.0 && o.sigma_step <= 180.0)) usage("--sigma-step must lie in (0, 180]");
-  return o;
-}
-
-}  // namespace
+#include <tdflutter/case_file/case_file.hpp>
+#include <tdflutter/study/files.hpp>
 
 int main(int argc, char** argv) {
-  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // stage lines appear as they happen, also in logs
-  const options o = parse(argc, argv);
-  return samples::flutter_analysis::main_with(o);
+  using namespace tdflutter;
+  // The case: the paper's cascade, structure and analysis settings, as the file sets them.
+  const auto file = case_file::read(argc > 1 ? argv[1] : "cases/flat_plate.toml");
+  const auto& analysis = file.analysis;
+  const std::filesystem::path out = argc > 2 ? argv[2] : file.output_directory + "/sample";
+  // An observer: the stages report lines of their progress; print them.
+  struct printer {
+    bool stop_requested() const { return false; }
+    void on(const study::log_line& line) const { std::puts(line.text.c_str()); }
+  };
+  // Stages 1–3: the steady flow; the frequency domain (forced pitching at every σ and two k_b,
+  // BDF2 in time); the time domain (responses at two V*, the paper's Euler implicit coupling,
+  // then the search for zero damping).
+  const auto result = study::flutter_analysis<cascade::bdf2_flow, cascade::paper_flow>(analysis, printer{});
+  // Writers: summary.json, summary.md, frequency_domain.csv, steady_cp.csv, steady_flow.vts.
+  study::write_analysis_files(out, analysis, result);
+  std::printf("%s\nwrote %s\n", study::summary_table(analysis, result).c_str(), out.string().c_str());
 }

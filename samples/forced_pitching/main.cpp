@@ -21,12 +21,11 @@
 #include <string>
 #include <vector>
 
-#include <tdflutter/cascade/forced_pitching.hpp>
-#include <tdflutter/tdflutter.hpp>
+#include <tdflutter/case_file/case_file.hpp>
+#include <tdflutter/cascade/forced_motion.hpp>
 
 #include "../common/arguments.hpp"
-
-#include "../common/case_file.hpp"
+#include "../common/exit_status.hpp"
 
 namespace {
 
@@ -71,48 +70,50 @@ options parse(int argc, char** argv) {
   return o;
 }
 
-int run(const options& o, const samples::case_file& cf) {
-  const auto& c = cf.cascade;
-  const ideal_gas gas{cf.gamma};
-  const double ea = o.elastic_axis > 0.0 ? o.elastic_axis
-                                         : (c.section.kind == grid::airfoil_section::shape::flat_plate ? 0.3 : 0.5);
+/// Writes α and c_m of every blade after every step of the forced run (an observer).
+struct history_writer {
+  const cascade::forced_motion& forced;
+  io::atomic_ofstream& out;
+  int steps_per_cycle;
+  [[nodiscard]] bool stop_requested() const { return false; }
+  template <class Group>
+  void on(const cascade::forced_step<Group>& e) const {
+    const double tau = e.group.passage(0).tau();
+    out << tau;
+    for (int k = 0; k < e.group.size(); ++k) out << ',' << forced.pose(k)(tau).pitch / degree << ',' << forced.moment(e.group, k);
+    out << '\n';
+    if (e.step + 1 == steps_per_cycle) std::printf("  cycle %2d done\n", e.cycle + 1);
+  }
+};
+
+int run(const options& o, const case_file::case_file& cf) {
+  const auto& a = cf.analysis;
+  const auto& c = a.cascade;
+  const double ea = o.elastic_axis > 0.0 ? o.elastic_axis : a.structure.elastic_axis;
   // The set-up: one passage grid, NGG copies, each deforming with its blade's phase.
-  const cascade::forced_pitching forced(c, o.sigma_deg, o.kb, o.amplitude_deg, ea, gas);
+  const cascade::forced_motion forced(cascade::cascade_flow(c, a.gas()), {o.sigma_deg, o.kb, o.amplitude_deg, 0.0, 0.0, ea});
   const int grids = forced.grids_per_group();
-  const double omega = forced.omega();
   std::printf("%s: sigma = %.1f deg (NGG = %d), k_b = %.3f (omega = %.4f), alpha1 = %.2f deg about x'/c = %.2f, "
-              "%d steps per cycle\n", c.name.c_str(), o.sigma_deg, grids, o.kb, omega, o.amplitude_deg, ea, o.steps_per_cycle);
-
+              "%d steps per cycle\n", c.name.c_str(), o.sigma_deg, grids, o.kb, forced.omega(), o.amplitude_deg, ea,
+              o.steps_per_cycle);
   auto group = forced.make_group();
-  const auto pitch = [&](int k) { return forced.pitch(k); };
-
   // Start from the converged steady flow (the paper's forced motion starts from the mean flow).
-  steady_convergence steady;
-  group.initialize(forced.steady_flow(cf.steady.max_iterations, cf.steady.orders, &steady));
-  std::printf("steady start: %.1f orders in %ld iterations\n", steady.orders_dropped(), steady.iterations);
-
-  const std::filesystem::path out =
-      o.output.empty() ? std::filesystem::path(cf.steady.output_directory) / "forced" : std::filesystem::path(o.output);
+  const auto steady = forced.flow().steady(a.steady.max_iterations, a.steady.orders);
+  group.initialize(steady.state);
+  std::printf("steady start: %.1f orders in %ld iterations\n", steady.convergence.orders_dropped(), steady.convergence.iterations);
+  const std::filesystem::path out = o.output.empty() ? std::filesystem::path(cf.output_directory) / "forced" : std::filesystem::path(o.output);
   std::filesystem::create_directories(out);
-  tdflutter::io::atomic_ofstream history(out / "cm_history.csv");
+  io::atomic_ofstream history(out / "cm_history.csv");
   history << "# " << c.name << "; alpha_k = alpha0 + alpha1 sin(omega tau + k sigma), nose-up positive; cm about x'/c = "
           << ea << ", nose-up positive, per 0.5 rho1 V1^2 c^2\ntau";
   for (int k = 0; k < grids; ++k) history << ",alpha_" << k << "_deg,cm_" << k;
   history << '\n';
-
   const auto start = std::chrono::steady_clock::now();
-  const auto response = cascade::run_to_periodic(forced, group, o.steps_per_cycle, o.max_cycles, 0.005,
-                                                 [&](const cascade::forced_group& g, int step, int cycle) {
-    const double tau = g.passage(0).tau();
-    history << tau;
-    for (int k = 0; k < grids; ++k) history << ',' << pitch(k)(tau) / degree << ',' << forced.moment(g, k);
-    history << '\n';
-    if (step + 1 == o.steps_per_cycle) std::printf("  cycle %2d done\n", cycle + 1);
-  });
+  const auto response =
+      cascade::run_to_periodic(forced, group, o.steps_per_cycle, o.max_cycles, 0.005, history_writer{forced, history, o.steps_per_cycle});
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%s after %d cycles (%.1f s, %.2f s per cycle)\n",
-              response.periodic ? "periodic" : "NOT periodic (cycle cap reached)", response.cycles, seconds,
-              seconds / response.cycles);
+  std::printf("%s after %d cycles (%.1f s, %.2f s per cycle)\n", response.periodic ? "periodic" : "NOT periodic (cycle cap reached)",
+              response.cycles, seconds, seconds / response.cycles);
   for (int k = 0; k < grids; ++k) {
     const auto& m = response.moment[static_cast<std::size_t>(k)];
     std::printf("blade %d: Re{c_m} = %+.5f, Im{c_m} = %+.5f per radian%s\n", k, m.real(), m.imag(), m.imag() > 0 ? "  (unstable)" : "");
@@ -126,14 +127,5 @@ int run(const options& o, const samples::case_file& cf) {
 
 int main(int argc, char** argv) {
   const options o = parse(argc, argv);
-  const samples::case_file cf = samples::read_case_file_or_exit("forced_pitching", o.case_file);
-  try {
-    return run(o, cf);
-  } catch (const invalid_input& e) {
-    std::fprintf(stderr, "forced_pitching: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "forced_pitching: %s\n", e.what());
-    return 1;
-  }
+  return samples::exit_status_of("forced_pitching", o.case_file, [&] { return run(o, case_file::read(o.case_file)); });
 }

@@ -3,6 +3,7 @@
 // V* = 0.6 and 1.0 (paper fig. 7) on a reduced grid.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -11,10 +12,20 @@
 #include <tdflutter/analysis/flutter.hpp>
 #include <tdflutter/analysis/response.hpp>
 #include <tdflutter/cascade/aeroelastic_cascade.hpp>
+#include <tdflutter/cascade/time_response.hpp>
 
 namespace {
 
 using namespace tdflutter;
+
+/// Values recorded on the reduced grids (this machine: AVX-512, g++ 12 -O3 -march=native). They
+/// are held to 1e-6 relative: the same binary reproduces them bit for bit, and compiling the
+/// same scheme in another translation unit (a different contraction of multiply-adds into FMAs)
+/// moved c_m by at most 2.3e-12 relative, so 1e-6 leaves room for other instruction sets while
+/// any change of the numerics (1 % in a dissipation coefficient moves these by ~1e-3) fails.
+void expect_recorded(double value, double recorded, const char* what) {
+  EXPECT_NEAR(value, recorded, 1e-6 * std::abs(recorded)) << what;
+}
 
 cascade::cascade_case small_flat_plate() {
   auto c = cascade::flat_plate_case();
@@ -31,8 +42,8 @@ struct run_result {
 run_result respond(const cascade::aeroelastic_settings& s, int free_steps) {
   const auto c = small_flat_plate();
   cascade::aeroelastic_cascade<> a(c, s);
-  a.initialize(a.forcing().steady_flow(5000, 8.0));
-  a.run_forced([](const auto&) {});
+  a.initialize(a.forcing().flow().steady(5000, 8.0).state);
+  a.run_forced();
   run_result r;
   r.alpha.resize(static_cast<std::size_t>(a.size()));
   for (int n = 0; n < free_steps; ++n) {
@@ -67,8 +78,8 @@ TEST(aeroelastic, with_the_loads_off_the_coupled_code_is_the_structure_alone) {
   s.aerodynamic_loads = false;
   const auto c = small_flat_plate();
   cascade::aeroelastic_cascade<> a(c, s);
-  a.initialize(a.forcing().steady_flow(5000, 8.0));
-  a.run_forced([](const auto&) {});
+  a.initialize(a.forcing().flow().steady(5000, 8.0).state);
+  a.run_forced();
   ASSERT_TRUE(a.released());
   ASSERT_EQ(a.size(), 4);
   // The same structure integrated alone from the forced law's α, α' at release.
@@ -77,9 +88,9 @@ TEST(aeroelastic, with_the_loads_off_the_coupled_code_is_the_structure_alone) {
   const double omega_f = a.forcing().omega(), tau_r = a.release_tau();
   std::vector<structure::motion_state<1>> reference;
   for (int k = 0; k < 4; ++k) {
-    const auto p = a.forcing().pitch(k);
-    reference.push_back(st.start(Eigen::Matrix<double, 1, 1>::Constant(p(tau_r)),
-                                 Eigen::Matrix<double, 1, 1>::Constant(p.amplitude * omega_f * std::cos(omega_f * tau_r + p.phase)),
+    const auto p = a.forcing().pose(k);
+    reference.push_back(st.start(Eigen::Matrix<double, 1, 1>::Constant(p(tau_r).pitch),
+                                 Eigen::Matrix<double, 1, 1>::Constant(p.pitch_amplitude * omega_f * std::cos(omega_f * tau_r + p.phase)),
                                  Eigen::Matrix<double, 1, 1>::Zero()));
   }
   const double theta = 2.0 * std::atan(a.pitch_frequency() * a.dtau() / 2.0);  // the scheme's phase per step
@@ -90,8 +101,8 @@ TEST(aeroelastic, with_the_loads_off_the_coupled_code_is_the_structure_alone) {
       st.step(reference[static_cast<std::size_t>(k)], Eigen::Matrix<double, 1, 1>::Zero());
       EXPECT_EQ(a.alpha(k), reference[static_cast<std::size_t>(k)].x[0]) << "blade " << k << ", step " << n;
       // The discrete solution of the free oscillation in closed form.
-      const auto p = a.forcing().pitch(k);
-      const double x0 = p(tau_r), v0 = p.amplitude * omega_f * std::cos(omega_f * tau_r + p.phase);
+      const auto p = a.forcing().pose(k);
+      const double x0 = p(tau_r).pitch, v0 = p.pitch_amplitude * omega_f * std::cos(omega_f * tau_r + p.phase);
       const double wd = theta / a.dtau();
       const double b = v0 * a.dtau() / (2.0 * std::tan(theta / 2.0));  // the scheme's v₀ → sine amplitude
       worst_exact = std::max(worst_exact, std::abs(a.alpha(k) - (x0 * std::cos(wd * n * a.dtau()) + b * std::sin(wd * n * a.dtau()))));
@@ -103,7 +114,7 @@ TEST(aeroelastic, with_the_loads_off_the_coupled_code_is_the_structure_alone) {
   const auto& mean = a.forcing().passage().grid;
   const int i = a.group().layout().leading_edge;
   const Eigen::Vector2d r0(mean.x()(i, 0), mean.y()(i, 0));
-  const Eigen::Vector2d moved = r0 + a.forcing().rigid().displacement(r0, a.alpha(1));
+  const Eigen::Vector2d moved = r0 + a.forcing().blade().pitch.displacement(r0, a.alpha(1));
   EXPECT_NEAR(g.x()(i, 0), moved[0], 1e-13);
   EXPECT_NEAR(g.y()(i, 0), moved[1], 1e-13);
 }
@@ -129,28 +140,99 @@ TEST(aeroelastic, at_sigma_180_the_second_blade_is_the_first_shifted_by_half_a_t
   EXPECT_LE(repeat, 1e-12);
 }
 
-// Recorded on the paper's 199 x 22 grid at 400 steps per cycle (README, "Aeroelastic"): the
-// linear interpolation between V* = 0.6 and 1.0 gives V*_F = 0.8075 (elliptic grid; 0.8102 on
-// the algebraic one).
+// Paper fig. 7 on the reduced grid: V* = 0.6 converges, V* = 1.0 diverges, and the paper's
+// linear interpolation between them.
 TEST(aeroelastic, flat_plate_damping_changes_sign_between_v_0_6_and_1_0) {
   const auto low = damping(0.6, 100, 6), high = damping(1.0, 100, 6);
   const auto f = analysis::interpolate_flutter(low, high);
-  std::printf("101 x 14, 100 steps/cycle: zeta(0.6) = %.4g, zeta(1.0) = %.4g, V*_F = %.4f, omega/omega_a = %.4f, k_b = %.4f\n",
+  std::printf("101 x 14, 100 steps/cycle: zeta(0.6) = %.12g, zeta(1.0) = %.12g, V*_F = %.12g, omega/omega_a = %.12g, k_b = %.4f\n",
               low.damping_ratio, high.damping_ratio, f.reduced_speed, f.frequency_ratio, f.reduced_frequency);
-  EXPECT_GT(low.damping_ratio, 0.0) << "V* = 0.6 converges (paper fig. 7a)";
-  EXPECT_LT(high.damping_ratio, 0.0) << "V* = 1.0 diverges";
-  EXPECT_NEAR(f.reduced_speed, 0.8075, 0.15 * 0.8075);
-  EXPECT_NEAR(low.frequency_ratio, 1.0, 0.01);
+  expect_recorded(low.damping_ratio, 5.74115206526e-4, "zeta at V* = 0.6 (converges, paper fig. 7a)");
+  expect_recorded(high.damping_ratio, -4.26597835437e-4, "zeta at V* = 1.0 (diverges)");
+  expect_recorded(f.reduced_speed, 0.829482451992, "V*_F by the paper's linear interpolation");
+  expect_recorded(f.frequency_ratio, 1.00018417077, "omega/omega_alpha at flutter");
 }
 
 // Paper fig. 8: at V* = 1.0 the flat plate is stable at σ = 0°, 90° and 300° (groups of 1, 4 and
 // 6 grids) and unstable only at 180°, the critical σ of the frequency domain.
 TEST(aeroelastic, at_v_1_only_sigma_180_flutters) {
-  for (const double sigma : {0.0, 90.0, 300.0}) {
+  for (const auto& [sigma, recorded] : {std::pair{0.0, 2.46626243569e-3}, {90.0, 1.02788883837e-3}, {300.0, 1.7464542495e-3},
+                                        {180.0, -4.26585027495e-4}}) {
     const auto r = damping(1.0, 100, 5, sigma);
-    std::printf("101 x 14, V* = 1.0, sigma = %5.1f deg (%d grids): zeta = %+.4g, omega/omega_a = %.4f\n", sigma,
+    std::printf("101 x 14, V* = 1.0, sigma = %5.1f deg (%d grids): zeta = %+.12g, omega/omega_a = %.4f\n", sigma,
                 cascade::grids_per_group(sigma, 44), r.damping_ratio, r.frequency_ratio);
-    EXPECT_GT(r.damping_ratio, 0.0) << "sigma = " << sigma << " deg is stable at V* = 1.0";
+    EXPECT_EQ(r.damping_ratio > 0.0, sigma != 180.0) << "at V* = 1.0 only sigma = 180 deg flutters (sigma = " << sigma << ")";
+    expect_recorded(r.damping_ratio, recorded, "zeta");
   }
-  EXPECT_LT(damping(1.0, 100, 5, 180.0).damping_ratio, 0.0);
+}
+
+namespace {
+
+/// Two degrees of freedom whose plunge is held: the pitch row is pitch_section's (the same
+/// arithmetic), the plunge row has no load, so h stays exactly 0 while the pose, the 2-DOF
+/// Newmark step and the section loads (lift included) all carry the plunge coordinate.
+struct held_plunge_section {
+  static constexpr int dofs = 2;
+  using matrix = Eigen::Matrix2d;
+  using vector = Eigen::Vector2d;
+  structure::pitch_section pitch;
+  double* largest_lift;  ///< what the loads brought in, for the test
+  explicit held_plunge_section(const structure::section_parameters& p, double* lift = nullptr) : pitch(p), largest_lift(lift) {}
+  [[nodiscard]] matrix mass() const { return vector(0.25, pitch.mass()(0, 0)).asDiagonal(); }
+  [[nodiscard]] matrix damping() const { return vector(0.0, pitch.damping()(0, 0)).asDiagonal(); }
+  [[nodiscard]] matrix stiffness() const { return vector(1.0, pitch.stiffness()(0, 0)).asDiagonal(); }
+  [[nodiscard]] vector forces(const section_load& l) const {
+    if (largest_lift != nullptr) *largest_lift = std::max(*largest_lift, std::abs(l.lift));
+    return {0.0, pitch.forces(l)[0]};
+  }
+  [[nodiscard]] static rigid_pose pose(const vector& x) { return {x[1], x[0]}; }
+  [[nodiscard]] static vector coordinates(const rigid_pose& p) { return {p.plunge, p.pitch}; }
+};
+
+cascade::aeroelastic_settings short_response(double v_star) {
+  cascade::aeroelastic_settings s;
+  s.section.reduced_speed = v_star;
+  s.steps_per_cycle = 60;
+  s.forced_cycles = 1;
+  return s;
+}
+
+}  // namespace
+
+TEST(aeroelastic, a_plunge_held_at_zero_carries_through_pose_and_loads_and_leaves_pitch_bit_identical) {
+  const cascade::cascade_flow flow(small_flat_plate());
+  const auto steady = flow.steady(5000, 8.0).state;
+  const auto s = short_response(0.9);
+  const auto pitch_only = cascade::run_time_response(flow, s, 3, steady);
+  double largest_lift = 0.0;
+  cascade::aeroelastic_cascade<held_plunge_section> two(flow, s, held_plunge_section(s.section, &largest_lift));
+  two.initialize(steady);
+  const auto with_plunge = cascade::run_time_response(two, 3);
+  ASSERT_EQ(with_plunge.dofs, 2);
+  ASSERT_EQ(with_plunge.alpha[0].size(), pitch_only.alpha[0].size());
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(with_plunge.alpha[k], pitch_only.alpha[k]) << "blade " << k;
+    EXPECT_EQ(with_plunge.moment[k], pitch_only.moment[k]) << "blade " << k;
+    for (const double h : with_plunge.plunge[k]) ASSERT_EQ(h, 0.0);
+  }
+  const double lift = *std::max_element(with_plunge.lift[0].begin(), with_plunge.lift[0].end());
+  std::printf("plunge held: alpha and c_m bit-identical to the pitch section; c_l up to %.4g reached the structure (%.4g)\n",
+              lift, largest_lift);
+  EXPECT_GT(lift, 1e-3) << "the lift is measured on the pitching blades";
+  EXPECT_GT(largest_lift, 0.5 * lift) << "and handed to the structure's generalized forces";
+}
+
+TEST(aeroelastic, a_coupled_response_runs_with_bdf2_and_sub_iterations) {
+  const cascade::cascade_flow flow(small_flat_plate());
+  const auto steady = flow.steady(5000, 8.0).state;
+  auto s = short_response(1.0);
+  s.numerics.subiterations = 3;
+  const auto euler = cascade::run_time_response<cascade::paper_flow>(flow, s, 4, steady);
+  const auto bdf2 = cascade::run_time_response<cascade::bdf2_flow>(flow, s, 4, steady);
+  std::printf("V* = 1.0, 101 x 14, 60 steps per cycle: zeta = %+.12e (Euler implicit), %+.12e (BDF2, 3 sub-iterations); "
+              "omega/omega_alpha %.5f, %.5f\n", euler.fit[0].damping_ratio, bdf2.fit[0].damping_ratio,
+              euler.fit[0].frequency / euler.pitch_frequency, bdf2.fit[0].frequency / bdf2.pitch_frequency);
+  ASSERT_FALSE(bdf2.diverged);
+  expect_recorded(euler.fit[0].damping_ratio, -4.810548065480e-04, "zeta, Euler implicit");
+  expect_recorded(bdf2.fit[0].damping_ratio, -5.816422234831e-04, "zeta, BDF2 with 3 sub-iterations");
 }

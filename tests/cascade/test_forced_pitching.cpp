@@ -9,31 +9,29 @@
 #include <numbers>
 #include <vector>
 
-#include <tdflutter/tdflutter.hpp>
-#include <tdflutter/cascade/forced_pitching.hpp>
 #include <tdflutter/cascade/frequency_domain.hpp>
 
 namespace {
 
 using namespace tdflutter;
 
-cascade::forced_pitching make_run(double sigma_deg, double amplitude_deg) {
+cascade::forced_motion make_run(double sigma_deg, double amplitude_deg) {
   auto c = cascade::flat_plate_case();
   c.grid.ni = 101;
   c.grid.nj = 14;
-  return {c, sigma_deg, 1.0, amplitude_deg, 0.3};
+  return cascade::forced_pitching(c, sigma_deg, 1.0, amplitude_deg, 0.3);
 }
 
 TEST(forced_pitching, a_uniform_flow_stays_uniform_on_a_pitching_group) {
   const auto r = make_run(180.0, 2.0);
   auto g = r.make_group(2, /*solid_blades=*/false);
-  g.initialize(r.inflow());
+  g.initialize(r.flow().inflow());
   const double dtau = 2.0 * std::numbers::pi / r.omega() / 40.0;
   double worst = 0.0;
   for (int n = 0; n < 60; ++n) {
     g.advance(dtau);
     for (int k = 0; k < 2; ++k)
-      for (const auto& q : g.passage(k).state()) worst = std::max(worst, (q - r.inflow()).cwiseAbs().maxCoeff());
+      for (const auto& q : g.passage(k).state()) worst = std::max(worst, (q - r.flow().inflow()).cwiseAbs().maxCoeff());
   }
   EXPECT_LE(worst, 1e-12);
 }
@@ -47,8 +45,8 @@ TEST(forced_pitching, a_group_must_be_a_multiple_of_ngg) {
 TEST(forced_pitching, sigma_180_gives_the_same_loads_on_two_and_four_grids) {
   const auto r = make_run(180.0, 1.0);
   auto two = r.make_group(2), four = r.make_group(4);
-  two.initialize(r.inflow());
-  four.initialize(r.inflow());
+  two.initialize(r.flow().inflow());
+  four.initialize(r.flow().inflow());
   const double dtau = 2.0 * std::numbers::pi / r.omega() / 40.0;
   double worst = 0.0, largest = 0.0;
   for (int n = 0; n < 80; ++n) {  // two cycles from a uniform start
@@ -71,22 +69,25 @@ namespace {
 TEST(forced_pitching, becomes_periodic_and_every_blade_sees_the_same_coefficient_relative_to_its_motion) {
   const auto r = make_run(180.0, 1.0);
   auto g = r.make_group();
-  g.initialize(r.inflow());
+  g.initialize(r.flow().inflow());
   (void)g.converge(5000, 8.0);
-  const auto response = cascade::run_to_periodic(r, g, 60, 8, 0.005, [](const auto&, int, int) {});
-  std::printf("sigma = 180, k_b = 1, 101 x 14, 60 steps/cycle: periodic after %d cycles, cm/alpha1 = %.5f %+.5fi\n",
+  const auto response = cascade::run_to_periodic(r, g, 60, 8, 0.005);
+  std::printf("sigma = 180, k_b = 1, 101 x 14, 60 steps/cycle: periodic after %d cycles, cm/alpha1 = %.12g %+.12gi\n",
               response.cycles, response.moment[0].real(), response.moment[0].imag());
   EXPECT_TRUE(response.periodic);
-  EXPECT_LE(response.cycles, 5);
-  EXPECT_GT(response.moment[0].imag(), 0.0) << "the paper's flat plate is unstable at sigma = 180 deg, k_b = 1";
+  EXPECT_EQ(response.cycles, 3);
+  // Recorded here (AVX-512, g++ 12 -O3 -march=native), held to 1e-6 relative: another
+  // translation unit's FMA contraction moved c_m by ≤ 2.3e-12, a change of the scheme by ~1e-3.
+  EXPECT_NEAR(response.moment[0].real(), -0.184679313992, 1e-6 * 0.1847);
+  EXPECT_NEAR(response.moment[0].imag(), 0.0686755439839, 1e-6 * 0.0687) << "unstable (paper fig. 6: sigma = 180 deg, k_b = 1)";
   EXPECT_LE(std::abs(response.moment[1] - response.moment[0]), 1e-3 * std::abs(response.moment[0]));
 }
 
 TEST(forced_pitching, sigma_0_on_one_and_two_grids_is_the_same_flow) {
   const auto r = make_run(0.0, 1.0);
   auto one = r.make_group(1), two = r.make_group(2);
-  one.initialize(r.inflow());
-  two.initialize(r.inflow());
+  one.initialize(r.flow().inflow());
+  two.initialize(r.flow().inflow());
   const double dtau = 2.0 * std::numbers::pi / r.omega() / 40.0;
   double worst = 0.0;
   for (int n = 0; n < 40; ++n) {
@@ -107,8 +108,8 @@ TEST(forced_pitching, two_threads_give_bit_identical_loads_and_task_errors_reach
   auto one = r.make_group(), two = r.make_group();
   two.set_threads(2);
   EXPECT_EQ(two.threads(), 2);
-  one.initialize(r.inflow());
-  two.initialize(r.inflow());
+  one.initialize(r.flow().inflow());
+  two.initialize(r.flow().inflow());
   const double dtau = 2.0 * std::numbers::pi / r.omega() / 40.0;
   double worst = 0.0;
   for (int n = 0; n < 30; ++n) {
@@ -131,16 +132,16 @@ namespace {
 TEST(forced_pitching, blade_k_is_blade_0_shifted_by_k_sigma_and_the_work_per_cycle_is_pi_alpha1_squared_im_cm) {
   const auto r = make_run(90.0, 1.0);
   auto g = r.make_group();
-  g.initialize(r.inflow());
+  g.initialize(r.flow().inflow());
   (void)g.converge(5000, 8.0);
   const int steps = 64;  // a multiple of 4: σ = 90° is a whole number of steps
   std::vector<std::vector<double>> cm(4), alpha(4);
-  const auto response = cascade::run_to_periodic(r, g, steps, 8, 0.005, [&](const auto& group, int, int) {
+  const auto response = cascade::run_to_periodic(r, g, steps, 8, 0.005, observe([&](const auto& step) {
     for (int k = 0; k < 4; ++k) {
-      cm[static_cast<std::size_t>(k)].push_back(r.moment(group, k));
-      alpha[static_cast<std::size_t>(k)].push_back(r.pitch(k)(group.passage(0).tau()));
+      cm[static_cast<std::size_t>(k)].push_back(r.moment(step.group, k));
+      alpha[static_cast<std::size_t>(k)].push_back(r.pose(k)(step.group.passage(0).tau()).pitch);
     }
-  });
+  }));
   ASSERT_TRUE(response.periodic);
   const std::size_t n = cm[0].size(), last = n - steps;
   double shift_error = 0.0, scale = 0.0;
@@ -167,9 +168,7 @@ TEST(forced_pitching, blade_k_is_blade_0_shifted_by_k_sigma_and_the_work_per_cyc
 
 namespace {
 
-using bdf2_scheme = adi::beam_warming<adi::block_tridiagonal, adi::bdf2>;
-
-cascade::forced_pitching with_subiterations(cascade::forced_pitching r, int subiterations) {
+cascade::forced_motion with_subiterations(cascade::forced_motion r, int subiterations) {
   adi::numerics n;
   n.subiterations = subiterations;
   r.set_numerics(n);
@@ -180,20 +179,20 @@ cascade::forced_pitching with_subiterations(cascade::forced_pitching r, int subi
 // pitching group and σ = 180° still gives the same loads on 2 and 4 grids.
 TEST(forced_pitching, bdf2_sub_iterations_keep_a_uniform_flow_and_the_same_loads_on_two_and_four_grids) {
   const auto r = with_subiterations(make_run(180.0, 2.0), 3);
-  auto uniform = r.make_group<bdf2_scheme>(2, /*solid_blades=*/false);
-  uniform.initialize(r.inflow());
+  auto uniform = r.make_group<cascade::bdf2_flow>(2, /*solid_blades=*/false);
+  uniform.initialize(r.flow().inflow());
   const double dtau = 2.0 * std::numbers::pi / r.omega() / 40.0;
   double drift = 0.0;
   for (int n = 0; n < 40; ++n) {
     uniform.advance(dtau);
     for (int k = 0; k < 2; ++k)
-      for (const auto& q : uniform.passage(k).state()) drift = std::max(drift, (q - r.inflow()).cwiseAbs().maxCoeff());
+      for (const auto& q : uniform.passage(k).state()) drift = std::max(drift, (q - r.flow().inflow()).cwiseAbs().maxCoeff());
   }
   EXPECT_LE(drift, 1e-12);
 
-  auto two = r.make_group<bdf2_scheme>(2), four = r.make_group<bdf2_scheme>(4);
-  two.initialize(r.inflow());
-  four.initialize(r.inflow());
+  auto two = r.make_group<cascade::bdf2_flow>(2), four = r.make_group<cascade::bdf2_flow>(4);
+  two.initialize(r.flow().inflow());
+  four.initialize(r.flow().inflow());
   double worst = 0.0, largest = 0.0;
   for (int n = 0; n < 60; ++n) {
     two.advance(dtau);
@@ -217,15 +216,14 @@ TEST(forced_pitching, bdf2_with_sub_iterations_is_second_order_in_the_time_step_
   cascade::forced_settings s;
   s.max_cycles = 10;
   s.tolerance = 1e-4;
-  const cascade::forced_pitching base(c, 180.0, 1.0, s.amplitude_deg, s.elastic_axis);
-  const auto steady = base.steady_flow(20000, 10.0);
-  const auto harmonics = [&](adi::time_scheme_kind scheme, int subiterations) {
-    s.time_scheme = scheme;
+  const cascade::cascade_flow flow(c);
+  const auto steady = flow.steady(20000, 10.0).state;
+  const auto harmonics = [&]<class Model>(Model, int subiterations) {
     s.numerics.subiterations = subiterations;
     std::vector<std::complex<double>> cm;
     for (int steps : {80, 160, 320}) {
       s.steps_per_cycle = steps;
-      const auto a = cascade::forced_coefficient(c, s, 180.0, 1.0, steady);
+      const auto a = cascade::forced_coefficient<Model>(flow, s, 180.0, 1.0, steady);
       EXPECT_TRUE(a.periodic) << steps << " steps per cycle";
       cm.push_back(a.cm);
     }
@@ -234,8 +232,8 @@ TEST(forced_pitching, bdf2_with_sub_iterations_is_second_order_in_the_time_step_
   const auto order = [](const std::vector<std::complex<double>>& cm) {
     return std::log2(std::abs(cm[0] - cm[1]) / std::abs(cm[1] - cm[2]));
   };
-  const auto euler = harmonics(adi::time_scheme_kind::euler_implicit, 1);
-  const auto bdf2 = harmonics(adi::time_scheme_kind::bdf2, 3);
+  const auto euler = harmonics(cascade::paper_flow{}, 1);
+  const auto bdf2 = harmonics(cascade::bdf2_flow{}, 3);
   std::printf("c_m per rad at 80/160/320 steps: Euler implicit %+.5f%+.5fi %+.5f%+.5fi %+.5f%+.5fi (order %.2f); "
               "BDF2 %+.5f%+.5fi %+.5f%+.5fi %+.5f%+.5fi (order %.2f)\n",
               euler[0].real(), euler[0].imag(), euler[1].real(), euler[1].imag(), euler[2].real(), euler[2].imag(), order(euler),

@@ -38,16 +38,19 @@ TEST(blade_loads, vanish_for_uniform_pressure_and_follow_a_pressure_jump) {
   const auto g = grid::make_c_grid(c.section, c.grid);
   const double theta = c.grid.stagger_deg * pi / 180.0;
   const Eigen::Vector2d ea = 0.3 * Eigen::Vector2d(std::cos(theta), std::sin(theta));
-  const auto uniform = cascade::integrate_loads(g.grid, g.layout, [](int, int) { return 0.7; }, 0.7, 2.61, theta, ea);
+  const cascade::load_reference ref{0.7, 2.61, theta, ea, Eigen::Vector2d(-std::sin(theta), std::cos(theta))};
+  const auto uniform = cascade::integrate_loads(g.grid, g.layout, [](int, int) { return 0.7; }, ref);
   EXPECT_NEAR(uniform.cl, 0.0, 1e-15);
+  EXPECT_NEAR(uniform.cn, 0.0, 1e-15);
   EXPECT_NEAR(uniform.cm, 0.0, 1e-15);
   // A constant pressure difference Δ on the lower surface only: lift Δ·c/q normal to the chord
   // (flow along the chord), centre of pressure at mid-chord, so about x'/c = 0.3 the moment is
   // −(0.5 − 0.3)·lift: nose-down. Rounded edges make it approximate at the 1 % level.
   const double q = 0.5 * 2.61 * 2.61, delta = 0.01;
   const auto lower = cascade::integrate_loads(
-      g.grid, g.layout, [&](int i, int) { return i <= g.layout.leading_edge ? 0.7 + delta : 0.7; }, 0.7, 2.61, theta, ea);
+      g.grid, g.layout, [&](int i, int) { return i <= g.layout.leading_edge ? 0.7 + delta : 0.7; }, ref);
   EXPECT_NEAR(lower.cl, delta / q, 0.01 * delta / q);
+  EXPECT_EQ(lower.cn, lower.cl) << "the flow is along the chord: lift normal to it";
   EXPECT_NEAR(lower.cm, -0.2 * delta / q, 0.01 * delta / q);
 }
 

@@ -8,6 +8,8 @@
 #include <fstream>
 
 #include <tdflutter/cascade/time_response.hpp>
+#include <tdflutter/io/grid_files.hpp>
+#include <tdflutter/study/files.hpp>
 
 namespace {
 
@@ -28,16 +30,22 @@ struct small_run {
     a.forced_cycles = 1;
     return a;
   }();
-  structured_field<conserved<2>> steady = cascade::forced_pitching(c, 180.0, 1.0, 1.0, 0.3).steady_flow(5000, 8.0);
+  cascade::cascade_flow flow{c};
+  structured_field<conserved<2>> steady = flow.steady(5000, 8.0).state;
+
+  /// Stops (as a signal handler would) after `stop_after` steps.
+  struct stopper {
+    long stop_after;
+    long steps = 0;
+    [[nodiscard]] bool stop_requested() const { return steps == stop_after; }
+    template <class Cascade>
+    void on(const cascade::response_step<Cascade>&) {
+      ++steps;
+    }
+  };
 
   cascade::time_response run(const cascade::response_checkpointing& ck, long stop_after = -1) const {
-    std::atomic<bool> stop{false};
-    auto with_stop = ck;
-    with_stop.stop = &stop;
-    long steps = 0;
-    return cascade::run_time_response(c, s, 3, steady, [&](const auto&) {
-      if (++steps == stop_after) stop = true;
-    }, 1, ideal_gas{1.4}, with_stop);
+    return cascade::run_time_response(flow, s, 3, steady, stopper{stop_after}, 1, ck);
   }
 };
 
@@ -55,9 +63,9 @@ TEST(restart, a_stopped_and_restarted_response_is_the_uninterrupted_one_bit_for_
   const auto reference = r.run({});
   const auto file = scratch("stop.ckpt");
   // Stop in the forced phase and again in the free phase, restarting each time.
-  EXPECT_THROW((void)r.run({file, 25, true, nullptr, {}}, 33), run_interrupted);
-  EXPECT_THROW((void)r.run({file, 25, true, nullptr, {}}, 60), run_interrupted);
-  const auto resumed = r.run({file, 25, true, nullptr, {}});
+  EXPECT_THROW((void)r.run({file, 25, true}, 33), run_interrupted);
+  EXPECT_THROW((void)r.run({file, 25, true}, 60), run_interrupted);
+  const auto resumed = r.run({file, 25, true});
   EXPECT_EQ(resumed.restarted_at, 33 + 60);
   ASSERT_EQ(resumed.tau.size(), reference.tau.size());
   EXPECT_EQ(resumed.tau, reference.tau);
@@ -71,7 +79,7 @@ TEST(restart, a_stopped_and_restarted_response_is_the_uninterrupted_one_bit_for_
 TEST(restart, corrupt_truncated_and_foreign_checkpoints_are_refused) {
   const small_run r;
   const auto file = scratch("refuse.ckpt");
-  EXPECT_THROW((void)r.run({file, 0, true, nullptr, {}}, 10), run_interrupted);
+  EXPECT_THROW((void)r.run({file, 0, true}, 10), run_interrupted);
   const auto size = fs::file_size(file);
   {  // flip one byte in the middle
     std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
@@ -79,23 +87,23 @@ TEST(restart, corrupt_truncated_and_foreign_checkpoints_are_refused) {
     f.put('\x5a');
   }
   try {
-    (void)r.run({file, 0, true, nullptr, {}});
+    (void)r.run({file, 0, true});
     FAIL() << "a corrupt checkpoint was accepted";
   } catch (const invalid_input& e) {
     EXPECT_NE(std::string(e.what()).find("checksum"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
   }
-  EXPECT_THROW((void)r.run({file, 0, true, nullptr, {}}, 10), invalid_input) << "still corrupt";
+  EXPECT_THROW((void)r.run({file, 0, true}, 10), invalid_input) << "still corrupt";
   fs::remove(file);
-  EXPECT_THROW((void)r.run({file, 0, true, nullptr, {}}, 10), run_interrupted);
+  EXPECT_THROW((void)r.run({file, 0, true}, 10), run_interrupted);
   fs::resize_file(file, size - 100);
-  EXPECT_THROW((void)r.run({file, 0, true, nullptr, {}}), invalid_input) << "truncated";
+  EXPECT_THROW((void)r.run({file, 0, true}), invalid_input) << "truncated";
   fs::remove(file);
-  EXPECT_THROW((void)r.run({file, 0, true, nullptr, {}}, 10), run_interrupted);
+  EXPECT_THROW((void)r.run({file, 0, true}, 10), run_interrupted);
   small_run other;
   other.s.section.reduced_speed = 0.95;
   try {
-    (void)other.run({file, 0, true, nullptr, {}});
+    (void)other.run({file, 0, true});
     FAIL() << "a checkpoint of another V* was accepted";
   } catch (const invalid_input& e) {
     EXPECT_NE(std::string(e.what()).find("different run"), std::string::npos) << e.what();
@@ -109,13 +117,16 @@ TEST(restart, a_diverging_response_stops_with_where_and_when_and_keeps_its_last_
   r.s.section.mass_ratio = 5.0;
   const auto dir = fs::temp_directory_path() / "tdflutter_restart_test" / "diverged";
   fs::remove_all(dir);
-  const auto response = r.run({{}, 0, false, nullptr, dir});
+  const auto response = r.run({});
   ASSERT_TRUE(response.diverged) << "this set-up is meant to fold the grid within 4 cycles";
   std::printf("%s\n", response.divergence.c_str());
   EXPECT_NE(response.divergence.find("step"), std::string::npos);
   EXPECT_NE(response.divergence.find("node ("), std::string::npos) << "the grid point";
   EXPECT_NE(response.divergence.find("blade "), std::string::npos) << "the blade";
   EXPECT_NE(response.divergence.find("tau = "), std::string::npos) << "the time";
+  ASSERT_EQ(response.last_good.size(), 2u) << "every passage's last completed level";
+  const auto where = study::write_last_good_state(dir, response);
+  EXPECT_NE(where.find(dir.string()), std::string::npos) << where;
   EXPECT_TRUE(fs::exists(dir / "last_good_passage0.vts"));
   const auto last = io::read_vts(dir / "last_good_passage0.vts");
   ASSERT_NE(last.field("density"), nullptr);

@@ -14,7 +14,7 @@ namespace {
 
 using namespace tdflutter;
 using state = conserved<2>;
-using group = cascade::passage_group<flux::euler<2>, adi::beam_warming<>>;
+using group = cascade::passage_group<>;
 constexpr double degree = std::numbers::pi / 180.0;
 
 struct setup {

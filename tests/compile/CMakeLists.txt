@@ -1,6 +1,10 @@
-# Every public header must compile on its own: one generated translation unit per header.
+# Every public header must compile on its own: one generated translation unit per header, at -O0
+# (a parse and include check, not code generation; the programs compile the code optimized).
 file(GLOB_RECURSE tdflutter_headers RELATIVE ${PROJECT_SOURCE_DIR}/include CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/include/tdflutter/*.hpp)
+if(NOT TARGET tdflutter::case_file)
+  list(FILTER tdflutter_headers EXCLUDE REGEX "^tdflutter/case_file/")
+endif()
 set(header_units)
 foreach(header IN LISTS tdflutter_headers)
   string(MAKE_C_IDENTIFIER ${header} unit)
@@ -9,9 +13,29 @@ foreach(header IN LISTS tdflutter_headers)
   list(APPEND header_units ${file})
 endforeach()
 add_library(tdflutter_headers_alone OBJECT ${header_units})
-target_link_libraries(tdflutter_headers_alone PRIVATE tdflutter::tdflutter tdflutter_build_flags)
+target_link_libraries(tdflutter_headers_alone PRIVATE tdflutter::tdflutter)
+if(TARGET tdflutter::case_file)
+  target_link_libraries(tdflutter_headers_alone PRIVATE tdflutter::case_file)
+endif()
+target_compile_options(tdflutter_headers_alone PRIVATE -O0 -g0 -Wall -Wextra -Wpedantic)
 
 # Concept checks are static_asserts: this test passes by compiling, and runs to show it did.
 add_executable(test_concepts test_concepts.cpp)
-target_link_libraries(test_concepts PRIVATE tdflutter::tdflutter tdflutter_build_flags)
+target_link_libraries(test_concepts PRIVATE tdflutter_instances)
 add_test(NAME compile.concepts COMMAND test_concepts)
+
+# A wrong type is rejected with the concept's name: each file in fail/ must not compile, and the
+# compiler's message must name the concept its first line says (// expect: <regex>).
+get_target_property(eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+file(GLOB fail_cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fail/*.cpp)
+foreach(source IN LISTS fail_cases)
+  get_filename_component(name ${source} NAME_WE)
+  add_test(NAME compile.rejects_${name}
+           COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER} -DSOURCE=${source}
+                   "-DINCLUDES=${PROJECT_SOURCE_DIR}/include;${eigen_includes}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_compile_error.cmake)
+endforeach()
+
+# No header includes one of a higher layer (core → grid, flux, structure, theory → bc, motion,
+# io → adi, analysis → cascade → study → case_file).
+add_test(NAME compile.layers COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}/include/tdflutter
+                                     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)

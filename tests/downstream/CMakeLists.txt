@@ -8,3 +8,8 @@ else()
 endif()
 add_executable(consumer consumer.cpp)
 target_link_libraries(consumer PRIVATE tdflutter::tdflutter)
+# The whole flat-plate analysis (against the installed package only: one build of it is enough).
+if(NOT TDFLUTTER_SOURCE_DIR)
+  add_executable(flat_plate_analysis flat_plate_analysis.cpp)
+  target_link_libraries(flat_plate_analysis PRIVATE tdflutter::tdflutter)
+endif()

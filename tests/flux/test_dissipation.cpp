@@ -24,7 +24,7 @@ TYPED_TEST_SUITE(dissipation, policies);
 TYPED_TEST(dissipation, vanishes_for_a_uniform_state) {
   const flux::euler<2> f{ideal_gas{1.4}};
   const state q = to_conserved(inlet_state(2.61, 0.4, f.gas), f.gas);
-  flux::face<2> face{Eigen::Vector2d(0.3, -0.1), 0.05};
+  tdflutter::face<2> face{Eigen::Vector2d(0.3, -0.1), 0.05};
   const flux::dissipation_coefficients c;
   const flux::face_stencil<flux::euler<2>> s{q, q, q, q, face, face, f.spectral_radius(q, face), 0.1, 0.02};
   EXPECT_EQ(TypeParam::apply(f, c, s).flux.cwiseAbs().maxCoeff(), 0.0);
@@ -55,7 +55,7 @@ TYPED_TEST(dissipation, closed_form_frame_gives_the_matrix_result) {
     const state base = to_conserved(inlet_state(1.2 + std::abs(u(rng)), 0.5 * u(rng), f.gas), f.gas);
     std::array<state, 4> q;
     for (auto& qk : q) qk = base + 0.05 * state(u(rng), u(rng), u(rng), u(rng));
-    const flux::face<2> face0{Eigen::Vector2d(u(rng), u(rng)), 0.1 * u(rng)}, face1{Eigen::Vector2d(u(rng), u(rng)), 0.1 * u(rng)};
+    const tdflutter::face<2> face0{Eigen::Vector2d(u(rng), u(rng)), 0.1 * u(rng)}, face1{Eigen::Vector2d(u(rng), u(rng)), 0.1 * u(rng)};
     const double lambda_bar = 0.5 * (f.spectral_radius(q[1], face0) + f.spectral_radius(q[2], face1));
     const flux::face_stencil<flux::euler<2>> s{q[0], q[1], q[2], q[3], face0, face1, lambda_bar, 0.2, 0.01};
     const flux::face_stencil<euler_matrices_only> m{q[0], q[1], q[2], q[3], face0, face1, lambda_bar, 0.2, 0.01};
@@ -70,7 +70,7 @@ TYPED_TEST(dissipation, closed_form_frame_gives_the_matrix_result) {
 TEST(dissipation, limited_form_is_roe_first_order_at_an_extremum_and_zero_on_a_line) {
   const flux::euler<2> f{ideal_gas{1.4}};
   const state q0 = to_conserved(inlet_state(2.0, 0.0, f.gas), f.gas);
-  const flux::face<2> face{Eigen::Vector2d(1.0, 0.0), 0.0};
+  const tdflutter::face<2> face{Eigen::Vector2d(1.0, 0.0), 0.0};
   flux::dissipation_coefficients c;
   c.convective_floor = c.acoustic_floor = 0.0;
   const state dq = state(0.01, 0.02, -0.01, 0.03);
@@ -103,7 +103,7 @@ void expect_lanes_match_face_by_face(unsigned seed) {
     std::array<state, 4> q;
     for (auto& qk : q) qk = base + 0.05 * state(u(rng), u(rng), u(rng), u(rng));
     if (w == 1) q[3] = q[2] - (q[2] - q[1]);  // an extremum: the limiter switches to first order
-    const flux::face<2> face0{Eigen::Vector2d(u(rng), u(rng)), 0.1 * u(rng)}, face1{Eigen::Vector2d(u(rng), u(rng)), 0.1 * u(rng)};
+    const tdflutter::face<2> face0{Eigen::Vector2d(u(rng), u(rng)), 0.1 * u(rng)}, face1{Eigen::Vector2d(u(rng), u(rng)), 0.1 * u(rng)};
     const double lambda_bar = 0.5 * (f.spectral_radius(q[1], face0) + f.spectral_radius(q[2], face1));
     const flux::face_stencil<flux::euler<2>> s{q[0], q[1], q[2], q[3], face0, face1, lambda_bar, 0.0, 0.0};
     expected[w] = flux::limited_dissipation::apply(f, c, s).flux;

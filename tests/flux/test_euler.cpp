@@ -12,7 +12,7 @@ using namespace tdflutter;
 template <int Dim>
 struct sample {
   typename flux::euler<Dim>::state_type q;
-  flux::face<Dim> face;
+  tdflutter::face<Dim> face;
 };
 
 /// Random supersonic or subsonic states and moving, skewed faces.
@@ -124,7 +124,7 @@ TEST(euler_flux, three_dimensional_flux_with_zero_w_reduces_to_two_dimensional) 
     const auto s = random_sample<2>(rng, gas);
     flux::euler<3>::state_type q3;
     q3 << s.q[0], s.q[1], s.q[2], 0.0, s.q[3];
-    flux::face<3> face3;
+    tdflutter::face<3> face3;
     face3.normal << s.face.normal[0], s.face.normal[1], 0.0;
     face3.speed = s.face.speed;
     const auto flux2 = f2.flux(s.q, s.face);
@@ -145,7 +145,7 @@ TEST(euler_flux, grid_speed_enters_only_through_the_contravariant_velocity) {
   const flux::euler<2> f{ideal_gas{1.4}};
   std::mt19937 rng(23);
   const auto s = random_sample<2>(rng, f.gas);
-  flux::face<2> still = s.face;
+  tdflutter::face<2> still = s.face;
   still.speed = 0.0;
   const auto expected = (f.flux(s.q, still) + s.face.speed * s.q).eval();
   EXPECT_LE((f.flux(s.q, s.face) - expected).norm(), 1e-14 * expected.norm());

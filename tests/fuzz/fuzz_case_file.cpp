@@ -7,14 +7,14 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "../../samples/common/case_file.hpp"
+#include <tdflutter/case_file/case_file.hpp>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
-    const auto c = samples::read_case_text(text, "fuzz.toml");
+    const auto c = tdflutter::case_file::read_text(text, "fuzz.toml");
     (void)c;
-  } catch (const samples::case_file_error& e) {
+  } catch (const tdflutter::case_file::case_file_error& e) {
     if (std::string_view(e.what()).empty()) std::abort();  // an error must say something
   }
   return 0;

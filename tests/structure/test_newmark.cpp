@@ -110,7 +110,7 @@ TEST(TypicalSection, PitchSectionIsThePapersEquationFour) {
   EXPECT_DOUBLE_EQ(s.mass()(0, 0), r * r / 4.0);
   EXPECT_DOUBLE_EQ(s.damping()(0, 0), p.damping_ratio * r * r * mach / v);
   EXPECT_DOUBLE_EQ(s.stiffness()(0, 0), std::pow(r * mach / v, 2));
-  EXPECT_DOUBLE_EQ(s.forces(0.0, 0.1)[0], 2.0 * 0.1 * mach * mach / (pi * p.mass_ratio));
+  EXPECT_DOUBLE_EQ(s.forces({0.0, 0.1})[0], 2.0 * 0.1 * mach * mach / (pi * p.mass_ratio));
   // ω_α = 2M/V* in τ units and the damping ratio is ζ_α.
   EXPECT_NEAR(std::sqrt(s.stiffness()(0, 0) / s.mass()(0, 0)), p.pitch_frequency(), 1e-14);
   EXPECT_NEAR(s.damping()(0, 0) / (2.0 * std::sqrt(s.stiffness()(0, 0) * s.mass()(0, 0))), 0.02, 1e-14);
@@ -122,7 +122,7 @@ TEST(TypicalSection, PitchPlungeReducesToPitchAndHasItsModalFrequencies) {
   const structure::pitch_section pitch(p);
   EXPECT_DOUBLE_EQ(uncoupled.mass()(1, 1), pitch.mass()(0, 0));
   EXPECT_DOUBLE_EQ(uncoupled.stiffness()(1, 1), pitch.stiffness()(0, 0));
-  EXPECT_DOUBLE_EQ(uncoupled.forces(0.3, 0.1)[1], pitch.forces(0.3, 0.1)[0]);
+  EXPECT_DOUBLE_EQ(uncoupled.forces({0.3, 0.1})[1], pitch.forces({0.3, 0.1})[0]);
   // Coupled section: a free response projected on each mode oscillates at that mode's ω.
   const structure::pitch_plunge_section s(p, 0.2, 0.6);
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> modes(s.stiffness(), s.mass());

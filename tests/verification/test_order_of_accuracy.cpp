@@ -50,7 +50,7 @@ struct manufactured {
   static state source(const flux::euler<2>& f, double x, double y) {
     const auto m = at(x, y);
     const state q = to_conserved(m.w, f.gas);
-    const flux::face<2> ex{Eigen::Vector2d(1.0, 0.0), 0.0}, ey{Eigen::Vector2d(0.0, 1.0), 0.0};
+    const tdflutter::face<2> ex{Eigen::Vector2d(1.0, 0.0), 0.0}, ey{Eigen::Vector2d(0.0, 1.0), 0.0};
     return f.jacobian(q, ex) * conserved_derivative(m.w, m.dx) + f.jacobian(q, ey) * conserved_derivative(m.w, m.dy);
   }
 };

@@ -10,14 +10,17 @@
 #include <vector>
 
 #include "tdflutter/adi/beam_warming.hpp"
+#include "tdflutter/adi/concepts.hpp"
 #include "tdflutter/adi/implicit_system.hpp"
 #include "tdflutter/adi/numerics.hpp"
 #include "tdflutter/adi/steady_convergence.hpp"
-#include "tdflutter/core/concepts.hpp"
+#include "tdflutter/bc/concepts.hpp"
 #include "tdflutter/core/error.hpp"
 #include "tdflutter/core/lanes.hpp"
 #include "tdflutter/core/structured_field.hpp"
+#include "tdflutter/flux/concepts.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
+#include "tdflutter/motion/concepts.hpp"
 #include "tdflutter/motion/stationary.hpp"
 
 namespace tdflutter {
@@ -53,6 +56,7 @@ class euler_solver {
   static_assert(sweep_policy<typename Scheme::sweep_type, Flux>,
                 "euler_solver: Scheme::sweep_type must model tdflutter::sweep_policy");
   static_assert(time_scheme<typename Scheme::time_scheme>, "euler_solver: Scheme::time_scheme must model tdflutter::time_scheme");
+  static_assert(boundary_condition<Conditions, Flux>, "euler_solver: Conditions must model tdflutter::boundary_condition");
 
  public:
   using flux_type = Flux;
@@ -132,21 +136,7 @@ class euler_solver {
 
   /// One steady-state iteration with local time steps (Euler implicit in pseudo-time).
   /// Returns the L2 norm of the density residual R_ρ/V over the interior before the update.
-  double iterate() {
-    compute_spatial_residual();
-    const double norm = residual_norm();
-    const int ni = grid_.ni(), nj = grid_.nj();
-    for (int j = 1; j < nj - 1; ++j)
-      for (int i = 1; i < ni - 1; ++i) {
-        const double v = volume_(i, j);
-        const double dt = numerics_.cfl * v / (lambda_xi_(i, j) + lambda_eta_(i, j));
-        scale_(i, j) = dt / v;
-        rhs_(i, j) = held(i, j) ? state_type::Zero().eval() : (-scale_(i, j) * residual_(i, j)).eval();
-      }
-    solve_and_update();
-    ++iteration_;
-    return norm;
-  }
+  double iterate();
 
   /// Iterates until the density residual dropped by `orders` decades or `max_iterations`.
   steady_convergence converge(long max_iterations, double orders) {
@@ -170,28 +160,8 @@ class euler_solver {
   /// advance() in its three parts, for a caller that exchanges data between sub-iterations (a
   /// passage group): begin_step moves the grid and shifts the time levels, each subiterate is
   /// one Newton sub-iteration towards qⁿ⁺¹ (returns max|Δq|), end_step closes the step.
-  void begin_step(double dtau) {
-    if (!(dtau > 0.0)) throw invalid_input("euler_solver::advance: dtau must be > 0");
-    if constexpr (Motion::moves) move_grid(dtau, time_scheme_type::coefficients(step_));
-    std::swap(q_nm1_, q_n_);  // qⁿ⁻¹ ← qⁿ without a copy; qⁿ is overwritten next
-    q_n_ = q_;
-  }
-  double subiterate(double dtau) {
-    const auto a = time_scheme_type::coefficients(step_);
-    const int ni = grid_.ni(), nj = grid_.nj();
-    compute_spatial_residual();
-    for (int j = 1; j < nj - 1; ++j)
-      for (int k = j * ni + 1; k < (j + 1) * ni - 1; ++k) {  // interior nodes of row j, by flat index
-        const double v = volume_[k];
-        scale_[k] = dtau / (a.a0 * v);
-        rhs_[k] = held(k) ? state_type::Zero().eval()
-                          : ((dtau * residual_[k] + a.a0 * v * q_[k] + a.a1 * volume_n_[k] * q_n_[k] +
-                              a.a2 * volume_nm1_[k] * q_nm1_[k]) /
-                             (-a.a0 * v))
-                                .eval();
-      }
-    return solve_and_update();
-  }
+  void begin_step(double dtau);
+  double subiterate(double dtau);
   void end_step(double dtau) {
     tau_ += dtau;
     ++step_;
@@ -558,5 +528,53 @@ class euler_solver {
   long step_ = 0;
   long iteration_ = 0;
 };
+
+
+// The entry points of a step, defined out of the class so that an `extern template` of a
+// solver type (cascade/instances.hpp) keeps the whole step out of the translation units that
+// only call it: the step is compiled once per solver type, where it is explicitly instantiated.
+
+template <class Flux, class Scheme, class Conditions, class Motion>
+double euler_solver<Flux, Scheme, Conditions, Motion>::iterate() {
+  compute_spatial_residual();
+  const double norm = residual_norm();
+  const int ni = grid_.ni(), nj = grid_.nj();
+  for (int j = 1; j < nj - 1; ++j)
+    for (int i = 1; i < ni - 1; ++i) {
+      const double v = volume_(i, j);
+      const double dt = numerics_.cfl * v / (lambda_xi_(i, j) + lambda_eta_(i, j));
+      scale_(i, j) = dt / v;
+      rhs_(i, j) = held(i, j) ? state_type::Zero().eval() : (-scale_(i, j) * residual_(i, j)).eval();
+    }
+  solve_and_update();
+  ++iteration_;
+  return norm;
+}
+
+template <class Flux, class Scheme, class Conditions, class Motion>
+void euler_solver<Flux, Scheme, Conditions, Motion>::begin_step(double dtau) {
+  if (!(dtau > 0.0)) throw invalid_input("euler_solver::advance: dtau must be > 0");
+  if constexpr (Motion::moves) move_grid(dtau, time_scheme_type::coefficients(step_));
+  std::swap(q_nm1_, q_n_);  // qⁿ⁻¹ ← qⁿ without a copy; qⁿ is overwritten next
+  q_n_ = q_;
+}
+
+template <class Flux, class Scheme, class Conditions, class Motion>
+double euler_solver<Flux, Scheme, Conditions, Motion>::subiterate(double dtau) {
+  const auto a = time_scheme_type::coefficients(step_);
+  const int ni = grid_.ni(), nj = grid_.nj();
+  compute_spatial_residual();
+  for (int j = 1; j < nj - 1; ++j)
+    for (int k = j * ni + 1; k < (j + 1) * ni - 1; ++k) {  // interior nodes of row j, by flat index
+      const double v = volume_[k];
+      scale_[k] = dtau / (a.a0 * v);
+      rhs_[k] = held(k) ? state_type::Zero().eval()
+                        : ((dtau * residual_[k] + a.a0 * v * q_[k] + a.a1 * volume_n_[k] * q_n_[k] +
+                            a.a2 * volume_nm1_[k] * q_nm1_[k]) /
+                           (-a.a0 * v))
+                              .eval();
+    }
+  return solve_and_update();
+}
 
 }  // namespace tdflutter

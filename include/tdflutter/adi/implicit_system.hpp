@@ -38,7 +38,7 @@ struct line {
   [[nodiscard]] static line eta_line(const grid::curvilinear_grid& g, int i) { return {direction::eta, i, g.ni(), g.nj()}; }
   [[nodiscard]] int at(int k) const { return first + stride * k; }
   /// The metric-weighted face of node k in the line's own direction.
-  [[nodiscard]] flux::face<2> face(const grid::curvilinear_grid& g, int k) const {
+  [[nodiscard]] tdflutter::face<2> face(const grid::curvilinear_grid& g, int k) const {
     return along == direction::xi ? g.xi_face(at(k)) : g.eta_face(at(k));
   }
 };

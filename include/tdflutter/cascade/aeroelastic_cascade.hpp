@@ -9,9 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "tdflutter/cascade/forced_pitching.hpp"
-#include "tdflutter/cascade/pitch_schedule.hpp"
-#include "tdflutter/core/concepts.hpp"
+#include "tdflutter/cascade/forced_motion.hpp"
+#include "tdflutter/structure/concepts.hpp"
 #include "tdflutter/structure/newmark.hpp"
 #include "tdflutter/structure/typical_section.hpp"
 
@@ -19,10 +18,10 @@ namespace tdflutter::cascade {
 
 /// Which aerodynamic load the structural step from τⁿ to τⁿ⁺¹ uses.
 enum class load_coupling {
-  sequential,    ///< c_mⁿ (the paper's loosely coupled scheme: the flow at n gives the load, the
-                 ///< structure moves to n+1, the flow follows on the moved grid); first order in
-                 ///< the coupling, a lag of ½Δτ in the load
-  extrapolated,  ///< 2c_mⁿ − c_mⁿ⁻¹, a linear predictor of c_mⁿ⁺¹ (second order in the coupling)
+  sequential,    ///< the loads at n (the paper's loosely coupled scheme: the flow at n gives the
+                 ///< load, the structure moves to n+1, the flow follows on the moved grid);
+                 ///< first order in the coupling, a lag of ½Δτ in the load
+  extrapolated,  ///< 2·loadⁿ − loadⁿ⁻¹, a linear predictor of the load at n+1 (second order)
 };
 
 struct aeroelastic_settings {
@@ -30,6 +29,7 @@ struct aeroelastic_settings {
   double sigma_deg = 180.0;               ///< interblade phase angle of the forced motion
   double forced_reduced_frequency = 0.0;  ///< k_b of the forced cycles; 0: at ω_α, k_b = 1/V*
   double amplitude_deg = 1.0;             ///< α₁ of the forced cycles
+  double plunge_amplitude = 0.0;          ///< h₁/b of the forced cycles (sections with plunge)
   double elastic_axis = 0.3;              ///< x'/c
   int steps_per_cycle = 400;              ///< of the forced motion; Δτ stays after release
   int forced_cycles = 3;                  ///< the paper: three
@@ -37,44 +37,57 @@ struct aeroelastic_settings {
   load_coupling coupling = load_coupling::sequential;
   bool aerodynamic_loads = true;          ///< false: the structure alone (aero-off check)
   int threads = 1;                        ///< threads across the group's passages (bit-identical)
+  adi::numerics numerics{};               ///< of the flow (sub-iterations for a BDF2 flow model)
 };
 
-/// NGG blades, each a `Structure` (a model of structural_model with one pitch degree of freedom)
-/// integrated by `Integrator` (a model of structural_integrator), in a deforming passage group.
+/// NGG blades, each a `Structure` integrated by `Integrator`, in a deforming passage group whose
+/// flow is `Model`.
 ///
-/// One step after release, per blade k: fⁿ = Structure::forces(c_m of the chosen coupling);
-/// Newmark step → α_kⁿ⁺¹, α_k'ⁿ⁺¹; the schedule moves blade k's grid (and its neighbours' ghost
-/// lines) to α_kⁿ⁺¹; then the whole group's flow is advanced to τⁿ⁺¹ and c_m,kⁿ⁺¹ integrated on
-/// the moved grids. At release the forced law's α, α' and the last c_m are the initial conditions
-/// (α'' from the equation of motion), so each blade carries its σ phase into the free response.
-template <class Structure = structure::pitch_section, class Integrator = structure::newmark<>>
+/// One step after release, per blade k: fⁿ = Structure::forces(the section load of the chosen
+/// coupling: lift normal to the mean chord and moment); integrator step → x_kⁿ⁺¹; the schedule
+/// moves blade k's grid (and its neighbours' ghost lines) to the pose Structure::pose(x_kⁿ⁺¹);
+/// then the whole group's flow is advanced to τⁿ⁺¹ and the loads integrated on the moved grids.
+/// At release the forced law's pose and its rate (through Structure::coordinates) and the last
+/// loads are the initial conditions (the acceleration from the equation of motion), so each
+/// blade carries its σ phase into the free response.
+/// \tparam Structure model of `structural_model`
+/// \tparam Integrator model of `structural_integrator`
+/// \tparam Model a cascade::flow_model (e.g. bdf2_flow with settings.numerics.subiterations ≥ 2)
+template <class Structure = structure::pitch_section, class Integrator = structure::newmark<>, class Model = flow_model<>>
 class aeroelastic_cascade {
-  static_assert(structural_model<Structure>, "aeroelastic_cascade: Structure must model structural_model");
+  static_assert(structural_model<Structure>, "aeroelastic_cascade: Structure must model tdflutter::structural_model");
   static_assert(structural_integrator<Integrator, Structure::dofs>,
-                "aeroelastic_cascade: Integrator must model structural_integrator");
-  static_assert(Structure::dofs == 1,
-                "aeroelastic_cascade: the grid motion is pitch only (eqs. 11-12); plunge needs a translating mesh motion");
+                "aeroelastic_cascade: Integrator must model tdflutter::structural_integrator");
 
  public:
-  using group_type = passage_group<flux::euler<2>, adi::beam_warming<>, passage_motion<scheduled_pitch>>;
+  using structure_type = Structure;
+  using group_type = passage_group<Model, passage_motion>;
   using stepper_type = typename Integrator::template stepper<Structure::dofs>;
   using state_type = structure::motion_state<Structure::dofs>;
+  using vector = typename stepper_type::vector;
 
   aeroelastic_cascade(const cascade_case& c, const aeroelastic_settings& s, ideal_gas gas = ideal_gas{1.4})
-      : settings_(checked(c, s)),
-        structure_(settings_.section),
-        forced_(c, settings_.sigma_deg, forced_frequency(settings_), settings_.amplitude_deg, settings_.elastic_axis, gas),
-        schedule_(std::make_shared<pitch_schedule>(forced_pitches(forced_, settings_))),
-        group_(forced_.make_group_with<scheduled_pitch>(settings_.grids, true, [&](int k) {
-          return scheduled_pitch{schedule_, k};
-        })),
+      : aeroelastic_cascade(cascade_flow(c, gas), s) {}
+
+  /// With the flow set-up of the case (its passage grid built once).
+  aeroelastic_cascade(const cascade_flow& flow, const aeroelastic_settings& s)
+      : aeroelastic_cascade(flow, s, Structure(checked(flow.cascade(), s).section)) {}
+
+  /// With a structure built by the caller (a pitch_plunge_section's x_α, ω_h/ω_α, …).
+  aeroelastic_cascade(const cascade_flow& flow, const aeroelastic_settings& s, Structure structure)
+      : settings_(checked(flow.cascade(), s)),
+        structure_(std::move(structure)),
+        forced_(flow, {settings_.sigma_deg, forced_frequency(settings_), settings_.amplitude_deg, settings_.plunge_amplitude,
+                       0.0, settings_.elastic_axis}),
+        schedule_(forced_.schedule(settings_.grids)),
+        group_(flow.moving_group<Model>(schedule_, forced_.blade(), settings_.numerics)),
         dtau_(2.0 * std::numbers::pi / forced_.omega() / settings_.steps_per_cycle),
         stepper_(structure_.mass(), structure_.damping(), structure_.stiffness(), dtau_) {
     group_.set_threads(settings_.threads);
     const auto n = static_cast<std::size_t>(group_.size());
     blades_.resize(n);
-    moment_.assign(n, 0.0);
-    previous_moment_.assign(n, 0.0);
+    loads_.assign(n, section_load{});
+    previous_loads_.assign(n, section_load{});
   }
 
   // The motion policies share the schedule: a copy would move the original's blades.
@@ -82,11 +95,11 @@ class aeroelastic_cascade {
   aeroelastic_cascade& operator=(const aeroelastic_cascade&) = delete;
   aeroelastic_cascade(aeroelastic_cascade&&) noexcept = default;
 
-  /// Every passage from a steady flow (forced_pitching::steady_flow), then c_m on the τ = 0 grids.
+  /// Every passage from a steady flow (cascade_flow::steady), then the loads on the τ = 0 grids.
   void initialize(const structured_field<conserved<2>>& steady) {
     group_.initialize(steady);
-    update_moments();
-    previous_moment_ = moment_;
+    update_loads();
+    previous_loads_ = loads_;
   }
 
   /// One Δτ: forced motion before release, the coupled structure after it.
@@ -95,32 +108,28 @@ class aeroelastic_cascade {
       for (int k = 0; k < size(); ++k) {
         auto& b = blades_[static_cast<std::size_t>(k)];
         stepper_.step(b, coupling_load(k));
-        schedule_->set(k, Structure::pitch(b.x));
+        schedule_->set(k, Structure::pose(b.x));
       }
     group_.advance(dtau_);
-    previous_moment_ = moment_;
-    update_moments();
+    previous_loads_ = loads_;
+    update_loads();
   }
 
   /// The paper's start: settings.forced_cycles cycles of forced motion, then release().
-  template <class Observer>
-  void run_forced(Observer&& observe) {
-    for (int n = 0; n < settings_.forced_cycles * settings_.steps_per_cycle; ++n) {
-      step();
-      observe(*this);
-    }
+  void run_forced() {
+    for (int n = 0; n < settings_.forced_cycles * settings_.steps_per_cycle; ++n) step();
     release();
   }
 
-  /// Ends the forced motion now: α, α' of the forced law and the current c_m start the structure.
+  /// Ends the forced motion now: the forced law's pose and rate and the current loads start the structure.
   void release() {
     if (schedule_->released()) return;
     const double tau = group_.passage(0).tau();
     for (int k = 0; k < size(); ++k) {
-      using vec = typename stepper_type::vector;
-      const vec x = vec::Constant((*schedule_)(k, tau)), v = vec::Constant(schedule_->forced_rate(k, tau));
-      blades_[static_cast<std::size_t>(k)] = stepper_.start(x, v, forces(moment_[static_cast<std::size_t>(k)]));
-      schedule_->set(k, (*schedule_)(k, tau));
+      const rigid_pose pose = (*schedule_)(k, tau);
+      const vector x = Structure::coordinates(pose), v = Structure::coordinates(schedule_->forced_rate(k, tau));
+      blades_[static_cast<std::size_t>(k)] = stepper_.start(x, v, forces(loads_[static_cast<std::size_t>(k)]));
+      schedule_->set(k, pose);
     }
     schedule_->release();
     release_tau_ = tau;
@@ -139,7 +148,10 @@ class aeroelastic_cascade {
         for (int d = 0; d < Structure::dofs; ++d) w.value((*v)[d]);
       w.value(schedule_->free_value(k));
     }
-    w.doubles(moment_), w.doubles(previous_moment_);
+    for (const auto* l : {&loads_, &previous_loads_}) {
+      w.value(static_cast<std::int64_t>(l->size()));
+      for (const auto& x : *l) w.value(x);
+    }
   }
   template <class Reader>
   void load(Reader& r) {
@@ -150,12 +162,13 @@ class aeroelastic_cascade {
       auto& b = blades_[static_cast<std::size_t>(k)];
       for (auto* v : {&b.x, &b.v, &b.a})
         for (int d = 0; d < Structure::dofs; ++d) (*v)[d] = r.template value<double>();
-      schedule_->set(k, r.template value<double>());
+      schedule_->set(k, r.template value<rigid_pose>());
     }
     if (released) schedule_->release();
-    r.doubles(moment_), r.doubles(previous_moment_);
-    if (moment_.size() != static_cast<std::size_t>(size()) || previous_moment_.size() != moment_.size())
-      r.fail("the checkpoint's loads do not match this group");
+    for (auto* l : {&loads_, &previous_loads_}) {
+      if (r.template value<std::int64_t>() != size()) r.fail("the checkpoint's loads do not match this group");
+      for (auto& x : *l) x = r.template value<section_load>();
+    }
   }
 
   [[nodiscard]] int size() const { return group_.size(); }
@@ -163,16 +176,19 @@ class aeroelastic_cascade {
   [[nodiscard]] double dtau() const { return dtau_; }
   [[nodiscard]] bool released() const { return schedule_->released(); }
   [[nodiscard]] double release_tau() const { return release_tau_; }
-  /// Pitch of blade k (radians from α₀) at the current time level.
-  [[nodiscard]] double alpha(int k) const {
-    return released() ? Structure::pitch(blades_[static_cast<std::size_t>(k)].x) : (*schedule_)(k, tau());
+  /// Pose of blade k at the current time level.
+  [[nodiscard]] rigid_pose pose(int k) const {
+    return released() ? Structure::pose(blades_[static_cast<std::size_t>(k)].x) : (*schedule_)(k, tau());
   }
-  /// c_m of blade k about the elastic axis at the current time level.
-  [[nodiscard]] double moment(int k) const { return moment_[static_cast<std::size_t>(k)]; }
+  /// Pitch of blade k (radians from α₀) at the current time level.
+  [[nodiscard]] double alpha(int k) const { return pose(k).pitch; }
+  /// Loads of blade k (lift normal to the mean chord, moment about the elastic axis) at the current level.
+  [[nodiscard]] const section_load& loads(int k) const { return loads_[static_cast<std::size_t>(k)]; }
+  [[nodiscard]] double moment(int k) const { return loads(k).moment; }
   [[nodiscard]] const state_type& structure_state(int k) const { return blades_[static_cast<std::size_t>(k)]; }
   [[nodiscard]] const stepper_type& stepper() const { return stepper_; }
   [[nodiscard]] const Structure& structure() const { return structure_; }
-  [[nodiscard]] const forced_pitching& forcing() const { return forced_; }
+  [[nodiscard]] const forced_motion& forcing() const { return forced_; }
   [[nodiscard]] const aeroelastic_settings& settings() const { return settings_; }
   [[nodiscard]] const group_type& group() const { return group_; }
   [[nodiscard]] group_type& group() { return group_; }
@@ -187,39 +203,36 @@ class aeroelastic_cascade {
     if (s.forced_cycles < 0) throw invalid_input("aeroelastic_cascade: forced_cycles must be >= 0");
     if (s.forced_reduced_frequency < 0.0) throw invalid_input("aeroelastic_cascade: the forced k_b must be >= 0");
     if (s.threads < 1) throw invalid_input("aeroelastic_cascade: threads must be >= 1");
+    s.numerics.validate();
     return s;
   }
   static double forced_frequency(const aeroelastic_settings& s) {
     return s.forced_reduced_frequency > 0.0 ? s.forced_reduced_frequency : 1.0 / s.section.reduced_speed;
   }
-  static std::vector<harmonic_pitch> forced_pitches(const forced_pitching& f, const aeroelastic_settings& s) {
-    const int n = s.grids > 0 ? s.grids : f.grids_per_group();
-    std::vector<harmonic_pitch> p;
-    for (int k = 0; k < n; ++k) p.push_back(f.pitch(k));
-    return p;
-  }
 
-  [[nodiscard]] typename stepper_type::vector forces(double c_m) const {
-    return settings_.aerodynamic_loads ? structure_.forces(0.0, c_m) : stepper_type::vector::Zero().eval();
+  [[nodiscard]] vector forces(const section_load& l) const {
+    return settings_.aerodynamic_loads ? structure_.forces(l) : vector::Zero().eval();
   }
-  [[nodiscard]] typename stepper_type::vector coupling_load(int k) const {
+  [[nodiscard]] vector coupling_load(int k) const {
     const auto b = static_cast<std::size_t>(k);
-    const double c = settings_.coupling == load_coupling::sequential ? moment_[b] : 2.0 * moment_[b] - previous_moment_[b];
-    return forces(c);
+    if (settings_.coupling == load_coupling::sequential) return forces(loads_[b]);
+    const section_load& n = loads_[b];
+    const section_load& m = previous_loads_[b];
+    return forces({2.0 * n.lift - m.lift, 2.0 * n.moment - m.moment});
   }
-  void update_moments() {
-    for (int k = 0; k < size(); ++k) moment_[static_cast<std::size_t>(k)] = forced_.moment(group_, k);
+  void update_loads() {
+    for (int k = 0; k < size(); ++k) loads_[static_cast<std::size_t>(k)] = forced_.loads(group_, k).section();
   }
 
   aeroelastic_settings settings_;
   Structure structure_;
-  forced_pitching forced_;
-  std::shared_ptr<pitch_schedule> schedule_;
+  forced_motion forced_;
+  std::shared_ptr<pose_schedule> schedule_;
   group_type group_;
   double dtau_;
   stepper_type stepper_;
   std::vector<state_type> blades_;
-  std::vector<double> moment_, previous_moment_;
+  std::vector<section_load> loads_, previous_loads_;
   double release_tau_ = 0.0;
 };
 

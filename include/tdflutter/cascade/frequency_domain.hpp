@@ -5,10 +5,11 @@
 #include <complex>
 #include <functional>
 
-#include "tdflutter/cascade/forced_pitching.hpp"
+#include "tdflutter/cascade/forced_motion.hpp"
 
 namespace tdflutter::cascade {
 
+/// How forced runs are made (the time scheme is the flow model's, a compile-time choice).
 struct forced_settings {
   double amplitude_deg = 1.0;
   double elastic_axis = 0.3;
@@ -16,47 +17,31 @@ struct forced_settings {
   int max_cycles = 8;
   double tolerance = 0.005;  ///< first-harmonic change between cycles that counts as periodic
   adi::numerics numerics{};  ///< dissipation and sub-iterations of the forced groups
-  /// Euler implicit (the paper's, first order in Δτ) or BDF2 (second order with
-  /// numerics.subiterations ≥ 2; README, "Convergence").
-  adi::time_scheme_kind time_scheme = adi::time_scheme_kind::euler_implicit;
 };
 
-/// Blade 0's first harmonic of c_m per radian at one (σ, k_b).
+/// Blade 0's first harmonics per radian at one (σ, k_b).
 struct aero_coefficient {
   double sigma_deg = 0.0;
   double reduced_frequency = 0.0;
   std::complex<double> cm;
+  std::complex<double> cl;  ///< lift normal to the mean chord
   int cycles = 0;
   int grids = 0;
   bool periodic = false;
 };
 
-/// One forced run from the steady flow `steady` (the same field in every passage) on the passage
-/// grid `passage` of case `c`, with the time scheme of the settings and the dissipation policy
-/// `Dissipation`.
-template <class Dissipation = flux::limited_dissipation>
-aero_coefficient forced_coefficient(const cascade_case& c, const passage_grid& passage, const forced_settings& s,
-                                    double sigma_deg, double reduced_frequency,
-                                    const structured_field<conserved<2>>& steady, ideal_gas gas = ideal_gas{1.4}) {
-  forced_pitching f(c, passage, sigma_deg, reduced_frequency, s.amplitude_deg, s.elastic_axis, gas);
+/// One forced pitching run of the flow model `Model` (its scheme: Euler implicit is the paper's,
+/// first order in Δτ; bdf2_flow with numerics.subiterations ≥ 2 is second order) from the steady
+/// flow `steady` (the same field in every passage) of `flow`.
+template <class Model = flow_model<>>
+aero_coefficient forced_coefficient(const cascade_flow& flow, const forced_settings& s, double sigma_deg,
+                                    double reduced_frequency, const structured_field<conserved<2>>& steady) {
+  forced_motion f(flow, {sigma_deg, reduced_frequency, s.amplitude_deg, 0.0, 0.0, s.elastic_axis});
   f.set_numerics(s.numerics);
-  const auto run = [&](auto g) -> aero_coefficient {
-    g.initialize(steady);
-    const auto r = run_to_periodic(f, g, s.steps_per_cycle, s.max_cycles, s.tolerance, [](const auto&, int, int) {});
-    return {sigma_deg, reduced_frequency, r.moment[0], r.cycles, g.size(), r.periodic};
-  };
-  if (s.time_scheme == adi::time_scheme_kind::bdf2)
-    return run(f.template make_group<adi::beam_warming<adi::block_tridiagonal, adi::bdf2, Dissipation>>());
-  return run(f.template make_group<adi::beam_warming<adi::block_tridiagonal, adi::euler_implicit, Dissipation>>());
-}
-
-/// The same, building the passage grid from `c` (a sweep should build it once and pass it).
-template <class Dissipation = flux::limited_dissipation>
-aero_coefficient forced_coefficient(const cascade_case& c, const forced_settings& s, double sigma_deg,
-                                    double reduced_frequency, const structured_field<conserved<2>>& steady,
-                                    ideal_gas gas = ideal_gas{1.4}) {
-  return forced_coefficient<Dissipation>(c, make_passage_grid(grid::make_c_grid(c.section, c.grid), c.grid.gap), s,
-                                         sigma_deg, reduced_frequency, steady, gas);
+  auto g = f.template make_group<Model>();
+  g.initialize(steady);
+  const auto r = run_to_periodic(f, g, s.steps_per_cycle, s.max_cycles, s.tolerance);
+  return {sigma_deg, reduced_frequency, r.moment[0], r.lift[0], r.cycles, g.size(), r.periodic};
 }
 
 /// The zero of Im{c_m}(k_b) at one σ between k_lo (Im > 0) and k_hi (Im < 0): the paper's linear

@@ -4,106 +4,65 @@
 ///                          conditions", "Periodic boundary conditions and interblade phase angle").
 
 #include <algorithm>
+#include <memory>
 #include <numeric>
+#include <span>
 #include <string>
 #include <vector>
 
-#include <memory>
-
 #include "tdflutter/adi/euler_solver.hpp"
-#include "tdflutter/core/thread_team.hpp"
+#include "tdflutter/cascade/concepts.hpp"
+#include "tdflutter/cascade/flow_model.hpp"
 #include "tdflutter/cascade/passage_grid.hpp"
-#include "tdflutter/flux/bc/bc_set.hpp"
-#include "tdflutter/flux/bc/prescribed_state.hpp"
-#include "tdflutter/flux/bc/slip_wall.hpp"
-#include "tdflutter/flux/bc/supersonic_outflow.hpp"
-#include "tdflutter/flux/bc/wake_cut.hpp"
+#include "tdflutter/core/thread_team.hpp"
 #include "tdflutter/motion/stationary.hpp"
 
 namespace tdflutter::cascade {
 
-/// Supersonic inlet of a passage grid (model of `boundary_condition`): the inflow state on the
-/// outer nodes of the fan (inlet plane and the periodic lines upstream of the blades' fronts)
-/// and on the two ghost lines beyond them.
-template <class State>
-class inlet_lines {
- public:
-  inlet_lines(State inflow, int first, int last, int interface_line)
-      : inflow_(std::move(inflow)), first_(first), last_(last), line_(interface_line) {}
-
-  template <class Flux>
-  void validate(const grid::curvilinear_grid& g, const Flux&) const {
-    if (first_ < 0 || last_ >= g.ni() || first_ > last_ || line_ + 2 >= g.nj() + 1)
-      throw invalid_input("inlet_lines: inlet nodes " + std::to_string(first_) + ".." + std::to_string(last_) +
-                          " do not fit the passage grid");
-  }
-  template <class Flux>
-  void apply(structured_field<State>& q, const grid::curvilinear_grid&, const Flux&) const {
-    for (int j = line_; j <= line_ + 2; ++j)
-      for (int i = first_; i <= last_; ++i) q(i, j) = inflow_;
-  }
-
- private:
-  State inflow_;
-  int first_, last_, line_;
-};
-
 /// A group of `grids` identical passages (blade k at y = k·g), advanced together.
 ///
-/// Each passage is an euler_solver on its passage_grid with: supersonic outflow on the exit
-/// lines i = 0 and ni−1; a slip wall on the airfoil (or, with solid_blades = false, the inflow
-/// state held there, for freestream tests); the wake-cut average; the supersonic inlet, which
-/// also holds the periodic outer nodes of the fan (x ≤ layout.fan_end_x) at the inflow state.
-/// That is exact, not an approximation, while no Mach wave from a leading edge reaches them:
-/// with supersonic axial flow nothing travels upstream of the leading-edge Mach waves, and the
-/// constructor checks that the fan ends upstream of where the neighbouring blade's and its own
-/// leading-edge waves (angles β ± μ) cross the periodic lines, with a 20 % margin. After
-/// every passage has been updated, exchange() fills each passage's ghost lines from its
-/// neighbours' interior lines j = nj−2, nj−3 (passage 0's lower neighbour is passage grids−1 and
-/// vice versa: periodicity across the group). Only values of one time level cross an interface,
-/// so the result does not depend on the order in which passages are swept (the paper's rule);
-/// passages are independent between two exchanges.
+/// Each passage is an euler_solver on its passage_grid with the boundary conditions of
+/// Model::conditions_type (supersonic_passage: the paper's). After every passage has been
+/// updated, exchange() fills each passage's ghost lines from its neighbours by
+/// Model::exchange_type (matched_ring: the paper's, periodic across the group). Only values of
+/// one time level cross an interface, so the result does not depend on the order in which
+/// passages are swept (the paper's rule); passages are independent between two exchanges.
 /// Newton sub-iterations (numerics::subiterations > 1, e.g. with the second-order adi::bdf2)
 /// exchange the ghost lines after every sub-iteration, so that the interfaces converge with the
 /// interior and the group's step is the single grid's; steady iterations exchange once each.
-template <class Flux, class Scheme, class Motion = motion::stationary>
+/// \tparam Model a cascade::flow_model (flux, scheme, passage conditions, exchange)
+/// \tparam Motion model of `mesh_motion` (stationary, or passage_motion for moving blades)
+template <class Model = flow_model<>, class Motion = motion::stationary>
 class passage_group {
  public:
-  using state_type = typename Flux::state_type;
-  using conditions_type = bc::bc_set<bc::supersonic_outflow, bc::slip_wall, bc::prescribed_state<state_type>, bc::wake_cut,
-                                     inlet_lines<state_type>>;
-  using solver_type = euler_solver<Flux, Scheme, conditions_type, Motion>;
+  using model_type = Model;
+  using flux_type = typename Model::flux_type;
+  using scheme_type = typename Model::scheme_type;
+  using conditions_policy = typename Model::conditions_type;
+  using exchange_type = typename Model::exchange_type;
+  using state_type = typename flux_type::state_type;
+  using conditions_type = typename conditions_policy::template set_type<state_type>;
+  using solver_type = euler_solver<flux_type, scheme_type, conditions_type, Motion>;
+  static_assert(passage_conditions<conditions_policy>,
+                "passage_group: Model::conditions_type must model tdflutter::passage_conditions");
+  static_assert(interface_exchange<exchange_type, solver_type>,
+                "passage_group: Model::exchange_type must model tdflutter::interface_exchange");
 
-  passage_group(const passage_grid& p, int grids, Flux flux, const state_type& inflow, adi::numerics numerics = {},
+  passage_group(const passage_grid& p, int grids, flux_type flux, const state_type& inflow, adi::numerics numerics = {},
                 bool solid_blades = true)
       : passage_group(p, grids, std::move(flux), inflow, numerics, solid_blades, [](int) { return Motion{}; }) {}
 
   /// With a mesh-motion policy per passage: motion_for(k) → Motion of passage k.
   template <class MotionFor>
-  passage_group(const passage_grid& p, int grids, Flux flux, const state_type& inflow, adi::numerics numerics,
-                bool solid_blades, MotionFor&& motion_for)
-      : layout_(p.layout), gap_(p.gap) {
+  passage_group(const passage_grid& p, int grids, flux_type flux, const state_type& inflow, adi::numerics numerics,
+                bool solid_blades, MotionFor&& motion_for, exchange_type exchange = {})
+      : layout_(p.layout), gap_(p.gap), exchange_(std::move(exchange)) {
     if (grids < 1) throw invalid_input("passage_group: the group needs at least one grid, got " + std::to_string(grids));
-    const auto& l = p.layout;
-    check_fan_is_undisturbed(p, flux, inflow);
-    const std::vector<bc::patch> blade{{bc::side::j_min, l.trailing_edge_lower, l.trailing_edge_upper}};
-    const std::vector<bc::patch> none{};
+    conditions_policy::validate(p, flux, inflow);
     passages_.reserve(static_cast<std::size_t>(grids));
     for (int k = 0; k < grids; ++k)
-      passages_.emplace_back(p.grid, flux,
-                             conditions_type{bc::supersonic_outflow({{bc::side::i_min}, {bc::side::i_max}}),
-                                             bc::slip_wall(solid_blades ? blade : none),
-                                             bc::prescribed_state<state_type>(inflow, solid_blades ? none : blade),
-                                             bc::wake_cut(l.wake_points),
-                                             inlet_lines<state_type>(inflow, l.fan_first, l.fan_last, p.interface_line())},
-                             numerics, motion_for(k));
-    // Ghost line nj and the held fan nodes of the interface line are set by exchange() and the
-    // inlet condition, not by the scheme.
-    for (auto& s : passages_)
-      for (int i = 1; i < l.ni - 1; ++i) {
-        s.hold(i, l.nj);
-        if (i >= l.fan_first && i <= l.fan_last) s.hold(i, l.nj - 1);
-      }
+      passages_.emplace_back(p.grid, flux, conditions_policy::make(p, inflow, solid_blades), numerics, motion_for(k));
+    for (auto& s : passages_) conditions_policy::hold(s, layout_);
     change_.assign(static_cast<std::size_t>(grids), 0.0);
     order_.resize(static_cast<std::size_t>(grids));
     std::iota(order_.begin(), order_.end(), 0);
@@ -190,33 +149,22 @@ class passage_group {
   void save(Writer& w) const {
     w.value(size());
     for (const auto& s : passages_) s.save(w);
+    exchange_.save(w);
   }
   template <class Reader>
   void load(Reader& r) {
     if (r.template value<int>() != size()) r.fail("the checkpoint's group has a different number of passages");
     for (auto& s : passages_) s.load(r);
+    exchange_.load(r);
   }
 
   steady_convergence converge(long max_iterations, double orders) {
     return converge_steady([this] { return iterate(); }, max_iterations, orders, "passage_group");
   }
 
-  /// Ghost lines of every passage from its neighbours' interior lines (same time level).
-  void exchange() {
-    const int n = size(), ni = layout_.ni, nj = layout_.nj;
-    for (int k = 0; k < n; ++k) {
-      auto& q = passages_[static_cast<std::size_t>(k)].state();
-      const auto& below = passages_[static_cast<std::size_t>((k + n - 1) % n)].state();
-      const auto& above = passages_[static_cast<std::size_t>((k + 1) % n)].state();
-      for (int i = 0; i < ni; ++i) {
-        if (i >= layout_.fan_first && i <= layout_.fan_last) continue;
-        const auto& neighbour = i < layout_.fan_first ? below : above;
-        const int m = layout_.mirror(i);
-        q(i, nj) = neighbour(m, nj - 2);
-        q(i, nj + 1) = neighbour(m, nj - 3);
-      }
-    }
-  }
+  /// Ghost lines of every passage from its neighbours (same time level), by the exchange policy.
+  void exchange() { exchange_.exchange(std::span<solver_type>(passages_), layout_); }
+  [[nodiscard]] const exchange_type& exchange_policy() const { return exchange_; }
 
  private:
   [[nodiscard]] std::size_t index_of(const solver_type& s) const { return static_cast<std::size_t>(&s - passages_.data()); }
@@ -243,30 +191,9 @@ class passage_group {
       for (int n = 0; n < size(); ++n) task(n);
   }
 
-  static void check_fan_is_undisturbed(const passage_grid& p, const Flux& flux, const state_type& inflow) {
-    const double rho = inflow[0];
-    const Eigen::Vector2d u(inflow[1] / rho, inflow[2] / rho);
-    const double c = flux.sound_speed(inflow), axial_mach = u[0] / c;
-    if (!(axial_mach > 1.0))
-      throw invalid_input("passage_group: the axial inflow Mach number is " + std::to_string(axial_mach) +
-                          "; the supersonic inlet and exit conditions need it > 1");
-    const double beta = std::atan2(u[1], u[0]), mu = std::asin(c / u.norm());
-    // Stagger of the periodic lines from the grid itself (their slope over the wakes).
-    const auto& g = p.grid;
-    const int top = p.interface_line();
-    const double tan_theta = (g.y()(0, top) - g.y()(p.layout.wake_points - 1, top)) /
-                             (g.x()(0, top) - g.x()(p.layout.wake_points - 1, top));
-    double reach = 1e300;
-    for (const double slope : {std::tan(beta + mu) - tan_theta, tan_theta - std::tan(beta - mu)})
-      if (slope > 0.0) reach = std::min(reach, 0.5 * p.gap / slope);
-    if (!(p.layout.fan_end_x < 0.8 * reach))
-      throw invalid_input("passage_group: the C-grid's fan reaches x = " + std::to_string(p.layout.fan_end_x) +
-                          " along the periodic lines, but leading-edge Mach waves cross them at x = " +
-                          std::to_string(reach) + "; lower c_grid_options.fan_fraction");
-  }
-
   grid::c_grid_layout layout_;
   double gap_;
+  exchange_type exchange_;
   std::vector<solver_type> passages_;
   std::vector<int> order_;
   std::vector<double> change_;  ///< max|Δq| of each passage's last sub-iteration
@@ -276,3 +203,5 @@ class passage_group {
 };
 
 }  // namespace tdflutter::cascade
+
+#include "tdflutter/cascade/instances.hpp"  // the precompiled passage solvers (with TDFLUTTER_PRECOMPILED_STAGES)

@@ -1,85 +1,75 @@
 #pragma once
-/// \file passage_motion.hpp  Motion of a passage grid in a group of pitching blades: its own
-///                           C-grid deforms with its blade, its ghost lines with the neighbours'.
+/// \file passage_motion.hpp  Motion of a passage grid in a group of moving blades: its own C-grid
+///                           deforms with its blade, its ghost lines with the neighbours'.
 
 #include <Eigen/Core>
-#include <cmath>
-#include <numbers>
+#include <memory>
 #include <utility>
 
 #include "tdflutter/cascade/passage_grid.hpp"
+#include "tdflutter/cascade/pose_schedule.hpp"
+#include "tdflutter/core/error.hpp"
+#include "tdflutter/motion/rigid_blade.hpp"
 #include "tdflutter/motion/weighted_deformation.hpp"
 
 namespace tdflutter::cascade {
 
-/// Forced harmonic pitch α(τ) − α₀ = α₁ sin(ωτ + φ) (radians; ω in τ units, ω = 2 k_b M₁).
-struct harmonic_pitch {
-  double amplitude = 0.0;
-  double omega = 0.0;
-  double phase = 0.0;
-  [[nodiscard]] double operator()(double tau) const { return amplitude * std::sin(omega * tau + phase); }
-};
-
-/// Phase of blade k for interblade phase angle σ (blade k leads blade 0 by kσ), reduced to
-/// [0, 2π) so that blades whose phases differ by whole turns move bit for bit alike.
-[[nodiscard]] inline double blade_phase(int k, double sigma_rad) {
-  const double p = std::fmod(k * sigma_rad, 2.0 * std::numbers::pi);
-  return p < 0.0 ? p + 2.0 * std::numbers::pi : p;
-}
-
 /// Mesh-motion policy (model of `mesh_motion`) for passage k of a group: the C-grid lines move by
-/// weighted_deformation with this blade's pitch; the ghost lines over the periodic parts are the
-/// neighbours' lines j = nj−2, nj−3 moved with *their* pitch (the neighbour below for the lower
-/// periodic line, above for the upper), so metrics stay continuous across the interface as the
-/// blades move; over the fan the ghosts are re-extrapolated from the moved lines.
-/// \tparam Pitch callable τ ↦ α − α₀ (radians)
-template <class Pitch>
+/// the weighted deformation of eqs. 11–12 with blade k's rigid pose (pitch about the elastic
+/// axis and plunge, motion::rigid_blade) in place of the paper's rotation; the ghost lines over
+/// the periodic parts are the neighbours' lines j = nj−2, nj−3 moved with *their* poses (the
+/// neighbour below for the lower periodic line, above for the upper), so metrics stay
+/// continuous across the interface as the blades move; over the fan the ghosts are
+/// re-extrapolated from the moved lines. The poses come from a shared pose_schedule.
 class passage_motion {
  public:
   static constexpr bool moves = true;
 
-  passage_motion(const passage_grid& p, motion::pitch_about rigid, Pitch own, Pitch below, Pitch above)
-      : passage_(p), rigid_(std::move(rigid)), own_(std::move(own)), below_(std::move(below)), above_(std::move(above)) {}
+  passage_motion(const passage_grid& p, motion::rigid_blade blade, std::shared_ptr<const pose_schedule> schedule, int own,
+                 int below, int above)
+      : layout_(p.layout), gap_(p.gap), blade_(std::move(blade)), schedule_(std::move(schedule)), own_(own), below_(below),
+        above_(above) {
+    if (!schedule_ || own < 0 || below < 0 || above < 0 || own >= schedule_->blades() || below >= schedule_->blades() ||
+        above >= schedule_->blades())
+      throw invalid_input("passage_motion: the blades of this passage are not in the pose schedule");
+  }
 
   void attach(const grid::curvilinear_grid& mean) {
-    if (mean.ni() != passage_.grid.ni() || mean.nj() != passage_.grid.nj())
+    const auto& l = layout_;
+    if (mean.ni() != l.ni || mean.nj() != l.nj + 2)
       throw invalid_input("passage_motion: the grid is not the passage grid this motion was made for");
-    const auto& l = passage_.layout;
     // Weights of eqs. 11–12 on the C-grid lines (the ghost lines get theirs from the neighbour).
-    Eigen::ArrayXXd cx = mean.x().leftCols(l.nj), cy = mean.y().leftCols(l.nj);
-    grid::curvilinear_grid c_grid(cx, cy);
-    motion::weighted_deformation<Pitch> deformation(own_, rigid_, l);
-    deformation.attach(c_grid);
-    weight_ = deformation.weight();
+    weight_ = motion::deformation_weights(grid::curvilinear_grid(mean.x().leftCols(l.nj), mean.y().leftCols(l.nj)), l);
     x0_ = mean.x();
     y0_ = mean.y();
   }
 
   void displace(grid::curvilinear_grid& g, double tau) const {
-    const auto& l = passage_.layout;
+    const auto& l = layout_;
     const int ni = l.ni, nj = l.nj;
-    using rotation = motion::pitch_about::rotation;
-    const rotation a_own(own_(tau)), a_below(below_(tau)), a_above(above_(tau));
-    const auto moved = [&](int i, int j, const rotation& alpha) {
+    using transform = motion::rigid_blade::transform;
+    const transform own(blade_, (*schedule_)(own_, tau)), below(blade_, (*schedule_)(below_, tau)),
+        above(blade_, (*schedule_)(above_, tau));
+    const auto moved = [&](int i, int j, const transform& t) {
       const Eigen::Vector2d r0(x0_(i, j), y0_(i, j));
       const double w = weight_(i, j);
-      return w == 0.0 ? r0 : Eigen::Vector2d(r0 + w * rigid_.displacement(r0, alpha));
+      return w == 0.0 ? r0 : Eigen::Vector2d(r0 + w * blade_.displacement(r0, t));
     };
     for (int j = 0; j < nj; ++j)
       for (int i = 0; i < ni; ++i) {
-        const Eigen::Vector2d r = moved(i, j, a_own);
+        const Eigen::Vector2d r = moved(i, j, own);
         g.x()(i, j) = r[0];
         g.y()(i, j) = r[1];
       }
     for (int i = 0; i < ni; ++i)
       for (int ghost = 0; ghost < 2; ++ghost) {
         const int j = nj + ghost;
-        if (passage_.periodic_node(i)) {
-          const bool lower = passage_.lower_periodic_node(i);
-          // The neighbour's node in its own frame, moved by its pitch, then shifted by ∓g.
-          const Eigen::Vector2d r = moved(l.mirror(i), nj - 2 - ghost, lower ? a_below : a_above);
+        if (i < l.fan_first || i > l.fan_last) {
+          const bool lower = i < l.fan_first;
+          // The neighbour's node in its own frame, moved by its pose, then shifted by ∓g.
+          const Eigen::Vector2d r = moved(l.mirror(i), nj - 2 - ghost, lower ? below : above);
           g.x()(i, j) = r[0];
-          g.y()(i, j) = r[1] + (lower ? -passage_.gap : passage_.gap);
+          g.y()(i, j) = r[1] + (lower ? -gap_ : gap_);
         } else {
           g.x()(i, j) = 2.0 * g.x()(i, j - 1) - g.x()(i, j - 2);
           g.y()(i, j) = 2.0 * g.y()(i, j - 1) - g.y()(i, j - 2);
@@ -87,10 +77,14 @@ class passage_motion {
       }
   }
 
+  [[nodiscard]] const motion::rigid_blade& blade() const { return blade_; }
+
  private:
-  passage_grid passage_;
-  motion::pitch_about rigid_;
-  Pitch own_, below_, above_;
+  grid::c_grid_layout layout_;
+  double gap_;
+  motion::rigid_blade blade_;
+  std::shared_ptr<const pose_schedule> schedule_;
+  int own_, below_, above_;
   Eigen::ArrayXXd x0_, y0_, weight_;
 };
 

@@ -3,19 +3,26 @@
 ///                          release, free cycles; histories of every blade and their damping;
 ///                          periodic checkpoints, restart, and a clean stop on request.
 
-#include <atomic>
 #include <cstring>
 #include <filesystem>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "tdflutter/analysis/flutter.hpp"
 #include "tdflutter/analysis/response.hpp"
 #include "tdflutter/cascade/aeroelastic_cascade.hpp"
+#include "tdflutter/core/observer.hpp"
 #include "tdflutter/io/checkpoint.hpp"
-#include "tdflutter/io/grid_files.hpp"
 
 namespace tdflutter::cascade {
+
+/// One passage's grid and flow at one time level (what a diverged run keeps of its last good level).
+struct passage_snapshot {
+  Eigen::ArrayXXd x, y;                 ///< ni × (nj + 2) nodes, ghost lines included
+  structured_field<conserved<2>> state;
+  double gamma = 1.4;
+};
 
 struct time_response {
   double reduced_speed = 0.0;
@@ -23,15 +30,20 @@ struct time_response {
   double release_tau = 0.0;
   double pitch_frequency = 0.0;  ///< ω_α in τ units
   int steps_per_cycle = 0;
+  int dofs = 1;                            ///< of the structure: 1 pitch, 2 pitch and plunge
   std::vector<double> tau;                 ///< every step, forced and free
   std::vector<std::vector<double>> alpha;  ///< per blade, radians from α₀
   std::vector<std::vector<double>> moment; ///< per blade, c_m about the elastic axis
-  std::vector<analysis::damped_oscillation> log_decrement, fit;  ///< per blade, free window
+  std::vector<std::vector<double>> plunge; ///< per blade, h/b (positive down); empty for dofs = 1
+  std::vector<std::vector<double>> lift;   ///< per blade, c_l normal to the mean chord; empty for dofs = 1
+  std::vector<analysis::damped_oscillation> log_decrement, fit;  ///< per blade, free window of α
   long first_free_step = 0;                ///< index of the first step after release
   long window_start = 0;                   ///< first step of the analysed window
   long restarted_at = -1;                  ///< the step a restart continued from (−1: none)
-  bool diverged = false;                   ///< the flow failed (NaN, ρ ≤ 0 or p ≤ 0) before the end
-  std::string divergence;                  ///< where and when, and where the last good state went
+  bool diverged = false;                   ///< the flow failed (NaN, ρ ≤ 0, p ≤ 0, a folded grid) before the end
+  std::string divergence;                  ///< where and when
+  long last_good_step = -1;                ///< the level `last_good` holds (diverged runs)
+  std::vector<passage_snapshot> last_good; ///< every passage at the last completed level (diverged runs)
 
   /// Blade 0's damping ratio (fit) and ω/ω_α: what the flutter interpolation uses.
   [[nodiscard]] analysis::response_point point() const {
@@ -41,14 +53,20 @@ struct time_response {
 
 /// Checkpoints of a response run. With `file` set: written every `every_steps` steps (0: only
 /// when stopped), atomically (io/checkpoint); with `restart`, a run continues from `file` when it
-/// exists (after checking it belongs to this run). When `*stop` becomes true (a signal handler
-/// sets it) the run writes its checkpoint and throws run_interrupted.
+/// exists (after checking it belongs to this run). When the observer's stop_requested() becomes
+/// true (a signal handler sets it) the run writes its checkpoint and throws run_interrupted.
 struct response_checkpointing {
   std::filesystem::path file;
   long every_steps = 0;
   bool restart = false;
-  const std::atomic<bool>* stop = nullptr;
-  std::filesystem::path diverged_directory;  ///< where a diverged run writes its last good state
+};
+
+/// After every step of a response: the coupled cascade, the step (1 … total) and the total.
+template <class Cascade>
+struct response_step {
+  const Cascade& cascade;
+  long step;
+  long total;
 };
 
 namespace detail {
@@ -59,48 +77,75 @@ inline std::vector<double> response_identity(const cascade_case& c, const aeroel
           s.section.damping_ratio,         s.sigma_deg,                    s.amplitude_deg,
           s.elastic_axis,                  static_cast<double>(s.steps_per_cycle),
           static_cast<double>(s.forced_cycles), static_cast<double>(free_cycles), s.forced_reduced_frequency,
-          static_cast<double>(s.coupling == load_coupling::extrapolated), c.inlet_mach, c.inlet_angle_deg};
+          static_cast<double>(s.coupling == load_coupling::extrapolated), c.inlet_mach, c.inlet_angle_deg,
+          s.plunge_amplitude, static_cast<double>(s.numerics.subiterations)};
+}
+
+/// The histories of a response: one sample per completed level.
+template <class Cascade>
+void record(time_response& r, const Cascade& a) {
+  r.tau.push_back(a.tau());
+  for (int k = 0; k < a.size(); ++k) {
+    const auto b = static_cast<std::size_t>(k);
+    const auto pose = a.pose(k);
+    const auto& loads = a.loads(k);
+    r.alpha[b].push_back(pose.pitch);
+    r.moment[b].push_back(loads.moment);
+    if (r.dofs > 1) r.plunge[b].push_back(pose.plunge), r.lift[b].push_back(loads.lift);
+  }
+}
+
+template <class Cascade>
+std::vector<passage_snapshot> last_good_level(const Cascade& a) {
+  std::vector<passage_snapshot> s;
+  for (int k = 0; k < a.size(); ++k) {
+    const auto& p = a.group().passage(k);
+    s.push_back({p.previous_x(), p.previous_y(), p.previous_state(), p.flux().gas.gamma});
+  }
+  return s;
 }
 }  // namespace detail
 
-/// Runs `settings` (its V* in settings.section.reduced_speed) from `steady` for the forced cycles
-/// and `free_cycles` after release; the damping is measured on the free response with the first
-/// `skip_cycles` cycles after release left out (the flow's transient). `observe(cascade)` is
-/// called after every step (progress, frames). A restarted run reproduces the uninterrupted one
-/// bit for bit (histories included).
-template <class Observer>
-time_response run_time_response(const cascade_case& c, const aeroelastic_settings& settings, int free_cycles,
-                                const structured_field<conserved<2>>& steady, Observer&& observe, int skip_cycles = 1,
-                                ideal_gas gas = ideal_gas{1.4}, const response_checkpointing& checkpoints = {}) {
+/// Runs `cascade` (built and initialized from a steady flow, its V* in settings().section) for
+/// its forced cycles and `free_cycles` after release; the damping is measured on the free
+/// response of α with the first `skip_cycles` cycles after release left out (the flow's
+/// transient). The observer (core/observer.hpp) receives response_step after every step; its
+/// stop_requested() ends the run with a checkpoint. A restarted run reproduces the
+/// uninterrupted one bit for bit (histories included). A diverging flow ends the run with the
+/// message and every passage's last completed level in the result.
+template <class Cascade, class Observer = null_observer>
+time_response run_time_response(Cascade& a, int free_cycles, Observer&& observer = {}, int skip_cycles = 1,
+                                const response_checkpointing& checkpoints = {}) {
+  static_assert(run_observer<std::remove_cvref_t<Observer>>, "run_time_response: Observer must model tdflutter::run_observer");
+  const auto& settings = a.settings();
   if (free_cycles < skip_cycles + 2)
     throw invalid_input("run_time_response: need at least " + std::to_string(skip_cycles + 2) +
                         " free cycles to measure damping");
-  aeroelastic_cascade<> a(c, settings, gas);
-  a.initialize(steady);
   time_response r;
   r.reduced_speed = settings.section.reduced_speed;
   r.dtau = a.dtau();
   r.pitch_frequency = a.pitch_frequency();
   r.steps_per_cycle = settings.steps_per_cycle;
+  r.dofs = Cascade::structure_type::dofs;
   const auto blades = static_cast<std::size_t>(a.size());
   r.alpha.resize(blades);
   r.moment.resize(blades);
-  const auto record = [&] {
-    r.tau.push_back(a.tau());
-    for (int k = 0; k < a.size(); ++k) {
-      r.alpha[static_cast<std::size_t>(k)].push_back(a.alpha(k));
-      r.moment[static_cast<std::size_t>(k)].push_back(a.moment(k));
-    }
-  };
+  if (r.dofs > 1) r.plunge.resize(blades), r.lift.resize(blades);
   const long forced_steps = static_cast<long>(settings.forced_cycles) * settings.steps_per_cycle;
   const long total = forced_steps + static_cast<long>(free_cycles) * settings.steps_per_cycle;
-  const auto identity = detail::response_identity(c, settings, free_cycles, a.size());
+  const auto identity = detail::response_identity(a.forcing().flow().cascade(), settings, free_cycles, a.size());
+  const auto histories = [&](auto& io) {
+    for (std::size_t k = 0; k < blades; ++k) {
+      io.doubles(r.alpha[k]), io.doubles(r.moment[k]);
+      if (r.dofs > 1) io.doubles(r.plunge[k]), io.doubles(r.lift[k]);
+    }
+  };
   const auto save = [&](long done) {
     io::checkpoint_writer w;
     w.doubles(identity);
     w.value(done);
     w.doubles(r.tau);
-    for (std::size_t k = 0; k < blades; ++k) w.doubles(r.alpha[k]), w.doubles(r.moment[k]);
+    histories(w);
     a.save(w);
     w.commit(checkpoints.file);
   };
@@ -113,45 +158,31 @@ time_response run_time_response(const cascade_case& c, const aeroelastic_setting
       in.fail("it belongs to a different run (case, grid, V*, sigma or time step differ)");
     done = in.value<long>();
     in.doubles(r.tau);
-    for (std::size_t k = 0; k < blades; ++k) in.doubles(r.alpha[k]), in.doubles(r.moment[k]);
+    histories(in);
     a.load(in);
     if (!in.finished() || done < 0 || done > total || r.tau.size() != static_cast<std::size_t>(done) + 1)
       in.fail("inconsistent contents");
     r.restarted_at = done;
   } else {
-    record();
+    detail::record(r, a);
   }
   for (long n = done; n < total; ++n) {
-    if (n == forced_steps) a.release();  // the forced law's α, α′ and the last c_m start the structure
+    if (n == forced_steps) a.release();  // the forced law's pose, its rate and the last loads start the structure
     try {
       a.step();
     } catch (const divergence_error& e) {
-      // The last completed level n is intact (euler_solver keeps qⁿ and its grid): write it.
+      // The last completed level n is intact (euler_solver keeps qⁿ and its grid): keep it.
       r.diverged = true;
       r.divergence = std::string(e.what()) + " (response V* = " + std::to_string(r.reduced_speed) + ", step " +
                      std::to_string(n + 1) + " of " + std::to_string(total) + ")";
-      if (!checkpoints.diverged_directory.empty()) {
-        std::filesystem::create_directories(checkpoints.diverged_directory);
-        for (int k = 0; k < a.size(); ++k) {
-          const auto& p = a.group().passage(k);
-          const grid::curvilinear_grid g(p.previous_x(), p.previous_y());
-          const auto& q = p.previous_state();
-          const auto file = checkpoints.diverged_directory / ("last_good_passage" + std::to_string(k) + ".vts");
-          io::write_vts(file, g,
-                        {{"density", [&](int i, int j) { return q(i, j)[0]; }},
-                         {"pressure", [&](int i, int j) { return p.flux().pressure(q(i, j)); }},
-                         {"u", [&](int i, int j) { return q(i, j)[1] / q(i, j)[0]; }},
-                         {"v", [&](int i, int j) { return q(i, j)[2] / q(i, j)[0]; }}});
-        }
-        r.divergence += "; last good state (step " + std::to_string(n) + ", tau = " + std::to_string(r.tau.back()) +
-                        ") in " + checkpoints.diverged_directory.string();
-      }
+      r.last_good_step = n;
+      r.last_good = detail::last_good_level(a);
       break;
     }
-    record();
-    observe(a);
+    detail::record(r, a);
+    notify(observer, response_step<Cascade>{a, n + 1, total});
     const long completed = n + 1;
-    const bool stop = checkpoints.stop != nullptr && checkpoints.stop->load();
+    const bool stop = observer.stop_requested();
     if (!checkpoints.file.empty() &&
         (stop || (checkpoints.every_steps > 0 && completed % checkpoints.every_steps == 0 && completed < total)))
       save(completed);
@@ -166,13 +197,24 @@ time_response run_time_response(const cascade_case& c, const aeroelastic_setting
   r.window_start = r.first_free_step + static_cast<long>(skip_cycles) * settings.steps_per_cycle;
   // A diverged run is analysed over what it has, if that is at least two free cycles.
   if (static_cast<long>(r.tau.size()) < r.window_start + 2L * settings.steps_per_cycle) return r;
-  for (int k = 0; k < a.size(); ++k) {
-    const auto& x = r.alpha[static_cast<std::size_t>(k)];
+  for (std::size_t k = 0; k < blades; ++k) {
+    const auto& x = r.alpha[k];
     const std::span<const double> window(x.data() + r.window_start, x.size() - static_cast<std::size_t>(r.window_start));
     r.log_decrement.push_back(analysis::log_decrement(window, r.dtau));
     r.fit.push_back(analysis::fit_damped_sinusoid(window, r.dtau));
   }
   return r;
+}
+
+/// The paper's response: a pitch section (eq. 4) with Newmark's average acceleration on every
+/// blade of the group, in the flow `Model`, from `steady`.
+template <class Model = flow_model<>, class Observer = null_observer>
+time_response run_time_response(const cascade_flow& flow, const aeroelastic_settings& settings, int free_cycles,
+                                const structured_field<conserved<2>>& steady, Observer&& observer = {}, int skip_cycles = 1,
+                                const response_checkpointing& checkpoints = {}) {
+  aeroelastic_cascade<structure::pitch_section, structure::newmark<>, Model> a(flow, settings);
+  a.initialize(steady);
+  return run_time_response(a, free_cycles, std::forward<Observer>(observer), skip_cycles, checkpoints);
 }
 
 }  // namespace tdflutter::cascade

@@ -1,100 +1,46 @@
 #pragma once
-/// \file concepts.hpp  Every policy role of tdflutter, as a table and as a C++20 concept.
+/// \file concepts.hpp  The index of tdflutter's policy roles, and the concepts of the ground floor.
 ///
-/// | concept              | associated types / facts                       | valid expressions (semantics)                                  |
-/// |----------------------|------------------------------------------------|----------------------------------------------------------------|
-/// | flux_policy          | F::dim, F::nvars = dim + 2, state_type,         | f.flux(q, k): F̂ through face k (normal, speed);                |
-/// |                      | face_type, matrix_type                          | f.jacobian(q, k) = ∂F̂/∂q; f.eigenvalues(q, k);                 |
-/// |                      |                                                 | f.right_eigenvectors / left_eigenvectors(q, k): A = R Λ L;      |
-/// |                      |                                                 | f.spectral_radius(q, k) = max |λ|; f.pressure(q)                |
-/// | boundary_condition   | —                                               | b.validate(grid, flux) throws invalid_input on a misfit;        |
-/// |                      |                                                 | b.apply(q_field, grid, flux) sets boundary nodes from interior  |
-/// | sweep_policy         | S::solver<Flux> with resize(ni, nj)             | solver.solve(system, rhs): rhs ← Δq of the factored operator    |
-/// | mesh_motion          | M::moves (bool, compile time)                   | m.attach(reference grid); m.displace(grid, τ) sets positions    |
-/// | time_scheme          | T::order                                        | T::coefficients(step) → a₀, a₁, a₂ of the backward difference   |
-/// | dissipation_policy   | —                                               | D::apply(flux, coefficients, face_stencil) → explicit face flux |
-/// |                      |                                                 | d and the scalar implicit coefficients that go with it          |
-/// | structural_model     | S::dofs (N)                                     | s.mass(), s.damping(), s.stiffness(): N×N; s.forces(c_l, c_m):  |
-/// |                      |                                                 | generalized loads (N); S::pitch(x): the pitch coordinate of x   |
-/// | structural_integrator| I::stepper<N>(M, C, K, Δτ)                      | st.start(x, v, f) → state with a from the equation of motion;   |
-/// |                      |                                                 | st.step(state, fⁿ⁺¹) advances one Δτ                            |
+/// Each concept is defined in the layer that owns the types it talks about, so no header
+/// includes one above it (tests/compile/check_layers.cmake enforces the order core → grid, flux,
+/// structure, theory → bc, motion, io → adi, analysis → cascade → study → case_file):
+///
+/// | concept               | header                    | associated types / facts              | valid expressions (semantics)                                        |
+/// |-----------------------|---------------------------|---------------------------------------|----------------------------------------------------------------------|
+/// | gas_model             | core/concepts.hpp         | g.gamma                               | g.pressure(e, ρ|u|²/2); g.total_energy(p, ρ|u|²/2); g.sound_speed(ρ, p)|
+/// | flux_policy           | flux/concepts.hpp         | dim, nvars = dim + 2, state_type,     | flux(q, k) = F̂ through face k; jacobian(q, k) = ∂F̂/∂q; eigenvalues,  |
+/// |                       |                           | face_type, matrix_type; f.gas         | right/left_eigenvectors (A = RΛL); spectral_radius = max|λ|;          |
+/// |                       |                           | (a gas_model)                         | pressure(q); sound_speed(q); contravariant_velocity(q, k) = k_t + k·u |
+/// | dissipation_policy    | flux/concepts.hpp         | —                                     | D::apply(flux, coefficients, face_stencil) → explicit face flux d and |
+/// |                       |                           |                                       | the scalar implicit coefficients that go with it                     |
+/// | boundary_condition    | bc/concepts.hpp           | —                                     | b.validate(grid, flux) throws invalid_input on a misfit;              |
+/// |                       |                           |                                       | b.apply(q_field, grid, flux) sets boundary nodes from the interior    |
+/// | mesh_motion           | motion/concepts.hpp       | M::moves (bool, compile time)         | m.attach(reference grid); m.displace(grid, τ) sets the positions      |
+/// | sweep_policy          | adi/concepts.hpp          | S::solver<Flux> with resize(ni, nj)   | solver.solve(system, rhs): rhs ← Δq of the factored operator          |
+/// | time_scheme           | adi/concepts.hpp          | T::order                              | T::coefficients(step) → a₀, a₁, a₂ of the backward difference         |
+/// | structural_model      | structure/concepts.hpp    | S::dofs (N)                           | mass(), damping(), stiffness(): N×N; forces(section_load) → N;        |
+/// |                       |                           |                                       | S::pose(x) → rigid_pose; S::coordinates(rigid_pose) → x               |
+/// | structural_integrator | structure/concepts.hpp    | I::stepper<N>(M, C, K, Δτ)            | st.start(x, v, f) → state (a from the equation of motion);           |
+/// |                       |                           |                                       | st.step(state, fⁿ⁺¹) advances one Δτ                                  |
+/// | passage_conditions    | cascade/concepts.hpp      | C::set_type<State> (a bc_set)         | C::make(passage_grid, inflow, solid_blades) → the set of one passage  |
+/// | interface_exchange    | cascade/concepts.hpp      | —                                     | e.exchange(passages, layout): ghost lines from the neighbours, one    |
+/// |                       |                           |                                       | time level; e.save(w) / e.load(r): its own state, for checkpoints     |
+/// | study_observer        | study/observer.hpp        | —                                     | o.stop_requested() → bool; o.on(event) for the events it wants        |
+///
+/// Composites `static_assert` their arguments against these concepts with a message that names
+/// the concept (tests/compile/fail/ checks that a wrong type gets that message).
 
-#include <Eigen/Core>
 #include <concepts>
-#include <utility>
-
-#include "tdflutter/adi/implicit_system.hpp"
-#include "tdflutter/adi/time_scheme.hpp"
-#include "tdflutter/core/structured_field.hpp"
-#include "tdflutter/flux/dissipation.hpp"
-#include "tdflutter/grid/curvilinear_grid.hpp"
 
 namespace tdflutter {
 
-template <class F>
-concept flux_policy = requires(const F& f, const typename F::state_type& q, const typename F::face_type& k) {
-  { F::dim } -> std::convertible_to<int>;
-  { F::nvars } -> std::convertible_to<int>;
-  requires F::nvars == F::dim + 2;
-  { f.flux(q, k) } -> std::convertible_to<typename F::state_type>;
-  { f.jacobian(q, k) } -> std::convertible_to<typename F::matrix_type>;
-  { f.eigenvalues(q, k) } -> std::convertible_to<typename F::state_type>;
-  { f.right_eigenvectors(q, k) } -> std::convertible_to<typename F::matrix_type>;
-  { f.left_eigenvectors(q, k) } -> std::convertible_to<typename F::matrix_type>;
-  { f.spectral_radius(q, k) } -> std::convertible_to<double>;
-  { f.pressure(q) } -> std::convertible_to<double>;
-};
-
-template <class B, class Flux>
-concept boundary_condition =
-    requires(const B& b, structured_field<typename Flux::state_type>& q, const grid::curvilinear_grid& g, const Flux& f) {
-      b.validate(g, f);
-      b.apply(q, g, f);
-    };
-
-template <class S, class Flux>
-concept sweep_policy = requires(typename S::template solver<Flux> s, const adi::implicit_system<Flux>& sys,
-                                structured_field<typename Flux::state_type>& rhs) {
-  s.resize(1, 1);
-  s.solve(sys, rhs);
-};
-
-template <class M>
-concept mesh_motion = requires(M m, const M& cm, grid::curvilinear_grid& g) {
-  { M::moves } -> std::convertible_to<bool>;
-  m.attach(g);
-  cm.displace(g, 0.0);
-};
-
-template <class T>
-concept time_scheme = requires {
-  { T::order } -> std::convertible_to<int>;
-  { T::coefficients(0L) } -> std::convertible_to<adi::time_coefficients>;
-};
-
-template <class D, class Flux>
-concept dissipation_policy = requires(const Flux& f, const flux::dissipation_coefficients& c,
-                                      const flux::face_stencil<Flux>& s) {
-  { D::apply(f, c, s) } -> std::convertible_to<flux::face_dissipation<typename Flux::state_type>>;
-};
-
-template <class S>
-concept structural_model = requires(const S& s, const Eigen::Matrix<double, S::dofs, 1>& x) {
-  { S::dofs } -> std::convertible_to<int>;
-  { s.mass() } -> std::convertible_to<Eigen::Matrix<double, S::dofs, S::dofs>>;
-  { s.damping() } -> std::convertible_to<Eigen::Matrix<double, S::dofs, S::dofs>>;
-  { s.stiffness() } -> std::convertible_to<Eigen::Matrix<double, S::dofs, S::dofs>>;
-  { s.forces(0.0, 0.0) } -> std::convertible_to<Eigen::Matrix<double, S::dofs, 1>>;
-  { S::pitch(x) } -> std::convertible_to<double>;
-};
-
-template <class I, int N = 1>
-concept structural_integrator =
-    std::constructible_from<typename I::template stepper<N>, Eigen::Matrix<double, N, N>, Eigen::Matrix<double, N, N>,
-                            Eigen::Matrix<double, N, N>, double> &&
-    requires(const typename I::template stepper<N>& st, const Eigen::Matrix<double, N, 1>& f) {
-  { st.start(f, f, f) };
-  st.step(std::declval<decltype(st.start(f, f, f))&>(), f);
+/// A gas (ideal_gas): the equation of state the fluxes and boundary conditions call.
+template <class G>
+concept gas_model = requires(const G& g, double x) {
+  { g.gamma } -> std::convertible_to<double>;
+  { g.pressure(x, x) } -> std::convertible_to<double>;
+  { g.total_energy(x, x) } -> std::convertible_to<double>;
+  { g.sound_speed(x, x) } -> std::convertible_to<double>;
 };
 
 }  // namespace tdflutter

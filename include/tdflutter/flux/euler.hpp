@@ -9,7 +9,7 @@
 #include "tdflutter/core/ideal_gas.hpp"
 #include "tdflutter/core/lanes.hpp"
 #include "tdflutter/core/state.hpp"
-#include "tdflutter/flux/face.hpp"
+#include "tdflutter/core/face.hpp"
 #include "tdflutter/flux/finite_difference_jacobian.hpp"
 
 namespace tdflutter::flux {

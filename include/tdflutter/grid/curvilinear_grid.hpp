@@ -8,7 +8,7 @@
 #include <string>
 
 #include "tdflutter/core/error.hpp"
-#include "tdflutter/flux/face.hpp"
+#include "tdflutter/core/face.hpp"
 
 namespace tdflutter::grid {
 
@@ -61,17 +61,17 @@ class curvilinear_grid {
   /// Geometric node volume 1/J of the current positions.
   [[nodiscard]] const Eigen::ArrayXXd& volume() const { return volume_; }
 
-  [[nodiscard]] flux::face<2> xi_face(int i, int j) const {
+  [[nodiscard]] tdflutter::face<2> xi_face(int i, int j) const {
     return {Eigen::Vector2d(xi_x_(i, j), xi_y_(i, j)), xi_t_(i, j)};
   }
-  [[nodiscard]] flux::face<2> eta_face(int i, int j) const {
+  [[nodiscard]] tdflutter::face<2> eta_face(int i, int j) const {
     return {Eigen::Vector2d(eta_x_(i, j), eta_y_(i, j)), eta_t_(i, j)};
   }
   /// The same faces by flat node index i + ni·j (the layout of every field), for line sweeps.
-  [[nodiscard]] flux::face<2> xi_face(int flat) const {
+  [[nodiscard]] tdflutter::face<2> xi_face(int flat) const {
     return {Eigen::Vector2d(xi_x_.data()[flat], xi_y_.data()[flat]), xi_t_.data()[flat]};
   }
-  [[nodiscard]] flux::face<2> eta_face(int flat) const {
+  [[nodiscard]] tdflutter::face<2> eta_face(int flat) const {
     return {Eigen::Vector2d(eta_x_.data()[flat], eta_y_.data()[flat]), eta_t_.data()[flat]};
   }
 

@@ -21,7 +21,7 @@
 namespace tdflutter::io {
 
 inline constexpr char checkpoint_magic[8] = {'T', 'D', 'F', 'L', 'C', 'K', 'P', 'T'};
-inline constexpr std::uint32_t checkpoint_version = 1;
+inline constexpr std::uint32_t checkpoint_version = 2;  // 2: blade poses (pitch, plunge) and section loads (lift, moment)
 
 /// Collects a checkpoint in memory; commit() writes it atomically.
 class checkpoint_writer {

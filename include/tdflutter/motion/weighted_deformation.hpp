@@ -9,35 +9,40 @@
 #include "tdflutter/core/error.hpp"
 #include "tdflutter/grid/c_grid.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
+#include "tdflutter/motion/rigid_blade.hpp"
 
 namespace tdflutter::motion {
 
-/// Pitch about an elastic axis, the blade's rigid-body motion.
-/// α > 0 is nose-up, i.e. it increases the incidence β − θ, which turns the chord clockwise in
-/// the (x axial, y tangential) plane: a point r moves to r_ea + R(−α)(r − r_ea).
-struct pitch_about {
-  Eigen::Vector2d elastic_axis = Eigen::Vector2d::Zero();
-  [[nodiscard]] Eigen::Vector2d operator()(const Eigen::Vector2d& r, double alpha) const { return r + displacement(r, alpha); }
-  /// cos α − 1 = −2 sin²(α/2) and sin α of one pitch angle: exactly zero at α = 0 and free of
-  /// cancellation for small α. Formed once per grid and step, not per node.
-  struct rotation {
-    double cos_minus_one, sin;
-    explicit rotation(double alpha) : cos_minus_one(-2.0 * std::pow(std::sin(0.5 * alpha), 2)), sin(std::sin(alpha)) {}
-  };
-  /// R(−α)(r − r_ea) − (r − r_ea).
-  [[nodiscard]] Eigen::Vector2d displacement(const Eigen::Vector2d& r, const rotation& a) const {
-    const Eigen::Vector2d d = r - elastic_axis;
-    return {a.cos_minus_one * d[0] + a.sin * d[1], -a.sin * d[0] + a.cos_minus_one * d[1]};
+/// The weights w(i, j) of eqs. 11–12 on a mean C-grid (lines beyond the C-grid's nj get 0):
+/// w = |s/s_max − 1| along each η-line, times the cosine fade f(i) along the wake cuts.
+[[nodiscard]] inline Eigen::ArrayXXd deformation_weights(const grid::curvilinear_grid& mean, const grid::c_grid_layout& layout) {
+  if (mean.ni() != layout.ni || mean.nj() < layout.nj)
+    throw invalid_input("weighted_deformation: the grid does not have the C-grid layout it was built for");
+  const Eigen::ArrayXXd& x0 = mean.x();
+  const Eigen::ArrayXXd& y0 = mean.y();
+  Eigen::ArrayXXd weight = Eigen::ArrayXXd::Zero(mean.ni(), mean.nj());
+  const int ni = layout.ni, nj = layout.nj;
+  // Fade along the wake cuts by arc length from the trailing edge.
+  Eigen::ArrayXd fade = Eigen::ArrayXd::Ones(ni);
+  const int te = layout.trailing_edge_lower;
+  Eigen::ArrayXd arc = Eigen::ArrayXd::Zero(te + 1);
+  for (int i = te - 1; i >= 0; --i) arc[i] = arc[i + 1] + std::hypot(x0(i, 0) - x0(i + 1, 0), y0(i, 0) - y0(i + 1, 0));
+  const double wake = arc[0];
+  for (int i = 0; i < te; ++i) {
+    fade[i] = 0.5 * (1.0 + std::cos(std::numbers::pi * arc[i] / wake));
+    fade[layout.mirror(i)] = fade[i];
   }
-  [[nodiscard]] Eigen::Vector2d displacement(const Eigen::Vector2d& r, double alpha) const {
-    return displacement(r, rotation(alpha));
+  for (int i = 0; i < ni; ++i) {
+    double total = 0.0;
+    Eigen::ArrayXd s = Eigen::ArrayXd::Zero(nj);
+    for (int j = 1; j < nj; ++j) {
+      total += std::hypot(x0(i, j) - x0(i, j - 1), y0(i, j) - y0(i, j - 1));
+      s[j] = total;
+    }
+    for (int j = 0; j < nj; ++j) weight(i, j) = std::abs(s[j] / total - 1.0) * fade[i];
+    weight(i, nj - 1) = 0.0;  // exactly fixed, not 1e-17
   }
-};
-
-/// Elastic axis at x'/c along the chord of a blade with its leading edge at the origin and
-/// stagger θ (the paper: x'/c = 0.3 for the flat plate, "near mid-chord" for the SSTF sections).
-[[nodiscard]] inline Eigen::Vector2d elastic_axis(double chord_fraction, double stagger_rad) {
-  return chord_fraction * Eigen::Vector2d(std::cos(stagger_rad), std::sin(stagger_rad));
+  return weight;
 }
 
 /// Mesh-motion policy (model of `mesh_motion`) for the C-grid of a pitching blade (eqs. 11–12):
@@ -61,33 +66,9 @@ class weighted_deformation {
       : pitch_(std::move(pitch)), rigid_(std::move(rigid)), layout_(layout) {}
 
   void attach(const grid::curvilinear_grid& mean) {
-    if (mean.ni() != layout_.ni || mean.nj() < layout_.nj)
-      throw invalid_input("weighted_deformation: the grid does not have the C-grid layout it was built for");
     x0_ = mean.x();
     y0_ = mean.y();
-    weight_ = Eigen::ArrayXXd::Zero(mean.ni(), mean.nj());
-    const int ni = layout_.ni, nj = layout_.nj;
-    // Fade along the wake cuts by arc length from the trailing edge.
-    Eigen::ArrayXd fade = Eigen::ArrayXd::Ones(ni);
-    const int te = layout_.trailing_edge_lower;
-    double wake = 0.0;
-    Eigen::ArrayXd arc = Eigen::ArrayXd::Zero(te + 1);
-    for (int i = te - 1; i >= 0; --i) arc[i] = arc[i + 1] + std::hypot(x0_(i, 0) - x0_(i + 1, 0), y0_(i, 0) - y0_(i + 1, 0));
-    wake = arc[0];
-    for (int i = 0; i < te; ++i) {
-      fade[i] = 0.5 * (1.0 + std::cos(std::numbers::pi * arc[i] / wake));
-      fade[layout_.mirror(i)] = fade[i];
-    }
-    for (int i = 0; i < ni; ++i) {
-      double total = 0.0;
-      Eigen::ArrayXd s = Eigen::ArrayXd::Zero(nj);
-      for (int j = 1; j < nj; ++j) {
-        total += std::hypot(x0_(i, j) - x0_(i, j - 1), y0_(i, j) - y0_(i, j - 1));
-        s[j] = total;
-      }
-      for (int j = 0; j < nj; ++j) weight_(i, j) = std::abs(s[j] / total - 1.0) * fade[i];
-      weight_(i, nj - 1) = 0.0;  // exactly fixed, not 1e-17
-    }
+    weight_ = deformation_weights(mean, layout_);
   }
 
   /// Positions at τ: x = x₀ + w·(rigid displacement of x₀ at α(τ)). Lines beyond the C-grid (ghost lines of a

@@ -4,7 +4,9 @@
 
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <cmath>
 #include <ratio>
+#include <utility>
 
 #include "tdflutter/core/error.hpp"
 
@@ -36,9 +38,14 @@ struct newmark {
 
     stepper(const matrix& m, const matrix& c, const matrix& k, double dtau) : m_(m), c_(c), k_(k), dt_(dtau) {
       if (!(dtau > 0.0)) throw invalid_input("newmark: the time step must be > 0");
-      effective_.compute(k_ + (gamma / (beta * dt_)) * c_ + (1.0 / (beta * dt_ * dt_)) * m_);
-      mass_.compute(m_);
-      if (!(std::abs(mass_.determinant()) > 0.0)) throw invalid_input("newmark: the mass matrix is singular");
+      // Entry by entry (as in step): Eigen's packet arithmetic for N > 1 would round differently.
+      for (int r = 0; r < N; ++r)
+        for (int c = 0; c < N; ++c)
+          effective_(r, c) = k_(r, c) + (gamma / (beta * dt_)) * c_(r, c) + (1.0 / (beta * dt_ * dt_)) * m_(r, c);
+      if (!(std::abs(Eigen::PartialPivLU<matrix>(m_).determinant()) > 0.0))
+        throw invalid_input("newmark: the mass matrix is singular");
+      if (!(std::abs(Eigen::PartialPivLU<matrix>(effective_).determinant()) > 0.0))
+        throw invalid_input("newmark: the effective stiffness is singular");
     }
 
     /// x, v given: the acceleration that satisfies the equation of motion with load f.
@@ -46,20 +53,40 @@ struct newmark {
       motion_state<N> s;
       s.x = x;
       s.v = v;
-      s.a = mass_.solve(f - c_ * v - k_ * x);
+      vector rhs;
+      for (int r = 0; r < N; ++r) {
+        rhs[r] = f[r];
+        subtract_row(c_, r, v, rhs[r]);
+        subtract_row(k_, r, x, rhs[r]);
+      }
+      s.a = solve(m_, rhs);
       return s;
     }
 
-    /// Advances s by one Δτ with the load f at the new time level.
+    /// Advances s by one Δτ with the load f at the new time level. Written component by
+    /// component (with the small dense solve below) so that the arithmetic of a coordinate
+    /// does not depend on N: a 2-DOF section whose second coordinate is uncoupled and unloaded
+    /// integrates its first exactly like the 1-DOF section (tests: a held plunge).
     void step(motion_state<N>& s, const vector& f_next) const {
-      const double dt = dt_;
-      const vector x_pred = s.x + dt * s.v + (0.5 - beta) * dt * dt * s.a;
-      const vector v_pred = s.v + (1.0 - gamma) * dt * s.a;
+      const double dt = dt_, beta_dt2 = beta * dt * dt, predictor = (0.5 - beta) * dt * dt;
+      vector x_pred, v_pred, rate, rhs;
+      for (int d = 0; d < N; ++d) {
+        x_pred[d] = s.x[d] + dt * s.v[d] + predictor * s.a[d];
+        v_pred[d] = s.v[d] + (1.0 - gamma) * dt * s.a[d];
+      }
       // M a + C v + K x = f with x = x̃ + βΔτ²a, v = ṽ + γΔτ a, written for x.
-      const vector rhs = f_next + m_ * (x_pred / (beta * dt * dt)) + c_ * (gamma / (beta * dt) * x_pred - v_pred);
-      s.x = effective_.solve(rhs);
-      s.a = (s.x - x_pred) / (beta * dt * dt);
-      s.v = v_pred + gamma * dt * s.a;
+      vector scaled;
+      for (int d = 0; d < N; ++d) scaled[d] = x_pred[d] / beta_dt2, rate[d] = gamma / (beta * dt) * x_pred[d] - v_pred[d];
+      for (int r = 0; r < N; ++r) {
+        rhs[r] = f_next[r];
+        add_row(m_, r, scaled, rhs[r]);
+        add_row(c_, r, rate, rhs[r]);
+      }
+      s.x = solve(effective_, rhs);
+      for (int d = 0; d < N; ++d) {
+        s.a[d] = (s.x[d] - x_pred[d]) / beta_dt2;
+        s.v[d] = v_pred[d] + gamma * dt * s.a[d];
+      }
     }
 
     [[nodiscard]] double dtau() const { return dt_; }
@@ -69,9 +96,40 @@ struct newmark {
     }
 
    private:
-    matrix m_, c_, k_;
+    /// to ± Σ_c a(r, c) y(c), one product at a time in column order: for a row whose only
+    /// nonzero is on the diagonal this is the 1-DOF arithmetic exactly (each a·y fused into
+    /// the running value as g++ fuses the scalar expression).
+    static void add_row(const matrix& a, int r, const vector& y, double& to) {
+      for (int c = 0; c < N; ++c) to += a(r, c) * y[c];
+    }
+    static void subtract_row(const matrix& a, int r, const vector& y, double& to) {
+      for (int c = 0; c < N; ++c) to -= a(r, c) * y[c];
+    }
+    /// a x = b by Gaussian elimination with partial pivoting (N is 1 or 2: a typical section).
+    static vector solve(matrix a, vector b) {
+      for (int col = 0; col < N; ++col) {
+        int pivot = col;
+        for (int r = col + 1; r < N; ++r)
+          if (std::abs(a(r, col)) > std::abs(a(pivot, col))) pivot = r;
+        if (pivot != col) a.row(col).swap(a.row(pivot)), std::swap(b[col], b[pivot]);
+        for (int r = col + 1; r < N; ++r) {
+          const double factor = a(r, col) / a(col, col);
+          if (factor == 0.0) continue;  // an uncoupled coordinate is left exactly as it is
+          for (int c = col; c < N; ++c) a(r, c) -= factor * a(col, c);
+          b[r] -= factor * b[col];
+        }
+      }
+      vector x;
+      for (int r = N - 1; r >= 0; --r) {
+        double sum = b[r];
+        for (int c = r + 1; c < N; ++c) sum -= a(r, c) * x[c];
+        x[r] = sum / a(r, r);
+      }
+      return x;
+    }
+
+    matrix m_, c_, k_, effective_;
     double dt_;
-    Eigen::PartialPivLU<matrix> effective_, mass_;
   };
 };
 

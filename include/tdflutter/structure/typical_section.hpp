@@ -2,9 +2,11 @@
 /// \file typical_section.hpp  Typical-section structural models as mass, damping and stiffness
 ///                            matrices in the paper's nondimensional time τ = t a₁/c.
 ///
-/// Every model has `dofs`, `mass()`, `damping()`, `stiffness()` (fixed-size Eigen matrices) and
-/// `forces(c_l, c_m)`, the generalized loads for the aerodynamic coefficients (c_l positive
-/// "up", c_m nose-up positive about the elastic axis, both per ½ρ₁V₁²c and ½ρ₁V₁²c²).
+/// Every model (of `structural_model`) has `dofs`, `mass()`, `damping()`, `stiffness()`
+/// (fixed-size Eigen matrices), `forces(section_load)`, the generalized loads for the section's
+/// lift and moment (core/rigid_pose.hpp: c_l normal to the mean chord, c_m nose-up about the
+/// elastic axis, per ½ρ₁V₁²c and ½ρ₁V₁²c²), and the map between its coordinates and the
+/// blade's rigid pose (pitch, plunge), which is what moves the grid.
 
 #include <Eigen/Core>
 #include <cmath>
@@ -12,6 +14,7 @@
 #include <string>
 
 #include "tdflutter/core/error.hpp"
+#include "tdflutter/core/rigid_pose.hpp"
 
 namespace tdflutter::structure {
 
@@ -60,10 +63,11 @@ struct pitch_section {
     const double s = p.radius_of_gyration * p.mach / p.reduced_speed;
     return matrix::Constant(s * s);
   }
-  [[nodiscard]] vector forces(double /*c_l*/, double c_m) const { return vector::Constant(p.load_factor() * c_m); }
-  /// The pitch angle (radians, from the mean position α₀) in the generalized coordinates.
-  [[nodiscard]] static double pitch(const vector& x) { return x[0]; }
-  [[nodiscard]] static vector from_pitch(double alpha) { return vector::Constant(alpha); }
+  /// The pitch equation sees only the moment (the lift has no work on a pitch-only section).
+  [[nodiscard]] vector forces(const section_load& l) const { return vector::Constant(p.load_factor() * l.moment); }
+  /// x = (α): the pose has no plunge.
+  [[nodiscard]] static rigid_pose pose(const vector& x) { return {x[0], 0.0}; }
+  [[nodiscard]] static vector coordinates(const rigid_pose& pose) { return vector::Constant(pose.pitch); }
 };
 
 /// Pitch–plunge (bending–torsion) typical section, coordinates (ξ = h/b, α), h positive down
@@ -101,10 +105,12 @@ struct pitch_plunge_section {
     const double m = p.mach / p.reduced_speed, h = m * frequency_ratio, a = p.radius_of_gyration * m;
     return vector(h * h, a * a).asDiagonal();
   }
-  [[nodiscard]] vector forces(double c_l, double c_m) const {
-    return {-0.5 * p.load_factor() * c_l, p.load_factor() * c_m};
+  [[nodiscard]] vector forces(const section_load& l) const {
+    return {-0.5 * p.load_factor() * l.lift, p.load_factor() * l.moment};
   }
-  [[nodiscard]] static double pitch(const vector& x) { return x[1]; }
+  /// x = (h/b, α).
+  [[nodiscard]] static rigid_pose pose(const vector& x) { return {x[1], x[0]}; }
+  [[nodiscard]] static vector coordinates(const rigid_pose& pose) { return {pose.plunge, pose.pitch}; }
 };
 
 }  // namespace tdflutter::structure

@@ -2,7 +2,7 @@
 /// \file periodic.hpp  Periodicity in i or j through one line of ghost nodes on each side.
 
 #include "tdflutter/core/structured_field.hpp"
-#include "tdflutter/flux/bc/patch.hpp"
+#include "tdflutter/bc/patch.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
 
 namespace tdflutter::bc {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "tdflutter/core/structured_field.hpp"
-#include "tdflutter/flux/bc/patch.hpp"
+#include "tdflutter/bc/patch.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
 
 namespace tdflutter::bc {

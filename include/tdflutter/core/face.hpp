@@ -1,9 +1,9 @@
 #pragma once
-/// \file face.hpp  A metric-weighted face direction with grid speed.
+/// \file face.hpp  A metric-weighted face direction with grid speed (the grid produces it, fluxes use it).
 
 #include <Eigen/Core>
 
-namespace tdflutter::flux {
+namespace tdflutter {
 
 /// The direction of a computational coordinate ξ at a node, weighted by the cell volume:
 /// normal = (ξ_x, ξ_y[, ξ_z]) / J and speed = ξ_t / J (paper eqs. 7–10). A flux through
@@ -14,4 +14,4 @@ struct face {
   double speed = 0.0;  ///< ξ_t / J = −(x_τ·∇ξ)/J for a moving grid, 0 for a fixed one
 };
 
-}  // namespace tdflutter::flux
+}  // namespace tdflutter

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "tdflutter/flux/bc/prescribed_state.hpp"
+#include "tdflutter/bc/prescribed_state.hpp"
 
 namespace tdflutter::bc {
 

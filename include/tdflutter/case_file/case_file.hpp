@@ -1,0 +1,234 @@
+#pragma once
+/// \file case_file.hpp  A cascade analysis from a TOML case file (toml++), strictly: an unknown
+///                      key, a wrong type or a value the library rejects is an error that names
+///                      the file, the line and the key; and the effective configuration written
+///                      back as a file that reads to the same analysis. Keys map onto
+///                      study::analysis_case table for table ([flow], [geometry], [grid],
+///                      [steady], [structure], [unsteady], [frequency_domain], [flutter]), plus
+///                      [render] for the pictures and steady.output_directory for the folder.
+///                      Part of the optional target tdflutter::case_file (needs toml++).
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "tdflutter/case_file/toml_reader.hpp"
+#include "tdflutter/io/atomic_file.hpp"
+#include "tdflutter/study/paper.hpp"
+#include "tdflutter/study/picture_settings.hpp"
+
+namespace tdflutter::case_file {
+
+using render_settings = study::picture_settings;  ///< [render]
+
+struct case_file {
+  study::analysis_case analysis;
+  std::string output_directory = "out";  ///< steady.output_directory: runs go to <it>/<subcommand>
+  render_settings render;
+};
+
+/// The ranges of [render] (the analysis validates itself); throws invalid_input naming the key.
+inline void validate(const case_file& c) {
+  c.analysis.validate();
+  const auto need = [](bool ok, const std::string& what) {
+    if (!ok) throw invalid_input(what);
+  };
+  const auto& r = c.render;
+  need(r.width >= 64 && r.width <= 8192 && r.height >= 64 && r.height <= 8192, "render.width, render.height must lie in [64, 8192]");
+  need(r.frames_per_cycle >= 2 && r.cycles >= 1 && r.cycles <= c.analysis.unsteady.free_cycles,
+       "render.frames_per_cycle >= 2 and 1 <= render.cycles <= unsteady.free_cycles");
+  need(r.blades_shown >= 1 && r.blades_shown <= 64, "render.blades_shown must lie in [1, 64]");
+}
+
+namespace detail {
+
+/// A string key whose value must be one of `allowed`.
+inline void read_choice(const std::filesystem::path& file, const toml::table& t, const std::string& table, const char* key,
+                        std::string& out, std::initializer_list<std::string_view> allowed) {
+  read(file, t, table, key, out);
+  for (const auto a : allowed)
+    if (out == a) return;
+  std::string list;
+  for (const auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+  const std::string name = table.empty() ? std::string(key) : table + "." + key;
+  throw case_file_error(where(file, *t.get(key)) + ": " + name + " = '" + out + "' (allowed: " + list + ")");
+}
+
+inline void read_flow_and_geometry(const std::filesystem::path& file, const toml::table& root, study::analysis_case& a) {
+  auto& k = a.cascade;
+  if (const auto* t = sub(file, root, "flow")) {
+    only_keys(file, *t, "flow", {"mach", "inlet_angle_deg", "gamma"});
+    read(file, *t, "flow", "mach", k.inlet_mach);
+    read(file, *t, "flow", "inlet_angle_deg", k.inlet_angle_deg);
+    read(file, *t, "flow", "gamma", a.gamma);
+  }
+  const auto* t = sub(file, root, "geometry");
+  if (t == nullptr) return;
+  only_keys(file, *t, "geometry", {"section", "thickness", "camber", "leading_edge_radius", "trailing_edge_radius",
+                                   "stagger_deg", "gap", "blades", "chord_inches"});
+  using shape = grid::airfoil_section::shape;
+  std::string section = k.section.kind == shape::flat_plate ? "flat_plate" : "biconvex";
+  if (t->get("section") != nullptr) read_choice(file, *t, "geometry", "section", section, {"flat_plate", "biconvex"});
+  k.section.kind = section == "flat_plate" ? shape::flat_plate : shape::biconvex;
+  read(file, *t, "geometry", "thickness", k.section.thickness);
+  read(file, *t, "geometry", "camber", k.section.camber);
+  read(file, *t, "geometry", "leading_edge_radius", k.section.leading_edge_radius);
+  read(file, *t, "geometry", "trailing_edge_radius", k.section.trailing_edge_radius);
+  read(file, *t, "geometry", "stagger_deg", k.grid.stagger_deg);
+  read(file, *t, "geometry", "gap", k.grid.gap);
+  read(file, *t, "geometry", "blades", k.blades);
+  read(file, *t, "geometry", "chord_inches", k.chord_inches);
+  if (k.section.kind == shape::flat_plate) k.section.leading_edge_radius = k.section.trailing_edge_radius = 0.5 * k.section.thickness;
+}
+
+inline void read_grid_and_steady(const std::filesystem::path& file, const toml::table& root, case_file& c) {
+  auto& g = c.analysis.cascade.grid;
+  if (const auto* t = sub(file, root, "grid")) {
+    only_keys(file, *t, "grid", {"ni", "nj", "inlet_distance", "exit_distance", "wake_points", "wall_spacing",
+                                 "surface_clustering", "fan_fraction", "smoothing"});
+    read(file, *t, "grid", "ni", g.ni);
+    read(file, *t, "grid", "nj", g.nj);
+    read(file, *t, "grid", "inlet_distance", g.inlet_distance);
+    read(file, *t, "grid", "exit_distance", g.exit_distance);
+    read(file, *t, "grid", "wake_points", g.wake_points);
+    read(file, *t, "grid", "wall_spacing", g.wall_spacing);
+    read(file, *t, "grid", "surface_clustering", g.surface_clustering);
+    read(file, *t, "grid", "fan_fraction", g.fan_fraction);
+    std::string smoothing = g.elliptic ? "elliptic" : "algebraic";
+    if (t->get("smoothing") != nullptr) read_choice(file, *t, "grid", "smoothing", smoothing, {"algebraic", "elliptic"});
+    g.elliptic = smoothing == "elliptic";
+  }
+  if (const auto* t = sub(file, root, "steady")) {
+    only_keys(file, *t, "steady", {"cfl", "max_iterations", "orders", "output_directory"});
+    auto& s = c.analysis.steady;
+    read(file, *t, "steady", "cfl", s.cfl);
+    read(file, *t, "steady", "max_iterations", s.max_iterations);
+    read(file, *t, "steady", "orders", s.orders);
+    read(file, *t, "steady", "output_directory", c.output_directory);
+  }
+}
+
+inline void read_structure_and_unsteady(const std::filesystem::path& file, const toml::table& root, study::analysis_case& a) {
+  if (const auto* t = sub(file, root, "structure")) {
+    only_keys(file, *t, "structure", {"mass_ratio", "radius_of_gyration", "damping_ratio", "elastic_axis"});
+    read(file, *t, "structure", "mass_ratio", a.structure.mass_ratio);
+    read(file, *t, "structure", "radius_of_gyration", a.structure.radius_of_gyration);
+    read(file, *t, "structure", "damping_ratio", a.structure.damping_ratio);
+    read(file, *t, "structure", "elastic_axis", a.structure.elastic_axis);
+  }
+  const auto* t = sub(file, root, "unsteady");
+  if (t == nullptr) return;
+  only_keys(file, *t, "unsteady", {"sigma_deg", "amplitude_deg", "forced_reduced_frequency", "steps_per_cycle",
+                                   "forced_cycles", "free_cycles", "skip_cycles", "coupling"});
+  auto& u = a.unsteady;
+  read(file, *t, "unsteady", "sigma_deg", u.sigma_deg);
+  read(file, *t, "unsteady", "amplitude_deg", u.amplitude_deg);
+  read(file, *t, "unsteady", "forced_reduced_frequency", u.forced_reduced_frequency);
+  read(file, *t, "unsteady", "steps_per_cycle", u.steps_per_cycle);
+  read(file, *t, "unsteady", "forced_cycles", u.forced_cycles);
+  read(file, *t, "unsteady", "free_cycles", u.free_cycles);
+  read(file, *t, "unsteady", "skip_cycles", u.skip_cycles);
+  if (t->get("coupling") != nullptr) {
+    std::string coupling;
+    read_choice(file, *t, "unsteady", "coupling", coupling, {"sequential", "extrapolated"});
+    u.coupling = coupling == "extrapolated" ? cascade::load_coupling::extrapolated : cascade::load_coupling::sequential;
+  }
+}
+
+inline void read_frequency_domain_and_flutter(const std::filesystem::path& file, const toml::table& root,
+                                              study::analysis_case& a) {
+  if (const auto* t = sub(file, root, "frequency_domain")) {
+    only_keys(file, *t, "frequency_domain",
+              {"reduced_frequencies", "sigma_step_deg", "steps_per_cycle", "max_cycles", "enabled", "time_scheme", "subiterations"});
+    auto& f = a.frequency_domain;
+    read_pair(file, *t, "frequency_domain", "reduced_frequencies", f.reduced_frequencies);
+    read(file, *t, "frequency_domain", "sigma_step_deg", f.sigma_step_deg);
+    read(file, *t, "frequency_domain", "steps_per_cycle", f.steps_per_cycle);
+    read(file, *t, "frequency_domain", "max_cycles", f.max_cycles);
+    read(file, *t, "frequency_domain", "enabled", f.enabled);
+    read(file, *t, "frequency_domain", "subiterations", f.subiterations);
+    if (t->get("time_scheme") != nullptr) {
+      std::string scheme;
+      read_choice(file, *t, "frequency_domain", "time_scheme", scheme, {"bdf2", "euler_implicit"});
+      f.time_scheme = scheme == "bdf2" ? adi::time_scheme_kind::bdf2 : adi::time_scheme_kind::euler_implicit;
+    }
+  }
+  if (const auto* t = sub(file, root, "flutter")) {
+    only_keys(file, *t, "flutter", {"reduced_speeds", "search", "damping_tolerance", "speed_tolerance", "max_responses"});
+    auto& f = a.flutter;
+    read_pair(file, *t, "flutter", "reduced_speeds", f.reduced_speeds);
+    read(file, *t, "flutter", "search", f.search);
+    read(file, *t, "flutter", "damping_tolerance", f.damping_tolerance);
+    read(file, *t, "flutter", "speed_tolerance", f.speed_tolerance);
+    read(file, *t, "flutter", "max_responses", f.max_responses);
+  }
+}
+
+inline void read_render(const std::filesystem::path& file, const toml::table& root, render_settings& r) {
+  const auto* t = sub(file, root, "render");
+  if (t == nullptr) return;
+  only_keys(file, *t, "render", {"width", "height", "frames_per_cycle", "cycles", "blades_shown", "field", "grid_lines", "enabled"});
+  read(file, *t, "render", "width", r.width);
+  read(file, *t, "render", "height", r.height);
+  read(file, *t, "render", "frames_per_cycle", r.frames_per_cycle);
+  read(file, *t, "render", "cycles", r.cycles);
+  read(file, *t, "render", "blades_shown", r.blades_shown);
+  if (t->get("field") != nullptr) read_choice(file, *t, "render", "field", r.field, {"cp", "mach", "density", "entropy"});
+  read(file, *t, "render", "grid_lines", r.grid_lines);
+  read(file, *t, "render", "enabled", r.enabled);
+}
+
+}  // namespace detail
+
+/// A case from a parsed table; keys not given keep the defaults of `base` (one of the paper's
+/// cases, study::paper_case, chosen by the file's `base = "flat_plate" | "sstf_rotor" |
+/// "sstf_stator"`, default flat_plate). `overrides` ("table.key=value") apply first.
+inline case_file from_table(const std::filesystem::path& file, toml::table root, const std::vector<std::string>& overrides = {}) {
+  using namespace detail;
+  apply_overrides(file, root, overrides);
+  only_keys(file, root, "", {"name", "base", "flow", "geometry", "grid", "steady", "structure", "unsteady",
+                             "frequency_domain", "flutter", "render"});
+  std::string base = "flat_plate";
+  if (root.get("base") != nullptr) read_choice(file, root, "", "base", base, {"flat_plate", "sstf_rotor", "sstf_stator"});
+  case_file c;
+  c.analysis = study::paper_case(base);
+  read(file, root, "", "name", c.analysis.cascade.name);
+  read_flow_and_geometry(file, root, c.analysis);
+  read_grid_and_steady(file, root, c);
+  read_structure_and_unsteady(file, root, c.analysis);
+  read_frequency_domain_and_flutter(file, root, c.analysis);
+  read_render(file, root, c.render);
+  try {  // ranges the library checks, reported against this file
+    validate(c);
+  } catch (const invalid_input& e) {
+    throw case_file_error(file.string() + ": " + e.what());
+  }
+  return c;
+}
+
+/// The same from text in memory (`name` stands for the file in messages): what the fuzzer drives.
+inline case_file read_text(std::string_view text, const std::filesystem::path& name, const std::vector<std::string>& overrides = {}) {
+  detail::refuse_unparseable(text, name);
+  toml::table root;
+  try {
+    root = toml::parse(text, name.string());
+  } catch (const toml::parse_error& e) {
+    std::ostringstream m;
+    m << name.string() << ":" << e.source().begin.line << ": " << e.description();
+    throw case_file_error(m.str());
+  }
+  return from_table(name, std::move(root), overrides);
+}
+
+inline case_file read(const std::filesystem::path& file, const std::vector<std::string>& overrides = {}) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw case_file_error(file.string() + ": cannot open the case file");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return read_text(text, file, overrides);
+}
+
+}  // namespace tdflutter::case_file

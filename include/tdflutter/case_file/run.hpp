@@ -1,0 +1,46 @@
+#pragma once
+/// \file run.hpp  The stages as a case file names them: where the names of time schemes turn
+///                into flow-model types (the configuration edge; the stages themselves take the
+///                type). Each stage is compiled for study::observer_base once.
+
+#include <vector>
+
+#include "tdflutter/study/flutter_analysis.hpp"
+#include "tdflutter/study/instances.hpp"
+
+namespace tdflutter::case_file {
+
+/// frequency_domain.time_scheme: bdf2 → cascade::bdf2_flow, euler_implicit → cascade::paper_flow.
+inline study::frequency_domain_result run_frequency_domain(const study::analysis_case& c, const study::steady_result& s,
+                                                           study::observer_base& o) {
+  if (c.frequency_domain.time_scheme == adi::time_scheme_kind::bdf2) return study::frequency_domain<cascade::bdf2_flow>(c, s, o);
+  return study::frequency_domain<cascade::paper_flow>(c, s, o);
+}
+
+/// One forced pitching run at (σ, k_b) with the case's frequency-domain settings.
+inline cascade::aero_coefficient run_forced_coefficient(const study::analysis_case& c, const study::steady_result& s,
+                                                        double sigma_deg, double reduced_frequency) {
+  const auto settings = c.forced();
+  if (c.frequency_domain.time_scheme == adi::time_scheme_kind::bdf2)
+    return cascade::forced_coefficient<cascade::bdf2_flow>(s.flow, settings, sigma_deg, reduced_frequency, s.steady.state);
+  return cascade::forced_coefficient<cascade::paper_flow>(s.flow, settings, sigma_deg, reduced_frequency, s.steady.state);
+}
+
+/// The time domain runs the paper's scheme (Euler implicit, sequential coupling).
+inline study::time_domain_result run_time_domain(const study::analysis_case& c, const study::steady_result& s,
+                                                 study::observer_base& o, const std::vector<double>& speeds = {}) {
+  return study::time_domain<cascade::paper_flow>(c, s, o, speeds);
+}
+
+/// Stage 1, then stages 2 and 3 as `which` and the case ask.
+inline study::flutter_result run_flutter_analysis(const study::analysis_case& c, study::observer_base& o,
+                                                  const study::stages& which = {}) {
+  const study::stopwatch clock;
+  study::flutter_result r{study::steady_flow(c, o), std::nullopt, std::nullopt, study::paper_reference_for(c.base), 0.0};
+  if (which.frequency_domain && c.frequency_domain.enabled) r.frequency = run_frequency_domain(c, r.steady, o);
+  if (which.time_domain) r.time = run_time_domain(c, r.steady, o, which.reduced_speeds);
+  r.seconds = clock.seconds();
+  return r;
+}
+
+}  // namespace tdflutter::case_file

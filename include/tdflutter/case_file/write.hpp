@@ -1,0 +1,102 @@
+#pragma once
+/// \file write.hpp  The effective configuration (file + overrides + defaults) as a case file that
+///                  reads back to the same analysis: every run folder gets one (`case.toml`), so a
+///                  run can be repeated exactly.
+
+#include <array>
+#include <filesystem>
+
+#include "tdflutter/case_file/case_file.hpp"
+
+namespace tdflutter::case_file {
+
+namespace detail {
+inline toml::array pair(const std::array<double, 2>& v) { return toml::array{v[0], v[1]}; }
+
+inline toml::table cascade_tables(const case_file& c) {
+  const auto& a = c.analysis;
+  const auto& k = a.cascade;
+  return toml::table{
+      {"flow", toml::table{{"mach", k.inlet_mach}, {"inlet_angle_deg", k.inlet_angle_deg}, {"gamma", a.gamma}}},
+      {"geometry",
+       toml::table{{"section", k.section.kind == grid::airfoil_section::shape::flat_plate ? "flat_plate" : "biconvex"},
+                   {"thickness", k.section.thickness},
+                   {"camber", k.section.camber},
+                   {"leading_edge_radius", k.section.leading_edge_radius},
+                   {"trailing_edge_radius", k.section.trailing_edge_radius},
+                   {"stagger_deg", k.grid.stagger_deg},
+                   {"gap", k.grid.gap},
+                   {"blades", k.blades},
+                   {"chord_inches", k.chord_inches}}},
+      {"grid", toml::table{{"ni", k.grid.ni},
+                           {"nj", k.grid.nj},
+                           {"inlet_distance", k.grid.inlet_distance},
+                           {"exit_distance", k.grid.exit_distance},
+                           {"wake_points", k.grid.wake_points},
+                           {"wall_spacing", k.grid.wall_spacing},
+                           {"surface_clustering", k.grid.surface_clustering},
+                           {"fan_fraction", k.grid.fan_fraction},
+                           {"smoothing", k.grid.elliptic ? "elliptic" : "algebraic"}}},
+      {"steady", toml::table{{"cfl", a.steady.cfl},
+                             {"max_iterations", a.steady.max_iterations},
+                             {"orders", a.steady.orders},
+                             {"output_directory", c.output_directory}}},
+  };
+}
+
+inline toml::table analysis_tables(const case_file& c) {
+  const auto& a = c.analysis;
+  const auto& u = a.unsteady;
+  const auto& f = a.frequency_domain;
+  return toml::table{
+      {"structure", toml::table{{"mass_ratio", a.structure.mass_ratio},
+                                {"radius_of_gyration", a.structure.radius_of_gyration},
+                                {"damping_ratio", a.structure.damping_ratio},
+                                {"elastic_axis", a.structure.elastic_axis}}},
+      {"unsteady", toml::table{{"sigma_deg", u.sigma_deg},
+                               {"amplitude_deg", u.amplitude_deg},
+                               {"forced_reduced_frequency", u.forced_reduced_frequency},
+                               {"steps_per_cycle", u.steps_per_cycle},
+                               {"forced_cycles", u.forced_cycles},
+                               {"free_cycles", u.free_cycles},
+                               {"skip_cycles", u.skip_cycles},
+                               {"coupling", u.coupling == cascade::load_coupling::extrapolated ? "extrapolated" : "sequential"}}},
+      {"frequency_domain", toml::table{{"reduced_frequencies", pair(f.reduced_frequencies)},
+                                       {"sigma_step_deg", f.sigma_step_deg},
+                                       {"steps_per_cycle", f.steps_per_cycle},
+                                       {"max_cycles", f.max_cycles},
+                                       {"enabled", f.enabled},
+                                       {"time_scheme", f.time_scheme == adi::time_scheme_kind::bdf2 ? "bdf2" : "euler_implicit"},
+                                       {"subiterations", f.subiterations}}},
+      {"flutter", toml::table{{"reduced_speeds", pair(a.flutter.reduced_speeds)},
+                              {"search", a.flutter.search},
+                              {"damping_tolerance", a.flutter.damping_tolerance},
+                              {"speed_tolerance", a.flutter.speed_tolerance},
+                              {"max_responses", a.flutter.max_responses}}},
+      {"render", toml::table{{"width", c.render.width},
+                             {"height", c.render.height},
+                             {"frames_per_cycle", c.render.frames_per_cycle},
+                             {"cycles", c.render.cycles},
+                             {"blades_shown", c.render.blades_shown},
+                             {"field", c.render.field},
+                             {"grid_lines", c.render.grid_lines},
+                             {"enabled", c.render.enabled}}},
+  };
+}
+}  // namespace detail
+
+/// The case as TOML text.
+[[nodiscard]] inline toml::table to_table(const case_file& c) {
+  toml::table t{{"name", c.analysis.cascade.name}, {"base", c.analysis.base}};
+  for (auto&& [key, value] : detail::cascade_tables(c)) t.insert(key, value);
+  for (auto&& [key, value] : detail::analysis_tables(c)) t.insert(key, value);
+  return t;
+}
+
+inline void write(const case_file& c, const std::filesystem::path& path) {
+  io::atomic_ofstream out(path);
+  out << "# The effective configuration of this run (case file, --set overrides and defaults).\n" << to_table(c) << '\n';
+  out.commit();
+}
+
+}  // namespace tdflutter::case_file

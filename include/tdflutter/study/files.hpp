@@ -1,0 +1,257 @@
+#pragma once
+/// \file files.hpp  Writers of the study results: CSV, JSON, Markdown and VTK files, each
+///                  written atomically (io/atomic_file.hpp). No computation happens here.
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tdflutter/analysis/flow_fields.hpp"
+#include "tdflutter/io/atomic_file.hpp"
+#include "tdflutter/io/grid_files.hpp"
+#include "tdflutter/study/flutter_analysis.hpp"
+
+namespace tdflutter::study {
+
+/// The steady surface pressure, node by node from the lower trailing edge round to the upper.
+struct surface_pressure {
+  std::vector<double> x, y;
+  std::vector<double> chordwise;  ///< s = x cos θ + y sin θ, along the staggered chord
+  std::vector<double> cp;
+  std::vector<bool> lower;
+};
+
+[[nodiscard]] inline surface_pressure steady_surface_pressure(const steady_result& s) {
+  const auto& flow = s.flow;
+  const auto& l = flow.passage().layout;
+  const auto& g = flow.passage().grid;
+  const analysis::flow_fields ff{flow.gas().gamma, flow.cascade().inlet_mach};
+  const double theta = flow.cascade().grid.stagger_deg * std::numbers::pi / 180.0;
+  surface_pressure p;
+  for (int i = l.trailing_edge_lower; i <= l.trailing_edge_upper; ++i) {
+    p.x.push_back(g.x()(i, 0));
+    p.y.push_back(g.y()(i, 0));
+    p.chordwise.push_back(g.x()(i, 0) * std::cos(theta) + g.y()(i, 0) * std::sin(theta));
+    p.cp.push_back(ff.cp(s.steady.state(i, 0)));
+    p.lower.push_back(i < l.leading_edge);
+  }
+  return p;
+}
+
+inline void write_steady_cp_csv(const std::filesystem::path& file, const surface_pressure& p) {
+  io::atomic_ofstream csv(file);
+  csv.precision(12);
+  csv << "# surface Cp = (p - p1)/(0.5 rho1 V1^2) of the steady flow; s: lower/upper surface\nx,y,cp,surface\n";
+  for (std::size_t k = 0; k < p.cp.size(); ++k)
+    csv << p.x[k] << ',' << p.y[k] << ',' << p.cp[k] << ',' << (p.lower[k] ? "lower" : "upper") << '\n';
+  csv.commit();
+}
+
+/// A passage's C-grid part (ghost lines left out) with Cp, Mach, density and entropy.
+inline void write_flow_vts(const std::filesystem::path& file, const Eigen::ArrayXXd& x, const Eigen::ArrayXXd& y,
+                           const structured_field<conserved<2>>& q, int nj, const analysis::flow_fields& ff) {
+  const grid::curvilinear_grid g(x.leftCols(nj), y.leftCols(nj));
+  io::write_vts(file, g,
+                {{"Cp", [&](int i, int j) { return ff.cp(q(i, j)); }},
+                 {"Mach", [&](int i, int j) { return ff.local_mach(q(i, j)); }},
+                 {"density", [&](int i, int j) { return q(i, j)[0]; }},
+                 {"entropy", [&](int i, int j) { return ff.entropy(q(i, j)); }}});
+}
+
+inline void write_steady_vts(const std::filesystem::path& file, const steady_result& s) {
+  const auto& p = s.flow.passage();
+  write_flow_vts(file, p.grid.x(), p.grid.y(), s.steady.state, p.layout.nj,
+                 {s.flow.gas().gamma, s.flow.cascade().inlet_mach});
+}
+
+inline void write_frequency_domain_csv(const std::filesystem::path& file, const frequency_domain_result& f, double elastic_axis) {
+  io::atomic_ofstream csv(file);
+  csv << "# c_m per radian of pitch about x'/c = " << elastic_axis
+      << " (nose-up +); Im > 0 unstable; blade k leads blade 0 by k sigma\nkb,sigma_deg,re_cm,im_cm,grids,cycles,periodic\n";
+  csv.precision(17);  // exact doubles
+  for (const auto& p : f.coefficients)
+    csv << p.reduced_frequency << ',' << p.sigma_deg << ',' << p.cm.real() << ',' << p.cm.imag() << ',' << p.grids << ','
+        << p.cycles << ',' << p.periodic << '\n';
+  csv.commit();
+}
+
+/// "response_v0.8473.csv": the file name of the response at V*.
+[[nodiscard]] inline std::string response_file_name(double v_star) {
+  char name[64];
+  std::snprintf(name, sizeof name, "response_v%.4f.csv", v_star);
+  return name;
+}
+
+/// α (degrees) and c_m of every blade at every step; with plunge also h/b and c_l.
+inline void write_response_csv(const std::filesystem::path& file, const cascade::time_response& r, const std::string& name) {
+  constexpr double degree = std::numbers::pi / 180.0;
+  io::atomic_ofstream out(file);
+  out.precision(10);
+  out << "# " << name << ", V* = " << r.reduced_speed << "; alpha_k in degrees from alpha0 (nose-up +), cm_k about the elastic "
+      << "axis per 0.5 rho1 V1^2 c^2; forced until tau = " << r.release_tau << "\ntau,released";
+  const bool plunge = r.dofs > 1;
+  for (std::size_t k = 0; k < r.alpha.size(); ++k) {
+    out << ",alpha_" << k + 1 << "_deg,cm_" << k + 1;
+    if (plunge) out << ",h_" << k + 1 << "_over_b,cl_" << k + 1;
+  }
+  out << '\n';
+  for (std::size_t n = 0; n < r.tau.size(); ++n) {
+    out << r.tau[n] << ',' << (static_cast<long>(n) >= r.first_free_step ? 1 : 0);
+    for (std::size_t k = 0; k < r.alpha.size(); ++k) {
+      out << ',' << r.alpha[k][n] / degree << ',' << r.moment[k][n];
+      if (plunge) out << ',' << r.plunge[k][n] << ',' << r.lift[k][n];
+    }
+    out << '\n';
+  }
+  out.commit();
+}
+
+/// The last completed level of a diverged response, one .vts per passage (density, pressure,
+/// u, v, ghost lines included), into `directory`; returns what to add to the divergence message.
+inline std::string write_last_good_state(const std::filesystem::path& directory, const cascade::time_response& r) {
+  if (r.last_good.empty()) return {};
+  std::filesystem::create_directories(directory);
+  for (std::size_t k = 0; k < r.last_good.size(); ++k) {
+    const auto& p = r.last_good[k];
+    const grid::curvilinear_grid g(p.x, p.y);
+    const auto& q = p.state;
+    const analysis::flow_fields ff{p.gamma, 1.0};
+    io::write_vts(directory / ("last_good_passage" + std::to_string(k) + ".vts"), g,
+                  {{"density", [&](int i, int j) { return q(i, j)[0]; }},
+                   {"pressure", [&](int i, int j) { return ff.pressure(q(i, j)); }},
+                   {"u", [&](int i, int j) { return q(i, j)[1] / q(i, j)[0]; }},
+                   {"v", [&](int i, int j) { return q(i, j)[2] / q(i, j)[0]; }}});
+  }
+  return "last good state (step " + std::to_string(r.last_good_step) + ", tau = " + std::to_string(r.tau.back()) + ") in " +
+         directory.string();
+}
+
+namespace detail {
+inline std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  char b[40];
+  std::snprintf(b, sizeof b, "%.8g", v);
+  return b;
+}
+inline std::string json_flutter(const std::optional<analysis::flutter_point>& f) {
+  if (!f) return "null";
+  return "{\"v_star\": " + json_number(f->reduced_speed) + ", \"frequency_ratio\": " + json_number(f->frequency_ratio) +
+         ", \"reduced_frequency\": " + json_number(f->reduced_frequency) + "}";
+}
+}  // namespace detail
+
+/// summary.json: the responses, both flutter points, the frequency domain's crossings and the
+/// paper's numbers. Deterministic (no timings: those go to timings.json), so two runs of the
+/// same case compare byte for byte.
+inline std::string summary_json(const analysis_case& c, const flutter_result& r) {
+  using detail::json_number;
+  std::ostringstream json;
+  const auto& k = c.cascade;
+  json << "{\n  \"case\": \"" << k.name << "\",\n  \"grid\": [" << k.grid.ni << ", " << k.grid.nj << "],\n  \"sigma_deg\": "
+       << c.unsteady.sigma_deg << ",\n  \"steps_per_cycle\": " << c.unsteady.steps_per_cycle << ",\n  \"responses\": [";
+  const std::vector<analysis::response_point> none;
+  const auto& points = r.time ? r.time->points : none;
+  for (std::size_t n = 0; n < points.size(); ++n)
+    json << (n ? ", " : "") << "{\"v_star\": " << json_number(points[n].reduced_speed)
+         << ", \"damping_ratio\": " << json_number(points[n].damping_ratio)
+         << ", \"frequency_ratio\": " << json_number(points[n].frequency_ratio) << "}";
+  json << "],\n  \"flutter_linear\": " << detail::json_flutter(r.time ? r.time->linear : std::nullopt)
+       << ",\n  \"flutter_search\": " << detail::json_flutter(r.time ? r.time->searched : std::nullopt);
+  const double sigma = r.frequency ? r.frequency->critical_sigma_deg : c.unsteady.sigma_deg;
+  const auto bracketed = [&](const cascade::reduced_frequency_crossing& x, bool refined) {
+    return r.frequency && x.bracketed ? (refined ? x.refined : x.linear) : NAN;
+  };
+  const cascade::reduced_frequency_crossing empty;
+  const auto& crossing = r.frequency ? r.frequency->crossing : empty;
+  const auto& compared = r.frequency ? r.frequency->compared() : empty;
+  json << ",\n  \"frequency_domain\": {\"critical_sigma_deg\": " << json_number(sigma)
+       << ", \"kb_linear\": " << json_number(bracketed(crossing, false))
+       << ", \"kb_refined\": " << json_number(bracketed(crossing, true))
+       << ", \"time_domain_sigma_deg\": " << json_number(c.unsteady.sigma_deg)
+       << ", \"kb_refined_at_time_domain_sigma\": " << json_number(bracketed(compared, true)) << "},\n  \"paper\": {";
+  const auto& p = r.paper;
+  json << "\"v_star\": " << json_number(p ? p->v_flutter : 0.0) << ", \"frequency_ratio\": " << json_number(p ? p->frequency_ratio : 0.0)
+       << ", \"kb_time\": " << json_number(p ? p->kb_time : 0.0) << ", \"kb_frequency\": " << json_number(p ? p->kb_frequency : 0.0)
+       << "}\n}\n";
+  return json.str();
+}
+
+/// The flutter table beside the paper's (summary.md and the command line's last lines).
+inline std::string summary_table(const analysis_case& c, const flutter_result& r) {
+  const auto cell = [](std::optional<double> v, const char* format) {
+    char b[32];
+    if (!v || !std::isfinite(*v)) return std::string("-");
+    std::snprintf(b, sizeof b, format, *v);
+    return std::string(b);
+  };
+  const auto field = [&](const std::optional<analysis::flutter_point>& f, int which) -> std::optional<double> {
+    if (!f) return std::nullopt;
+    return which == 0 ? f->reduced_speed : which == 1 ? f->frequency_ratio : f->reduced_frequency;
+  };
+  const auto& p = r.paper;
+  const std::optional<analysis::flutter_point> linear = r.time ? r.time->linear : std::nullopt;
+  const std::optional<analysis::flutter_point> searched = r.time ? r.time->searched : std::nullopt;
+  const cascade::reduced_frequency_crossing empty;
+  const auto& compared = r.frequency ? r.frequency->compared() : empty;
+  const auto crossing = [&](bool refined) -> std::optional<double> {
+    if (!compared.bracketed) return std::nullopt;
+    return refined ? compared.refined : compared.linear;
+  };
+  const auto paper = [&](double v) { return p ? std::optional(v) : std::nullopt; };
+  std::ostringstream t;
+  t << "| " << c.cascade.name << " (" << c.cascade.grid.ni << " x " << c.cascade.grid.nj << ", sigma = " << c.unsteady.sigma_deg
+    << " deg) | V*_F | omega/omega_alpha | k_b,F (time) | k_b,F (frequency) |\n|---|---|---|---|---|\n";
+  t << "| paper | " << cell(paper(p ? p->v_flutter : 0.0), "%.3f") << " | " << cell(paper(p ? p->frequency_ratio : 0.0), "%.3f")
+    << " | " << cell(paper(p ? p->kb_time : 0.0), "%.3f") << " | " << cell(paper(p ? p->kb_frequency : 0.0), "%.3f") << " |\n";
+  t << "| ours, linear (paper's method) | " << cell(field(linear, 0), "%.4f") << " | " << cell(field(linear, 1), "%.4f") << " | "
+    << cell(field(linear, 2), "%.4f") << " | " << cell(crossing(false), "%.4f") << " |\n";
+  t << "| ours, search / regula falsi | " << cell(field(searched, 0), "%.4f") << " | " << cell(field(searched, 1), "%.4f")
+    << " | " << cell(field(searched, 2), "%.4f") << " | " << cell(crossing(true), "%.4f") << " |\n";
+  return t.str();
+}
+
+/// One line naming the case, its grid, its structure and its time step.
+[[nodiscard]] inline std::string case_summary_line(const analysis_case& c) {
+  const auto& k = c.cascade;
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "%s: M1 = %.3f, beta = %.2f deg, stagger %.2f deg, g/c = %.3f, grid %d x %d; mu = %.1f, r_alpha = %.4f, "
+                "zeta = %.3f, elastic axis x'/c = %.2f; sigma = %.1f deg, %d steps per cycle, %d threads",
+                k.name.c_str(), k.inlet_mach, k.inlet_angle_deg, k.grid.stagger_deg, k.grid.gap, k.grid.ni, k.grid.nj,
+                c.structure.mass_ratio, c.structure.radius_of_gyration, c.structure.damping_ratio, c.structure.elastic_axis,
+                c.unsteady.sigma_deg, c.unsteady.steps_per_cycle, c.thread_count());
+  return line;
+}
+
+/// summary.json, summary.md, frequency_domain.csv, steady_cp.csv, steady_flow.vts and
+/// timings.json of a whole analysis, into `directory` (the response CSVs are written as each
+/// response finishes, by study::run_folder).
+inline void write_analysis_files(const std::filesystem::path& directory, const analysis_case& c, const flutter_result& r) {
+  std::filesystem::create_directories(directory);
+  write_steady_cp_csv(directory / "steady_cp.csv", steady_surface_pressure(r.steady));
+  write_steady_vts(directory / "steady_flow.vts", r.steady);
+  if (r.frequency) write_frequency_domain_csv(directory / "frequency_domain.csv", *r.frequency, c.structure.elastic_axis);
+  {
+    io::atomic_ofstream json(directory / "summary.json");
+    json << summary_json(c, r);
+    json.commit();
+  }
+  {
+    io::atomic_ofstream md(directory / "summary.md");
+    md << summary_table(c, r);
+    md.commit();
+  }
+  io::atomic_ofstream t(directory / "timings.json");
+  t << "{\"steady_seconds\": " << detail::json_number(r.steady.seconds)
+    << ", \"frequency_domain_seconds\": " << detail::json_number(r.frequency ? r.frequency->seconds : 0.0)
+    << ", \"time_domain_seconds\": " << detail::json_number(r.time ? r.time->total_seconds : 0.0)
+    << ", \"analysis_seconds\": " << detail::json_number(r.seconds) << "}\n";
+  t.commit();
+}
+
+}  // namespace tdflutter::study

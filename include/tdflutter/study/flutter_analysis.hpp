@@ -1,0 +1,47 @@
+#pragma once
+/// \file flutter_analysis.hpp  The paper's whole analysis of one cascade as one call: the steady
+///                             flow, the frequency domain, the time domain, and what to compare.
+///
+///   auto result = tdflutter::study::flutter_analysis<cascade::bdf2_flow, cascade::paper_flow>(
+///       tdflutter::study::paper_case("flat_plate"), observer);
+///
+/// Writers (io/study_files.hpp, render/study_pictures.hpp) turn the result into files.
+
+#include <optional>
+
+#include "tdflutter/study/frequency_domain.hpp"
+#include "tdflutter/study/paper.hpp"
+#include "tdflutter/study/steady.hpp"
+#include "tdflutter/study/time_domain.hpp"
+
+namespace tdflutter::study {
+
+/// Which stages to run (the steady flow always runs).
+struct stages {
+  bool frequency_domain = true;
+  bool time_domain = true;
+  std::vector<double> reduced_speeds;  ///< the time domain's V* (empty: flutter.reduced_speeds)
+};
+
+struct flutter_result {
+  steady_result steady;
+  std::optional<frequency_domain_result> frequency;
+  std::optional<time_domain_result> time;
+  std::optional<paper_reference> paper;
+  double seconds = 0.0;
+};
+
+/// Stage 1 always; stage 2 with the flow model FrequencyModel when c.frequency_domain.enabled and
+/// `which` asks for it; stage 3 with TimeModel.
+template <class FrequencyModel, class TimeModel, class Observer = null_observer>
+flutter_result flutter_analysis(const analysis_case& c, Observer&& observer = {}, const stages& which = {}) {
+  const stopwatch clock;
+  flutter_result r{steady_flow(c, observer), std::nullopt, std::nullopt, paper_reference_for(c.base), 0.0};
+  if (which.frequency_domain && c.frequency_domain.enabled)
+    r.frequency = frequency_domain<FrequencyModel>(c, r.steady, observer);
+  if (which.time_domain) r.time = time_domain<TimeModel>(c, r.steady, observer, which.reduced_speeds);
+  r.seconds = clock.seconds();
+  return r;
+}
+
+}  // namespace tdflutter::study

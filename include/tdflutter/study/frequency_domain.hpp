@@ -1,0 +1,134 @@
+#pragma once
+/// \file frequency_domain.hpp  Stage 2: forced pitching at every σ of the sweep and both k_b
+///                             (paper figs. 6, 9b, 11), the critical σ, and the k_b where
+///                             Im{c_m} = 0 there and at the time domain's σ.
+
+#include <atomic>
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tdflutter/cascade/frequency_domain.hpp"
+#include "tdflutter/study/paper.hpp"
+#include "tdflutter/study/parallel.hpp"
+#include "tdflutter/study/report.hpp"
+#include "tdflutter/study/settings.hpp"
+#include "tdflutter/study/steady.hpp"
+
+namespace tdflutter::study {
+
+struct frequency_domain_result {
+  std::vector<cascade::aero_coefficient> coefficients;  ///< the sweep (k_b₁ then k_b₂, σ ascending), then the crossing runs
+  double critical_sigma_deg = 0.0;                      ///< largest Im{c_m} at k_b₁
+  cascade::reduced_frequency_crossing crossing;         ///< at the critical σ
+  /// At unsteady.sigma_deg when it is not the critical σ (the time domain's like-for-like comparison).
+  std::optional<cascade::reduced_frequency_crossing> crossing_at_case_sigma;
+  int steps_per_cycle = 0;
+  double seconds = 0.0;
+
+  /// The crossing at the time domain's σ.
+  [[nodiscard]] const cascade::reduced_frequency_crossing& compared() const {
+    return crossing_at_case_sigma ? *crossing_at_case_sigma : crossing;
+  }
+};
+
+/// Runs the sweep with the flow model `Model` (bdf2_flow or paper_flow; case_file/run.hpp picks
+/// it from frequency_domain.time_scheme). Independent forced runs go to c.thread_count()
+/// workers; the result does not depend on their number. A stop request is honoured between
+/// forced runs (observers that remember finished runs, recall(), make a restart cheap). A
+/// crossing beyond the two k_b is bracketed by raising (or lowering) k_b by 1.5× at most four
+/// times, reported as such.
+template <class Model, class Observer = null_observer>
+frequency_domain_result frequency_domain(const analysis_case& c, const steady_result& steady, Observer&& observer = {}) {
+  static_assert(run_observer<std::remove_cvref_t<Observer>>, "frequency_domain: Observer must model tdflutter::run_observer");
+  const stopwatch clock;
+  notify(observer, stage_started{"frequency_domain"});
+  const auto& fd = c.frequency_domain;
+  const cascade::forced_settings settings = c.forced();
+  frequency_domain_result r;
+  r.steps_per_cycle = settings.steps_per_cycle;
+  const auto coefficient = [&](double sigma, double kb) {
+    if (const auto known = recall(observer, sigma, kb)) return *known;
+    if (observer.stop_requested()) throw run_interrupted("stopped during the frequency-domain sweep; finished forced runs kept");
+    const auto p = cascade::forced_coefficient<Model>(steady.flow, settings, sigma, kb, steady.steady.state);
+    notify(observer, forced_run_done{p});
+    return p;
+  };
+  struct task {
+    double sigma, kb;
+  };
+  std::vector<task> tasks;
+  for (int b = 0; b < 2; ++b)
+    for (double sigma = 0.0; sigma < 360.0 - 1e-9; sigma += fd.sigma_step_deg) tasks.push_back({sigma, fd.reduced_frequencies[b]});
+  auto& sweep = r.coefficients;
+  sweep.resize(tasks.size());
+  std::atomic<long> done{0};
+  const long total = static_cast<long>(tasks.size());
+  parallel_for(static_cast<int>(tasks.size()), c.thread_count(), [&](int k) {
+    const auto& t = tasks[static_cast<std::size_t>(k)];
+    sweep[static_cast<std::size_t>(k)] = coefficient(t.sigma, t.kb);
+    notify(observer, progress{"frequency-domain sweep", ++done, total});
+  });
+  const double kb0 = fd.reduced_frequencies[0], kb1 = fd.reduced_frequencies[1];
+  const cascade::aero_coefficient* critical = nullptr;
+  for (const auto& p : sweep)
+    if (p.reduced_frequency == kb0 && (critical == nullptr || p.cm.imag() > critical->cm.imag())) critical = &p;
+  r.critical_sigma_deg = critical->sigma_deg;
+  const double im_lo = critical->cm.imag();  // (sweep grows below: no pointers into it after this)
+  double im_hi = 0.0;
+  for (const auto& p : sweep)
+    if (p.reduced_frequency == kb1 && p.sigma_deg == r.critical_sigma_deg) im_hi = p.cm.imag();
+  const auto im_at = [&](double sigma, double kb) {
+    const auto p = coefficient(sigma, kb);
+    sweep.push_back(p);
+    return p.cm.imag();
+  };
+  const auto crossing_at = [&](double sigma, double lo_kb, double im_low, double hi_kb, double im_high) {
+    for (int widen = 0; widen < 4 && !(im_low > 0.0 && im_high < 0.0); ++widen) {
+      if (im_high > 0.0) {
+        lo_kb = hi_kb, im_low = im_high;
+        hi_kb *= 1.5;
+        im_high = im_at(sigma, hi_kb);
+      } else {
+        hi_kb = lo_kb, im_high = im_low;
+        lo_kb /= 1.5;
+        im_low = im_at(sigma, lo_kb);
+      }
+      report(observer, "      sigma = %.1f deg: k_b widened to [%.4f, %.4f] (Im{c_m} %+.4f, %+.4f)", sigma, lo_kb, hi_kb,
+             im_low, im_high);
+    }
+    return cascade::find_crossing([&](double kb) { return im_at(sigma, kb); }, lo_kb, im_low, hi_kb, im_high);
+  };
+  r.crossing = crossing_at(r.critical_sigma_deg, kb0, im_lo, kb1, im_hi);
+  report(observer, "[2/4] frequency domain (%d steps per cycle): critical sigma = %.1f deg, Im{c_m} = %+.4f at k_b = %.3f, "
+         "%+.4f at k_b = %.3f", settings.steps_per_cycle, r.critical_sigma_deg, im_lo, kb0, im_hi, kb1);
+  const auto paper = paper_reference_for(c.base);
+  const auto print_crossing = [&](const cascade::reduced_frequency_crossing& x, double sigma) {
+    if (x.bracketed)
+      report(observer, "      sigma = %.1f deg: Im{c_m} = 0 at k_b = %.4f (linear, the paper's method), %.4f (regula falsi, %d "
+             "runs); paper %.3f", sigma, x.linear, x.refined, x.runs, paper ? paper->kb_frequency : 0.0);
+    else
+      report(observer, "      sigma = %.1f deg: no sign change of Im{c_m} found: no crossing", sigma);
+  };
+  print_crossing(r.crossing, r.critical_sigma_deg);
+  const double case_sigma = c.unsteady.sigma_deg;
+  if (std::abs(r.critical_sigma_deg - case_sigma) > 1e-9) {
+    double lo_at = NAN, hi_at = NAN;
+    for (const auto& p : sweep)
+      if (std::abs(p.sigma_deg - case_sigma) < 1e-9) {
+        if (p.reduced_frequency == kb0) lo_at = p.cm.imag();
+        if (p.reduced_frequency == kb1) hi_at = p.cm.imag();
+      }
+    if (std::isnan(lo_at)) lo_at = im_at(case_sigma, kb0);
+    if (std::isnan(hi_at)) hi_at = im_at(case_sigma, kb1);
+    r.crossing_at_case_sigma = crossing_at(case_sigma, kb0, lo_at, kb1, hi_at);
+    print_crossing(*r.crossing_at_case_sigma, case_sigma);
+  }
+  r.seconds = clock.seconds();
+  report(observer, "      %zu forced runs, %.1f s", sweep.size(), r.seconds);
+  notify(observer, stage_finished{"frequency_domain", r.seconds});
+  return r;
+}
+
+}  // namespace tdflutter::study

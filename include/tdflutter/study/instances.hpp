@@ -1,0 +1,23 @@
+#pragma once
+/// \file instances.hpp  The stage instantiations that programs built with the internal
+///                      tdflutter_instances library share (compiled once in
+///                      samples/common/instances.cpp instead of in every translation unit);
+///                      with TDFLUTTER_PRECOMPILED_STAGES undefined, as for every user of the
+///                      installed headers, they are instantiated where used.
+
+#include "tdflutter/study/events.hpp"
+#include "tdflutter/study/frequency_domain.hpp"
+#include "tdflutter/study/steady.hpp"
+#include "tdflutter/study/time_domain.hpp"
+
+#ifdef TDFLUTTER_PRECOMPILED_STAGES
+namespace tdflutter::study {
+extern template steady_result steady_flow<observer_base&>(const analysis_case&, observer_base&);
+extern template frequency_domain_result frequency_domain<cascade::bdf2_flow, observer_base&>(const analysis_case&,
+                                                                                             const steady_result&, observer_base&);
+extern template frequency_domain_result frequency_domain<cascade::paper_flow, observer_base&>(const analysis_case&,
+                                                                                              const steady_result&, observer_base&);
+extern template time_domain_result time_domain<cascade::paper_flow, observer_base&>(const analysis_case&, const steady_result&,
+                                                                                    observer_base&, std::vector<double>);
+}  // namespace tdflutter::study
+#endif

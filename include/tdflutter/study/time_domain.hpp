@@ -1,0 +1,174 @@
+#pragma once
+/// \file time_domain.hpp  Stage 3: aeroelastic responses after forced cycles at the case's σ
+///                        (paper figs. 7, 10, 12), their damping, the paper's linear flutter
+///                        interpolation, and an automatic search for V*_F.
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tdflutter/analysis/flutter.hpp"
+#include "tdflutter/cascade/time_response.hpp"
+#include "tdflutter/study/parallel.hpp"
+#include "tdflutter/study/report.hpp"
+#include "tdflutter/study/settings.hpp"
+#include "tdflutter/study/steady.hpp"
+
+namespace tdflutter::study {
+
+struct time_domain_result {
+  std::vector<cascade::time_response> responses;  ///< in the order run: the given V* (ascending), then the search's
+  std::vector<double> seconds;                    ///< per response
+  std::vector<analysis::response_point> points;   ///< blade 0's (V*, ζ, ω/ω_α) of each response
+  std::optional<analysis::flutter_point> linear;  ///< the paper's method, between the first bracketing pair
+  std::optional<analysis::flutter_point> searched;
+  double total_seconds = 0.0;
+};
+
+/// One response at V* from the steady flow, with the flow model `Model`; the observer sees
+/// response_started, response_frame after every step, response_done, and may checkpoint it.
+template <class Model, class Observer = null_observer>
+cascade::time_response response(const analysis_case& c, const steady_result& steady, double v_star, int group_threads,
+                                Observer&& observer = {}) {
+  auto s = c.response(v_star);
+  s.threads = group_threads;
+  cascade::aeroelastic_cascade<structure::pitch_section, structure::newmark<>, Model> a(steady.flow, s);
+  a.initialize(steady.steady.state);
+  const long total = static_cast<long>(s.forced_cycles + c.unsteady.free_cycles) * s.steps_per_cycle;
+  notify(observer, response_started{v_star, total});
+  std::vector<passage_view> views;
+  for (int k = 0; k < a.size(); ++k) {
+    const auto& p = a.group().passage(k);
+    views.push_back({p.grid().x(), p.grid().y(), p.state(), a.pose(k)});
+  }
+  // The stage's observer sees the coupled cascade through plain events.
+  struct forward {
+    Observer& o;
+    std::vector<passage_view>& views;
+    double v_star;
+    [[nodiscard]] bool stop_requested() const { return o.stop_requested(); }
+    void on(const cascade::response_step<decltype(a)>& e) {
+      const auto& a = e.cascade;
+      notify(o, progress{"response", e.step, e.total});
+      for (int k = 0; k < a.size(); ++k) views[static_cast<std::size_t>(k)].pose = a.pose(k);
+      notify(o, response_frame{v_star, e.step, e.total, a.tau(), a.release_tau(), a.dtau(), a.settings().steps_per_cycle,
+                               a.group().layout(), views});
+    }
+  };
+  return cascade::run_time_response(a, c.unsteady.free_cycles, forward{observer, views, v_star}, c.unsteady.skip_cycles,
+                                    response_checkpoint(observer, v_star));
+}
+
+namespace detail {
+/// The report of one response, and the rule for a diverged one: it counts as unstable at this V*
+/// only if the blade's pitch had grown to at least twice the forced amplitude (physical growth)
+/// and two free cycles could be analysed; any other failure is numerical and stops the analysis.
+template <class Observer>
+void report_response(Observer& o, const analysis_case& c, const cascade::time_response& r, double seconds) {
+  constexpr double degree = std::numbers::pi / 180.0;
+  if (r.diverged) {
+    double largest = 0.0;
+    for (const auto& a : r.alpha)
+      for (std::size_t n = static_cast<std::size_t>(r.first_free_step); n < a.size(); ++n)
+        largest = std::max(largest, std::abs(a[n]) / degree);
+    report(o, "      V* = %.4f diverged: %s", r.reduced_speed, r.divergence.c_str());
+    if (r.fit.empty() || largest < 2.0 * c.unsteady.amplitude_deg)
+      throw divergence_error("the response at V* = " + std::to_string(r.reduced_speed) +
+                             " failed without physical growth (max |alpha| = " + std::to_string(largest) +
+                             " deg): " + r.divergence);
+    report(o, "      counted as unstable (max |alpha| grew to %.2f deg); damping from the fit before divergence", largest);
+  }
+  for (std::size_t k = 0; k < r.fit.size(); ++k)
+    report(o, "      V* = %.4f blade %zu: zeta = %+.4e (fit), %+.4e (log decrement); omega/omega_alpha = %.4f; mean %+.4f deg%s "
+           "(%.1f s)", r.reduced_speed, k + 1, r.fit[k].damping_ratio, r.log_decrement[k].damping_ratio,
+           r.fit[k].frequency / r.pitch_frequency, r.fit[k].mean / degree,
+           k == 0 ? (r.fit[k].damping_ratio > 0 ? "  converging" : "  diverging") : "", seconds);
+}
+}  // namespace detail
+
+/// Responses at `speeds` (default: flutter.reduced_speeds) in parallel, then, with
+/// flutter.search, more responses: V* stepped by 1.25× until the damping changes sign, then
+/// Illinois regula falsi on ζ(V*) (analysis::search_flutter). Each response runs on
+/// max(1, threads / number of speeds) threads across its passages (the search's on all).
+template <class Model, class Observer = null_observer>
+time_domain_result time_domain(const analysis_case& c, const steady_result& steady, Observer&& observer = {},
+                               std::vector<double> speeds = {}) {
+  static_assert(run_observer<std::remove_cvref_t<Observer>>, "time_domain: Observer must model tdflutter::run_observer");
+  const stopwatch clock;
+  notify(observer, stage_started{"time_domain"});
+  if (speeds.empty()) speeds = {c.flutter.reduced_speeds[0], c.flutter.reduced_speeds[1]};
+  std::sort(speeds.begin(), speeds.end());
+  const int threads = c.thread_count();
+  time_domain_result r;
+  const auto n = speeds.size();
+  r.responses.resize(n);
+  r.seconds.resize(n);
+  parallel_for(static_cast<int>(n), threads, [&](int k) {
+    const stopwatch run;
+    const auto b = static_cast<std::size_t>(k);
+    r.responses[b] = response<Model>(c, steady, speeds[b], std::max(1, threads / static_cast<int>(n)), observer);
+    r.seconds[b] = run.seconds();
+    notify(observer, response_done{r.responses[b], r.seconds[b]});
+  });
+  report(observer, "[3/4] time domain (%d forced + %d free cycles, %d steps per cycle, Delta tau = %.5f):",
+         c.unsteady.forced_cycles, c.unsteady.free_cycles, c.unsteady.steps_per_cycle, r.responses[0].dtau);
+  for (std::size_t k = 0; k < n; ++k) {
+    detail::report_response(observer, c, r.responses[k], r.seconds[k]);
+    r.points.push_back(r.responses[k].point());
+  }
+  // The paper's method: linear interpolation of ζ between the two speeds that bracket ζ = 0.
+  auto& points = r.points;
+  std::size_t bracket = 0;
+  for (std::size_t k = 1; k < points.size() && !r.linear; ++k)
+    if ((points[k - 1].damping_ratio > 0.0) != (points[k].damping_ratio > 0.0)) {
+      r.linear = analysis::interpolate_flutter(points[k - 1], points[k]);
+      bracket = k;
+      report(observer, "      paper's method (linear between V* = %.3f and %.3f): V*_F = %.4f, omega/omega_alpha = %.4f, "
+             "k_b = %.4f", points[k - 1].reduced_speed, points[k].reduced_speed, r.linear->reduced_speed,
+             r.linear->frequency_ratio, r.linear->reduced_frequency);
+    }
+  if (!r.linear && points.size() > 1)
+    report(observer, "      the V* given do not bracket zero damping (all %s)", points[0].damping_ratio > 0 ? "converge" : "diverge");
+  if (c.flutter.search && points.size() >= 2) {
+    int added = 0;
+    const auto respond = [&](double v) {
+      ++added;
+      const stopwatch run;
+      r.responses.push_back(response<Model>(c, steady, v, threads, observer));  // one run: threads across its passages
+      r.seconds.push_back(run.seconds());
+      notify(observer, response_done{r.responses.back(), r.seconds.back()});
+      detail::report_response(observer, c, r.responses.back(), r.seconds.back());
+      points.push_back(r.responses.back().point());
+      return points.back();
+    };
+    // Bracket first when the V* do not: step V* away by 25 % until the damping changes sign.
+    analysis::response_point lo = r.linear ? points[bracket - 1] : points.front(), hi = r.linear ? points[bracket] : points.back();
+    const int most = c.flutter.max_responses;
+    while ((lo.damping_ratio > 0.0) == (hi.damping_ratio > 0.0) && added < most) {
+      if (hi.damping_ratio > 0.0) {
+        lo = hi;
+        hi = respond(hi.reduced_speed * 1.25);
+      } else {
+        hi = lo;
+        lo = respond(lo.reduced_speed / 1.25);
+      }
+    }
+    if ((lo.damping_ratio > 0.0) != (hi.damping_ratio > 0.0) && added < most) {
+      r.searched = analysis::search_flutter(respond, lo, hi, c.flutter.damping_tolerance, c.flutter.speed_tolerance, most - added);
+      report(observer, "      automatic search (%d responses in all): V*_F = %.4f, omega/omega_alpha = %.4f, k_b = %.4f",
+             static_cast<int>(points.size()), r.searched->reduced_speed, r.searched->frequency_ratio,
+             r.searched->reduced_frequency);
+    } else {
+      report(observer, "      automatic search: no bracket within %d responses", most);
+    }
+  }
+  r.total_seconds = clock.seconds();
+  notify(observer, stage_finished{"time_domain", r.total_seconds});
+  return r;
+}
+
+}  // namespace tdflutter::study

@@ -1,0 +1,195 @@
+#pragma once
+/// \file study_pictures.hpp  The pictures of a flutter analysis: response plots (paper figs. 7,
+///                           10, 12), damping against V*, Im{c_m} against σ (figs. 6, 9b, 11),
+///                           the steady surface pressure, and the animation of one response
+///                           (frames recorded while it runs, by frame_recorder).
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <numbers>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tdflutter/render/cascade_scene.hpp"
+#include "tdflutter/render/frame_sink.hpp"
+#include "tdflutter/render/plot.hpp"
+#include "tdflutter/study/files.hpp"
+#include "tdflutter/study/picture_settings.hpp"
+
+namespace tdflutter::render {
+
+/// Collects the frames of one response (the last settings.cycles free cycles of the response at
+/// V* = v_star, settings.frames_per_cycle a cycle) from study::response_frame events.
+class frame_recorder {
+ public:
+  frame_recorder(const study::picture_settings& s, double v_star, double gamma, double mach)
+      : settings_(s), v_star_(v_star), fields_{gamma, mach} {}
+
+  void on(const study::response_frame& e) {
+    if (e.v_star != v_star_) return;
+    const long frame_every = std::max(1, e.steps_per_cycle / settings_.frames_per_cycle);
+    const long first_frame = e.total - static_cast<long>(settings_.cycles) * e.steps_per_cycle;
+    if (e.step < first_frame || (e.step - first_frame) % frame_every != 0) return;
+    const auto& l = e.layout;
+    cascade_frame f;
+    f.tau = e.tau;
+    f.cycle = static_cast<int>((e.tau - e.release_tau) / (e.dtau * e.steps_per_cycle)) + 1;
+    for (const auto& p : e.passages) {
+      passage_snapshot snap;
+      snap.x = p.x.leftCols(l.nj);
+      snap.y = p.y.leftCols(l.nj);
+      snap.value.resize(l.ni, l.nj);
+      for (int j = 0; j < l.nj; ++j)
+        for (int i = 0; i < l.ni; ++i) snap.value(i, j) = fields_.value(settings_.field, p.state(i, j));
+      snap.trailing_edge_lower = l.trailing_edge_lower;
+      snap.trailing_edge_upper = l.trailing_edge_upper;
+      snap.alpha_deg = p.pose.pitch * 180.0 / std::numbers::pi;
+      f.passages.push_back(std::move(snap));
+    }
+    std::lock_guard lock(mutex_);
+    frames_.push_back(std::move(f));
+  }
+  [[nodiscard]] const std::vector<cascade_frame>& frames() const { return frames_; }
+  [[nodiscard]] double v_star() const { return v_star_; }
+
+ private:
+  study::picture_settings settings_;
+  double v_star_;
+  analysis::flow_fields fields_;
+  std::mutex mutex_;
+  std::vector<cascade_frame> frames_;
+};
+
+/// The 1st and 99th percentiles of a field over all frames: the colour range, so that a few
+/// extreme nodes (the stagnation point, a shock's overshoot) do not wash out the rest.
+[[nodiscard]] inline std::pair<double, double> robust_range(const std::vector<cascade_frame>& frames) {
+  std::vector<double> all;
+  for (const auto& f : frames)
+    for (const auto& q : f.passages) all.insert(all.end(), q.value.data(), q.value.data() + q.value.size());
+  if (all.empty()) return {0.0, 1.0};
+  std::sort(all.begin(), all.end());
+  return {all[all.size() / 100], all[all.size() - 1 - all.size() / 100]};
+}
+
+/// The scene for a field whose values span [lo, hi]; a Cp colour bar is centred on zero so the
+/// sign of the load reads at a glance.
+[[nodiscard]] inline scene_settings scene_settings_for(const study::picture_settings& p, double gap, const std::string& field,
+                                                       double lo, double hi) {
+  scene_settings ss;
+  ss.width = p.width;
+  ss.height = p.height;
+  ss.blades_shown = p.blades_shown;
+  ss.gap = gap;
+  ss.grid_lines = p.grid_lines;
+  ss.field_label = field == "cp" ? "Cp" : field == "mach" ? "Mach" : field;
+  const double half = std::max(-lo, hi);
+  ss.range = field == "cp" ? value_range{-half, half} : value_range{lo, hi};
+  return ss;
+}
+
+namespace detail {
+inline std::string cell(double v, const char* format) {
+  char b[32];
+  std::snprintf(b, sizeof b, format, v);
+  return b;
+}
+
+/// Blade 1 solid, blade 2 dashed, one plot per response given first (the paper's two V*).
+inline void response_plots(const std::filesystem::path& dir, const study::analysis_case& c, const study::time_domain_result& t,
+                           std::size_t count) {
+  for (std::size_t n = 0; n < count && n < t.responses.size(); ++n) {
+    const auto& r = t.responses[n];
+    plot p(c.cascade.name + ": response at V* = " + cell(r.reduced_speed, "%.3f") + ", sigma = " +
+               cell(c.unsteady.sigma_deg, "%.0f") + " deg",
+           "tau = t a1 / c", "alpha - alpha0 (deg)");
+    for (std::size_t k = 0; k < std::min<std::size_t>(2, r.alpha.size()); ++k) {
+      series s{"blade " + std::to_string(k + 1), r.tau, {}, series_colour(static_cast<int>(k)),
+               k == 0 ? line_style::solid : line_style::dashed, 2};
+      for (const double a : r.alpha[k]) s.y.push_back(a * 180.0 / std::numbers::pi);
+      p.add(std::move(s));
+    }
+    p.reference_x(r.release_tau);
+    if (!r.fit.empty())
+      p.note("forced until tau = " + cell(r.release_tau, "%.2f") + "; zeta = " + cell(r.fit[0].damping_ratio, "%+.2e") + " (" +
+             (r.fit[0].damping_ratio > 0 ? "converging" : "diverging") + ")");
+    p.save(dir / ("response_v" + cell(r.reduced_speed, "%.3f") + ".png"));
+  }
+}
+
+inline void damping_plot(const std::filesystem::path& dir, const study::analysis_case& c, const study::flutter_result& r) {
+  const auto& t = *r.time;
+  if (t.points.empty()) return;
+  plot p(c.cascade.name + ": damping of the free response", "V* = V1 / (b omega_alpha)", "damping ratio zeta");
+  auto sorted = t.points;
+  std::sort(sorted.begin(), sorted.end(), [](auto& a, auto& b) { return a.reduced_speed < b.reduced_speed; });
+  series s{"responses", {}, {}, series_colour(0), line_style::solid_with_markers, 2};
+  for (const auto& q : sorted) s.x.push_back(q.reduced_speed), s.y.push_back(q.damping_ratio);
+  p.add(std::move(s)).reference_y(0.0);
+  if (t.linear) p.add({"V*_F linear", {t.linear->reduced_speed}, {0.0}, series_colour(1), line_style::markers, 2});
+  if (t.searched) p.add({"V*_F search", {t.searched->reduced_speed}, {0.0}, series_colour(2), line_style::markers, 2});
+  if (r.paper) p.add({"paper V*_F", {r.paper->v_flutter}, {0.0}, series_colour(5), line_style::markers, 2});
+  p.save(dir / "damping_vs_vstar.png");
+}
+
+inline void im_cm_plot(const std::filesystem::path& dir, const study::analysis_case& c, const study::frequency_domain_result& f) {
+  plot p(c.cascade.name + ": Im{c_m} of forced pitching", "interblade phase angle sigma (deg)", "Im{c_m} per radian");
+  for (int b = 0; b < 2; ++b) {
+    const double kb = c.frequency_domain.reduced_frequencies[static_cast<std::size_t>(b)];
+    series s{"k_b = " + cell(kb, "%.3g"), {}, {}, series_colour(b), line_style::solid_with_markers, 2};
+    for (std::size_t n = 0; n < f.coefficients.size(); ++n) {
+      const auto& q = f.coefficients[n];
+      if (q.reduced_frequency == kb) s.x.push_back(q.sigma_deg), s.y.push_back(q.cm.imag());
+    }
+    if (!s.x.empty() && s.x.front() == 0.0) s.x.push_back(360.0), s.y.push_back(s.y.front());  // σ = 360° is σ = 0°
+    p.add(std::move(s));
+  }
+  p.reference_y(0.0).x_range(0.0, 360.0);
+  p.save(dir / "im_cm_vs_sigma.png");
+}
+
+inline void steady_cp_plot(const std::filesystem::path& dir, const study::analysis_case& c, const study::steady_result& s) {
+  const auto cp = study::steady_surface_pressure(s);
+  std::vector<double> xl, yl, xu, yu;
+  for (std::size_t k = 0; k < cp.cp.size(); ++k) (cp.lower[k] ? xl : xu).push_back(cp.chordwise[k]), (cp.lower[k] ? yl : yu).push_back(cp.cp[k]);
+  plot p(c.cascade.name + ": steady surface pressure", "distance along the chord s/c", "Cp");
+  p.add({"lower surface", xl, yl, series_colour(0), line_style::solid, 2});
+  p.add({"upper surface", xu, yu, series_colour(1), line_style::solid, 2});
+  p.save(dir / "steady_cp.png");
+}
+}  // namespace detail
+
+/// The plots of a whole analysis into `dir`; `given_responses`: how many responses were the
+/// requested V* (they get a response plot each; the search's do not).
+inline void write_analysis_plots(const std::filesystem::path& dir, const study::analysis_case& c, const study::flutter_result& r,
+                                 std::size_t given_responses) {
+  if (r.time) detail::response_plots(dir, c, *r.time, given_responses);
+  if (r.time) detail::damping_plot(dir, c, r);
+  if (r.frequency) detail::im_cm_plot(dir, c, *r.frequency);
+  detail::steady_cp_plot(dir, c, r.steady);
+}
+
+/// Renders the recorded frames as PNGs and a video into dir/animation; returns a report line.
+inline std::string write_animation(const std::filesystem::path& dir, const study::analysis_case& c,
+                                   const study::picture_settings& p, const frame_recorder& frames) {
+  if (frames.frames().empty()) return {};
+  const auto [lo, hi] = robust_range(frames.frames());
+  auto ss = scene_settings_for(p, c.cascade.grid.gap, p.field, lo, hi);
+  ss.title = c.cascade.name + ", V* = " + detail::cell(frames.v_star(), "%.3f") + ", sigma = " +
+             detail::cell(c.unsteady.sigma_deg, "%.0f") + " deg (free response)";
+  cascade_renderer renderer(ss);
+  const int frame_every = std::max(1, c.unsteady.steps_per_cycle / p.frames_per_cycle);
+  frame_sink sink(dir / "animation", "flutter", static_cast<double>(c.unsteady.steps_per_cycle) / frame_every);
+  for (const auto& f : frames.frames()) sink.write(renderer.render(f));
+  sink.close();
+  char line[512];
+  std::snprintf(line, sizeof line, "      animation: %d frames (%d x %d) in %s%s%s", sink.frames(), ss.width, ss.height,
+                (dir / "animation").string().c_str(), sink.video().empty() ? "" : ", video ",
+                sink.video().empty() ? "" : (sink.video().string() + " [" + sink.codec() + "]").c_str());
+  return line;
+}
+
+}  // namespace tdflutter::render

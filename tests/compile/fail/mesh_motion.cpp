@@ -1,0 +1,7 @@
+// expect: Motion must model tdflutter::mesh_motion
+// An int does not move grids.
+#include <tdflutter/tdflutter.hpp>
+
+using conditions = tdflutter::bc::bc_set<tdflutter::bc::supersonic_outflow>;
+using solver = tdflutter::euler_solver<tdflutter::flux::euler<2>, tdflutter::adi::beam_warming<>, conditions, int>;
+static_assert(sizeof(solver) > 0);
