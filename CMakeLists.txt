@@ -63,13 +63,17 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
   endif()
 endif()
 
-# The passage solvers and study stages the programs of this project share, compiled once
-# (samples/common/instances.cpp; with TDFLUTTER_PRECOMPILED_STAGES the headers declare them
-# extern). Internal: not installed, users of the headers instantiate what they use.
+# What the programs of this project share, compiled once (samples/common/instances/): with
+# TDFLUTTER_SEPARATE_COMPILATION the headers only declare the heavy functions and the shared
+# template instances (core/config.hpp). Internal: not installed; users of the headers are
+# header-only.
 if(TDFLUTTER_BUILD_TESTS OR TDFLUTTER_BUILD_SAMPLES OR TDFLUTTER_BUILD_BENCH)
-  add_library(tdflutter_instances STATIC samples/common/instances.cpp)
+  set(units samples/common/instances/kernels.cpp samples/common/instances/euler_implicit.cpp samples/common/instances/bdf2.cpp)
+  add_library(tdflutter_instances STATIC ${units})
   target_link_libraries(tdflutter_instances PUBLIC tdflutter::tdflutter tdflutter_build_flags)
-  target_compile_definitions(tdflutter_instances PUBLIC TDFLUTTER_PRECOMPILED_STAGES)
+  target_compile_definitions(tdflutter_instances PUBLIC TDFLUTTER_SEPARATE_COMPILATION)
+  # The non-template definitions once, in the kernels' unit.
+  set_source_files_properties(samples/common/instances/kernels.cpp PROPERTIES COMPILE_DEFINITIONS TDFLUTTER_COMPILE_DEFINITIONS)
 endif()
 
 # The renderer first: samples and tests use tdflutter::render when it is there.

@@ -1,5 +1,5 @@
 add_executable(wedge wedge/main.cpp)
-target_link_libraries(wedge PRIVATE tdflutter::tdflutter tdflutter_build_flags)
+target_link_libraries(wedge PRIVATE tdflutter_instances)
 
 
 # Pictures for docs/ need OpenCV (Debian: libopencv-dev); optional.

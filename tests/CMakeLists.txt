@@ -2,10 +2,16 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One executable per module keeps the build short on two cores; each test is a ctest test. The
-# cascade solvers and study stages come precompiled from tdflutter_instances.
+# cascade solvers and study stages come precompiled from tdflutter_instances, and the library's
+# and GoogleTest's headers from one precompiled header that every test shares (parsing them,
+# and the templates their inline functions use, was half of each test file's compile time).
+add_library(tdflutter_test_pch OBJECT pch.cpp)
+target_link_libraries(tdflutter_test_pch PUBLIC tdflutter_instances GTest::gtest)
+target_precompile_headers(tdflutter_test_pch PUBLIC <tdflutter/tdflutter.hpp> <gtest/gtest.h>)
 function(tdflutter_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE tdflutter_instances GTest::gtest GTest::gtest_main)
+  target_precompile_headers(${name} REUSE_FROM tdflutter_test_pch)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -16,6 +16,7 @@
 #include <numbers>
 #include <string>
 
+#include <tdflutter/analysis/corner_case.hpp>
 #include <tdflutter/analysis/corner_flow.hpp>
 #include <tdflutter/tdflutter.hpp>
 
@@ -82,15 +83,12 @@ int run(const options& o) {
   // Boundary conditions: supersonic inflow on the left and freestream on top (all variables
   // specified), extrapolation at the supersonic exit, slip wall below.
   const state inflow = to_conserved(inlet_state(o.mach, 0.0, gas), gas);
-  bc::bc_set conditions{bc::supersonic_inflow<state>(inflow, {{bc::side::i_min}}),
-                        bc::prescribed_state<state>(inflow, {{bc::side::j_max}}),
-                        bc::supersonic_outflow({{bc::side::i_max}}), bc::slip_wall({{bc::side::j_min}})};
+  const auto conditions = analysis::make_corner_conditions(inflow);
 
   // The solver: Euler flux, Beam–Warming factorization with the chosen sweep, local time steps.
   adi::numerics numerics;
   numerics.cfl = o.cfl;
-  euler_solver<flux::euler<2>, adi::beam_warming<Sweep>, decltype(conditions)> solver(g, flux::euler<2>{gas}, conditions,
-                                                                                     numerics);
+  analysis::corner_solver<Sweep> solver(g, flux::euler<2>{gas}, conditions, numerics);
   solver.initialize(inflow);
 
   const auto start = std::chrono::steady_clock::now();

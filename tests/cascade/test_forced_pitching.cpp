@@ -5,11 +5,14 @@
 
 #include <cmath>
 #include <complex>
+#include <filesystem>
+#include <span>
 #include <cstdio>
 #include <numbers>
 #include <vector>
 
 #include <tdflutter/cascade/frequency_domain.hpp>
+#include <tdflutter/io/checkpoint.hpp>
 
 namespace {
 
@@ -241,6 +244,62 @@ TEST(forced_pitching, bdf2_with_sub_iterations_is_second_order_in_the_time_step_
   EXPECT_NEAR(order(euler), 1.0, 0.25);
   EXPECT_NEAR(order(bdf2), 2.0, 0.35);
   EXPECT_LT(std::abs(bdf2[1] - bdf2[2]), 0.2 * std::abs(euler[1] - euler[2]));
+}
+
+}  // namespace
+
+namespace {
+
+/// An exchange with a time history, as phase-lagged periodicity needs: the paper's ring, plus
+/// the last `depth` values of passage 0's upper ghost line kept and checkpointed. It is written
+/// without touching the solver or the group.
+struct recording_ring {
+  static constexpr std::size_t depth = 3;
+  std::vector<std::vector<double>> history;
+  template <class Solver>
+  void exchange(std::span<Solver> passages, const grid::c_grid_layout& l) {
+    cascade::matched_ring{}.exchange(passages, l);
+    std::vector<double> line;
+    for (int i = 0; i < l.ni; ++i) line.push_back(passages[0].state()(i, l.nj)[0]);
+    history.push_back(std::move(line));
+    if (history.size() > depth) history.erase(history.begin());
+  }
+  template <class Writer>
+  void save(Writer& w) const {
+    w.value(history.size());
+    for (const auto& h : history) w.doubles(h);
+  }
+  template <class Reader>
+  void load(Reader& r) {
+    history.resize(r.template value<std::size_t>());
+    for (auto& h : history) r.doubles(h);
+  }
+};
+using recording_flow = cascade::flow_model<flux::euler<2>, adi::beam_warming<>, cascade::supersonic_passage, recording_ring>;
+
+TEST(forced_pitching, an_exchange_with_a_history_fits_the_group_and_its_checkpoint_and_changes_nothing) {
+  static_assert(interface_exchange<recording_ring, cascade::passage_group<recording_flow>::solver_type>);
+  const auto r = make_run(180.0, 1.0);
+  auto paper = r.make_group();
+  auto recording = r.make_group<recording_flow>();
+  paper.initialize(r.flow().inflow());
+  recording.initialize(r.flow().inflow());
+  const double dtau = 2.0 * std::numbers::pi / r.omega() / 40.0;
+  for (int n = 0; n < 20; ++n) paper.advance(dtau), recording.advance(dtau);
+  for (int k = 0; k < 2; ++k) EXPECT_EQ(r.moment(recording, k), r.moment(paper, k)) << "the same flow, bit for bit";
+  ASSERT_EQ(recording.exchange_policy().history.size(), recording_ring::depth);
+  const auto file = std::filesystem::temp_directory_path() / "tdflutter_exchange_history.ckpt";
+  io::checkpoint_writer w;
+  recording.save(w);
+  w.commit(file);
+  auto restored = r.make_group<recording_flow>();
+  io::checkpoint_reader in(file);
+  restored.load(in);
+  EXPECT_TRUE(in.finished());
+  EXPECT_EQ(restored.exchange_policy().history, recording.exchange_policy().history) << "the history came back with the group";
+  restored.advance(dtau), recording.advance(dtau);
+  EXPECT_EQ(r.moment(restored, 0), r.moment(recording, 0)) << "and the run continues bit for bit";
+  std::filesystem::remove(file);
 }
 
 }  // namespace

@@ -1,5 +1,8 @@
 # Every public header must compile on its own: one generated translation unit per header, at -O0
-# (a parse and include check, not code generation; the programs compile the code optimized).
+# (a parse and include check, not code generation; the programs compile the code optimized), in
+# the declaration view of TDFLUTTER_SEPARATE_COMPILATION (core/config.hpp). The definitions are
+# compiled with every header by samples/common/instances.cpp, and header-only (the users' mode)
+# by the umbrella check below and the downstream consumer.
 file(GLOB_RECURSE tdflutter_headers RELATIVE ${PROJECT_SOURCE_DIR}/include CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/include/tdflutter/*.hpp)
 if(NOT TARGET tdflutter::case_file)
@@ -18,6 +21,17 @@ if(TARGET tdflutter::case_file)
   target_link_libraries(tdflutter_headers_alone PRIVATE tdflutter::case_file)
 endif()
 target_compile_options(tdflutter_headers_alone PRIVATE -O0 -g0 -Wall -Wextra -Wpedantic)
+target_compile_definitions(tdflutter_headers_alone PRIVATE TDFLUTTER_SEPARATE_COMPILATION)
+# Eigen and the standard library come precompiled: parsing them was half of each unit's time.
+# The check is about tdflutter's own includes; a missing standard or Eigen include would pass it.
+target_precompile_headers(tdflutter_headers_alone PRIVATE <Eigen/Dense> <algorithm> <array> <atomic> <chrono> <cmath>
+                          <complex> <concepts> <cstdint> <cstdio> <cstring> <filesystem> <fstream> <functional>
+                          <memory> <mutex> <numbers> <numeric> <optional> <span> <sstream> <string> <string_view>
+                          <thread> <utility> <vector>)
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/header_only.cpp CONTENT "#include <tdflutter/tdflutter.hpp>\n")
+add_library(tdflutter_header_only OBJECT ${CMAKE_CURRENT_BINARY_DIR}/header_only.cpp)
+target_link_libraries(tdflutter_header_only PRIVATE tdflutter::tdflutter)
+target_compile_options(tdflutter_header_only PRIVATE -O0 -g0 -Wall -Wextra -Wpedantic)
 
 # Concept checks are static_asserts: this test passes by compiling, and runs to show it did.
 add_executable(test_concepts test_concepts.cpp)

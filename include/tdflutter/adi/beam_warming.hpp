@@ -25,3 +25,5 @@ struct beam_warming {
 };
 
 }  // namespace tdflutter::adi
+
+#include "tdflutter/adi/instances.hpp"  // the shared sweeps and lane kernel (with TDFLUTTER_SEPARATE_COMPILATION)

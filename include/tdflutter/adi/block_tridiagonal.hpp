@@ -35,26 +35,11 @@ struct block_tridiagonal {
     using state_type = typename Flux::state_type;
     using matrix_type = typename Flux::matrix_type;
 
-    void resize(int ni, int nj) {
-      const auto m = static_cast<std::size_t>(std::max(ni, nj));
-      jacobian_.resize(m);
-      lower_.resize(m);
-      diag_.resize(m);
-      upper_.resize(m);
-      rhs_.resize(m);
-      lane_lower_.resize(m);
-      lane_diagonal_.resize(m);
-      lane_upper_.resize(m);
-      lane_rhs_.resize(m);
-    }
+    void resize(int ni, int nj);
 
     /// Overwrites rhs at the interior nodes with Δq of [ξ factor][η factor] Δq = rhs: the ξ
     /// factor is solved first (for [η factor] Δq), then the η factor.
-    void solve(const implicit_system<Flux>& sys, structured_field<state_type>& rhs) {
-      const int ni = sys.grid.ni(), nj = sys.grid.nj();
-      sweep(sys, rhs, nj - 2, [&](int m) { return line::xi_line(sys.grid, m + 1); });
-      sweep(sys, rhs, ni - 2, [&](int m) { return line::eta_line(sys.grid, m + 1); });
-    }
+    void solve(const implicit_system<Flux>& sys, structured_field<state_type>& rhs);
 
    private:
     /// The `count` lines line_of(0 … count−1), `lanes` at a time (the last group padded with
@@ -210,5 +195,28 @@ struct block_tridiagonal {
     std::vector<lane_vector<n, lanes>> lane_rhs_;
   };
 };
+
+// The entry points, out of the class so that an `extern template` (adi/instances.hpp) keeps the
+// sweep out of the translation units of every solver type.
+template <class Flux>
+void block_tridiagonal::solver<Flux>::resize(int ni, int nj) {
+  const auto m = static_cast<std::size_t>(std::max(ni, nj));
+  jacobian_.resize(m);
+  lower_.resize(m);
+  diag_.resize(m);
+  upper_.resize(m);
+  rhs_.resize(m);
+  lane_lower_.resize(m);
+  lane_diagonal_.resize(m);
+  lane_upper_.resize(m);
+  lane_rhs_.resize(m);
+}
+
+template <class Flux>
+void block_tridiagonal::solver<Flux>::solve(const implicit_system<Flux>& sys, structured_field<state_type>& rhs) {
+  const int ni = sys.grid.ni(), nj = sys.grid.nj();
+  sweep(sys, rhs, nj - 2, [&](int m) { return line::xi_line(sys.grid, m + 1); });
+  sweep(sys, rhs, ni - 2, [&](int m) { return line::eta_line(sys.grid, m + 1); });
+}
 
 }  // namespace tdflutter::adi

@@ -34,18 +34,8 @@ struct diagonal_pentadiagonal {
     using state_type = typename Flux::state_type;
     using array_type = Eigen::Array<double, n, 1>;
 
-    void resize(int ni, int nj) {
-      const auto m = static_cast<std::size_t>(std::max(ni, nj));
-      if constexpr (on_lanes)  // only the path in use gets work arrays
-        for (auto* v : {&lane_lambda_, &lane_a_, &lane_b_, &lane_c_, &lane_d_, &lane_e_, &lane_r_}) v->resize(m);
-      else
-        for (auto* v : {&lambda_, &a_, &b_, &c_, &d_, &e_, &r_}) v->resize(m);
-    }
-
-    void solve(const implicit_system<Flux>& sys, structured_field<state_type>& rhs) {
-      if constexpr (on_lanes) solve_on_lanes(sys, rhs);
-      else solve_one_line_at_a_time(sys, rhs);
-    }
+    void resize(int ni, int nj);
+    void solve(const implicit_system<Flux>& sys, structured_field<state_type>& rhs);
 
    private:
     void solve_one_line_at_a_time(const implicit_system<Flux>& sys, structured_field<state_type>& rhs) {
@@ -231,5 +221,22 @@ struct diagonal_pentadiagonal {
     std::vector<lane_block> lane_lambda_, lane_a_, lane_b_, lane_c_, lane_d_, lane_e_, lane_r_;
   };
 };
+
+// The entry points, out of the class so that an `extern template` (adi/instances.hpp) keeps the
+// sweep out of the translation units of every solver type.
+template <class Flux>
+void diagonal_pentadiagonal::solver<Flux>::resize(int ni, int nj) {
+  const auto m = static_cast<std::size_t>(std::max(ni, nj));
+  if constexpr (on_lanes)  // only the path in use gets work arrays
+    for (auto* v : {&lane_lambda_, &lane_a_, &lane_b_, &lane_c_, &lane_d_, &lane_e_, &lane_r_}) v->resize(m);
+  else
+    for (auto* v : {&lambda_, &a_, &b_, &c_, &d_, &e_, &r_}) v->resize(m);
+}
+
+template <class Flux>
+void diagonal_pentadiagonal::solver<Flux>::solve(const implicit_system<Flux>& sys, structured_field<state_type>& rhs) {
+  if constexpr (on_lanes) solve_on_lanes(sys, rhs);
+  else solve_one_line_at_a_time(sys, rhs);
+}
 
 }  // namespace tdflutter::adi

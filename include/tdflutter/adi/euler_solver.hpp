@@ -65,34 +65,7 @@ class euler_solver {
   using time_scheme_type = typename Scheme::time_scheme;
   using dissipation_type = typename Scheme::dissipation_type;
 
-  euler_solver(grid::curvilinear_grid g, Flux flux, Conditions conditions, adi::numerics num = {}, Motion motion = {})
-      : grid_(std::move(g)), flux_(std::move(flux)), conditions_(std::move(conditions)), numerics_(num),
-        motion_(std::move(motion)) {
-    numerics_.validate();
-    grid_.check_positive_volume();
-    conditions_.validate(grid_, flux_);
-    motion_.attach(grid_);
-    // The motion defines the grid at every τ, τ = 0 included: a blade that starts at phase kσ
-    // starts on its displaced grid (the paper's "grids at multiples of σ"), not on the mean one.
-    if constexpr (Motion::moves) {
-      motion_.displace(grid_, 0.0);
-      grid_.update_metrics();
-      grid_.check_positive_volume();
-    }
-    const int ni = grid_.ni(), nj = grid_.nj();
-    for (auto* f : {&q_, &q_n_, &q_nm1_, &rhs_, &residual_, &flux_xi_, &flux_eta_}) f->resize(ni, nj, state_type::Zero());
-    for (auto* f : {&lambda_xi_, &lambda_eta_, &scale_, &second_xi_, &fourth_xi_, &second_eta_, &fourth_eta_, &volume_,
-                    &volume_n_, &volume_nm1_})
-      f->resize(ni, nj, 0.0);
-    if constexpr (!on_lanes) pressure_.resize(ni, nj, 0.0);  // for the pressure switch
-    for (std::size_t k = 0; k < volume_.size(); ++k) volume_[k] = grid_.volume().data()[k];
-    volume_n_ = volume_;
-    volume_nm1_ = volume_;
-    x_n_ = x_nm1_ = grid_.x();
-    y_n_ = y_nm1_ = grid_.y();
-    sensor_.resize(static_cast<std::size_t>(std::max(ni, nj)));
-    sweep_.resize(ni, nj);
-  }
+  euler_solver(grid::curvilinear_grid g, Flux flux, Conditions conditions, adi::numerics num = {}, Motion motion = {});
 
   /// Sets every node to `uniform`, then applies the boundary conditions.
   void initialize(const state_type& uniform) {
@@ -530,9 +503,41 @@ class euler_solver {
 };
 
 
-// The entry points of a step, defined out of the class so that an `extern template` of a
-// solver type (cascade/instances.hpp) keeps the whole step out of the translation units that
-// only call it: the step is compiled once per solver type, where it is explicitly instantiated.
+// The constructor and the entry points of a step, defined out of the class so that an
+// `extern template` of a solver type (cascade/instances.hpp) keeps them out of the translation
+// units that only call them: they are compiled once per solver type, where it is explicitly
+// instantiated.
+
+template <class Flux, class Scheme, class Conditions, class Motion>
+euler_solver<Flux, Scheme, Conditions, Motion>::euler_solver(grid::curvilinear_grid g, Flux flux, Conditions conditions,
+                                                           adi::numerics num, Motion motion)
+    : grid_(std::move(g)), flux_(std::move(flux)), conditions_(std::move(conditions)), numerics_(num),
+      motion_(std::move(motion)) {
+  numerics_.validate();
+  grid_.check_positive_volume();
+  conditions_.validate(grid_, flux_);
+  motion_.attach(grid_);
+  // The motion defines the grid at every τ, τ = 0 included: a blade that starts at phase kσ
+  // starts on its displaced grid (the paper's "grids at multiples of σ"), not on the mean one.
+  if constexpr (Motion::moves) {
+    motion_.displace(grid_, 0.0);
+    grid_.update_metrics();
+    grid_.check_positive_volume();
+  }
+  const int ni = grid_.ni(), nj = grid_.nj();
+  for (auto* f : {&q_, &q_n_, &q_nm1_, &rhs_, &residual_, &flux_xi_, &flux_eta_}) f->resize(ni, nj, state_type::Zero());
+  for (auto* f : {&lambda_xi_, &lambda_eta_, &scale_, &second_xi_, &fourth_xi_, &second_eta_, &fourth_eta_, &volume_,
+                  &volume_n_, &volume_nm1_})
+    f->resize(ni, nj, 0.0);
+  if constexpr (!on_lanes) pressure_.resize(ni, nj, 0.0);  // for the pressure switch
+  for (std::size_t k = 0; k < volume_.size(); ++k) volume_[k] = grid_.volume().data()[k];
+  volume_n_ = volume_;
+  volume_nm1_ = volume_;
+  x_n_ = x_nm1_ = grid_.x();
+  y_n_ = y_nm1_ = grid_.y();
+  sensor_.resize(static_cast<std::size_t>(std::max(ni, nj)));
+  sweep_.resize(ni, nj);
+}
 
 template <class Flux, class Scheme, class Conditions, class Motion>
 double euler_solver<Flux, Scheme, Conditions, Motion>::iterate() {

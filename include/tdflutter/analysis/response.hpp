@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 
 namespace tdflutter::analysis {
@@ -35,7 +36,9 @@ inline double damping_ratio(double lambda, double omega) { return -lambda / std:
 /// of each half cycle is half the peak-to-peak difference of successive extrema (this removes a
 /// constant mean); ln(amplitude) against time is fitted by least squares, which gives λ; ω from
 /// the mean spacing of the extrema. Needs at least 4 extrema.
-inline damped_oscillation log_decrement(std::span<const double> x, double dtau) {
+TDFLUTTER_INLINE damped_oscillation log_decrement(std::span<const double> x, double dtau)
+#if TDFLUTTER_DEFINITIONS
+{
   std::vector<double> t, v;
   for (std::size_t n = 1; n + 1 < x.size(); ++n) {
     const double a = x[n - 1], b = x[n], c = x[n + 1];
@@ -70,11 +73,16 @@ inline damped_oscillation log_decrement(std::span<const double> x, double dtau) 
   r.mean = sum / static_cast<double>(m);
   return r;
 }
+#else
+;
+#endif
 
 /// Least-squares fit of m + e^{λτ}(A cos ωτ + B sin ωτ) to x sampled every dtau (τ from the
 /// first sample): Gauss–Newton with step halving on (λ, ω), the linear parameters (m, A, B)
 /// solved exactly at every iterate (variable projection), started from the log decrement.
-inline damped_oscillation fit_damped_sinusoid(std::span<const double> x, double dtau) {
+TDFLUTTER_INLINE damped_oscillation fit_damped_sinusoid(std::span<const double> x, double dtau)
+#if TDFLUTTER_DEFINITIONS
+{
   const damped_oscillation start = log_decrement(x, dtau);
   const auto n = static_cast<Eigen::Index>(x.size());
   const Eigen::Map<const Eigen::VectorXd> data(x.data(), n);
@@ -130,5 +138,8 @@ inline damped_oscillation fit_damped_sinusoid(std::span<const double> x, double 
   r.rms_residual = std::sqrt(best.cost / static_cast<double>(n)) / std::max(r.amplitude, 1e-300);
   return r;
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::analysis

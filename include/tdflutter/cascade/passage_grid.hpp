@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/grid/c_grid.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
 
@@ -28,7 +29,9 @@ struct passage_grid {
   [[nodiscard]] bool lower_periodic_node(int i) const { return i < layout.fan_first; }
 };
 
-[[nodiscard]] inline passage_grid make_passage_grid(const grid::cascade_c_grid& c, double gap) {
+[[nodiscard]] TDFLUTTER_INLINE passage_grid make_passage_grid(const grid::cascade_c_grid& c, double gap)
+#if TDFLUTTER_DEFINITIONS
+{
   const auto& l = c.layout;
   const int ni = l.ni, nj = l.nj;
   Eigen::ArrayXXd x(ni, nj + 2), y(ni, nj + 2);
@@ -50,5 +53,8 @@ struct passage_grid {
   p.grid = grid::curvilinear_grid(std::move(x), std::move(y));
   return p;
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::cascade

@@ -4,6 +4,7 @@
 ///                          conditions", "Periodic boundary conditions and interblade phase angle").
 
 #include <algorithm>
+#include <concepts>
 #include <memory>
 #include <numeric>
 #include <span>
@@ -50,6 +51,7 @@ class passage_group {
 
   passage_group(const passage_grid& p, int grids, flux_type flux, const state_type& inflow, adi::numerics numerics = {},
                 bool solid_blades = true)
+    requires std::default_initializable<Motion>
       : passage_group(p, grids, std::move(flux), inflow, numerics, solid_blades, [](int) { return Motion{}; }) {}
 
   /// With a mesh-motion policy per passage: motion_for(k) → Motion of passage k.
@@ -94,55 +96,22 @@ class passage_group {
   }
   [[nodiscard]] int threads() const { return team_ ? team_->size() : 1; }
 
-  void initialize(const state_type& uniform) {
-    for (auto& s : passages_) s.initialize(uniform);
-    exchange();
-  }
+  void initialize(const state_type& uniform);
   /// Every passage from one passage's field (a steady solution, the same in every passage).
-  void initialize(const structured_field<state_type>& q) {
-    for (auto& s : passages_) s.initialize(q);
-    exchange();
-  }
+  void initialize(const structured_field<state_type>& q);
 
   /// One steady iteration of every passage (local time steps), then the interface exchange.
   /// Returns the L2 density residual R_ρ/V over the group's own nodes (ghost lines and the
   /// held inlet nodes left out), before the update.
-  double iterate() {
-    auto task = [this](int n) { passages_[static_cast<std::size_t>(order_[static_cast<std::size_t>(n)])].iterate(); };
-    for_each_passage(task);
-    exchange();
-    return residual_norm();
-  }
+  double iterate();
 
-  [[nodiscard]] double residual_norm() const {
-    double sum = 0.0;
-    long count = 0;
-    const int ni = layout_.ni, nj = layout_.nj;
-    for (const auto& s : passages_)
-      for (int j = 1; j < nj; ++j)
-        for (int i = 1; i < ni - 1; ++i) {
-          if (j == nj - 1 && i >= layout_.fan_first && i <= layout_.fan_last) continue;
-          const double r = s.residual()(i, j)[0] / s.volume()(i, j);
-          sum += r * r;
-          ++count;
-        }
-    return std::sqrt(sum / static_cast<double>(count));
-  }
+  [[nodiscard]] double residual_norm() const;
 
   /// One physical time step of every passage (grids moved by their motion policies): each
   /// sub-iteration updates every passage, then exchanges the interfaces, so the neighbours'
   /// values of one iterate feed the next (with one sub-iteration: the paper's scheme). Stops
   /// sub-iterating when max|Δq| over the group falls below numerics.subiteration_tolerance.
-  void advance(double dtau) {
-    const auto& numerics = passages_.front().numerics();
-    on_each_passage([dtau](solver_type& s) { s.begin_step(dtau); });
-    for (int m = 0; m < numerics.subiterations; ++m) {
-      on_each_passage([this, dtau](solver_type& s) { change_[index_of(s)] = s.subiterate(dtau); });
-      exchange();
-      if (*std::max_element(change_.begin(), change_.end()) < numerics.subiteration_tolerance) break;
-    }
-    for (auto& s : passages_) s.end_step(dtau);
-  }
+  void advance(double dtau);
 
   /// Every passage's time-level state (euler_solver::save); ghost lines included.
   template <class Writer>
@@ -202,6 +171,57 @@ class passage_group {
   std::shared_ptr<thread_team> team_;
 };
 
+// The group's work, out of the class so that an `extern template` of a group type
+// (cascade/instances.hpp) keeps it out of the translation units that only call it.
+
+template <class Model, class Motion>
+void passage_group<Model, Motion>::initialize(const state_type& uniform) {
+  for (auto& s : passages_) s.initialize(uniform);
+  exchange();
+}
+
+template <class Model, class Motion>
+void passage_group<Model, Motion>::initialize(const structured_field<state_type>& q) {
+  for (auto& s : passages_) s.initialize(q);
+  exchange();
+}
+
+template <class Model, class Motion>
+double passage_group<Model, Motion>::iterate() {
+  auto task = [this](int n) { passages_[static_cast<std::size_t>(order_[static_cast<std::size_t>(n)])].iterate(); };
+  for_each_passage(task);
+  exchange();
+  return residual_norm();
+}
+
+template <class Model, class Motion>
+double passage_group<Model, Motion>::residual_norm() const {
+  double sum = 0.0;
+  long count = 0;
+  const int ni = layout_.ni, nj = layout_.nj;
+  for (const auto& s : passages_)
+    for (int j = 1; j < nj; ++j)
+      for (int i = 1; i < ni - 1; ++i) {
+        if (j == nj - 1 && i >= layout_.fan_first && i <= layout_.fan_last) continue;
+        const double r = s.residual()(i, j)[0] / s.volume()(i, j);
+        sum += r * r;
+        ++count;
+      }
+  return std::sqrt(sum / static_cast<double>(count));
+}
+
+template <class Model, class Motion>
+void passage_group<Model, Motion>::advance(double dtau) {
+  const auto& numerics = passages_.front().numerics();
+  on_each_passage([dtau](solver_type& s) { s.begin_step(dtau); });
+  for (int m = 0; m < numerics.subiterations; ++m) {
+    on_each_passage([this, dtau](solver_type& s) { change_[index_of(s)] = s.subiterate(dtau); });
+    exchange();
+    if (*std::max_element(change_.begin(), change_.end()) < numerics.subiteration_tolerance) break;
+  }
+  for (auto& s : passages_) s.end_step(dtau);
+}
+
 }  // namespace tdflutter::cascade
 
-#include "tdflutter/cascade/instances.hpp"  // the precompiled passage solvers (with TDFLUTTER_PRECOMPILED_STAGES)
+#include "tdflutter/cascade/instances.hpp"  // the precompiled passage solvers (with TDFLUTTER_SEPARATE_COMPILATION)

@@ -211,18 +211,10 @@ struct limited_dissipation {
     }
   }
 
+  /// W faces at once (one per lane), the same arithmetic as apply(); defined below the class.
   template <class Flux, int W>
   [[nodiscard]] static lane_face_dissipation<Flux::dim, W> apply_lanes(const Flux& flux, const dissipation_coefficients& c,
-                                                                       const lane_face_stencil<Flux::dim, W>& s) {
-    constexpr int dim = Flux::dim;
-    lanes_t<W> normal[dim];
-    for (int d = 0; d < dim; ++d) normal[d] = 0.5 * (s.normal_0[d] + s.normal_1[d]);
-    lane_face_dissipation<dim, W> r;
-    face_flux<dim>(flux, c, s.q_m, s.q_0, s.q_1, s.q_2, normal, 0.5 * (s.speed_0 + s.speed_1), s.lambda_bar, r.flux);
-    r.implicit_second = 0.5 * s.lambda_bar;
-    r.implicit_fourth = lanes_t<W>{};
-    return r;
-  }
+                                                                       const lane_face_stencil<Flux::dim, W>& s);
 
  private:
   /// d at a face, T = double or a pack of faces: the frame at the arithmetic-mean state, the
@@ -263,5 +255,20 @@ struct limited_dissipation {
     return (0.5 * lambda.array() * (w_face.array() - limited)).matrix();
   }
 };
+
+// Out of the class so that the lane kernel can be declared `extern template` (adi/instances.hpp):
+// every solver type that uses it then shares one compiled copy.
+template <class Flux, int W>
+lane_face_dissipation<Flux::dim, W> limited_dissipation::apply_lanes(const Flux& flux, const dissipation_coefficients& c,
+                                                                     const lane_face_stencil<Flux::dim, W>& s) {
+  constexpr int dim = Flux::dim;
+  lanes_t<W> normal[dim];
+  for (int d = 0; d < dim; ++d) normal[d] = 0.5 * (s.normal_0[d] + s.normal_1[d]);
+  lane_face_dissipation<dim, W> r;
+  face_flux<dim>(flux, c, s.q_m, s.q_0, s.q_1, s.q_2, normal, 0.5 * (s.speed_0 + s.speed_1), s.lambda_bar, r.flux);
+  r.implicit_second = 0.5 * s.lambda_bar;
+  r.implicit_fourth = lanes_t<W>{};
+  return r;
+}
 
 }  // namespace tdflutter::flux

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 
 namespace tdflutter::grid {
@@ -63,7 +64,9 @@ inline double biconvex_slope(double t, double x) { return 2.0 * t * (1.0 - 2.0 *
 
 /// A circle of radius r tangent to h(x) near the edge at x = 0: returns the tangent abscissa
 /// and the centre (on y = 0). For h = 2tx(1 − x): ρ(x) = √(h² + (h h')²) grows from 0, solve ρ = r.
-inline std::pair<double, double> edge_circle(double t, double r) {
+TDFLUTTER_INLINE std::pair<double, double> edge_circle(double t, double r)
+#if TDFLUTTER_DEFINITIONS
+{
   double lo = 0.0, hi = 0.5;
   for (int k = 0; k < 200; ++k) {
     const double x = 0.5 * (lo + hi);
@@ -73,9 +76,14 @@ inline std::pair<double, double> edge_circle(double t, double r) {
   const double x = 0.5 * (lo + hi);
   return {x, x + biconvex_half(t, x) * biconvex_slope(t, x)};
 }
+#else
+;
+#endif
 
 /// Upper half-thickness profile (x, h) from leading to trailing edge, densely sampled.
-inline std::vector<Eigen::Vector2d> half_profile_unscaled(const airfoil_section& s, int samples, double& length) {
+TDFLUTTER_INLINE std::vector<Eigen::Vector2d> half_profile_unscaled(const airfoil_section& s, int samples, double& length)
+#if TDFLUTTER_DEFINITIONS
+{
   length = 1.0;
   std::vector<Eigen::Vector2d> p;
   const auto arc = [&](double cx, double r, double from, double to) {  // angles measured from +x
@@ -111,11 +119,16 @@ inline std::vector<Eigen::Vector2d> half_profile_unscaled(const airfoil_section&
   for (auto& q : p) q = (q - Eigen::Vector2d(x0, 0.0)) / length;
   return p;
 }
+#else
+;
+#endif
 
 /// The profile scaled to unit chord with the requested t and radii after scaling: rounding the
 /// edges shortens the biconvex chord by a few per cent, so t and the radii are pre-scaled by
 /// that length (two fixed-point passes make them exact to ~1e-6).
-inline std::vector<Eigen::Vector2d> half_profile(const airfoil_section& s, int samples) {
+TDFLUTTER_INLINE std::vector<Eigen::Vector2d> half_profile(const airfoil_section& s, int samples)
+#if TDFLUTTER_DEFINITIONS
+{
   double length = 1.0;
   auto scaled = s;
   auto p = half_profile_unscaled(scaled, samples, length);
@@ -130,8 +143,13 @@ inline std::vector<Eigen::Vector2d> half_profile(const airfoil_section& s, int s
   }
   return p;
 }
+#else
+;
+#endif
 
-inline dense_contour contour(const airfoil_section& s, int samples) {
+TDFLUTTER_INLINE dense_contour contour(const airfoil_section& s, int samples)
+#if TDFLUTTER_DEFINITIONS
+{
   const auto half = half_profile(s, samples);
   const auto camber_line = [&](double x) { return 4.0 * s.camber * x * (1.0 - x); };
   const auto camber_slope = [&](double x) { return 4.0 * s.camber * (1.0 - 2.0 * x); };
@@ -146,21 +164,34 @@ inline dense_contour contour(const airfoil_section& s, int samples) {
   for (std::size_t k = 1; k < half.size(); ++k) c.points.push_back(surface(half[k], 1.0));        // LE → TE, upper
   return c;
 }
+#else
+;
+#endif
 
 /// Cumulative arc length of a polyline.
-inline std::vector<double> arc_length(const std::vector<Eigen::Vector2d>& p) {
+TDFLUTTER_INLINE std::vector<double> arc_length(const std::vector<Eigen::Vector2d>& p)
+#if TDFLUTTER_DEFINITIONS
+{
   std::vector<double> s(p.size(), 0.0);
   for (std::size_t k = 1; k < p.size(); ++k) s[k] = s[k - 1] + (p[k] - p[k - 1]).norm();
   return s;
 }
+#else
+;
+#endif
 
 /// Point at arc length t along a polyline with cumulative lengths s.
-inline Eigen::Vector2d at_arc_length(const std::vector<Eigen::Vector2d>& p, const std::vector<double>& s, double t) {
+TDFLUTTER_INLINE Eigen::Vector2d at_arc_length(const std::vector<Eigen::Vector2d>& p, const std::vector<double>& s, double t)
+#if TDFLUTTER_DEFINITIONS
+{
   const auto it = std::upper_bound(s.begin(), s.end(), t);
   const auto k = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(it - s.begin(), 1, static_cast<std::ptrdiff_t>(s.size()) - 1));
   const double w = (t - s[k - 1]) / std::max(s[k] - s[k - 1], 1e-300);
   return p[k - 1] + std::clamp(w, 0.0, 1.0) * (p[k] - p[k - 1]);
 }
+#else
+;
+#endif
 
 }  // namespace detail
 
@@ -173,7 +204,9 @@ inline Eigen::Vector2d at_arc_length(const std::vector<Eigen::Vector2d>& p, cons
 /// leading edge and back along the upper surface to the trailing edge (first = last = TE),
 /// clustered towards both edges of each side by `clustering` ∈ [0, 1]. `points` must be odd so
 /// the leading edge is a node (index points/2).
-[[nodiscard]] inline std::vector<Eigen::Vector2d> surface_points(const airfoil_section& s, int points, double clustering = 0.9) {
+[[nodiscard]] TDFLUTTER_INLINE std::vector<Eigen::Vector2d> surface_points(const airfoil_section& s, int points, double clustering = 0.9)
+#if TDFLUTTER_DEFINITIONS
+{
   s.validate();
   if (points < 9 || points % 2 == 0)
     throw invalid_input("surface_points: need an odd number of points >= 9, got " + std::to_string(points));
@@ -191,5 +224,8 @@ inline Eigen::Vector2d at_arc_length(const std::vector<Eigen::Vector2d>& p, cons
   out[static_cast<std::size_t>(half)] = c.points[static_cast<std::size_t>(c.leading_edge)];
   return out;
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::grid

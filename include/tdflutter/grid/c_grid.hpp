@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 #include "tdflutter/grid/airfoil.hpp"
 #include "tdflutter/grid/c_grid_layout.hpp"
@@ -48,7 +49,9 @@ namespace detail {
 
 /// Geometric stretching of n+1 nodes on [0, 1] with the first interval `first` (bisection on
 /// the ratio); first ≥ 1/n gives uniform spacing.
-inline std::vector<double> stretched(int n, double first) {
+TDFLUTTER_INLINE std::vector<double> stretched(int n, double first)
+#if TDFLUTTER_DEFINITIONS
+{
   std::vector<double> s(static_cast<std::size_t>(n) + 1);
   double ratio = 1.0;
   if (first < 1.0 / n) {
@@ -69,6 +72,9 @@ inline std::vector<double> stretched(int n, double first) {
   s.back() = 1.0;
   return s;
 }
+#else
+;
+#endif
 
 }  // namespace detail
 
@@ -91,8 +97,10 @@ struct c_grid_nodes {
 /// clustering at the wall, straight, or with `fan_normal_legs` starting in the fan with a leg along
 /// the wall normal (a start for the elliptic smoother, which make_c_grid applies: not always a
 /// valid grid by itself).
-[[nodiscard]] inline c_grid_nodes algebraic_c_grid_nodes(const airfoil_section& section, const c_grid_options& o,
-                                                          bool fan_normal_legs = false) {
+[[nodiscard]] TDFLUTTER_INLINE c_grid_nodes algebraic_c_grid_nodes(const airfoil_section& section, const c_grid_options& o,
+                                                          bool fan_normal_legs = false)
+#if TDFLUTTER_DEFINITIONS
+{
   o.validate();
   const double theta = o.stagger_deg * std::numbers::pi / 180.0;
   const Eigen::Vector2d chord(std::cos(theta), std::sin(theta));
@@ -223,6 +231,9 @@ struct c_grid_nodes {
   }
   return {std::move(x), std::move(y), layout};
 }
+#else
+;
+#endif
 
 /// The cascade C-grid: the algebraic grid above, checked, or its elliptic smoothing, checked.
 ///
@@ -233,8 +244,10 @@ struct c_grid_nodes {
 /// retried with one layer fraction more and one less, and last with the whole fan held on
 /// straight lines (always valid so far, but skewed 80–85° at the leading edge). `report`, when
 /// given, says what was used (fan_free_layers; 0 = held).
-[[nodiscard]] inline cascade_c_grid make_c_grid(const airfoil_section& section, const c_grid_options& o,
-                                                elliptic_report* report = nullptr) {
+[[nodiscard]] TDFLUTTER_INLINE cascade_c_grid make_c_grid(const airfoil_section& section, const c_grid_options& o,
+                                                elliptic_report* report = nullptr)
+#if TDFLUTTER_DEFINITIONS
+{
   auto settings = o.elliptic_settings;
   const double f = settings.fan_free_fraction;
   const bool solved_band = o.elliptic && settings.hold_fan && f > 0.0;
@@ -267,5 +280,8 @@ struct c_grid_nodes {
     throw invalid_input(std::string(e.what()) + (folds.empty() ? "" : " (before, with the fan's wall layers solved: " + folds + ")"));
   }
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::grid

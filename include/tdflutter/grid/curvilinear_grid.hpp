@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 #include "tdflutter/core/face.hpp"
 
@@ -23,20 +24,8 @@ namespace tdflutter::grid {
 class curvilinear_grid {
  public:
   curvilinear_grid() = default;
-  curvilinear_grid(Eigen::ArrayXXd x, Eigen::ArrayXXd y) : x_(std::move(x)), y_(std::move(y)) {
-    if (x_.rows() != y_.rows() || x_.cols() != y_.cols())
-      throw invalid_input("curvilinear_grid: x is " + shape(x_) + " but y is " + shape(y_));
-    if (x_.rows() < 3 || x_.cols() < 3)
-      throw invalid_input("curvilinear_grid: need at least 3 x 3 nodes, got " + shape(x_));
-    if (!x_.allFinite() || !y_.allFinite())
-      throw invalid_input("curvilinear_grid: node coordinates contain NaN or Inf");
-    const auto n = [&] { return Eigen::ArrayXXd::Zero(x_.rows(), x_.cols()); };
-    x_dot_ = n();
-    y_dot_ = n();
-    xi_x_ = n(); xi_y_ = n(); xi_t_ = n(); eta_x_ = n(); eta_y_ = n(); eta_t_ = n(); volume_ = n();
-    update_metrics();
-    check_positive_volume();
-  }
+  /// Checks the shape, computes the metrics, and refuses a folded or left-handed grid.
+  curvilinear_grid(Eigen::ArrayXXd x, Eigen::ArrayXXd y);
 
   [[nodiscard]] int ni() const { return static_cast<int>(x_.rows()); }
   [[nodiscard]] int nj() const { return static_cast<int>(x_.cols()); }
@@ -76,32 +65,7 @@ class curvilinear_grid {
   }
 
   /// Recomputes ξ̂_x … 1/J from the current positions and ξ̂_t, η̂_t from the current velocities.
-  void update_metrics() {
-    const int n_i = ni(), n_j = nj();
-    const auto set = [&](int i, int j, double x_xi, double y_xi, double x_eta, double y_eta) {
-      xi_x_(i, j) = y_eta;
-      xi_y_(i, j) = -x_eta;
-      eta_x_(i, j) = -y_xi;
-      eta_y_(i, j) = x_xi;
-      volume_(i, j) = x_xi * y_eta - x_eta * y_xi;
-    };
-    const auto at_node = [&](int i, int j) { set(i, j, d_xi(x_, i, j), d_xi(y_, i, j), d_eta(x_, i, j), d_eta(y_, i, j)); };
-    for (int j = 0; j < n_j; ++j) {
-      if (j == 0 || j == n_j - 1) {  // one-sided in η: node by node
-        for (int i = 0; i < n_i; ++i) at_node(i, j);
-        continue;
-      }
-      at_node(0, j);
-      // Interior: central in both directions, the same arithmetic as d_xi / d_eta without their
-      // branches, so that the loop vectorizes.
-      const double *x = x_.data() + j * n_i, *y = y_.data() + j * n_i;
-      for (int i = 1; i < n_i - 1; ++i)
-        set(i, j, 0.5 * (x[i + 1] - x[i - 1]), 0.5 * (y[i + 1] - y[i - 1]), 0.5 * (x[i + n_i] - x[i - n_i]),
-            0.5 * (y[i + n_i] - y[i - n_i]));
-      at_node(n_i - 1, j);
-    }
-    update_time_metrics();
-  }
+  void update_metrics();
 
   /// ξ̂_t, η̂_t from the node velocities and the current spatial metrics.
   void update_time_metrics() {
@@ -109,19 +73,10 @@ class curvilinear_grid {
     eta_t_ = -(x_dot_ * eta_x_ + y_dot_ * eta_y_);
   }
 
+
   /// Throws invalid_input naming the first node whose 1/J is not positive (folded or
   /// left-handed grid: ξ, η must form a right-handed system).
-  void check_positive_volume() const {
-    for (int j = 0; j < nj(); ++j)
-      for (int i = 0; i < ni(); ++i)
-        if (!(volume_(i, j) > 0.0)) {
-          std::ostringstream m;
-          m << "curvilinear_grid: cell Jacobian 1/J = " << volume_(i, j) << " <= 0 at node (i, j) = ("
-            << i << ", " << j << "), x = " << x_(i, j) << ", y = " << y_(i, j)
-            << ": the grid folds there or (xi, eta) is left-handed";
-          throw invalid_input(m.str());
-        }
-  }
+  void check_positive_volume() const;
 
  private:
   [[nodiscard]] double d_xi(const Eigen::ArrayXXd& f, int i, int j) const {
@@ -143,5 +98,61 @@ class curvilinear_grid {
   Eigen::ArrayXXd x_, y_, x_dot_, y_dot_;
   Eigen::ArrayXXd xi_x_, xi_y_, xi_t_, eta_x_, eta_y_, eta_t_, volume_;
 };
+
+#if TDFLUTTER_DEFINITIONS
+TDFLUTTER_INLINE curvilinear_grid::curvilinear_grid(Eigen::ArrayXXd x, Eigen::ArrayXXd y) : x_(std::move(x)), y_(std::move(y)) {
+  if (x_.rows() != y_.rows() || x_.cols() != y_.cols())
+    throw invalid_input("curvilinear_grid: x is " + shape(x_) + " but y is " + shape(y_));
+  if (x_.rows() < 3 || x_.cols() < 3)
+    throw invalid_input("curvilinear_grid: need at least 3 x 3 nodes, got " + shape(x_));
+  if (!x_.allFinite() || !y_.allFinite())
+    throw invalid_input("curvilinear_grid: node coordinates contain NaN or Inf");
+  const auto n = [&] { return Eigen::ArrayXXd::Zero(x_.rows(), x_.cols()); };
+  x_dot_ = n();
+  y_dot_ = n();
+  xi_x_ = n(); xi_y_ = n(); xi_t_ = n(); eta_x_ = n(); eta_y_ = n(); eta_t_ = n(); volume_ = n();
+  update_metrics();
+  check_positive_volume();
+}
+
+TDFLUTTER_INLINE void curvilinear_grid::update_metrics() {
+  const int n_i = ni(), n_j = nj();
+  const auto set = [&](int i, int j, double x_xi, double y_xi, double x_eta, double y_eta) {
+    xi_x_(i, j) = y_eta;
+    xi_y_(i, j) = -x_eta;
+    eta_x_(i, j) = -y_xi;
+    eta_y_(i, j) = x_xi;
+    volume_(i, j) = x_xi * y_eta - x_eta * y_xi;
+  };
+  const auto at_node = [&](int i, int j) { set(i, j, d_xi(x_, i, j), d_xi(y_, i, j), d_eta(x_, i, j), d_eta(y_, i, j)); };
+  for (int j = 0; j < n_j; ++j) {
+    if (j == 0 || j == n_j - 1) {  // one-sided in η: node by node
+      for (int i = 0; i < n_i; ++i) at_node(i, j);
+      continue;
+    }
+    at_node(0, j);
+    // Interior: central in both directions, the same arithmetic as d_xi / d_eta without their
+    // branches, so that the loop vectorizes.
+    const double *x = x_.data() + j * n_i, *y = y_.data() + j * n_i;
+    for (int i = 1; i < n_i - 1; ++i)
+      set(i, j, 0.5 * (x[i + 1] - x[i - 1]), 0.5 * (y[i + 1] - y[i - 1]), 0.5 * (x[i + n_i] - x[i - n_i]),
+          0.5 * (y[i + n_i] - y[i - n_i]));
+    at_node(n_i - 1, j);
+  }
+  update_time_metrics();
+}
+
+TDFLUTTER_INLINE void curvilinear_grid::check_positive_volume() const {
+  for (int j = 0; j < nj(); ++j)
+    for (int i = 0; i < ni(); ++i)
+      if (!(volume_(i, j) > 0.0)) {
+        std::ostringstream m;
+        m << "curvilinear_grid: cell Jacobian 1/J = " << volume_(i, j) << " <= 0 at node (i, j) = ("
+          << i << ", " << j << "), x = " << x_(i, j) << ", y = " << y_(i, j)
+          << ": the grid folds there or (xi, eta) is left-handed";
+        throw invalid_input(m.str());
+      }
+}
+#endif
 
 }  // namespace tdflutter::grid

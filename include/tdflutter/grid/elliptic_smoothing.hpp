@@ -33,6 +33,7 @@
 #include <numbers>
 #include <string>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 #include "tdflutter/grid/c_grid_layout.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
@@ -93,8 +94,10 @@ struct c_grid_nodes {
 /// The nodes need not form a valid grid on entry (a starting grid folded in a few cells, as the
 /// algebraic one at a rounded trailing edge with fine ξ-spacing, is straightened out); the
 /// caller checks the result.
-inline elliptic_report smooth_elliptic_nodes(Eigen::ArrayXXd& x, Eigen::ArrayXXd& y, const c_grid_layout& l,
-                                             const elliptic_options& o = {}) {
+TDFLUTTER_INLINE elliptic_report smooth_elliptic_nodes(Eigen::ArrayXXd& x, Eigen::ArrayXXd& y, const c_grid_layout& l,
+                                             const elliptic_options& o = {})
+#if TDFLUTTER_DEFINITIONS
+{
   o.validate();
   const int ni = l.ni, nj = l.nj, top = nj - 1;
   const detail::c_grid_nodes r{x, y, l};
@@ -193,9 +196,14 @@ inline elliptic_report smooth_elliptic_nodes(Eigen::ArrayXXd& x, Eigen::ArrayXXd
   report.fan_free_layers = o.hold_fan ? fan_free_layers : top;
   return report;
 }
+#else
+;
+#endif
 
 /// The grid of smoothed nodes; throws invalid_input naming the folded node and what to change.
-[[nodiscard]] inline curvilinear_grid smoothed_grid(Eigen::ArrayXXd x, Eigen::ArrayXXd y) {
+[[nodiscard]] TDFLUTTER_INLINE curvilinear_grid smoothed_grid(Eigen::ArrayXXd x, Eigen::ArrayXXd y)
+#if TDFLUTTER_DEFINITIONS
+{
   try {
     return curvilinear_grid(std::move(x), std::move(y));
   } catch (const invalid_input& e) {
@@ -203,15 +211,23 @@ inline elliptic_report smooth_elliptic_nodes(Eigen::ArrayXXd& x, Eigen::ArrayXXd
                                     "or use the algebraic grid: grid.smoothing = \"algebraic\"): ") + e.what());
   }
 }
+#else
+;
+#endif
 
 /// Smooths `c` in place; throws invalid_input when the result folds (naming the node), leaving
 /// `c` as it was. Not converging within max_iterations is not an error (the report says so):
 /// every sweep keeps the boundaries and the layout.
-inline elliptic_report smooth_elliptic(cascade_c_grid& c, const elliptic_options& o = {}) {
+TDFLUTTER_INLINE elliptic_report smooth_elliptic(cascade_c_grid& c, const elliptic_options& o = {})
+#if TDFLUTTER_DEFINITIONS
+{
   Eigen::ArrayXXd x = c.grid.x(), y = c.grid.y();
   const auto report = smooth_elliptic_nodes(x, y, c.layout, o);
   c.grid = smoothed_grid(std::move(x), std::move(y));
   return report;
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::grid

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/grid/c_grid_layout.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
 
@@ -17,7 +18,9 @@ struct grid_quality {
 };
 
 /// Quality of a grid whose wall is j = 0, nodes i_first … i_last.
-[[nodiscard]] inline grid_quality quality(const curvilinear_grid& g, int wall_first, int wall_last) {
+[[nodiscard]] TDFLUTTER_INLINE grid_quality quality(const curvilinear_grid& g, int wall_first, int wall_last)
+#if TDFLUTTER_DEFINITIONS
+{
   grid_quality q;
   q.min_volume = g.volume().minCoeff();
   q.max_volume = g.volume().maxCoeff();
@@ -40,6 +43,9 @@ struct grid_quality {
                                                           std::hypot(x(i, j) - x(i, j - 1), y(i, j) - y(i, j - 1))));
   return q;
 }
+#else
+;
+#endif
 
 /// Quality of a cascade C-grid, with the wall skew apart for the airfoil aft of the leading-edge
 /// fan (trailing edge to fan) and for the fan itself.

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <utility>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 #include "tdflutter/grid/c_grid.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
@@ -15,7 +16,9 @@ namespace tdflutter::motion {
 
 /// The weights w(i, j) of eqs. 11–12 on a mean C-grid (lines beyond the C-grid's nj get 0):
 /// w = |s/s_max − 1| along each η-line, times the cosine fade f(i) along the wake cuts.
-[[nodiscard]] inline Eigen::ArrayXXd deformation_weights(const grid::curvilinear_grid& mean, const grid::c_grid_layout& layout) {
+[[nodiscard]] TDFLUTTER_INLINE Eigen::ArrayXXd deformation_weights(const grid::curvilinear_grid& mean, const grid::c_grid_layout& layout)
+#if TDFLUTTER_DEFINITIONS
+{
   if (mean.ni() != layout.ni || mean.nj() < layout.nj)
     throw invalid_input("weighted_deformation: the grid does not have the C-grid layout it was built for");
   const Eigen::ArrayXXd& x0 = mean.x();
@@ -44,6 +47,9 @@ namespace tdflutter::motion {
   }
   return weight;
 }
+#else
+;
+#endif
 
 /// Mesh-motion policy (model of `mesh_motion`) for the C-grid of a pitching blade (eqs. 11–12):
 /// every node moves by w times the displacement the rigid pitch would give it,

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tdflutter/cascade/frequency_domain.hpp"
@@ -33,6 +34,86 @@ struct frequency_domain_result {
   }
 };
 
+namespace detail {
+
+/// The forced runs of one stage: from the observer's memory (a restart) or computed, each
+/// reported; a stop request is honoured before a run starts.
+template <class Model, class Observer>
+struct forced_runs {
+  const analysis_case& c;
+  const steady_result& steady;
+  Observer& observer;
+  cascade::forced_settings settings = c.forced();
+
+  [[nodiscard]] cascade::aero_coefficient operator()(double sigma, double kb) const {
+    if (const auto known = recall(observer, sigma, kb)) return *known;
+    if (observer.stop_requested()) throw run_interrupted("stopped during the frequency-domain sweep; finished forced runs kept");
+    const auto p = cascade::forced_coefficient<Model>(steady.flow, settings, sigma, kb, steady.steady.state);
+    notify(observer, forced_run_done{p});
+    return p;
+  }
+
+  /// σ = 0, step, … < 360° at both k_b, on c.thread_count() workers (results in task order).
+  [[nodiscard]] std::vector<cascade::aero_coefficient> sweep() const {
+    const auto& fd = c.frequency_domain;
+    std::vector<std::pair<double, double>> tasks;
+    for (const double kb : fd.reduced_frequencies)
+      for (double sigma = 0.0; sigma < 360.0 - 1e-9; sigma += fd.sigma_step_deg) tasks.emplace_back(sigma, kb);
+    std::vector<cascade::aero_coefficient> out(tasks.size());
+    std::atomic<long> done{0};
+    const long total = static_cast<long>(tasks.size());
+    parallel_for(static_cast<int>(tasks.size()), c.thread_count(), [&](int k) {
+      const auto [sigma, kb] = tasks[static_cast<std::size_t>(k)];
+      out[static_cast<std::size_t>(k)] = (*this)(sigma, kb);
+      notify(observer, progress{"frequency-domain sweep", ++done, total});
+    });
+    return out;
+  }
+
+  /// The zero of Im{c_m}(k_b) at σ from the bracket [lo_kb, hi_kb] (Im at both given); a
+  /// bracket that does not change sign is widened by 1.5× at most four times. Every further
+  /// run is appended to `runs`.
+  cascade::reduced_frequency_crossing crossing(double sigma, double lo_kb, double im_low, double hi_kb, double im_high,
+                                              std::vector<cascade::aero_coefficient>& runs) const {
+    const auto im_at = [&](double kb) {
+      runs.push_back((*this)(sigma, kb));
+      return runs.back().cm.imag();
+    };
+    for (int widen = 0; widen < 4 && !(im_low > 0.0 && im_high < 0.0); ++widen) {
+      if (im_high > 0.0) {
+        lo_kb = hi_kb, im_low = im_high;
+        hi_kb *= 1.5;
+        im_high = im_at(hi_kb);
+      } else {
+        hi_kb = lo_kb, im_high = im_low;
+        lo_kb /= 1.5;
+        im_low = im_at(lo_kb);
+      }
+      report(observer, "      sigma = %.1f deg: k_b widened to [%.4f, %.4f] (Im{c_m} %+.4f, %+.4f)", sigma, lo_kb, hi_kb,
+             im_low, im_high);
+    }
+    return cascade::find_crossing(im_at, lo_kb, im_low, hi_kb, im_high);
+  }
+
+  void print(const cascade::reduced_frequency_crossing& x, double sigma) const {
+    const auto paper = paper_reference_for(c.base);
+    if (x.bracketed)
+      report(observer, "      sigma = %.1f deg: Im{c_m} = 0 at k_b = %.4f (linear, the paper's method), %.4f (regula falsi, %d "
+             "runs); paper %.3f", sigma, x.linear, x.refined, x.runs, paper ? paper->kb_frequency : 0.0);
+    else
+      report(observer, "      sigma = %.1f deg: no sign change of Im{c_m} found: no crossing", sigma);
+  }
+};
+
+/// Im{c_m} of the run at (σ, k_b) among `runs`, NaN if there is none.
+[[nodiscard]] inline double im_of(const std::vector<cascade::aero_coefficient>& runs, double sigma, double kb) {
+  for (const auto& p : runs)
+    if (std::abs(p.sigma_deg - sigma) < 1e-9 && p.reduced_frequency == kb) return p.cm.imag();
+  return NAN;
+}
+
+}  // namespace detail
+
 /// Runs the sweep with the flow model `Model` (bdf2_flow or paper_flow; case_file/run.hpp picks
 /// it from frequency_domain.time_scheme). Independent forced runs go to c.thread_count()
 /// workers; the result does not depend on their number. A stop request is honoured between
@@ -44,86 +125,30 @@ frequency_domain_result frequency_domain(const analysis_case& c, const steady_re
   static_assert(run_observer<std::remove_cvref_t<Observer>>, "frequency_domain: Observer must model tdflutter::run_observer");
   const stopwatch clock;
   notify(observer, stage_started{"frequency_domain"});
-  const auto& fd = c.frequency_domain;
-  const cascade::forced_settings settings = c.forced();
+  const detail::forced_runs<Model, std::remove_reference_t<Observer>> runs{c, steady, observer};
   frequency_domain_result r;
-  r.steps_per_cycle = settings.steps_per_cycle;
-  const auto coefficient = [&](double sigma, double kb) {
-    if (const auto known = recall(observer, sigma, kb)) return *known;
-    if (observer.stop_requested()) throw run_interrupted("stopped during the frequency-domain sweep; finished forced runs kept");
-    const auto p = cascade::forced_coefficient<Model>(steady.flow, settings, sigma, kb, steady.steady.state);
-    notify(observer, forced_run_done{p});
-    return p;
-  };
-  struct task {
-    double sigma, kb;
-  };
-  std::vector<task> tasks;
-  for (int b = 0; b < 2; ++b)
-    for (double sigma = 0.0; sigma < 360.0 - 1e-9; sigma += fd.sigma_step_deg) tasks.push_back({sigma, fd.reduced_frequencies[b]});
+  r.steps_per_cycle = runs.settings.steps_per_cycle;
   auto& sweep = r.coefficients;
-  sweep.resize(tasks.size());
-  std::atomic<long> done{0};
-  const long total = static_cast<long>(tasks.size());
-  parallel_for(static_cast<int>(tasks.size()), c.thread_count(), [&](int k) {
-    const auto& t = tasks[static_cast<std::size_t>(k)];
-    sweep[static_cast<std::size_t>(k)] = coefficient(t.sigma, t.kb);
-    notify(observer, progress{"frequency-domain sweep", ++done, total});
-  });
-  const double kb0 = fd.reduced_frequencies[0], kb1 = fd.reduced_frequencies[1];
-  const cascade::aero_coefficient* critical = nullptr;
+  sweep = runs.sweep();
+  const auto [kb0, kb1] = c.frequency_domain.reduced_frequencies;
+  const cascade::aero_coefficient* critical = nullptr;  // largest Im{c_m} at the lower k_b
   for (const auto& p : sweep)
     if (p.reduced_frequency == kb0 && (critical == nullptr || p.cm.imag() > critical->cm.imag())) critical = &p;
   r.critical_sigma_deg = critical->sigma_deg;
   const double im_lo = critical->cm.imag();  // (sweep grows below: no pointers into it after this)
-  double im_hi = 0.0;
-  for (const auto& p : sweep)
-    if (p.reduced_frequency == kb1 && p.sigma_deg == r.critical_sigma_deg) im_hi = p.cm.imag();
-  const auto im_at = [&](double sigma, double kb) {
-    const auto p = coefficient(sigma, kb);
-    sweep.push_back(p);
-    return p.cm.imag();
-  };
-  const auto crossing_at = [&](double sigma, double lo_kb, double im_low, double hi_kb, double im_high) {
-    for (int widen = 0; widen < 4 && !(im_low > 0.0 && im_high < 0.0); ++widen) {
-      if (im_high > 0.0) {
-        lo_kb = hi_kb, im_low = im_high;
-        hi_kb *= 1.5;
-        im_high = im_at(sigma, hi_kb);
-      } else {
-        hi_kb = lo_kb, im_high = im_low;
-        lo_kb /= 1.5;
-        im_low = im_at(sigma, lo_kb);
-      }
-      report(observer, "      sigma = %.1f deg: k_b widened to [%.4f, %.4f] (Im{c_m} %+.4f, %+.4f)", sigma, lo_kb, hi_kb,
-             im_low, im_high);
-    }
-    return cascade::find_crossing([&](double kb) { return im_at(sigma, kb); }, lo_kb, im_low, hi_kb, im_high);
-  };
-  r.crossing = crossing_at(r.critical_sigma_deg, kb0, im_lo, kb1, im_hi);
+  const double im_hi = detail::im_of(sweep, r.critical_sigma_deg, kb1);
+  r.crossing = runs.crossing(r.critical_sigma_deg, kb0, im_lo, kb1, im_hi, sweep);
   report(observer, "[2/4] frequency domain (%d steps per cycle): critical sigma = %.1f deg, Im{c_m} = %+.4f at k_b = %.3f, "
-         "%+.4f at k_b = %.3f", settings.steps_per_cycle, r.critical_sigma_deg, im_lo, kb0, im_hi, kb1);
-  const auto paper = paper_reference_for(c.base);
-  const auto print_crossing = [&](const cascade::reduced_frequency_crossing& x, double sigma) {
-    if (x.bracketed)
-      report(observer, "      sigma = %.1f deg: Im{c_m} = 0 at k_b = %.4f (linear, the paper's method), %.4f (regula falsi, %d "
-             "runs); paper %.3f", sigma, x.linear, x.refined, x.runs, paper ? paper->kb_frequency : 0.0);
-    else
-      report(observer, "      sigma = %.1f deg: no sign change of Im{c_m} found: no crossing", sigma);
-  };
-  print_crossing(r.crossing, r.critical_sigma_deg);
+         "%+.4f at k_b = %.3f", r.steps_per_cycle, r.critical_sigma_deg, im_lo, kb0, im_hi, kb1);
+  runs.print(r.crossing, r.critical_sigma_deg);
+  // The like-for-like comparison with the time domain: the crossing at its σ too.
   const double case_sigma = c.unsteady.sigma_deg;
   if (std::abs(r.critical_sigma_deg - case_sigma) > 1e-9) {
-    double lo_at = NAN, hi_at = NAN;
-    for (const auto& p : sweep)
-      if (std::abs(p.sigma_deg - case_sigma) < 1e-9) {
-        if (p.reduced_frequency == kb0) lo_at = p.cm.imag();
-        if (p.reduced_frequency == kb1) hi_at = p.cm.imag();
-      }
-    if (std::isnan(lo_at)) lo_at = im_at(case_sigma, kb0);
-    if (std::isnan(hi_at)) hi_at = im_at(case_sigma, kb1);
-    r.crossing_at_case_sigma = crossing_at(case_sigma, kb0, lo_at, kb1, hi_at);
-    print_crossing(*r.crossing_at_case_sigma, case_sigma);
+    double lo_at = detail::im_of(sweep, case_sigma, kb0), hi_at = detail::im_of(sweep, case_sigma, kb1);
+    if (std::isnan(lo_at)) sweep.push_back(runs(case_sigma, kb0)), lo_at = sweep.back().cm.imag();
+    if (std::isnan(hi_at)) sweep.push_back(runs(case_sigma, kb1)), hi_at = sweep.back().cm.imag();
+    r.crossing_at_case_sigma = runs.crossing(case_sigma, kb0, lo_at, kb1, hi_at, sweep);
+    runs.print(*r.crossing_at_case_sigma, case_sigma);
   }
   r.seconds = clock.seconds();
   report(observer, "      %zu forced runs, %.1f s", sweep.size(), r.seconds);

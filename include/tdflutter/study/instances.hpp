@@ -1,8 +1,8 @@
 #pragma once
 /// \file instances.hpp  The stage instantiations that programs built with the internal
 ///                      tdflutter_instances library share (compiled once in
-///                      samples/common/instances.cpp instead of in every translation unit);
-///                      with TDFLUTTER_PRECOMPILED_STAGES undefined, as for every user of the
+///                      samples/common/instances/ instead of in every translation unit);
+///                      with TDFLUTTER_SEPARATE_COMPILATION undefined, as for every user of the
 ///                      installed headers, they are instantiated where used.
 
 #include "tdflutter/study/events.hpp"
@@ -10,7 +10,7 @@
 #include "tdflutter/study/steady.hpp"
 #include "tdflutter/study/time_domain.hpp"
 
-#ifdef TDFLUTTER_PRECOMPILED_STAGES
+#if defined(TDFLUTTER_SEPARATE_COMPILATION)
 namespace tdflutter::study {
 extern template steady_result steady_flow<observer_base&>(const analysis_case&, observer_base&);
 extern template frequency_domain_result frequency_domain<cascade::bdf2_flow, observer_base&>(const analysis_case&,

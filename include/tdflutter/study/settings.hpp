@@ -13,6 +13,7 @@
 #include "tdflutter/cascade/frequency_domain.hpp"
 #include "tdflutter/cascade/interblade_phase.hpp"
 #include "tdflutter/cascade/paper_cases.hpp"
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 
 namespace tdflutter::study {
@@ -86,53 +87,7 @@ struct analysis_case {
   [[nodiscard]] ideal_gas gas() const { return ideal_gas{gamma}; }
 
   /// Every range the stages need, named by the case file's table.key; throws invalid_input.
-  void validate() const {
-    const auto need = [](bool ok, const std::string& what) {
-      if (!ok) throw invalid_input(what);
-    };
-    const auto& k = cascade;
-    need(k.inlet_mach > 1.0, "flow.mach = " + std::to_string(k.inlet_mach) + " must be > 1");
-    gas().validate();
-    k.section.validate();
-    k.grid.validate();
-    need(k.blades >= 1, "geometry.blades must be >= 1");
-    need(steady.cfl > 0.0 && steady.max_iterations > 0 && steady.orders > 0.0,
-         "steady.cfl, steady.max_iterations and steady.orders must be > 0");
-    const auto& s = structure;
-    need(s.mass_ratio > 0.0, "structure.mass_ratio = " + std::to_string(s.mass_ratio) + " must be > 0");
-    need(s.radius_of_gyration > 0.0, "structure.radius_of_gyration = " + std::to_string(s.radius_of_gyration) + " must be > 0");
-    need(s.damping_ratio >= 0.0 && s.damping_ratio < 1.0, "structure.damping_ratio must lie in [0, 1)");
-    need(s.elastic_axis > 0.0 && s.elastic_axis < 1.0,
-         "structure.elastic_axis = " + std::to_string(s.elastic_axis) + " must lie in (0, 1) (fraction of chord)");
-    const auto& u = unsteady;
-    need(u.amplitude_deg > 0.0 && u.amplitude_deg <= 4.0,
-         "unsteady.amplitude_deg = " + std::to_string(u.amplitude_deg) + " must lie in (0, 4] (cells stay positive to ~4.3 deg)");
-    need(u.steps_per_cycle >= 20, "unsteady.steps_per_cycle = " + std::to_string(u.steps_per_cycle) + " must be >= 20");
-    need(u.forced_cycles >= 1, "unsteady.forced_cycles must be >= 1");
-    need(u.skip_cycles >= 0 && u.free_cycles >= u.skip_cycles + 2,
-         "unsteady.free_cycles = " + std::to_string(u.free_cycles) + " must be >= skip_cycles + 2 = " +
-             std::to_string(u.skip_cycles + 2));
-    need(u.forced_reduced_frequency >= 0.0, "unsteady.forced_reduced_frequency must be >= 0 (0: at the pitch frequency)");
-    try {
-      (void)cascade::grids_per_group(u.sigma_deg, k.blades);  // σ must close within N
-    } catch (const invalid_input& e) {
-      throw invalid_input(std::string("unsteady.sigma_deg: ") + e.what());
-    }
-    const auto& f = frequency_domain;
-    need(f.reduced_frequencies[0] > 0.0 && f.reduced_frequencies[1] > f.reduced_frequencies[0],
-         "frequency_domain.reduced_frequencies must be [k1, k2] with 0 < k1 < k2");
-    need(f.sigma_step_deg > 0.0 && f.sigma_step_deg <= 180.0, "frequency_domain.sigma_step_deg must lie in (0, 180]");
-    need((f.steps_per_cycle == 0 || f.steps_per_cycle >= 20) && f.max_cycles >= 2,
-         "frequency_domain.steps_per_cycle must be 0 (as unsteady) or >= 20, and max_cycles >= 2");
-    need(f.subiterations >= 1 && f.subiterations <= 20,
-         "frequency_domain.subiterations = " + std::to_string(f.subiterations) + " must lie in 1 … 20");
-    const auto& fl = flutter;
-    need(fl.reduced_speeds[0] > 0.0 && fl.reduced_speeds[1] > fl.reduced_speeds[0],
-         "flutter.reduced_speeds must be [V1, V2] with 0 < V1 < V2");
-    need(fl.damping_tolerance > 0.0 && fl.speed_tolerance > 0.0 && fl.max_responses >= 0,
-         "flutter.damping_tolerance, speed_tolerance must be > 0 and max_responses >= 0");
-    need(threads >= 0, "threads = " + std::to_string(threads) + " must be >= 0 (0: every core)");
-  }
+  void validate() const;
 
   /// The forced runs of the frequency domain as these settings make them.
   [[nodiscard]] cascade::forced_settings forced() const {
@@ -163,5 +118,55 @@ struct analysis_case {
     return s;
   }
 };
+
+#if TDFLUTTER_DEFINITIONS
+TDFLUTTER_INLINE void analysis_case::validate() const {
+  const auto need = [](bool ok, const std::string& what) {
+    if (!ok) throw invalid_input(what);
+  };
+  const auto& k = cascade;
+  need(k.inlet_mach > 1.0, "flow.mach = " + std::to_string(k.inlet_mach) + " must be > 1");
+  gas().validate();
+  k.section.validate();
+  k.grid.validate();
+  need(k.blades >= 1, "geometry.blades must be >= 1");
+  need(steady.cfl > 0.0 && steady.max_iterations > 0 && steady.orders > 0.0,
+       "steady.cfl, steady.max_iterations and steady.orders must be > 0");
+  const auto& s = structure;
+  need(s.mass_ratio > 0.0, "structure.mass_ratio = " + std::to_string(s.mass_ratio) + " must be > 0");
+  need(s.radius_of_gyration > 0.0, "structure.radius_of_gyration = " + std::to_string(s.radius_of_gyration) + " must be > 0");
+  need(s.damping_ratio >= 0.0 && s.damping_ratio < 1.0, "structure.damping_ratio must lie in [0, 1)");
+  need(s.elastic_axis > 0.0 && s.elastic_axis < 1.0,
+       "structure.elastic_axis = " + std::to_string(s.elastic_axis) + " must lie in (0, 1) (fraction of chord)");
+  const auto& u = unsteady;
+  need(u.amplitude_deg > 0.0 && u.amplitude_deg <= 4.0,
+       "unsteady.amplitude_deg = " + std::to_string(u.amplitude_deg) + " must lie in (0, 4] (cells stay positive to ~4.3 deg)");
+  need(u.steps_per_cycle >= 20, "unsteady.steps_per_cycle = " + std::to_string(u.steps_per_cycle) + " must be >= 20");
+  need(u.forced_cycles >= 1, "unsteady.forced_cycles must be >= 1");
+  need(u.skip_cycles >= 0 && u.free_cycles >= u.skip_cycles + 2,
+       "unsteady.free_cycles = " + std::to_string(u.free_cycles) + " must be >= skip_cycles + 2 = " +
+           std::to_string(u.skip_cycles + 2));
+  need(u.forced_reduced_frequency >= 0.0, "unsteady.forced_reduced_frequency must be >= 0 (0: at the pitch frequency)");
+  try {
+    (void)cascade::grids_per_group(u.sigma_deg, k.blades);  // σ must close within N
+  } catch (const invalid_input& e) {
+    throw invalid_input(std::string("unsteady.sigma_deg: ") + e.what());
+  }
+  const auto& f = frequency_domain;
+  need(f.reduced_frequencies[0] > 0.0 && f.reduced_frequencies[1] > f.reduced_frequencies[0],
+       "frequency_domain.reduced_frequencies must be [k1, k2] with 0 < k1 < k2");
+  need(f.sigma_step_deg > 0.0 && f.sigma_step_deg <= 180.0, "frequency_domain.sigma_step_deg must lie in (0, 180]");
+  need((f.steps_per_cycle == 0 || f.steps_per_cycle >= 20) && f.max_cycles >= 2,
+       "frequency_domain.steps_per_cycle must be 0 (as unsteady) or >= 20, and max_cycles >= 2");
+  need(f.subiterations >= 1 && f.subiterations <= 20,
+       "frequency_domain.subiterations = " + std::to_string(f.subiterations) + " must lie in 1 … 20");
+  const auto& fl = flutter;
+  need(fl.reduced_speeds[0] > 0.0 && fl.reduced_speeds[1] > fl.reduced_speeds[0],
+       "flutter.reduced_speeds must be [V1, V2] with 0 < V1 < V2");
+  need(fl.damping_tolerance > 0.0 && fl.speed_tolerance > 0.0 && fl.max_responses >= 0,
+       "flutter.damping_tolerance, speed_tolerance must be > 0 and max_responses >= 0");
+  need(threads >= 0, "threads = " + std::to_string(threads) + " must be >= 0 (0: every core)");
+}
+#endif
 
 }  // namespace tdflutter::study

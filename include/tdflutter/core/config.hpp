@@ -1,0 +1,30 @@
+#pragma once
+/// \file config.hpp  Header-only by default; this project's own programs compile the heavy parts once.
+///
+/// Users include the headers and need nothing else: every function is inline, every template
+/// instantiates where it is used. With TDFLUTTER_SEPARATE_COMPILATION defined (this project's
+/// tests, samples and benchmarks, through the internal target tdflutter_instances), the heavy
+/// non-template functions (grid generation, metrics, damping fits, …) are only declared, and the
+/// passage solvers and study stages of the paper's flow models are declared `extern template`;
+/// samples/common/instances/, compiled with TDFLUTTER_COMPILE_DEFINITIONS as well, defines
+/// them all once. The arithmetic is the same code either way.
+///
+/// A heavy function is written
+///   [[nodiscard]] TDFLUTTER_INLINE result f(arguments)
+///   #if TDFLUTTER_DEFINITIONS
+///   { … }
+///   #else
+///   ;
+///   #endif
+
+#if defined(TDFLUTTER_SEPARATE_COMPILATION)
+#define TDFLUTTER_INLINE
+#if defined(TDFLUTTER_COMPILE_DEFINITIONS)
+#define TDFLUTTER_DEFINITIONS 1
+#else
+#define TDFLUTTER_DEFINITIONS 0
+#endif
+#else
+#define TDFLUTTER_INLINE inline
+#define TDFLUTTER_DEFINITIONS 1
+#endif

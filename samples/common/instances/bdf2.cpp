@@ -1,0 +1,17 @@
+// samples/common/instances/ (see kernels.cpp): the second-order flow model, BDF2 — its passage
+// solvers and groups (stationary and moving grids) and its forced runs' stage.
+#include <tdflutter/tdflutter.hpp>
+
+namespace tdflutter {
+template class euler_solver<flux::euler<2>, cascade::precompiled::bdf2_scheme, cascade::precompiled::conditions,
+                            motion::stationary>;
+template class euler_solver<flux::euler<2>, cascade::precompiled::bdf2_scheme, cascade::precompiled::conditions,
+                            cascade::passage_motion>;
+template class cascade::passage_group<cascade::bdf2_flow>;
+template class cascade::passage_group<cascade::bdf2_flow, cascade::passage_motion>;
+}  // namespace tdflutter
+
+namespace tdflutter::study {
+template frequency_domain_result frequency_domain<cascade::bdf2_flow, observer_base&>(const analysis_case&, const steady_result&,
+                                                                                      observer_base&);
+}  // namespace tdflutter::study

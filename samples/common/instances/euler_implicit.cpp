@@ -1,0 +1,21 @@
+// samples/common/instances/ (see kernels.cpp): the paper's flow model, Euler implicit — its
+// passage solvers and groups (stationary and moving grids), its forced runs' stage and the
+// time domain; and the steady stage.
+#include <tdflutter/tdflutter.hpp>
+
+namespace tdflutter {
+template class euler_solver<flux::euler<2>, cascade::precompiled::euler_implicit_scheme, cascade::precompiled::conditions,
+                            motion::stationary>;
+template class euler_solver<flux::euler<2>, cascade::precompiled::euler_implicit_scheme, cascade::precompiled::conditions,
+                            cascade::passage_motion>;
+template class cascade::passage_group<cascade::paper_flow>;
+template class cascade::passage_group<cascade::paper_flow, cascade::passage_motion>;
+}  // namespace tdflutter
+
+namespace tdflutter::study {
+template steady_result steady_flow<observer_base&>(const analysis_case&, observer_base&);
+template frequency_domain_result frequency_domain<cascade::paper_flow, observer_base&>(const analysis_case&, const steady_result&,
+                                                                                       observer_base&);
+template time_domain_result time_domain<cascade::paper_flow, observer_base&>(const analysis_case&, const steady_result&,
+                                                                             observer_base&, std::vector<double>);
+}  // namespace tdflutter::study
