@@ -3,10 +3,10 @@
 # runs once, and not at all when everything is present (repeat runs stay fast).
 set -euo pipefail
 
-# Core: compiler, CMake, Eigen. Tests and benchmarks: GoogleTest, Google Benchmark. Case files:
+# Core: compiler, CMake (with Ninja, which keeps both cores busy through the build), Eigen. Tests and benchmarks: GoogleTest, Google Benchmark. Case files:
 # toml++. The `tdflutter` command line: CLI11. Plots, frames and video: OpenCV; off-screen
 # OpenGL for the animation: OSMesa.
-packages=(g++ make cmake pkg-config libeigen3-dev libgtest-dev libbenchmark-dev libtomlplusplus-dev
+packages=(g++ make ninja-build cmake pkg-config libeigen3-dev libgtest-dev libbenchmark-dev libtomlplusplus-dev
           libcli11-dev libopencv-dev libosmesa6-dev)
 
 missing=()

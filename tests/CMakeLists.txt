@@ -10,6 +10,8 @@ target_link_libraries(tdflutter_test_pch PUBLIC tdflutter_instances GTest::gtest
 target_precompile_headers(tdflutter_test_pch PUBLIC <tdflutter/tdflutter.hpp> <gtest/gtest.h>)
 function(tdflutter_test name)
   add_executable(${name} ${ARGN})
+  # A module's test files compile as one unit: they share the templates they instantiate.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   target_link_libraries(${name} PRIVATE tdflutter_instances GTest::gtest GTest::gtest_main)
   target_precompile_headers(${name} REUSE_FROM tdflutter_test_pch)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
@@ -114,5 +116,5 @@ endforeach()
 add_test(NAME reliability.kill_and_restart
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/kill_and_restart.sh $<TARGET_FILE:tdflutter_cli>
                  ${PROJECT_SOURCE_DIR}/cases/flat_plate.toml ${CMAKE_CURRENT_BINARY_DIR}/kill_and_restart)
-set_tests_properties(reliability.kill_and_restart PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
+set_tests_properties(reliability.kill_and_restart PROPERTIES TIMEOUT 300
                      PASS_REGULAR_EXPRESSION "SIGKILL: restarted run identical.*SIGTERM: restarted run identical.*restarted sweep identical")

@@ -11,7 +11,7 @@
 namespace {
 
 using namespace tdflutter;
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 TEST(first_harmonic, is_exact_for_a_band_limited_signal_and_gives_the_energy_method) {
   const double omega = 2.0 * 1.311 * 2.61, phase = 0.7, tau0 = 3.1;

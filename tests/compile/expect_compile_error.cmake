@@ -2,7 +2,7 @@
 # on its first line, "// expect: <regex>".
 file(STRINGS ${SOURCE} first LIMIT_COUNT 1)
 string(REGEX REPLACE "^// expect: " "" expect "${first}")
-set(flags -std=c++20 -fsyntax-only)
+set(flags -std=c++20 -fsyntax-only -DTDFLUTTER_SEPARATE_COMPILATION)  # the declaration view: faster, same concepts
 foreach(dir IN LISTS INCLUDES)
   list(APPEND flags -I${dir})
 endforeach()

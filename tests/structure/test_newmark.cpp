@@ -15,7 +15,7 @@ using Mat1 = Eigen::Matrix<double, 1, 1>;
 
 namespace {
 Mat1 scalar(double v) { return Mat1::Constant(v); }
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 }  // namespace
 
 TEST(Newmark, UndampedFreeVibrationConservesEnergyOver1000Periods) {

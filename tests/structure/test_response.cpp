@@ -12,7 +12,7 @@ using namespace tdflutter;
 
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 // m + e^{λτ}(A cos ω_d τ + B sin ω_d τ) for a given ζ and natural ω_n.
 std::vector<double> damped(double zeta, double omega_n, double mean, double dtau, int n, double phase = 0.4) {

@@ -12,7 +12,7 @@ namespace {
 
 using namespace tdflutter;
 using state = conserved<2>;
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 constexpr double gamma_ = 1.4;
 
 /// Manufactured solution: smooth, supersonic in x (u ≈ 2, c ≈ 1), all four variables varying.

@@ -3,7 +3,7 @@
 ///                     + B sin ωτ): the log decrement over successive peaks and a least-squares
 ///                     damped-sinusoid fit over a window.
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <cmath>
 #include <numbers>
 #include <span>
@@ -11,6 +11,9 @@
 #include <vector>
 
 #include "tdflutter/core/config.hpp"
+#if TDFLUTTER_DEFINITIONS
+#include <Eigen/Dense>  // the fits' least squares (not needed by their declarations)
+#endif
 #include "tdflutter/core/error.hpp"
 
 namespace tdflutter::analysis {

@@ -3,7 +3,6 @@
 ///                    integrator policy (paper: "constant average acceleration method", ref. 14).
 
 #include <Eigen/Core>
-#include <Eigen/LU>
 #include <cmath>
 #include <ratio>
 #include <utility>
@@ -42,10 +41,8 @@ struct newmark {
       for (int r = 0; r < N; ++r)
         for (int c = 0; c < N; ++c)
           effective_(r, c) = k_(r, c) + (gamma / (beta * dt_)) * c_(r, c) + (1.0 / (beta * dt_ * dt_)) * m_(r, c);
-      if (!(std::abs(Eigen::PartialPivLU<matrix>(m_).determinant()) > 0.0))
-        throw invalid_input("newmark: the mass matrix is singular");
-      if (!(std::abs(Eigen::PartialPivLU<matrix>(effective_).determinant()) > 0.0))
-        throw invalid_input("newmark: the effective stiffness is singular");
+      if (singular(m_)) throw invalid_input("newmark: the mass matrix is singular");
+      if (singular(effective_)) throw invalid_input("newmark: the effective stiffness is singular");
     }
 
     /// x, v given: the acceleration that satisfies the equation of motion with load f.
@@ -104,6 +101,21 @@ struct newmark {
     }
     static void subtract_row(const matrix& a, int r, const vector& y, double& to) {
       for (int c = 0; c < N; ++c) to -= a(r, c) * y[c];
+    }
+    /// A pivot of a's elimination (below) is zero or not finite.
+    static bool singular(matrix a) {
+      for (int col = 0; col < N; ++col) {
+        int pivot = col;
+        for (int r = col + 1; r < N; ++r)
+          if (std::abs(a(r, col)) > std::abs(a(pivot, col))) pivot = r;
+        if (!(std::abs(a(pivot, col)) > 0.0) || !std::isfinite(a(pivot, col))) return true;
+        if (pivot != col) a.row(col).swap(a.row(pivot));
+        for (int r = col + 1; r < N; ++r) {
+          const double factor = a(r, col) / a(col, col);
+          for (int c = col; c < N; ++c) a(r, c) -= factor * a(col, c);
+        }
+      }
+      return false;
     }
     /// a x = b by Gaussian elimination with partial pivoting (N is 1 or 2: a typical section).
     static vector solve(matrix a, vector b) {

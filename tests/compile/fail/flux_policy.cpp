@@ -1,6 +1,9 @@
 // expect: Flux must model tdflutter::flux_policy
 // A flux without Jacobian and eigen-system is not a flux_policy: the solver says so.
-#include <tdflutter/tdflutter.hpp>
+#include <tdflutter/adi/euler_solver.hpp>
+#include <tdflutter/bc/bc_set.hpp>
+#include <tdflutter/bc/supersonic_outflow.hpp>
+#include <tdflutter/flux/euler.hpp>
 
 struct not_a_flux {
   static constexpr int dim = 2, nvars = 4;

@@ -1,6 +1,6 @@
 // expect: Observer must model tdflutter::run_observer
 // An observer must say whether the run is to stop.
-#include <tdflutter/tdflutter.hpp>
+#include <tdflutter/cascade/forced_motion.hpp>
 
 struct deaf {};
 void run(const tdflutter::cascade::forced_motion& f, tdflutter::cascade::passage_group<tdflutter::cascade::paper_flow,

@@ -1,6 +1,6 @@
 // expect: Structure must model tdflutter::structural_model
 // A structure needs M, C, K, the generalized forces of the section loads and its pose.
-#include <tdflutter/tdflutter.hpp>
+#include <tdflutter/cascade/aeroelastic_cascade.hpp>
 
 struct no_structure {
   static constexpr int dofs = 1;
