@@ -90,7 +90,8 @@ endif()
 add_test(NAME downstream_find_package
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
                  -DGENERATOR=${CMAKE_GENERATOR} -DCLI=$<TARGET_FILE:tdflutter_cli> -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
-set_tests_properties(downstream_find_package PROPERTIES TIMEOUT 400)
+# COST: the longest tests start first, so a clean clone (no timing history) does not end on them.
+set_tests_properties(downstream_find_package PROPERTIES TIMEOUT 400 COST 90)
 
 # The whole analysis on a reduced grid and time step: the two V* bracket zero damping, the
 # search ends, and the plots, animation and ParaView series are written.
@@ -101,7 +102,7 @@ set(flutter_expect "paper's method \\(linear between V\\* = 0.600 and 1.000\\): 
 if(TDFLUTTER_HAS_RENDER)
   string(APPEND flutter_expect ".*animation: [0-9]+ frames")
 endif()
-set_tests_properties(cli.flutter.runs PROPERTIES PASS_REGULAR_EXPRESSION "${flutter_expect}" TIMEOUT 300)
+set_tests_properties(cli.flutter.runs PROPERTIES PASS_REGULAR_EXPRESSION "${flutter_expect}" TIMEOUT 300 COST 8)
 foreach(bad IN ITEMS bad_sigma bad_coupling bad_speeds bad_time_scheme)
   set(case "flutter;${cases}/${bad}.toml")
   set(expect_bad_sigma "bad_sigma.toml: unsteady.sigma_deg: .*7.3")
@@ -116,5 +117,5 @@ endforeach()
 add_test(NAME reliability.kill_and_restart
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/kill_and_restart.sh $<TARGET_FILE:tdflutter_cli>
                  ${PROJECT_SOURCE_DIR}/cases/flat_plate.toml ${CMAKE_CURRENT_BINARY_DIR}/kill_and_restart)
-set_tests_properties(reliability.kill_and_restart PROPERTIES TIMEOUT 300
+set_tests_properties(reliability.kill_and_restart PROPERTIES TIMEOUT 300 COST 20
                      PASS_REGULAR_EXPRESSION "SIGKILL: restarted run identical.*SIGTERM: restarted run identical.*restarted sweep identical")

@@ -47,6 +47,7 @@ foreach(source IN LISTS fail_cases)
   add_test(NAME compile.rejects_${name}
            COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER} -DSOURCE=${source}
                    "-DINCLUDES=${PROJECT_SOURCE_DIR}/include;${eigen_includes}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_compile_error.cmake)
+  set_tests_properties(compile.rejects_${name} PROPERTIES COST 10)
 endforeach()
 
 # No header includes one of a higher layer (core → grid, flux, structure, theory → bc, motion,

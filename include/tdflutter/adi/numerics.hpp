@@ -4,7 +4,7 @@
 #include <string>
 
 #include "tdflutter/core/error.hpp"
-#include "tdflutter/flux/dissipation.hpp"
+#include "tdflutter/flux/dissipation_coefficients.hpp"
 
 namespace tdflutter::adi {
 

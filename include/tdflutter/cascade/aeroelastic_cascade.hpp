@@ -10,35 +10,12 @@
 #include <vector>
 
 #include "tdflutter/cascade/forced_motion.hpp"
+#include "tdflutter/cascade/settings.hpp"
 #include "tdflutter/structure/concepts.hpp"
 #include "tdflutter/structure/newmark.hpp"
 #include "tdflutter/structure/typical_section.hpp"
 
 namespace tdflutter::cascade {
-
-/// Which aerodynamic load the structural step from τⁿ to τⁿ⁺¹ uses.
-enum class load_coupling {
-  sequential,    ///< the loads at n (the paper's loosely coupled scheme: the flow at n gives the
-                 ///< load, the structure moves to n+1, the flow follows on the moved grid);
-                 ///< first order in the coupling, a lag of ½Δτ in the load
-  extrapolated,  ///< 2·loadⁿ − loadⁿ⁻¹, a linear predictor of the load at n+1 (second order)
-};
-
-struct aeroelastic_settings {
-  structure::section_parameters section;  ///< μ, r_α, ζ_α, V*; section.mach is set from the case
-  double sigma_deg = 180.0;               ///< interblade phase angle of the forced motion
-  double forced_reduced_frequency = 0.0;  ///< k_b of the forced cycles; 0: at ω_α, k_b = 1/V*
-  double amplitude_deg = 1.0;             ///< α₁ of the forced cycles
-  double plunge_amplitude = 0.0;          ///< h₁/b of the forced cycles (sections with plunge)
-  double elastic_axis = 0.3;              ///< x'/c
-  int steps_per_cycle = 400;              ///< of the forced motion; Δτ stays after release
-  int forced_cycles = 3;                  ///< the paper: three
-  int grids = 0;                          ///< 0: NGG of σ
-  load_coupling coupling = load_coupling::sequential;
-  bool aerodynamic_loads = true;          ///< false: the structure alone (aero-off check)
-  int threads = 1;                        ///< threads across the group's passages (bit-identical)
-  adi::numerics numerics{};               ///< of the flow (sub-iterations for a BDF2 flow model)
-};
 
 /// NGG blades, each a `Structure` integrated by `Integrator`, in a deforming passage group whose
 /// flow is `Model`.

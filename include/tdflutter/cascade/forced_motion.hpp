@@ -15,28 +15,11 @@
 #include "tdflutter/analysis/fourier.hpp"
 #include "tdflutter/cascade/cascade_flow.hpp"
 #include "tdflutter/cascade/interblade_phase.hpp"
+#include "tdflutter/cascade/results.hpp"
+#include "tdflutter/cascade/settings.hpp"
 #include "tdflutter/core/observer.hpp"
 
 namespace tdflutter::cascade {
-
-/// The forced motion of every blade: α_k = α₀ + α₁ sin(ωτ + kσ), h_k/b = h₁ sin(ωτ + kσ + ψ)
-/// (blade k leads blade 0 by kσ), pitch about the elastic axis at x'/c, ω = 2 k_b M₁ in τ = t a₁/c.
-struct harmonic_motion {
-  double sigma_deg = 0.0;
-  double reduced_frequency = 1.0;   ///< k_b = ωb/V₁
-  double pitch_amplitude_deg = 1.0; ///< α₁
-  double plunge_amplitude = 0.0;    ///< h₁/b
-  double plunge_phase_deg = 0.0;    ///< ψ, the lead of plunge over pitch
-  double elastic_axis = 0.3;        ///< x'/c
-
-  void validate() const {
-    if (!(reduced_frequency > 0.0)) throw invalid_input("forced motion: k_b = " + std::to_string(reduced_frequency) + " must be > 0");
-    if (!(pitch_amplitude_deg >= 0.0 && plunge_amplitude >= 0.0 && pitch_amplitude_deg + plunge_amplitude > 0.0))
-      throw invalid_input("forced motion: the amplitudes must be >= 0 and not both 0");
-    if (!(elastic_axis > 0.0 && elastic_axis < 1.0))
-      throw invalid_input("forced motion: the elastic axis x'/c = " + std::to_string(elastic_axis) + " must lie in (0, 1)");
-  }
-};
 
 class forced_motion {
  public:
@@ -116,15 +99,6 @@ class forced_motion {
                                                    ideal_gas gas = ideal_gas{1.4}) {
   return forced_motion(cascade_flow(c, gas), {sigma_deg, reduced_frequency, amplitude_deg, 0.0, 0.0, elastic_axis_fraction});
 }
-
-/// The periodic state of a forced group: first harmonics per unit amplitude (forced_motion::amplitude).
-struct periodic_response {
-  std::vector<std::complex<double>> moment;  ///< per blade: c_m / amplitude = Re sin(ωτ + kσ) + Im cos(ωτ + kσ)
-  std::vector<std::complex<double>> lift;    ///< per blade: c_l (normal to the mean chord) / amplitude, likewise
-  std::vector<double> mean_moment;           ///< per blade, over the last cycle
-  int cycles = 0;                            ///< cycles run
-  bool periodic = false;                     ///< the criterion was met within the cap
-};
 
 /// After every step of run_to_periodic: the group, the step within the cycle, the cycle.
 template <class Group>

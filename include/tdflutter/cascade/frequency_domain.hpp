@@ -6,29 +6,10 @@
 #include <functional>
 
 #include "tdflutter/cascade/forced_motion.hpp"
+#include "tdflutter/cascade/results.hpp"
+#include "tdflutter/cascade/settings.hpp"
 
 namespace tdflutter::cascade {
-
-/// How forced runs are made (the time scheme is the flow model's, a compile-time choice).
-struct forced_settings {
-  double amplitude_deg = 1.0;
-  double elastic_axis = 0.3;
-  int steps_per_cycle = 200;
-  int max_cycles = 8;
-  double tolerance = 0.005;  ///< first-harmonic change between cycles that counts as periodic
-  adi::numerics numerics{};  ///< dissipation and sub-iterations of the forced groups
-};
-
-/// Blade 0's first harmonics per radian at one (σ, k_b).
-struct aero_coefficient {
-  double sigma_deg = 0.0;
-  double reduced_frequency = 0.0;
-  std::complex<double> cm;
-  std::complex<double> cl;  ///< lift normal to the mean chord
-  int cycles = 0;
-  int grids = 0;
-  bool periodic = false;
-};
 
 /// One forced pitching run of the flow model `Model` (its scheme: Euler implicit is the paper's,
 /// first order in Δτ; bdf2_flow with numerics.subiterations ≥ 2 is second order) from the steady
@@ -43,15 +24,6 @@ aero_coefficient forced_coefficient(const cascade_flow& flow, const forced_setti
   const auto r = run_to_periodic(f, g, s.steps_per_cycle, s.max_cycles, s.tolerance);
   return {sigma_deg, reduced_frequency, r.moment[0], r.lift[0], r.cycles, g.size(), r.periodic};
 }
-
-/// The zero of Im{c_m}(k_b) at one σ between k_lo (Im > 0) and k_hi (Im < 0): the paper's linear
-/// interpolation, then regula falsi on further forced runs until |Im| < tolerance.
-struct reduced_frequency_crossing {
-  double linear = 0.0;   ///< the paper's method
-  double refined = 0.0;  ///< regula falsi
-  int runs = 0;
-  bool bracketed = false;
-};
 
 inline reduced_frequency_crossing find_crossing(const std::function<double(double)>& im_cm, double k_lo, double im_lo,
                                                 double k_hi, double im_hi, double tolerance = 1e-4, int max_runs = 8) {

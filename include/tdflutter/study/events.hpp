@@ -23,8 +23,11 @@
 
 #include <Eigen/Core>
 
-#include "tdflutter/cascade/frequency_domain.hpp"
-#include "tdflutter/cascade/time_response.hpp"
+#include "tdflutter/cascade/results.hpp"
+#include "tdflutter/core/rigid_pose.hpp"
+#include "tdflutter/core/state.hpp"
+#include "tdflutter/core/structured_field.hpp"
+#include "tdflutter/grid/c_grid_layout.hpp"
 #include "tdflutter/core/observer.hpp"
 
 namespace tdflutter::study {

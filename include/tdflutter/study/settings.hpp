@@ -9,12 +9,12 @@
 
 #include "tdflutter/adi/numerics.hpp"
 #include "tdflutter/adi/time_scheme.hpp"
-#include "tdflutter/cascade/aeroelastic_cascade.hpp"
-#include "tdflutter/cascade/frequency_domain.hpp"
+#include "tdflutter/cascade/settings.hpp"
 #include "tdflutter/cascade/interblade_phase.hpp"
 #include "tdflutter/cascade/paper_cases.hpp"
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
+#include "tdflutter/core/ideal_gas.hpp"
 
 namespace tdflutter::study {
 

@@ -1,0 +1,93 @@
+#pragma once
+/// \file results.hpp  What the cascade drivers return: forced-run coefficients, the crossing of
+///                    Im{c_m}, periodic responses, aeroelastic histories with their damping, and a
+///                    passage's state. Plain values, apart from the solvers that produce them.
+
+#include <complex>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "tdflutter/analysis/flutter.hpp"
+#include "tdflutter/analysis/response.hpp"
+#include "tdflutter/core/state.hpp"
+#include "tdflutter/core/structured_field.hpp"
+
+namespace tdflutter::cascade {
+
+/// Blade 0's first harmonics per radian at one (σ, k_b).
+struct aero_coefficient {
+  double sigma_deg = 0.0;
+  double reduced_frequency = 0.0;
+  std::complex<double> cm;
+  std::complex<double> cl;  ///< lift normal to the mean chord
+  int cycles = 0;
+  int grids = 0;
+  bool periodic = false;
+};
+
+/// The zero of Im{c_m}(k_b) at one σ between k_lo (Im > 0) and k_hi (Im < 0): the paper's linear
+/// interpolation, then regula falsi on further forced runs until |Im| < tolerance.
+struct reduced_frequency_crossing {
+  double linear = 0.0;   ///< the paper's method
+  double refined = 0.0;  ///< regula falsi
+  int runs = 0;
+  bool bracketed = false;
+};
+
+/// The periodic state of a forced group: first harmonics per unit amplitude (forced_motion::amplitude).
+struct periodic_response {
+  std::vector<std::complex<double>> moment;  ///< per blade: c_m / amplitude = Re sin(ωτ + kσ) + Im cos(ωτ + kσ)
+  std::vector<std::complex<double>> lift;    ///< per blade: c_l (normal to the mean chord) / amplitude, likewise
+  std::vector<double> mean_moment;           ///< per blade, over the last cycle
+  int cycles = 0;                            ///< cycles run
+  bool periodic = false;                     ///< the criterion was met within the cap
+};
+
+/// One passage's grid and flow at one time level (what a diverged run keeps of its last good level).
+struct passage_snapshot {
+  Eigen::ArrayXXd x, y;                 ///< ni × (nj + 2) nodes, ghost lines included
+  structured_field<conserved<2>> state;
+  double gamma = 1.4;
+};
+
+struct time_response {
+  double reduced_speed = 0.0;
+  double dtau = 0.0;
+  double release_tau = 0.0;
+  double pitch_frequency = 0.0;  ///< ω_α in τ units
+  int steps_per_cycle = 0;
+  int dofs = 1;                            ///< of the structure: 1 pitch, 2 pitch and plunge
+  std::vector<double> tau;                 ///< every step, forced and free
+  std::vector<std::vector<double>> alpha;  ///< per blade, radians from α₀
+  std::vector<std::vector<double>> moment; ///< per blade, c_m about the elastic axis
+  std::vector<std::vector<double>> plunge; ///< per blade, h/b (positive down); empty for dofs = 1
+  std::vector<std::vector<double>> lift;   ///< per blade, c_l normal to the mean chord; empty for dofs = 1
+  std::vector<analysis::damped_oscillation> log_decrement, fit;  ///< per blade, free window of α
+  long first_free_step = 0;                ///< index of the first step after release
+  long window_start = 0;                   ///< first step of the analysed window
+  long restarted_at = -1;                  ///< the step a restart continued from (−1: none)
+  bool diverged = false;                   ///< the flow failed (NaN, ρ ≤ 0, p ≤ 0, a folded grid) before the end
+  std::string divergence;                  ///< where and when
+  long last_good_step = -1;                ///< the level `last_good` holds (diverged runs)
+  std::vector<passage_snapshot> last_good; ///< every passage at the last completed level (diverged runs)
+
+  /// Blade 0's damping ratio (fit) and ω/ω_α: what the flutter interpolation uses.
+  [[nodiscard]] analysis::response_point point() const {
+    return {reduced_speed, fit[0].damping_ratio, fit[0].frequency / pitch_frequency};
+  }
+};
+
+/// Checkpoints of a response run. With `file` set: written every `every_steps` steps (0: only
+/// when stopped), atomically (io/checkpoint); with `restart`, a run continues from `file` when it
+/// exists (after checking it belongs to this run). When the observer's stop_requested() becomes
+/// true (a signal handler sets it) the run writes its checkpoint and throws run_interrupted.
+struct response_checkpointing {
+  std::filesystem::path file;
+  long every_steps = 0;
+  bool restart = false;
+};
+
+}  // namespace tdflutter::cascade
