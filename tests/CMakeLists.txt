@@ -25,6 +25,7 @@ tdflutter_test(test_cascade cascade/test_interblade_phase.cpp cascade/test_stead
 tdflutter_test(test_aeroelastic cascade/test_aeroelastic.cpp cascade/test_restart.cpp)
 tdflutter_test(test_adi adi/test_line_solvers.cpp adi/test_freestream.cpp core/test_thread_team.cpp)
 tdflutter_test(test_structure structure/test_newmark.cpp structure/test_response.cpp)
+tdflutter_test(test_theory theory/test_supersonic_cascade.cpp)
 tdflutter_test(test_allocation adi/test_no_allocation.cpp)
 tdflutter_test(test_verification verification/test_gas_dynamics.cpp verification/test_corner_flows.cpp
                verification/test_order_of_accuracy.cpp)
@@ -111,6 +112,15 @@ foreach(bad IN ITEMS bad_sigma bad_coupling bad_speeds bad_time_scheme)
   set(expect_bad_time_scheme "bad_time_scheme.toml:3: frequency_domain.time_scheme = 'crank_nicolson' \\(allowed: bdf2, euler_implicit\\)")
   expect_exit_2(cli.flutter.rejects_${bad} tdflutter_cli "${case}" "${expect_${bad}}")
 endforeach()
+
+# The linear theory of the flat-plate case (its own numbers are checked in test_theory), and a
+# case it does not describe refused with the reason and the key.
+add_test(NAME cli.theory.runs COMMAND tdflutter_cli theory ${PROJECT_SOURCE_DIR}/cases/flat_plate.toml
+                                      --output ${CMAKE_CURRENT_BINARY_DIR}/theory)
+set_tests_properties(cli.theory.runs PROPERTIES PASS_REGULAR_EXPRESSION
+                     "C_\\+1 = .*least stable sigma at k_b = 1: 18[0-9.]+ deg.*the row \\(worst over all sigma\\): k_b,F = 1\\.1[0-9]+.*theory.csv")
+expect_exit_2(cli.theory.rejects_a_biconvex_section tdflutter_cli "theory;${PROJECT_SOURCE_DIR}/cases/sstf_rotor.toml"
+              "theory: geometry.section is not 'flat_plate'")
 
 # A response killed for real (SIGKILL) and one stopped by SIGTERM at a given step, each
 # restarted from its checkpoint: the history must be byte-identical to an uninterrupted run's.

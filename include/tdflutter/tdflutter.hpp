@@ -35,6 +35,11 @@
 #include "tdflutter/structure/newmark.hpp"
 #include "tdflutter/structure/typical_section.hpp"
 
+#include "tdflutter/theory/cascade_stability.hpp"
+#include "tdflutter/theory/isolated_plate.hpp"
+#include "tdflutter/theory/potential_marching.hpp"
+#include "tdflutter/theory/supersonic_cascade.hpp"
+
 #include "tdflutter/bc/bc_set.hpp"
 #include "tdflutter/bc/concepts.hpp"
 #include "tdflutter/bc/patch.hpp"

@@ -145,11 +145,11 @@ std::vector<variant> variants(const options& o, const case_file::case_file& cf) 
           v.s.numerics.subiterations = subiterations;
         });
   } else if (o.study == "grid") {
-    const double spacing = base.c.grid.wall_spacing;
-    for (const auto& [ni, nj, factor] : {std::tuple{199, 22, 1}, {199, 43, 2}, {199, 85, 4}, {299, 22, 1}, {299, 43, 2}})
+    // The wall spacing scales with nj by itself (grid::c_grid_options::wall_spacing_used).
+    for (const auto& [ni, nj] : {std::pair{199, 22}, {199, 43}, {199, 85}, {299, 22}, {299, 43}})
       add("grid " + std::to_string(ni) + "x" + std::to_string(nj), [=](variant& v) {
         v.c.grid.ni = ni, v.c.grid.nj = nj;
-        v.c.grid.wall_spacing = spacing / factor;
+        v.c.grid.wall_spacing = 0.0;
       });
   } else if (o.study == "amplitude") {
     for (double a : {0.25, 0.5, 1.0, 2.0})

@@ -45,7 +45,7 @@ struct options {
 };
 
 struct command_set {
-  CLI::App *grid, *steady, *forced, *sweep, *respond, *flutter, *render;
+  CLI::App *grid, *steady, *forced, *sweep, *theory, *respond, *flutter, *render;
 };
 
 /// Set by SIGINT/SIGTERM: running stages write their checkpoint and stop.
@@ -82,6 +82,7 @@ inline command_set add_commands(CLI::App& app, options& o) {
   c.forced->add_option("--sigma", o.sigma, "interblade phase angle (deg)")->required();
   c.forced->add_option("--kb", o.kb, "reduced frequency k_b = omega b / V1")->required()->check(CLI::PositiveNumber);
   c.sweep = analysis(app.add_subcommand("sweep", "frequency domain: Im/Re{c_m} against sigma at two k_b, and the crossing k_b"));
+  c.theory = common(app.add_subcommand("theory", "linear theory of a flat-plate case: influence coefficients, c_m(sigma), k_b,F"));
   c.respond = analysis(app.add_subcommand("respond", "aeroelastic time responses at the given V*"));
   c.respond->add_option("--v-star", o.reduced_speeds, "reduced speeds V* = V1/(b omega_alpha)")->required()->check(CLI::PositiveNumber);
   c.flutter = analysis(app.add_subcommand("flutter", "the whole analysis: sweep, responses at two V*, flutter search"));

@@ -4,6 +4,7 @@
 //   tdflutter steady  CASE.toml                     steady flow, surface Cp (CSV, PNG), .vts
 //   tdflutter forced  CASE.toml --sigma D --kb K    one forced run: c_m per radian at (σ, k_b)
 //   tdflutter sweep   CASE.toml                     frequency domain: Im/Re{c_m} against σ, crossing k_b
+//   tdflutter theory  CASE.toml                     linear theory of a flat-plate case: C_k, c_m(σ), k_b,F
 //   tdflutter respond CASE.toml --v-star V [V …]    time responses at the given V*
 //   tdflutter flutter CASE.toml                     the whole analysis (sweep, responses, search)
 //   tdflutter render  CASE.toml RUN_DIR             re-render a saved run's ParaView series
@@ -65,6 +66,38 @@ int forced_command(const cli::options& o) {
   return p.periodic ? 0 : 3;
 }
 
+/// The linear theory of a flat-plate case: influence coefficients, c_m at the sweep's σ, the
+/// least stable σ and the crossings; theory.csv (and its plot with the render target).
+int theory_command(const cli::options& o) {
+  const auto cf = case_file::read(o.case_path, o.overrides);
+  const auto& a = cf.analysis;
+  const auto t = study::linear_theory(a);
+  const auto& kbs = a.frequency_domain.reduced_frequencies;
+  std::printf("%s: linear theory of flat plates, M = %.3f, stagger %.2f deg, g/c = %.4f, pitch about x'/c = %.2f (%.2f s)\n",
+              a.cascade.name.c_str(), t.cascade.mach, t.cascade.stagger_deg, t.cascade.gap, t.pivot, t.seconds);
+  for (std::size_t n = 0; n < kbs.size(); ++n) {
+    std::printf("k_b = %g: influence coefficients of c_m (blade k's pitch on blade 0; c_m(sigma) = sum C_k e^{ik sigma})\n", kbs[n]);
+    for (int k = -1; k <= 1; ++k)
+      std::printf("  C_%+d = %+.6f %+.6fi   (c_l: %+.6f %+.6fi)\n", k, t.influence[n].of(k).moment.real(),
+                  t.influence[n].of(k).moment.imag(), t.influence[n].of(k).lift.real(), t.influence[n].of(k).lift.imag());
+    std::printf("  sigma (deg)   Re{c_m}     Im{c_m}\n");
+    for (double s = 0.0; s < 360.0 - 1e-9; s += a.frequency_domain.sigma_step_deg) {
+      const auto cm = t.moment(n, s);
+      std::printf("  %9.1f   %+.6f   %+.6f%s\n", s, cm.real(), cm.imag(), cm.imag() > 0.0 ? "  (unstable)" : "");
+    }
+  }
+  std::printf("least stable sigma at k_b = %g: %.2f deg; Im{c_m} = 0 there at k_b = %.5f\n"
+              "Im{c_m} = 0 at sigma = %.1f deg (unsteady.sigma_deg) at k_b = %.5f\n"
+              "the row (worst over all sigma): k_b,F = %.5f at sigma = %.2f deg\n",
+              kbs[0], t.least_stable_sigma_deg, t.kb_at_least_stable, a.unsteady.sigma_deg, t.kb_at_case_sigma,
+              t.row.reduced_frequency, t.row.sigma_rad * 180.0 / std::numbers::pi);
+  const fs::path out = o.output.empty() ? fs::path(cf.output_directory) / "theory" : fs::path(o.output);
+  fs::create_directories(out);
+  study::write_theory_csv(out / "theory.csv", t, {kbs.begin(), kbs.end()});
+  std::printf("wrote %s\n", (out / "theory.csv").string().c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -82,6 +115,7 @@ int main(int argc, char** argv) {
   return samples::exit_status_of("tdflutter", o.case_path, [&]() -> int {
     if (commands.grid->parsed()) return grid_command(o);
     if (commands.forced->parsed()) return forced_command(o);
+    if (commands.theory->parsed()) return theory_command(o);
     if (commands.render->parsed()) return cli::render_command(o);
     return cli::analysis_command(o, commands);
   });

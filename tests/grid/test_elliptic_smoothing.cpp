@@ -140,7 +140,7 @@ TEST(elliptic_smoothing, twice_the_xi_nodes_give_a_valid_grid_orthogonal_away_fr
 TEST(elliptic_smoothing, a_fold_of_the_fan_layers_is_retried_with_another_layer_count) {
   auto options = cascade::flat_plate_case().grid;
   options.nj = 43;
-  options.wall_spacing *= 0.5;
+  options.wall_spacing = 0.0;  // scaled with nj: 0.84/42 = 0.02
   grid::elliptic_report report;
   const auto g = grid::make_c_grid(cascade::flat_plate_case().section, options, &report);
   const auto q = grid::quality(g);

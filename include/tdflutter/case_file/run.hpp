@@ -32,12 +32,14 @@ inline study::time_domain_result run_time_domain(const study::analysis_case& c, 
   return study::time_domain<cascade::paper_flow>(c, s, o, speeds);
 }
 
-/// Stage 1, then stages 2 and 3 as `which` and the case ask.
+/// Stage 1, then stages 2 (with the linear theory beside it on flat plates) and 3 as `which` and
+/// the case ask.
 inline study::flutter_result run_flutter_analysis(const study::analysis_case& c, study::observer_base& o,
                                                   const study::stages& which = {}) {
   const study::stopwatch clock;
-  study::flutter_result r{study::steady_flow(c, o), std::nullopt, std::nullopt, study::paper_reference_for(c.base), 0.0};
+  study::flutter_result r{study::steady_flow(c, o), std::nullopt, std::nullopt, std::nullopt, study::paper_reference_for(c.base), 0.0};
   if (which.frequency_domain && c.frequency_domain.enabled) r.frequency = run_frequency_domain(c, r.steady, o);
+  if (which.theory && r.frequency && study::theory_not_applicable(c).empty()) r.theory = study::linear_theory(c, o);
   if (which.time_domain) r.time = run_time_domain(c, r.steady, o, which.reduced_speeds);
   r.seconds = clock.seconds();
   return r;

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -27,20 +28,36 @@ struct c_grid_options {
   double inlet_distance = 1.0;  ///< axial distance of the inlet plane upstream of the leading edge
   double exit_distance = 1.0;   ///< axial distance of the exit plane downstream of the trailing edge
   int wake_points = 0;          ///< nodes on each wake cut, trailing edge excluded (0: ni/6)
-  double wall_spacing = 0.04;   ///< first η-spacing at the wall / the local wall-to-outer distance
+  /// First η-spacing at the wall / the local wall-to-outer distance; 0: 0.84/(nj − 1), which is
+  /// the paper-size grid's 0.04 at nj = 22 and keeps the same stretching at every nj (so grids
+  /// refined in η are the same family, and a refined nj never needs this key changed).
+  double wall_spacing = 0.0;
   double surface_clustering = 0.9;  ///< edge clustering of the surface nodes (airfoil.hpp)
   double fan_fraction = 0.1;    ///< front part of each surface whose η-lines fan out to the inlet
   bool elliptic = true;         ///< smooth the algebraic grid by the Poisson system (elliptic_smoothing.hpp)
   elliptic_options elliptic_settings;
 
+  static constexpr double scaled_wall_spacing = 0.84;  ///< wall_spacing × (nj − 1) when it is not given
+
+  [[nodiscard]] double wall_spacing_used() const { return wall_spacing > 0.0 ? wall_spacing : scaled_wall_spacing / (nj - 1); }
+
+  /// Each message names the case file's key, its value and the allowed range.
   void validate() const {
     const auto bad = [](const std::string& what) { throw invalid_input("c_grid: " + what); };
-    if (ni < 31 || nj < 5) bad("need ni >= 31 and nj >= 5, got " + std::to_string(ni) + " x " + std::to_string(nj));
-    if (!(gap > 0.0)) bad("gap g/c = " + std::to_string(gap) + " must be > 0");
-    if (!(std::abs(stagger_deg) < 80.0)) bad("stagger " + std::to_string(stagger_deg) + " deg must be within (-80, 80)");
-    if (!(inlet_distance > 0.0 && exit_distance > 0.0)) bad("inlet and exit distances must be > 0");
-    if (!(wall_spacing > 0.0 && wall_spacing < 1.0 / (nj - 1))) bad("wall_spacing must be in (0, 1/(nj-1))");
-    if (!(fan_fraction > 0.0 && fan_fraction < 1.0)) bad("fan_fraction must be in (0, 1)");
+    const auto num = [](double v) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.6g", v);
+      return std::string(b);
+    };
+    if (ni < 31 || nj < 5) bad("grid.ni = " + std::to_string(ni) + ", grid.nj = " + std::to_string(nj) + ": need ni >= 31 and nj >= 5");
+    if (!(gap > 0.0)) bad("gap g/c = " + num(gap) + " must be > 0 (geometry.gap)");
+    if (!(std::abs(stagger_deg) < 80.0)) bad("stagger " + num(stagger_deg) + " deg must be within (-80, 80) (geometry.stagger_deg)");
+    if (!(inlet_distance > 0.0)) bad("grid.inlet_distance = " + num(inlet_distance) + " must be > 0");
+    if (!(exit_distance > 0.0)) bad("grid.exit_distance = " + num(exit_distance) + " must be > 0");
+    if (!(wall_spacing >= 0.0 && wall_spacing < 1.0 / (nj - 1)))
+      bad("grid.wall_spacing = " + num(wall_spacing) + " must be in (0, 1/(nj-1) = " + num(1.0 / (nj - 1)) + ") for grid.nj = " +
+          std::to_string(nj) + "; leave it out (or 0) to scale it with nj (" + num(scaled_wall_spacing) + "/(nj-1))");
+    if (!(fan_fraction > 0.0 && fan_fraction < 1.0)) bad("grid.fan_fraction = " + num(fan_fraction) + " must be in (0, 1)");
     elliptic_settings.validate();
   }
 };
@@ -196,16 +213,17 @@ struct c_grid_nodes {
   // leading-edge cap are not an order of magnitude taller than the cap's radius. (Hermite
   // curves leaving the wall along its normal were tried: with the tight leading-edge clustering
   // they crossed next to the cap.)
-  const auto eta_aft = detail::stretched(o.nj - 1, o.wall_spacing);
+  const double wall_spacing = o.wall_spacing_used();
+  const auto eta_aft = detail::stretched(o.nj - 1, wall_spacing);
   const auto length = [&](int i) { return (outer[static_cast<std::size_t>(i)] - inner[static_cast<std::size_t>(i)]).norm(); };
-  const double fan_first_spacing = o.wall_spacing * std::max(length(layout.fan_first), length(layout.fan_last));
+  const double fan_first_spacing = wall_spacing * std::max(length(layout.fan_first), length(layout.fan_last));
   const int leg_layers = std::max(1, static_cast<int>(std::lround(0.25 * (o.nj - 1))));
   Eigen::ArrayXXd x(o.ni, o.nj), y(o.ni, o.nj);
   for (int i = 0; i < o.ni; ++i) {
     const auto& a = inner[static_cast<std::size_t>(i)];
     const auto& b = outer[static_cast<std::size_t>(i)];
     const bool in_fan = i > layout.fan_first && i < layout.fan_last;
-    const auto eta = in_fan ? detail::stretched(o.nj - 1, std::min(o.wall_spacing, fan_first_spacing / length(i))) : eta_aft;
+    const auto eta = in_fan ? detail::stretched(o.nj - 1, std::min(wall_spacing, fan_first_spacing / length(i))) : eta_aft;
     // With legs, fan lines leave the wall along its normal (half way to layer nj/4, shrinking to
     // nothing at the fan's edge), then run straight to the outer node. The leg lies inside the
     // layers the elliptic smoother solves, which straighten its corner; the legs can fold a cell

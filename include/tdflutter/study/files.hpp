@@ -145,6 +145,30 @@ inline std::string json_flutter(const std::optional<analysis::flutter_point>& f)
 }
 }  // namespace detail
 
+namespace detail {
+/// The linear theory's crossings and its c_m at the sweep's σ (null where it does not apply).
+inline std::string json_theory(const analysis_case& c, const std::optional<theory_result>& t) {
+  if (!t) return "null";
+  std::ostringstream j;
+  j << "{\"least_stable_sigma_deg\": " << json_number(t->least_stable_sigma_deg)
+    << ", \"kb_at_least_stable\": " << json_number(t->kb_at_least_stable)
+    << ", \"kb_at_time_domain_sigma\": " << json_number(t->kb_at_case_sigma)
+    << ", \"row_kb\": " << json_number(t->row.reduced_frequency)
+    << ", \"row_sigma_deg\": " << json_number(t->row.sigma_rad * 180.0 / std::numbers::pi) << ", \"cm\": [";
+  const auto& kbs = c.frequency_domain.reduced_frequencies;
+  bool first = true;
+  for (std::size_t n = 0; n < t->influence.size(); ++n)
+    for (double s = 0.0; s < 360.0 - 1e-9; s += c.frequency_domain.sigma_step_deg) {
+      const auto cm = t->moment(n, s);
+      j << (first ? "" : ", ") << "{\"kb\": " << json_number(kbs[n]) << ", \"sigma_deg\": " << json_number(s)
+        << ", \"re\": " << json_number(cm.real()) << ", \"im\": " << json_number(cm.imag()) << "}";
+      first = false;
+    }
+  j << "]}";
+  return j.str();
+}
+}  // namespace detail
+
 /// summary.json: the responses, both flutter points, the frequency domain's crossings and the
 /// paper's numbers. Deterministic (no timings: those go to timings.json), so two runs of the
 /// same case compare byte for byte.
@@ -173,12 +197,35 @@ inline std::string summary_json(const analysis_case& c, const flutter_result& r)
        << ", \"kb_linear\": " << json_number(bracketed(crossing, false))
        << ", \"kb_refined\": " << json_number(bracketed(crossing, true))
        << ", \"time_domain_sigma_deg\": " << json_number(c.unsteady.sigma_deg)
-       << ", \"kb_refined_at_time_domain_sigma\": " << json_number(bracketed(compared, true)) << "},\n  \"paper\": {";
+       << ", \"kb_refined_at_time_domain_sigma\": " << json_number(bracketed(compared, true)) << "},\n  \"theory\": "
+       << detail::json_theory(c, r.theory) << ",\n  \"paper\": {";
   const auto& p = r.paper;
   json << "\"v_star\": " << json_number(p ? p->v_flutter : 0.0) << ", \"frequency_ratio\": " << json_number(p ? p->frequency_ratio : 0.0)
        << ", \"kb_time\": " << json_number(p ? p->kb_time : 0.0) << ", \"kb_frequency\": " << json_number(p ? p->kb_frequency : 0.0)
        << "}\n}\n";
   return json.str();
+}
+
+/// theory.csv: the linear theory's c_m over σ at 1° at each k_b of the sweep, with its influence
+/// coefficients C_k in the header.
+inline void write_theory_csv(const std::filesystem::path& file, const theory_result& t, const std::vector<double>& kbs) {
+  io::atomic_ofstream csv(file);
+  csv.precision(12);
+  csv << "# linear theory of flat plates (M = " << t.cascade.mach << ", stagger " << t.cascade.stagger_deg
+      << " deg, g/c = " << t.cascade.gap << "): c_m per radian of pitch about x'/c = " << t.pivot
+      << "; c_m(sigma) = sum_k C_k exp(i k sigma)\n";
+  for (std::size_t n = 0; n < t.influence.size(); ++n)
+    for (int k = -1; k <= 1; ++k)
+      csv << "# k_b = " << kbs[n] << ": C_" << k << " = " << t.influence[n].of(k).moment.real() << " + "
+          << t.influence[n].of(k).moment.imag() << " i (c_m), " << t.influence[n].of(k).lift.real() << " + "
+          << t.influence[n].of(k).lift.imag() << " i (c_l)\n";
+  csv << "kb,sigma_deg,re_cm,im_cm\n";
+  for (std::size_t n = 0; n < t.influence.size(); ++n)
+    for (int s = 0; s <= 360; ++s) {
+      const auto cm = t.moment(n, s);
+      csv << kbs[n] << ',' << s << ',' << cm.real() << ',' << cm.imag() << '\n';
+    }
+  csv.commit();
 }
 
 /// The flutter table beside the paper's (summary.md and the command line's last lines).
@@ -212,6 +259,8 @@ inline std::string summary_table(const analysis_case& c, const flutter_result& r
     << cell(field(linear, 2), "%.4f") << " | " << cell(crossing(false), "%.4f") << " |\n";
   t << "| ours, search / regula falsi | " << cell(field(searched, 0), "%.4f") << " | " << cell(field(searched, 1), "%.4f")
     << " | " << cell(field(searched, 2), "%.4f") << " | " << cell(crossing(true), "%.4f") << " |\n";
+  if (r.theory)
+    t << "| linear theory (flat plates) | - | - | - | " << cell(r.theory->kb_at_case_sigma, "%.4f") << " |\n";
   return t.str();
 }
 
@@ -228,7 +277,7 @@ inline std::string summary_table(const analysis_case& c, const flutter_result& r
   return line;
 }
 
-/// summary.json, summary.md, frequency_domain.csv, steady_cp.csv, steady_flow.vts and
+/// summary.json, summary.md, frequency_domain.csv, theory.csv (flat plates), steady_cp.csv, steady_flow.vts and
 /// timings.json of a whole analysis, into `directory` (the response CSVs are written as each
 /// response finishes, by study::run_folder).
 inline void write_analysis_files(const std::filesystem::path& directory, const analysis_case& c, const flutter_result& r) {
@@ -236,6 +285,9 @@ inline void write_analysis_files(const std::filesystem::path& directory, const a
   write_steady_cp_csv(directory / "steady_cp.csv", steady_surface_pressure(r.steady));
   write_steady_vts(directory / "steady_flow.vts", r.steady);
   if (r.frequency) write_frequency_domain_csv(directory / "frequency_domain.csv", *r.frequency, c.structure.elastic_axis);
+  if (r.theory)
+    write_theory_csv(directory / "theory.csv", *r.theory,
+                     {c.frequency_domain.reduced_frequencies.begin(), c.frequency_domain.reduced_frequencies.end()});
   {
     io::atomic_ofstream json(directory / "summary.json");
     json << summary_json(c, r);

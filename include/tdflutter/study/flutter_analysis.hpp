@@ -12,6 +12,7 @@
 #include "tdflutter/study/frequency_domain.hpp"
 #include "tdflutter/study/paper.hpp"
 #include "tdflutter/study/steady.hpp"
+#include "tdflutter/study/theory.hpp"
 #include "tdflutter/study/time_domain.hpp"
 
 namespace tdflutter::study {
@@ -20,6 +21,7 @@ namespace tdflutter::study {
 struct stages {
   bool frequency_domain = true;
   bool time_domain = true;
+  bool theory = true;  ///< the linear theory beside the frequency domain (when it runs), where it applies (flat plates)
   std::vector<double> reduced_speeds;  ///< the time domain's V* (empty: flutter.reduced_speeds)
 };
 
@@ -27,6 +29,7 @@ struct flutter_result {
   steady_result steady;
   std::optional<frequency_domain_result> frequency;
   std::optional<time_domain_result> time;
+  std::optional<theory_result> theory;  ///< flat-plate cases (study::theory_not_applicable)
   std::optional<paper_reference> paper;
   double seconds = 0.0;
 };
@@ -36,9 +39,10 @@ struct flutter_result {
 template <class FrequencyModel, class TimeModel, class Observer = null_observer>
 flutter_result flutter_analysis(const analysis_case& c, Observer&& observer = {}, const stages& which = {}) {
   const stopwatch clock;
-  flutter_result r{steady_flow(c, observer), std::nullopt, std::nullopt, paper_reference_for(c.base), 0.0};
+  flutter_result r{steady_flow(c, observer), std::nullopt, std::nullopt, std::nullopt, paper_reference_for(c.base), 0.0};
   if (which.frequency_domain && c.frequency_domain.enabled)
     r.frequency = frequency_domain<FrequencyModel>(c, r.steady, observer);
+  if (which.theory && r.frequency && theory_not_applicable(c).empty()) r.theory = linear_theory(c, observer);
   if (which.time_domain) r.time = time_domain<TimeModel>(c, r.steady, observer, which.reduced_speeds);
   r.seconds = clock.seconds();
   return r;

@@ -39,7 +39,7 @@ class sweep_checkpoint {
                   k.grid.ni, k.grid.nj, k.inlet_mach, k.inlet_angle_deg, k.grid.stagger_deg, k.grid.gap, k.section.thickness,
                   k.section.camber, k.section.leading_edge_radius, k.section.trailing_edge_radius, s.amplitude_deg,
                   s.elastic_axis, s.steps_per_cycle, s.max_cycles, s.tolerance, static_cast<int>(k.section.kind), c.gamma,
-                  k.grid.wall_spacing, static_cast<int>(c.frequency_domain.time_scheme), s.numerics.subiterations,
+                  k.grid.wall_spacing_used(), static_cast<int>(c.frequency_domain.time_scheme), s.numerics.subiterations,
                   k.grid.elliptic ? 1 : 0);
     identity_ = id;
     std::ifstream in(file_);

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 #include <numbers>
 #include <string>
 #include <utility>
@@ -135,11 +136,19 @@ inline void damping_plot(const std::filesystem::path& dir, const study::analysis
   p.save(dir / "damping_vs_vstar.png");
 }
 
-inline void im_cm_plot(const std::filesystem::path& dir, const study::analysis_case& c, const study::frequency_domain_result& f) {
+/// The Euler points (markers) and, on flat plates, the linear theory's curve (dashed) per k_b.
+inline void im_cm_plot(const std::filesystem::path& dir, const study::analysis_case& c, const study::frequency_domain_result& f,
+                       const std::optional<study::theory_result>& theory) {
   plot p(c.cascade.name + ": Im{c_m} of forced pitching", "interblade phase angle sigma (deg)", "Im{c_m} per radian");
+  for (std::size_t b = 0; theory && b < theory->influence.size(); ++b) {
+    const double kb = c.frequency_domain.reduced_frequencies[b];
+    series s{"theory, k_b = " + cell(kb, "%.3g"), {}, {}, series_colour(static_cast<int>(b)), line_style::dashed, 1};
+    for (int sigma = 0; sigma <= 360; ++sigma) s.x.push_back(sigma), s.y.push_back(theory->moment(b, sigma).imag());
+    p.add(std::move(s));
+  }
   for (int b = 0; b < 2; ++b) {
     const double kb = c.frequency_domain.reduced_frequencies[static_cast<std::size_t>(b)];
-    series s{"k_b = " + cell(kb, "%.3g"), {}, {}, series_colour(b), line_style::solid_with_markers, 2};
+    series s{(theory ? "Euler, k_b = " : "k_b = ") + cell(kb, "%.3g"), {}, {}, series_colour(b), line_style::solid_with_markers, 2};
     for (std::size_t n = 0; n < f.coefficients.size(); ++n) {
       const auto& q = f.coefficients[n];
       if (q.reduced_frequency == kb) s.x.push_back(q.sigma_deg), s.y.push_back(q.cm.imag());
@@ -168,7 +177,7 @@ inline void write_analysis_plots(const std::filesystem::path& dir, const study::
                                  std::size_t given_responses) {
   if (r.time) detail::response_plots(dir, c, *r.time, given_responses);
   if (r.time) detail::damping_plot(dir, c, r);
-  if (r.frequency) detail::im_cm_plot(dir, c, *r.frequency);
+  if (r.frequency) detail::im_cm_plot(dir, c, *r.frequency, r.theory);
   detail::steady_cp_plot(dir, c, r.steady);
 }
 

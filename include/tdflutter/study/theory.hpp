@@ -1,0 +1,79 @@
+#pragma once
+/// \file theory.hpp  The linear theory of a flat-plate case (theory/supersonic_cascade.hpp) beside
+///                   the Euler frequency domain: the influence coefficients at the sweep's k_b,
+///                   Im{c_m}(σ) continuously, the least stable σ and the k_b where the
+///                   aerodynamic damping vanishes.
+///
+/// The theory is of zero-thickness plates at zero incidence, so it applies to a case whose section
+/// is the flat plate and whose inflow is along its chord (|β − θ| ≤ 0.01°); the plate's 0.5 %
+/// thickness and round edges are what the Euler solution has and the theory has not.
+
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tdflutter/study/report.hpp"
+#include "tdflutter/study/settings.hpp"
+#include "tdflutter/theory/cascade_stability.hpp"
+
+namespace tdflutter::study {
+
+struct theory_result {
+  theory::flat_plate_cascade cascade;
+  double pivot = 0.3;                        ///< x'/c of the pitch axis and the moment
+  std::vector<theory::influence> influence;  ///< pitching, at each frequency_domain.reduced_frequencies
+  double least_stable_sigma_deg = 0.0;       ///< at the first k_b of the sweep
+  double kb_at_least_stable = NAN;           ///< Im{c_m} = 0 there
+  double kb_at_case_sigma = NAN;             ///< Im{c_m} = 0 at unsteady.sigma_deg
+  theory::flutter_boundary row;              ///< the worst over all σ
+  double seconds = 0.0;
+
+  /// c_m of pitch at the sweep's k_b number `kb_index` and σ (degrees).
+  [[nodiscard]] theory::complex moment(std::size_t kb_index, double sigma_deg) const {
+    return influence.at(kb_index).at(sigma_deg * std::numbers::pi / 180.0).moment;
+  }
+};
+
+/// Why the linear theory does not describe case c (empty: it does).
+[[nodiscard]] inline std::string theory_not_applicable(const analysis_case& c) {
+  if (c.cascade.section.kind != grid::airfoil_section::shape::flat_plate)
+    return "geometry.section is not 'flat_plate': the linear theory is of flat plates";
+  if (std::abs(c.cascade.incidence_deg()) > 0.01)
+    return "the incidence flow.inlet_angle_deg - geometry.stagger_deg = " + std::to_string(c.cascade.incidence_deg()) +
+           " deg is not 0: the linear theory is of plates at zero incidence";
+  const theory::flat_plate_cascade plates{c.cascade.inlet_mach, c.cascade.grid.stagger_deg, c.cascade.grid.gap};
+  try {
+    plates.validate();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return {};
+}
+
+/// The theory of case c; throws invalid_input when theory_not_applicable(c) says why not.
+template <class Observer = null_observer>
+theory_result linear_theory(const analysis_case& c, Observer&& observer = {}) {
+  if (const auto why = theory_not_applicable(c); !why.empty()) throw invalid_input("theory: " + why);
+  const stopwatch clock;
+  theory_result r;
+  r.cascade = {c.cascade.inlet_mach, c.cascade.grid.stagger_deg, c.cascade.grid.gap};
+  r.pivot = c.structure.elastic_axis;
+  const theory::supersonic_cascade plates(r.cascade);
+  for (const double kb : c.frequency_domain.reduced_frequencies) r.influence.push_back(plates.solve(kb, {1.0, 0.0, r.pivot}));
+  const auto worst = theory::least_stable(r.influence.front());
+  r.least_stable_sigma_deg = worst.sigma_rad * 180.0 / std::numbers::pi;
+  r.kb_at_least_stable = theory::crossing_reduced_frequency(plates, worst.sigma_rad, r.pivot);
+  r.kb_at_case_sigma = theory::crossing_reduced_frequency(plates, c.unsteady.sigma_deg * std::numbers::pi / 180.0, r.pivot);
+  r.row = theory::worst_crossing(plates, r.pivot);
+  r.seconds = clock.seconds();
+  report(observer, "      linear theory (flat plates, supersonic leading-edge locus): least stable sigma = %.2f deg at "
+                   "k_b = %g; Im{c_m} = 0 at k_b = %.4f there, %.4f at sigma = %.0f deg; the row's boundary k_b,F = "
+                   "%.4f at sigma = %.2f deg",
+         r.least_stable_sigma_deg, c.frequency_domain.reduced_frequencies[0], r.kb_at_least_stable, r.kb_at_case_sigma,
+         c.unsteady.sigma_deg, r.row.reduced_frequency, r.row.sigma_rad * 180.0 / std::numbers::pi);
+  return r;
+}
+
+}  // namespace tdflutter::study
