@@ -26,6 +26,7 @@ tdflutter_test(test_aeroelastic cascade/test_aeroelastic.cpp cascade/test_restar
 tdflutter_test(test_adi adi/test_line_solvers.cpp adi/test_freestream.cpp core/test_thread_team.cpp)
 tdflutter_test(test_structure structure/test_newmark.cpp structure/test_response.cpp)
 tdflutter_test(test_theory theory/test_supersonic_cascade.cpp)
+tdflutter_test(test_study study/test_error_estimate.cpp)
 tdflutter_test(test_allocation adi/test_no_allocation.cpp)
 tdflutter_test(test_verification verification/test_gas_dynamics.cpp verification/test_corner_flows.cpp
                verification/test_order_of_accuracy.cpp)
@@ -100,6 +101,7 @@ set(small_flutter ${cases}/small_flat_plate.toml --set unsteady.steps_per_cycle=
                   --set frequency_domain.sigma_step_deg=90)
 add_test(NAME cli.flutter.runs COMMAND tdflutter_cli flutter ${small_flutter} --output ${CMAKE_CURRENT_BINARY_DIR}/flutter_small)
 set(flutter_expect "paper's method \\(linear between V\\* = 0.600 and 1.000\\): V\\*_F = 0\\.[0-9]+.*automatic search")
+string(APPEND flutter_expect ".*Error bars at sigma = 180 deg.*V\\*_F = 0\\.[0-9]+ \\+- 0\\.[0-9]+")
 if(TDFLUTTER_HAS_RENDER)
   string(APPEND flutter_expect ".*animation: [0-9]+ frames")
 endif()

@@ -102,6 +102,7 @@
 #include "tdflutter/cascade/time_response.hpp"
 
 #include "tdflutter/study/console.hpp"
+#include "tdflutter/study/error_estimate.hpp"
 #include "tdflutter/study/events.hpp"
 #include "tdflutter/study/files.hpp"
 #include "tdflutter/study/flutter_analysis.hpp"
@@ -114,4 +115,5 @@
 #include "tdflutter/study/run_folder.hpp"
 #include "tdflutter/study/settings.hpp"
 #include "tdflutter/study/steady.hpp"
+#include "tdflutter/study/theory.hpp"
 #include "tdflutter/study/time_domain.hpp"

@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   // Stages 1–3: the steady flow; the frequency domain (forced pitching at every σ and two k_b,
   // BDF2 in time); the time domain (responses at two V*, the paper's Euler implicit coupling,
   // then the search for zero damping).
-  const auto result = study::flutter_analysis<cascade::bdf2_flow, cascade::paper_flow>(analysis, observer);
+  const auto result = study::flutter_analysis<cascade::bdf2_flow>(analysis, observer);
   // Writers: summary.json, summary.md, frequency_domain.csv, steady_cp.csv, steady_flow.vts.
   study::write_analysis_files(out, analysis, result);
   std::printf("%s\nwrote %s\n", study::summary_table(analysis, result).c_str(), out.string().c_str());

@@ -37,7 +37,7 @@ struct options {
   double sigma = 180.0, kb = 1.0;
   int threads = 0;
   long checkpoint_every = -1;
-  bool render = true, restart = false, search = true, frequency_domain = true;
+  bool render = true, restart = false, search = true, frequency_domain = true, error_estimate = true;
   // For the reliability tests (hidden from --help): raise `signal` (KILL or TERM) at response
   // step N or after N finished forced runs, so an interruption lands at a known point.
   long signal_at_step = -1, signal_after_forced_runs = -1;
@@ -88,6 +88,8 @@ inline command_set add_commands(CLI::App& app, options& o) {
   c.flutter = analysis(app.add_subcommand("flutter", "the whole analysis: sweep, responses at two V*, flutter search"));
   c.flutter->add_flag("!--no-search", o.search, "only the paper's two V* and their interpolation");
   c.flutter->add_flag("!--no-frequency-domain", o.frequency_domain, "skip the sweep");
+  for (auto* s : {c.sweep, c.flutter})
+    s->add_flag("!--no-error-estimate", o.error_estimate, "no error bars (they cost a coarse-grid crossing and one forced run)");
   c.render = common(app.add_subcommand("render", "re-render a saved run's ParaView series (vtk/flow.pvd) as frames and video"));
   c.render->add_option("run", o.run_dir, "the run's output folder")->required()->check(CLI::ExistingDirectory);
   c.render->add_option("--field", o.field, "cp, mach, density or entropy")->check(CLI::IsMember({"cp", "mach", "density", "entropy"}));
@@ -151,6 +153,7 @@ inline case_file::case_file configured_case(const options& o) {
   if (!o.render) cf.render.enabled = false;
   if (!o.search) cf.analysis.flutter.search = false;
   if (!o.frequency_domain) cf.analysis.frequency_domain.enabled = false;
+  if (!o.error_estimate) cf.analysis.frequency_domain.error_estimate = false;
   cf.render.cycles = std::min(cf.render.cycles, cf.analysis.unsteady.free_cycles);
   return cf;
 }

@@ -31,6 +31,7 @@ cascade::cascade_case small_flat_plate() {
   auto c = cascade::flat_plate_case();
   c.grid.ni = 101;
   c.grid.nj = 14;
+  c.grid.wall_spacing = 0.04;  // the spacing the recorded values were taken with (not nj-scaled)
   return c;
 }
 

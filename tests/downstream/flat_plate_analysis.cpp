@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
     bool stop_requested() const { return false; }
     void on(const study::log_line& line) const { std::puts(line.text.c_str()); }
   };
-  const auto result = study::flutter_analysis<cascade::bdf2_flow, cascade::paper_flow>(flat_plate, printer{});
+  const auto result = study::flutter_analysis<cascade::bdf2_flow>(flat_plate, printer{});
   // The writers: summary.json and the other result files.
   study::write_analysis_files(argv[1], flat_plate, result);
   std::printf("%s", study::summary_table(flat_plate, result).c_str());

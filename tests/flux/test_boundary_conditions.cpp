@@ -34,6 +34,33 @@ TEST(slip_wall, removes_the_normal_velocity_relative_to_a_moving_wall) {
   }
 }
 
+// The linear closure carries a wall-normal pressure gradient to the wall exactly (a field linear
+// along the grid lines, on a stretched grid), where the zeroth-order closure is off by the
+// gradient times the first spacing.
+TEST(slip_wall, the_linear_closure_extrapolates_a_wall_normal_pressure_gradient_exactly) {
+  const ideal_gas gas{1.4};
+  const flux::euler<2> f{gas};
+  auto g = grid::rectangle(9, 7, 0.0, 1.0, 0.0, 0.6);
+  for (int j = 0; j < g.nj(); ++j)
+    for (int i = 0; i < g.ni(); ++i) g.y()(i, j) = 0.6 * std::pow(j / 6.0, 1.5);  // stretched in η
+  g.update_metrics();
+  const auto pressure_at = [](double y) { return 1.0 / 1.4 + 0.2 * y; };
+  structured_field<state> q(g.ni(), g.nj(), to_conserved(inlet_state(2.0, 0.0, gas), gas));
+  for (int j = 0; j < g.nj(); ++j)
+    for (int i = 0; i < g.ni(); ++i) {
+      const double rho = q(i, j)[0];
+      const Eigen::Vector2d u = q(i, j).segment<2>(1) / rho;
+      q(i, j)[3] = gas.total_energy(pressure_at(g.y()(i, j)), 0.5 * rho * u.squaredNorm());
+    }
+  auto linear = q, zeroth = q;
+  bc::slip_wall({{bc::side::j_min}}, bc::wall_closure::linear).apply(linear, g, f);
+  bc::slip_wall({{bc::side::j_min}}).apply(zeroth, g, f);
+  for (int i = 0; i < g.ni(); ++i) {
+    EXPECT_NEAR(f.pressure(linear(i, 0)), pressure_at(0.0), 1e-14) << "node " << i;
+    EXPECT_NEAR(f.pressure(zeroth(i, 0)), pressure_at(g.y()(i, 1)), 1e-14) << "node " << i;
+  }
+}
+
 TEST(supersonic_inflow, rejects_a_subsonic_normal_mach_number_naming_the_side) {
   const ideal_gas gas{1.4};
   const flux::euler<2> f{gas};

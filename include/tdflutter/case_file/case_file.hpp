@@ -123,7 +123,8 @@ inline void read_structure_and_unsteady(const std::filesystem::path& file, const
   const auto* t = sub(file, root, "unsteady");
   if (t == nullptr) return;
   only_keys(file, *t, "unsteady", {"sigma_deg", "amplitude_deg", "forced_reduced_frequency", "steps_per_cycle",
-                                   "forced_cycles", "free_cycles", "skip_cycles", "coupling"});
+                                   "forced_cycles", "free_cycles", "skip_cycles", "coupling", "time_scheme",
+                                   "subiterations"});
   auto& u = a.unsteady;
   read(file, *t, "unsteady", "sigma_deg", u.sigma_deg);
   read(file, *t, "unsteady", "amplitude_deg", u.amplitude_deg);
@@ -137,13 +138,20 @@ inline void read_structure_and_unsteady(const std::filesystem::path& file, const
     read_choice(file, *t, "unsteady", "coupling", coupling, {"sequential", "extrapolated"});
     u.coupling = coupling == "extrapolated" ? cascade::load_coupling::extrapolated : cascade::load_coupling::sequential;
   }
+  read(file, *t, "unsteady", "subiterations", u.subiterations);
+  if (t->get("time_scheme") != nullptr) {
+    std::string scheme;
+    read_choice(file, *t, "unsteady", "time_scheme", scheme, {"bdf2", "euler_implicit"});
+    u.time_scheme = scheme == "bdf2" ? adi::time_scheme_kind::bdf2 : adi::time_scheme_kind::euler_implicit;
+  }
 }
 
 inline void read_frequency_domain_and_flutter(const std::filesystem::path& file, const toml::table& root,
                                               study::analysis_case& a) {
   if (const auto* t = sub(file, root, "frequency_domain")) {
     only_keys(file, *t, "frequency_domain",
-              {"reduced_frequencies", "sigma_step_deg", "steps_per_cycle", "max_cycles", "enabled", "time_scheme", "subiterations"});
+              {"reduced_frequencies", "sigma_step_deg", "steps_per_cycle", "max_cycles", "enabled", "time_scheme", "subiterations",
+               "error_estimate"});
     auto& f = a.frequency_domain;
     read_pair(file, *t, "frequency_domain", "reduced_frequencies", f.reduced_frequencies);
     read(file, *t, "frequency_domain", "sigma_step_deg", f.sigma_step_deg);
@@ -151,6 +159,7 @@ inline void read_frequency_domain_and_flutter(const std::filesystem::path& file,
     read(file, *t, "frequency_domain", "max_cycles", f.max_cycles);
     read(file, *t, "frequency_domain", "enabled", f.enabled);
     read(file, *t, "frequency_domain", "subiterations", f.subiterations);
+    read(file, *t, "frequency_domain", "error_estimate", f.error_estimate);
     if (t->get("time_scheme") != nullptr) {
       std::string scheme;
       read_choice(file, *t, "frequency_domain", "time_scheme", scheme, {"bdf2", "euler_implicit"});

@@ -17,6 +17,13 @@ inline study::frequency_domain_result run_frequency_domain(const study::analysis
   return study::frequency_domain<cascade::paper_flow>(c, s, o);
 }
 
+/// The error bars of the frequency domain with the same scheme.
+inline study::error_estimate_result run_error_estimate(const study::analysis_case& c, const study::steady_result& s,
+                                                       const study::frequency_domain_result& f, study::observer_base& o) {
+  if (c.frequency_domain.time_scheme == adi::time_scheme_kind::bdf2) return study::error_estimate<cascade::bdf2_flow>(c, s, f, o);
+  return study::error_estimate<cascade::paper_flow>(c, s, f, o);
+}
+
 /// One forced pitching run at (σ, k_b) with the case's frequency-domain settings.
 inline cascade::aero_coefficient run_forced_coefficient(const study::analysis_case& c, const study::steady_result& s,
                                                         double sigma_deg, double reduced_frequency) {
@@ -26,9 +33,10 @@ inline cascade::aero_coefficient run_forced_coefficient(const study::analysis_ca
   return cascade::forced_coefficient<cascade::paper_flow>(s.flow, settings, sigma_deg, reduced_frequency, s.steady.state);
 }
 
-/// The time domain runs the paper's scheme (Euler implicit, sequential coupling).
+/// unsteady.time_scheme: euler_implicit (the paper's) → cascade::paper_flow, bdf2 → cascade::bdf2_flow.
 inline study::time_domain_result run_time_domain(const study::analysis_case& c, const study::steady_result& s,
                                                  study::observer_base& o, const std::vector<double>& speeds = {}) {
+  if (c.unsteady.time_scheme == adi::time_scheme_kind::bdf2) return study::time_domain<cascade::bdf2_flow>(c, s, o, speeds);
   return study::time_domain<cascade::paper_flow>(c, s, o, speeds);
 }
 
@@ -37,9 +45,12 @@ inline study::time_domain_result run_time_domain(const study::analysis_case& c, 
 inline study::flutter_result run_flutter_analysis(const study::analysis_case& c, study::observer_base& o,
                                                   const study::stages& which = {}) {
   const study::stopwatch clock;
-  study::flutter_result r{study::steady_flow(c, o), std::nullopt, std::nullopt, std::nullopt, study::paper_reference_for(c.base), 0.0};
+  study::flutter_result r{study::steady_flow(c, o), std::nullopt, std::nullopt, std::nullopt, std::nullopt,
+                          study::paper_reference_for(c.base), 0.0};
   if (which.frequency_domain && c.frequency_domain.enabled) r.frequency = run_frequency_domain(c, r.steady, o);
   if (which.theory && r.frequency && study::theory_not_applicable(c).empty()) r.theory = study::linear_theory(c, o);
+  if (r.frequency && c.frequency_domain.error_estimate && r.frequency->compared().bracketed)
+    r.errors = run_error_estimate(c, r.steady, *r.frequency, o);
   if (which.time_domain) r.time = run_time_domain(c, r.steady, o, which.reduced_speeds);
   r.seconds = clock.seconds();
   return r;

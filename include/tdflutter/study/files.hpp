@@ -169,6 +169,27 @@ inline std::string json_theory(const analysis_case& c, const std::optional<theor
 }
 }  // namespace detail
 
+namespace detail {
+inline std::string json_bar(const error_bar& b) {
+  return "{\"value\": " + json_number(b.value) + ", \"coarse\": " + json_number(b.coarse) + ", \"richardson\": " +
+         json_number(b.richardson) + ", \"gci\": " + json_number(b.grid_index) + ", \"time_part\": " + json_number(b.time_part) +
+         ", \"band\": " + json_number(b.band()) + "}";
+}
+/// The error bars (null when not estimated), with the V*_F band of the search's flutter point.
+inline std::string json_errors(const flutter_result& r) {
+  if (!r.errors) return "null";
+  const auto& e = *r.errors;
+  std::ostringstream j;
+  j << "{\"coarse_grid\": [" << e.coarse_ni << ", " << e.coarse_nj << "], \"grid_ratio\": " << json_number(e.grid_ratio)
+    << ", \"assumed_order\": " << json_number(e.assumed_order) << ", \"sigma_deg\": " << json_number(e.sigma_deg)
+    << ", \"kb_crossing\": " << json_bar(e.crossing) << ", \"re_cm\": " << json_bar(e.re_cm)
+    << ", \"im_cm\": " << json_bar(e.im_cm);
+  const auto& f = r.time ? (r.time->searched ? r.time->searched : r.time->linear) : std::nullopt;
+  j << ", \"v_star_band\": " << json_number(f ? flutter_speed_band(e, f->reduced_speed, f->reduced_frequency) : NAN) << "}";
+  return j.str();
+}
+}  // namespace detail
+
 /// summary.json: the responses, both flutter points, the frequency domain's crossings and the
 /// paper's numbers. Deterministic (no timings: those go to timings.json), so two runs of the
 /// same case compare byte for byte.
@@ -198,7 +219,8 @@ inline std::string summary_json(const analysis_case& c, const flutter_result& r)
        << ", \"kb_refined\": " << json_number(bracketed(crossing, true))
        << ", \"time_domain_sigma_deg\": " << json_number(c.unsteady.sigma_deg)
        << ", \"kb_refined_at_time_domain_sigma\": " << json_number(bracketed(compared, true)) << "},\n  \"theory\": "
-       << detail::json_theory(c, r.theory) << ",\n  \"paper\": {";
+       << detail::json_theory(c, r.theory) << ",\n  \"error_estimate\": " << detail::json_errors(r)
+       << ",\n  \"paper\": {";
   const auto& p = r.paper;
   json << "\"v_star\": " << json_number(p ? p->v_flutter : 0.0) << ", \"frequency_ratio\": " << json_number(p ? p->frequency_ratio : 0.0)
        << ", \"kb_time\": " << json_number(p ? p->kb_time : 0.0) << ", \"kb_frequency\": " << json_number(p ? p->kb_frequency : 0.0)
@@ -261,6 +283,30 @@ inline std::string summary_table(const analysis_case& c, const flutter_result& r
     << " | " << cell(field(searched, 2), "%.4f") << " | " << cell(crossing(true), "%.4f") << " |\n";
   if (r.theory)
     t << "| linear theory (flat plates) | - | - | - | " << cell(r.theory->kb_at_case_sigma, "%.4f") << " |\n";
+  if (r.errors) {
+    const auto& e = *r.errors;
+    char line[768];
+    std::snprintf(line, sizeof line,
+                  "\nError bars at sigma = %.0f deg (grid %d x %d against %d x %d, r = %.2f, first order assumed, GCI with "
+                  "F_s = 3; and the time step): k_b,F (frequency) = %.4f +- %.4f (Richardson %.4f); Im{c_m}(k_b = %g) = "
+                  "%+.4f +- %.4f (Richardson %+.4f); Re{c_m} = %+.4f +- %.4f (Richardson %+.4f)",
+                  e.sigma_deg, c.cascade.grid.ni, c.cascade.grid.nj, e.coarse_ni, e.coarse_nj, e.grid_ratio, e.crossing.value,
+                  e.crossing.band(), e.crossing.richardson, c.frequency_domain.reduced_frequencies[0], e.im_cm.value,
+                  e.im_cm.band(), e.im_cm.richardson, e.re_cm.value, e.re_cm.band(), e.re_cm.richardson);
+    t << line;
+    if (searched || linear) {
+      const auto& f = searched ? *searched : *linear;
+      std::snprintf(line, sizeof line, "; V*_F = %.4f +- %.4f (the k_b,F band and the time domain's k_b,F against the frequency domain's)",
+                    f.reduced_speed, flutter_speed_band(e, f.reduced_speed, f.reduced_frequency));
+      t << line;
+    }
+    if (r.theory) {
+      std::snprintf(line, sizeof line, "; the linear theory's k_b,F = %.4f is %s the band", r.theory->kb_at_case_sigma,
+                    std::abs(r.theory->kb_at_case_sigma - e.crossing.value) <= e.crossing.band() ? "inside" : "outside");
+      t << line;
+    }
+    t << "\n";
+  }
   return t.str();
 }
 

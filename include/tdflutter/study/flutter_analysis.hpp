@@ -2,13 +2,14 @@
 /// \file flutter_analysis.hpp  The paper's whole analysis of one cascade as one call: the steady
 ///                             flow, the frequency domain, the time domain, and what to compare.
 ///
-///   auto result = tdflutter::study::flutter_analysis<cascade::bdf2_flow, cascade::paper_flow>(
+///   auto result = tdflutter::study::flutter_analysis<cascade::bdf2_flow>(
 ///       tdflutter::study::paper_case("flat_plate"), observer);
 ///
 /// Writers (io/study_files.hpp, render/study_pictures.hpp) turn the result into files.
 
 #include <optional>
 
+#include "tdflutter/study/error_estimate.hpp"
 #include "tdflutter/study/frequency_domain.hpp"
 #include "tdflutter/study/paper.hpp"
 #include "tdflutter/study/steady.hpp"
@@ -30,19 +31,24 @@ struct flutter_result {
   std::optional<frequency_domain_result> frequency;
   std::optional<time_domain_result> time;
   std::optional<theory_result> theory;  ///< flat-plate cases (study::theory_not_applicable)
+  std::optional<error_estimate_result> errors;  ///< frequency_domain.error_estimate
   std::optional<paper_reference> paper;
   double seconds = 0.0;
 };
 
 /// Stage 1 always; stage 2 with the flow model FrequencyModel when c.frequency_domain.enabled and
-/// `which` asks for it; stage 3 with TimeModel.
-template <class FrequencyModel, class TimeModel, class Observer = null_observer>
+/// `which` asks for it (with the linear theory beside it on flat plates and its error bars when
+/// c.frequency_domain.error_estimate); stage 3 with TimeModel (by default the same model: the
+/// case's unsteady.time_scheme names it for case files, case_file/run.hpp).
+template <class FrequencyModel, class TimeModel = FrequencyModel, class Observer = null_observer>
 flutter_result flutter_analysis(const analysis_case& c, Observer&& observer = {}, const stages& which = {}) {
   const stopwatch clock;
-  flutter_result r{steady_flow(c, observer), std::nullopt, std::nullopt, std::nullopt, paper_reference_for(c.base), 0.0};
+  flutter_result r{steady_flow(c, observer), std::nullopt, std::nullopt, std::nullopt, std::nullopt, paper_reference_for(c.base), 0.0};
   if (which.frequency_domain && c.frequency_domain.enabled)
     r.frequency = frequency_domain<FrequencyModel>(c, r.steady, observer);
   if (which.theory && r.frequency && theory_not_applicable(c).empty()) r.theory = linear_theory(c, observer);
+  if (r.frequency && c.frequency_domain.error_estimate && r.frequency->compared().bracketed)
+    r.errors = error_estimate<FrequencyModel>(c, r.steady, *r.frequency, observer);
   if (which.time_domain) r.time = time_domain<TimeModel>(c, r.steady, observer, which.reduced_speeds);
   r.seconds = clock.seconds();
   return r;

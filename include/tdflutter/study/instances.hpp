@@ -5,6 +5,7 @@
 ///                      with TDFLUTTER_SEPARATE_COMPILATION undefined, as for every user of the
 ///                      installed headers, they are instantiated where used.
 
+#include "tdflutter/study/error_estimate.hpp"
 #include "tdflutter/study/events.hpp"
 #include "tdflutter/study/frequency_domain.hpp"
 #include "tdflutter/study/steady.hpp"
@@ -17,6 +18,16 @@ extern template frequency_domain_result frequency_domain<cascade::bdf2_flow, obs
                                                                                              const steady_result&, observer_base&);
 extern template frequency_domain_result frequency_domain<cascade::paper_flow, observer_base&>(const analysis_case&,
                                                                                               const steady_result&, observer_base&);
+extern template error_estimate_result error_estimate<cascade::bdf2_flow, observer_base&>(const analysis_case&,
+                                                                                          const steady_result&,
+                                                                                          const frequency_domain_result&,
+                                                                                          observer_base&);
+extern template error_estimate_result error_estimate<cascade::paper_flow, observer_base&>(const analysis_case&,
+                                                                                           const steady_result&,
+                                                                                           const frequency_domain_result&,
+                                                                                           observer_base&);
+extern template time_domain_result time_domain<cascade::bdf2_flow, observer_base&>(const analysis_case&, const steady_result&,
+                                                                                   observer_base&, std::vector<double>);
 extern template time_domain_result time_domain<cascade::paper_flow, observer_base&>(const analysis_case&, const steady_result&,
                                                                                     observer_base&, std::vector<double>);
 }  // namespace tdflutter::study

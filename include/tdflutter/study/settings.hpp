@@ -38,11 +38,19 @@ struct unsteady_settings {
   double sigma_deg = 180.0;              ///< σ of the forced start
   double amplitude_deg = 1.0;            ///< α₁ of the forced start
   double forced_reduced_frequency = 0.0; ///< k_b of the forced cycles; 0: ω = ω_α (k_b = 1/V*)
-  int steps_per_cycle = 400;             ///< of the forced motion; Δτ stays after release
+  int steps_per_cycle = 200;             ///< of the forced motion; Δτ stays after release
   int forced_cycles = 3;
   int free_cycles = 10;
   int skip_cycles = 1;                   ///< free cycles left out of the damping measurement
-  cascade::load_coupling coupling = cascade::load_coupling::sequential;
+  /// extrapolated (a linear predictor of the loads: second order) or sequential (the paper's: the
+  /// structure sees the loads of the step before, a first-order lag in Δτ).
+  cascade::load_coupling coupling = cascade::load_coupling::extrapolated;
+  /// bdf2 with `subiterations` Newton sub-iterations (second order) or euler_implicit (the
+  /// paper's: first order; with sequential coupling at 400 steps per cycle its k_b,F is 1.2 / 2.6
+  /// / 2.2 % below the frequency domain's on the flat plate / rotor / stator; BDF2 with the
+  /// extrapolated coupling at 200 steps: +0.01 / +0.49 / +0.64 %).
+  adi::time_scheme_kind time_scheme = adi::time_scheme_kind::bdf2;
+  int subiterations = 3;
 };
 
 /// The forced-motion sweep of the frequency-domain analysis.
@@ -58,6 +66,9 @@ struct frequency_domain_settings {
   /// the case file; the stages take the scheme as a flow model type (case_file/run.hpp maps it).
   adi::time_scheme_kind time_scheme = adi::time_scheme_kind::bdf2;
   int subiterations = 3;      ///< Newton sub-iterations per step (interfaces exchanged after each)
+  /// Error bars of the crossing and c_m at unsteady.sigma_deg (study/error_estimate.hpp): a
+  /// coarse-grid crossing and one run at half the steps per cycle.
+  bool error_estimate = true;
 };
 
 /// The time-domain flutter analysis: two V* (the paper's), then an automatic search.
@@ -115,6 +126,7 @@ struct analysis_case {
     s.steps_per_cycle = unsteady.steps_per_cycle;
     s.forced_cycles = unsteady.forced_cycles;
     s.coupling = unsteady.coupling;
+    if (unsteady.time_scheme == adi::time_scheme_kind::bdf2) s.numerics.subiterations = unsteady.subiterations;
     return s;
   }
 };
@@ -152,6 +164,8 @@ TDFLUTTER_INLINE void analysis_case::validate() const {
   } catch (const invalid_input& e) {
     throw invalid_input(std::string("unsteady.sigma_deg: ") + e.what());
   }
+  need(u.subiterations >= 1 && u.subiterations <= 20,
+       "unsteady.subiterations = " + std::to_string(u.subiterations) + " must lie in 1 … 20");
   const auto& f = frequency_domain;
   need(f.reduced_frequencies[0] > 0.0 && f.reduced_frequencies[1] > f.reduced_frequencies[0],
        "frequency_domain.reduced_frequencies must be [k1, k2] with 0 < k1 < k2");

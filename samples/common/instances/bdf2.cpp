@@ -14,4 +14,8 @@ template class cascade::passage_group<cascade::bdf2_flow, cascade::passage_motio
 namespace tdflutter::study {
 template frequency_domain_result frequency_domain<cascade::bdf2_flow, observer_base&>(const analysis_case&, const steady_result&,
                                                                                       observer_base&);
+template time_domain_result time_domain<cascade::bdf2_flow, observer_base&>(const analysis_case&, const steady_result&,
+                                                                            observer_base&, std::vector<double>);
+template error_estimate_result error_estimate<cascade::bdf2_flow, observer_base&>(const analysis_case&, const steady_result&,
+                                                                                  const frequency_domain_result&, observer_base&);
 }  // namespace tdflutter::study
