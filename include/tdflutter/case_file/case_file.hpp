@@ -112,6 +112,15 @@ inline void read_grid_and_steady(const std::filesystem::path& file, const toml::
   }
 }
 
+/// table.time_scheme, when present: "bdf2" or "euler_implicit".
+inline void read_time_scheme(const std::filesystem::path& file, const toml::table& t, const char* table,
+                             adi::time_scheme_kind& scheme) {
+  if (t.get("time_scheme") == nullptr) return;
+  std::string name;
+  read_choice(file, t, table, "time_scheme", name, {"bdf2", "euler_implicit"});
+  scheme = name == "bdf2" ? adi::time_scheme_kind::bdf2 : adi::time_scheme_kind::euler_implicit;
+}
+
 inline void read_structure_and_unsteady(const std::filesystem::path& file, const toml::table& root, study::analysis_case& a) {
   if (const auto* t = sub(file, root, "structure")) {
     only_keys(file, *t, "structure", {"mass_ratio", "radius_of_gyration", "damping_ratio", "elastic_axis"});
@@ -139,11 +148,7 @@ inline void read_structure_and_unsteady(const std::filesystem::path& file, const
     u.coupling = coupling == "extrapolated" ? cascade::load_coupling::extrapolated : cascade::load_coupling::sequential;
   }
   read(file, *t, "unsteady", "subiterations", u.subiterations);
-  if (t->get("time_scheme") != nullptr) {
-    std::string scheme;
-    read_choice(file, *t, "unsteady", "time_scheme", scheme, {"bdf2", "euler_implicit"});
-    u.time_scheme = scheme == "bdf2" ? adi::time_scheme_kind::bdf2 : adi::time_scheme_kind::euler_implicit;
-  }
+  read_time_scheme(file, *t, "unsteady", u.time_scheme);
 }
 
 inline void read_frequency_domain_and_flutter(const std::filesystem::path& file, const toml::table& root,
@@ -160,11 +165,7 @@ inline void read_frequency_domain_and_flutter(const std::filesystem::path& file,
     read(file, *t, "frequency_domain", "enabled", f.enabled);
     read(file, *t, "frequency_domain", "subiterations", f.subiterations);
     read(file, *t, "frequency_domain", "error_estimate", f.error_estimate);
-    if (t->get("time_scheme") != nullptr) {
-      std::string scheme;
-      read_choice(file, *t, "frequency_domain", "time_scheme", scheme, {"bdf2", "euler_implicit"});
-      f.time_scheme = scheme == "bdf2" ? adi::time_scheme_kind::bdf2 : adi::time_scheme_kind::euler_implicit;
-    }
+    read_time_scheme(file, *t, "frequency_domain", f.time_scheme);
   }
   if (const auto* t = sub(file, root, "flutter")) {
     only_keys(file, *t, "flutter", {"reduced_speeds", "search", "damping_tolerance", "speed_tolerance", "max_responses"});

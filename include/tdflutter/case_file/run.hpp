@@ -49,8 +49,11 @@ inline study::flutter_result run_flutter_analysis(const study::analysis_case& c,
                           study::paper_reference_for(c.base), 0.0};
   if (which.frequency_domain && c.frequency_domain.enabled) r.frequency = run_frequency_domain(c, r.steady, o);
   if (which.theory && r.frequency && study::theory_not_applicable(c).empty()) r.theory = study::linear_theory(c, o);
-  if (r.frequency && c.frequency_domain.error_estimate && r.frequency->compared().bracketed)
-    r.errors = run_error_estimate(c, r.steady, *r.frequency, o);
+  if (r.frequency && c.frequency_domain.error_estimate && r.frequency->compared().bracketed) try {
+      r.errors = run_error_estimate(c, r.steady, *r.frequency, o);
+    } catch (const invalid_input& e) {  // the answers stand without their error bars; say why
+      study::report(o, "      no error bars: %s", e.what());
+    }
   if (which.time_domain) r.time = run_time_domain(c, r.steady, o, which.reduced_speeds);
   r.seconds = clock.seconds();
   return r;

@@ -82,11 +82,12 @@ inline error_bar two_grid_bar(double fine, double coarse, double ratio, double o
 
 }  // namespace detail
 
-/// The coarse member of the case grid's family (see the file comment).
-[[nodiscard]] inline analysis_case coarse_grid_case(const analysis_case& c) {
+/// The coarse member of the case grid's family (see the file comment): η intervals divided by
+/// about `factor`.
+[[nodiscard]] inline analysis_case coarse_grid_case(const analysis_case& c, double factor = 2.0) {
   analysis_case coarse = c;
   auto& g = coarse.cascade.grid;
-  const int nj_coarse = std::max(5, (c.cascade.grid.nj - 1) / 2 + 1);
+  const int nj_coarse = std::max(5, static_cast<int>((c.cascade.grid.nj - 1) / factor) + 1);
   const double ratio = static_cast<double>(c.cascade.grid.nj - 1) / (nj_coarse - 1);
   g.nj = nj_coarse;
   g.ni = std::max(31, static_cast<int>(std::lround((c.cascade.grid.ni - 1) / ratio)) + 1);
@@ -115,26 +116,39 @@ error_estimate_result error_estimate(const analysis_case& c, const steady_result
   const detail::quiet_observer<std::remove_reference_t<Observer>> quiet{observer};
 
   // Space: the same crossing on the coarse grid; time: c_m at (σ, k_b₀) with half the steps per
-  // cycle on the case grid. The two are independent: one worker each.
-  const analysis_case coarse = coarse_grid_case(c);
-  r.coarse_ni = coarse.cascade.grid.ni, r.coarse_nj = coarse.cascade.grid.nj;
-  r.grid_ratio = static_cast<double>(c.cascade.grid.nj - 1) / (r.coarse_nj - 1);
+  // cycle on the case grid. The two are independent: one worker each. A coarse grid the passage
+  // cannot take (its leading-edge fan then ends behind the Mach waves, say) is replaced by a
+  // less coarse one, and the reason reported.
   analysis_case half = c;
   half.frequency_domain.steps_per_cycle = std::max(16, c.forced().steps_per_cycle / 2);
   std::vector<cascade::aero_coefficient> runs;
   cascade::reduced_frequency_crossing coarse_crossing;
   cascade::aero_coefficient at_half;
+  std::string refused;
   parallel_for(2, c.thread_count(), [&](int task) {
-    if (task == 0) {
-      const auto coarse_steady = steady_flow(coarse);
-      const detail::forced_runs<Model, const decltype(quiet)> coarse_runs{coarse, coarse_steady, quiet};
-      runs = {coarse_runs(r.sigma_deg, kb0), coarse_runs(r.sigma_deg, kb1)};
-      coarse_crossing = coarse_runs.crossing(r.sigma_deg, kb0, runs[0].cm.imag(), kb1, runs[1].cm.imag(), runs);
-    } else {
+    if (task == 1) {
       const detail::forced_runs<Model, const decltype(quiet)> half_runs{half, steady, quiet};
       at_half = half_runs(r.sigma_deg, kb0);
+      return;
+    }
+    for (const double factor : {2.0, 1.5}) {
+      const analysis_case coarse = coarse_grid_case(c, factor);
+      r.coarse_ni = coarse.cascade.grid.ni, r.coarse_nj = coarse.cascade.grid.nj;
+      try {
+        const auto coarse_steady = steady_flow(coarse);
+        const detail::forced_runs<Model, const decltype(quiet)> coarse_runs{coarse, coarse_steady, quiet};
+        runs = {coarse_runs(r.sigma_deg, kb0), coarse_runs(r.sigma_deg, kb1)};
+        coarse_crossing = coarse_runs.crossing(r.sigma_deg, kb0, runs[0].cm.imag(), kb1, runs[1].cm.imag(), runs);
+        return;
+      } catch (const invalid_input& e) {
+        refused += std::string(refused.empty() ? "" : "; ") + std::to_string(r.coarse_ni) + " x " +
+                   std::to_string(r.coarse_nj) + ": " + e.what();
+      }
     }
   });
+  if (runs.empty()) throw invalid_input("error estimate: no coarse grid of the family is usable (" + refused + ")");
+  if (!refused.empty()) report(observer, "      error estimate: coarse grids refused: %s", refused.c_str());
+  r.grid_ratio = static_cast<double>(c.cascade.grid.nj - 1) / (r.coarse_nj - 1);
   const auto fine_cm = [&] {
     for (const auto& p : fine.coefficients)
       if (std::abs(p.sigma_deg - r.sigma_deg) < 1e-9 && p.reduced_frequency == kb0) return p.cm;

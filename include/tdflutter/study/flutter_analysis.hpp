@@ -47,8 +47,11 @@ flutter_result flutter_analysis(const analysis_case& c, Observer&& observer = {}
   if (which.frequency_domain && c.frequency_domain.enabled)
     r.frequency = frequency_domain<FrequencyModel>(c, r.steady, observer);
   if (which.theory && r.frequency && theory_not_applicable(c).empty()) r.theory = linear_theory(c, observer);
-  if (r.frequency && c.frequency_domain.error_estimate && r.frequency->compared().bracketed)
-    r.errors = error_estimate<FrequencyModel>(c, r.steady, *r.frequency, observer);
+  if (r.frequency && c.frequency_domain.error_estimate && r.frequency->compared().bracketed) try {
+      r.errors = error_estimate<FrequencyModel>(c, r.steady, *r.frequency, observer);
+    } catch (const invalid_input& e) {  // the answers stand without their error bars; say why
+      report(observer, "      no error bars: %s", e.what());
+    }
   if (which.time_domain) r.time = time_domain<TimeModel>(c, r.steady, observer, which.reduced_speeds);
   r.seconds = clock.seconds();
   return r;

@@ -42,13 +42,7 @@ class potential_marching {
   /// The influence coefficients of one motion at k_b (as supersonic_cascade::solve), with
   /// Richardson extrapolation of n and n/2 nodes per semichord.
   [[nodiscard]] influence solve(double k, const section_motion& m) const {
-    const influence fine = solve_at(k, m, n_), coarse = solve_at(k, m, n_ / 2);
-    influence r = fine;
-    for (std::size_t b = 0; b < 3; ++b) {
-      r.by_blade[b].lift = (4.0 * fine.by_blade[b].lift - coarse.by_blade[b].lift) / 3.0;
-      r.by_blade[b].moment = (4.0 * fine.by_blade[b].moment - coarse.by_blade[b].moment) / 3.0;
-    }
-    return r;
+    return second_order_limit(solve_at(k, m, n_), solve_at(k, m, n_ / 2));
   }
 
   /// Φ on both walls of the channel for wall velocities w_L (blade 0) and w_U (blade 1).
@@ -181,14 +175,9 @@ inline influence potential_marching::solve_at(double k, const section_motion& m,
     c.moment = -sign * 0.25 * cp1;
     return c;
   };
-  const auto add = [](load_coefficients a, const load_coefficients& b) {
-    a.lift += b.lift;
-    a.moment += b.moment;
-    return a;
-  };
   influence r;
   r.reduced_frequency = k;
-  r.by_blade[1] = add(loads(above.upper_x, above.upper, d, 1.0), loads(own.lower_x, own.lower, 0.0, -1.0));
+  r.by_blade[1] = loads(above.upper_x, above.upper, d, 1.0) + loads(own.lower_x, own.lower, 0.0, -1.0);
   r.by_blade[2] = loads(above.lower_x, above.lower, 0.0, -1.0);
   r.by_blade[0] = loads(own.upper_x, own.upper, d, 1.0);
   return r;

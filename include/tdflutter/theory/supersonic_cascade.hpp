@@ -87,6 +87,13 @@ struct section_motion {
 /// First-harmonic lift (normal to the chord) and moment (nose-up about the pivot).
 struct load_coefficients {
   complex lift = 0.0, moment = 0.0;
+
+  load_coefficients& operator+=(const load_coefficients& o) {
+    lift += o.lift;
+    moment += o.moment;
+    return *this;
+  }
+  friend load_coefficients operator+(load_coefficients a, const load_coefficients& b) { return a += b; }
 };
 
 /// Blade 0's loads for one motion at one k_b, by the blade that moves: C_k (k = −1, 0, +1), and
@@ -101,12 +108,21 @@ struct influence {
     load_coefficients c;
     for (int k = -1; k <= 1; ++k) {
       const complex phase = std::polar(1.0, k * sigma_rad);
-      c.lift += of(k).lift * phase;
-      c.moment += of(k).moment * phase;
+      c += {of(k).lift * phase, of(k).moment * phase};
     }
     return c;
   }
 };
+
+/// Richardson's limit of a second-order method from spacings h (fine) and 2h (coarse).
+[[nodiscard]] inline influence second_order_limit(const influence& fine, const influence& coarse) {
+  influence r = fine;
+  for (std::size_t b = 0; b < 3; ++b) {
+    r.by_blade[b].lift = (4.0 * fine.by_blade[b].lift - coarse.by_blade[b].lift) / 3.0;
+    r.by_blade[b].moment = (4.0 * fine.by_blade[b].moment - coarse.by_blade[b].moment) / 3.0;
+  }
+  return r;
+}
 
 /// Nodes per semichord of the finer of the two marches (the coarser has half as many).
 struct theory_resolution {
@@ -354,14 +370,9 @@ inline influence supersonic_cascade::solve_at(double k, const section_motion& m,
     }
     return c;
   };
-  const auto add = [](load_coefficients a, const load_coefficients& b) {
-    a.lift += b.lift;
-    a.moment += b.moment;
-    return a;
-  };
   influence r;
   r.reduced_frequency = k;
-  r.by_blade[1] = add(loads(above.upper_cp, d, 1.0), loads(own.lower_cp, 0.0, -1.0));  // C₀: own upper side, own lower side
+  r.by_blade[1] = loads(above.upper_cp, d, 1.0) + loads(own.lower_cp, 0.0, -1.0);  // C₀: own upper side, own lower side
   r.by_blade[2] = loads(above.lower_cp, 0.0, -1.0);                                      // C₊₁: blade 1 on blade 0's upper side
   r.by_blade[0] = loads(own.upper_cp, d, 1.0);                                           // C₋₁: blade −1 on blade 0's lower side
   return r;
@@ -372,13 +383,7 @@ inline influence supersonic_cascade::solve(double k, const section_motion& m) co
   const int n = r_.nodes_per_semichord;
   const influence fine = solve_at(k, m, n);
   if (!r_.extrapolate) return fine;
-  const influence coarse = solve_at(k, m, n / 2);
-  influence r = fine;
-  for (std::size_t b = 0; b < 3; ++b) {
-    r.by_blade[b].lift = (4.0 * fine.by_blade[b].lift - coarse.by_blade[b].lift) / 3.0;
-    r.by_blade[b].moment = (4.0 * fine.by_blade[b].moment - coarse.by_blade[b].moment) / 3.0;
-  }
-  return r;
+  return second_order_limit(fine, solve_at(k, m, n / 2));
 }
 
 }  // namespace tdflutter::theory
