@@ -28,7 +28,7 @@ tdflutter_test(test_structure structure/test_newmark.cpp structure/test_response
 tdflutter_test(test_theory theory/test_supersonic_cascade.cpp)
 tdflutter_test(test_study study/test_error_estimate.cpp)
 tdflutter_test(test_allocation adi/test_no_allocation.cpp)
-tdflutter_test(test_verification verification/test_gas_dynamics.cpp verification/test_corner_flows.cpp
+tdflutter_test(test_verification verification/test_gas_dynamics.cpp verification/test_corner_flows.cpp verification/test_moving_wall.cpp
                verification/test_order_of_accuracy.cpp)
 
 if(TDFLUTTER_HAS_RENDER)
