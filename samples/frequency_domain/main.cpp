@@ -6,7 +6,8 @@
 //   frequency_domain CASE.toml [--kb K1 K2] [--sigma-step DEG] [--steps-per-cycle N>=20]
 //                    [--time-scheme bdf2|euler_implicit] [--output DIR]
 //
-// Writes DIR/frequency_domain.csv (default DIR: <steady.output_directory>/frequency_domain).
+// Writes DIR/frequency_domain.csv, and on flat plates the linear theory's DIR/theory.csv (default
+// DIR: <steady.output_directory>/frequency_domain).
 
 #include <cstdio>
 #include <filesystem>
@@ -73,6 +74,12 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(out);
     study::write_frequency_domain_csv(out / "frequency_domain.csv", f, cf.analysis.structure.elastic_axis);
     std::printf("wrote %s\n", (out / "frequency_domain.csv").string().c_str());
+    if (study::theory_not_applicable(cf.analysis).empty()) {  // flat plates: the linear theory beside it
+      const auto t = study::linear_theory(cf.analysis, p);
+      const auto& kb = cf.analysis.frequency_domain.reduced_frequencies;
+      study::write_theory_csv(out / "theory.csv", t, {kb.begin(), kb.end()});
+      std::printf("wrote %s\n", (out / "theory.csv").string().c_str());
+    }
     return 0;
   });
 }
