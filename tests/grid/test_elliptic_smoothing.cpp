@@ -137,6 +137,17 @@ TEST(elliptic_smoothing, twice_the_xi_nodes_give_a_valid_grid_orthogonal_away_fr
 
 // On the flat plate at 199 × 43 (the grid study's η-refinement) the default 0.3 of the fan's
 // layers folds the cells where the fan meets the aft grid; make_c_grid retries with 0.4.
+// Refinement that just works: the flat plate at 4× ξ (797 × 22) folded at the trailing-edge
+// cap before the tip spacing was bounded (airfoil.hpp, surface_points). The rest of the grid
+// matrix (4× ξ, 4× η, 3× both, all three cases) builds too and runs forced pitching at 2° (README,
+// measured by hand: 40 s of grid generation is too long for every ctest run).
+TEST(elliptic_smoothing, four_times_the_xi_nodes_do_not_fold_the_flat_plates_trailing_edge_cap) {
+  auto options = cascade::flat_plate_case().grid;
+  options.ni = 4 * (options.ni - 1) + 1;
+  const auto g = grid::make_c_grid(cascade::flat_plate_case().section, options);
+  EXPECT_GT(grid::quality(g).overall.min_volume, 0.0);
+}
+
 TEST(elliptic_smoothing, a_fold_of_the_fan_layers_is_retried_with_another_layer_count) {
   auto options = cascade::flat_plate_case().grid;
   options.nj = 43;

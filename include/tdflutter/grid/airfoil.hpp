@@ -214,11 +214,21 @@ TDFLUTTER_INLINE Eigen::Vector2d at_arc_length(const std::vector<Eigen::Vector2d
   const auto len = detail::arc_length(c.points);
   const double s_le = len[static_cast<std::size_t>(c.leading_edge)], s_total = len.back();
   const int half = points / 2;
+  // Nodes closer to the trailing-edge tip than a fifth of its radius would sit on the part of the
+  // cap that faces downstream, where the C-grid's η-lines (vertical there) run along the wall and
+  // fold its first cells (the flat plate at 797 × 22): the spacing at the tip is kept at least
+  // that, a limit coarser grids never reach (199 × 22 starts at 0.8 r, 597 × 22 at 0.22 r).
+  const double tip_spacing = 0.2 * s.trailing_edge_radius;
   std::vector<Eigen::Vector2d> out(static_cast<std::size_t>(points));
   for (int k = 0; k <= half; ++k) {
     const double u = cluster_both_ends(static_cast<double>(k) / half, clustering);
-    out[static_cast<std::size_t>(k)] = detail::at_arc_length(c.points, len, u * s_le);
-    out[static_cast<std::size_t>(points - 1 - k)] = detail::at_arc_length(c.points, len, s_total - u * (s_total - s_le));
+    // (The tests compare u, not u × length, so that an unclamped node's arc length is the same
+    // single product as before and rounds, FMA-contracted, exactly as before.)
+    const double floor = k * tip_spacing;
+    const double lower = u < floor / s_le ? std::min(floor, s_le) : u * s_le;
+    const double upper = u < floor / (s_total - s_le) ? s_total - std::min(floor, s_total - s_le) : s_total - u * (s_total - s_le);
+    out[static_cast<std::size_t>(k)] = detail::at_arc_length(c.points, len, lower);
+    out[static_cast<std::size_t>(points - 1 - k)] = detail::at_arc_length(c.points, len, upper);
   }
   out.front() = out.back() = c.points.front();
   out[static_cast<std::size_t>(half)] = c.points[static_cast<std::size_t>(c.leading_edge)];
