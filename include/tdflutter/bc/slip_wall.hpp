@@ -42,12 +42,12 @@ class slip_wall {
       const bool along_i = p.where == side::i_min || p.where == side::i_max;
       for_each_node(p, g.ni(), g.nj(), [&](const patch_node& n) {
         const State& qi = q(n.i1, n.j1);
-        double rho = qi[0];
+        const double rho = qi[0];
         double pressure = flux.pressure(qi);
         const auto f = along_i ? g.xi_face(n.i, n.j) : g.eta_face(n.i, n.j);
         const Eigen::Vector2d normal = f.normal / f.normal.norm();
         const Eigen::Vector2d wall_velocity(g.x_velocity()(n.i, n.j), g.y_velocity()(n.i, n.j));
-        Eigen::Vector2d relative = qi.template segment<2>(1) / rho - wall_velocity;
+        const Eigen::Vector2d relative = qi.template segment<2>(1) / rho - wall_velocity;
         if (closure_ == wall_closure::linear) {
           const State& q2 = q(n.i2, n.j2);
           const auto at = [&](int i, int j) { return Eigen::Vector2d(g.x()(i, j), g.y()(i, j)); };

@@ -17,13 +17,6 @@ inline study::frequency_domain_result run_frequency_domain(const study::analysis
   return study::frequency_domain<cascade::paper_flow>(c, s, o);
 }
 
-/// The error bars of the frequency domain with the same scheme.
-inline study::error_estimate_result run_error_estimate(const study::analysis_case& c, const study::steady_result& s,
-                                                       const study::frequency_domain_result& f, study::observer_base& o) {
-  if (c.frequency_domain.time_scheme == adi::time_scheme_kind::bdf2) return study::error_estimate<cascade::bdf2_flow>(c, s, f, o);
-  return study::error_estimate<cascade::paper_flow>(c, s, f, o);
-}
-
 /// One forced pitching run at (σ, k_b) with the case's frequency-domain settings.
 inline cascade::aero_coefficient run_forced_coefficient(const study::analysis_case& c, const study::steady_result& s,
                                                         double sigma_deg, double reduced_frequency) {
@@ -48,12 +41,10 @@ inline study::flutter_result run_flutter_analysis(const study::analysis_case& c,
   study::flutter_result r{study::steady_flow(c, o), std::nullopt, std::nullopt, std::nullopt, std::nullopt,
                           study::paper_reference_for(c.base), 0.0};
   if (which.frequency_domain && c.frequency_domain.enabled) r.frequency = run_frequency_domain(c, r.steady, o);
-  if (which.theory && r.frequency && study::theory_not_applicable(c).empty()) r.theory = study::linear_theory(c, o);
-  if (r.frequency && c.frequency_domain.error_estimate && r.frequency->compared().bracketed) try {
-      r.errors = run_error_estimate(c, r.steady, *r.frequency, o);
-    } catch (const invalid_input& e) {  // the answers stand without their error bars; say why
-      study::report(o, "      no error bars: %s", e.what());
-    }
+  if (c.frequency_domain.time_scheme == adi::time_scheme_kind::bdf2)  // the error bars with the sweep's scheme
+    study::add_theory_and_error_bars<cascade::bdf2_flow>(c, which, r, o);
+  else
+    study::add_theory_and_error_bars<cascade::paper_flow>(c, which, r, o);
   if (which.time_domain) r.time = run_time_domain(c, r.steady, o, which.reduced_speeds);
   r.seconds = clock.seconds();
   return r;

@@ -149,11 +149,7 @@ error_estimate_result error_estimate(const analysis_case& c, const steady_result
   if (runs.empty()) throw invalid_input("error estimate: no coarse grid of the family is usable (" + refused + ")");
   if (!refused.empty()) report(observer, "      error estimate: coarse grids refused: %s", refused.c_str());
   r.grid_ratio = static_cast<double>(c.cascade.grid.nj - 1) / (r.coarse_nj - 1);
-  const auto fine_cm = [&] {
-    for (const auto& p : fine.coefficients)
-      if (std::abs(p.sigma_deg - r.sigma_deg) < 1e-9 && p.reduced_frequency == kb0) return p.cm;
-    return std::complex<double>(NAN, NAN);
-  }();
+  const auto fine_cm = detail::run_at(fine.coefficients, r.sigma_deg, kb0)->cm;  // present: im0 is not NaN
   r.crossing = detail::two_grid_bar(x.refined, coarse_crossing.bracketed ? coarse_crossing.refined : NAN, r.grid_ratio,
                                     r.assumed_order);
   r.re_cm = detail::two_grid_bar(fine_cm.real(), runs[0].cm.real(), r.grid_ratio, r.assumed_order);

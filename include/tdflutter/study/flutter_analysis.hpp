@@ -36,6 +36,19 @@ struct flutter_result {
   double seconds = 0.0;
 };
 
+/// What goes beside stage 2's result: the linear theory (flat plates) and the error bars; an
+/// estimate that cannot be made is reported, and the answers stand without it.
+template <class FrequencyModel, class Observer>
+void add_theory_and_error_bars(const analysis_case& c, const stages& which, flutter_result& r, Observer& observer) {
+  if (!r.frequency) return;
+  if (which.theory && theory_not_applicable(c).empty()) r.theory = linear_theory(c, observer);
+  if (c.frequency_domain.error_estimate && r.frequency->compared().bracketed) try {
+      r.errors = error_estimate<FrequencyModel>(c, r.steady, *r.frequency, observer);
+    } catch (const invalid_input& e) {
+      report(observer, "      no error bars: %s", e.what());
+    }
+}
+
 /// Stage 1 always; stage 2 with the flow model FrequencyModel when c.frequency_domain.enabled and
 /// `which` asks for it (with the linear theory beside it on flat plates and its error bars when
 /// c.frequency_domain.error_estimate); stage 3 with TimeModel (by default the same model: the
@@ -46,12 +59,7 @@ flutter_result flutter_analysis(const analysis_case& c, Observer&& observer = {}
   flutter_result r{steady_flow(c, observer), std::nullopt, std::nullopt, std::nullopt, std::nullopt, paper_reference_for(c.base), 0.0};
   if (which.frequency_domain && c.frequency_domain.enabled)
     r.frequency = frequency_domain<FrequencyModel>(c, r.steady, observer);
-  if (which.theory && r.frequency && theory_not_applicable(c).empty()) r.theory = linear_theory(c, observer);
-  if (r.frequency && c.frequency_domain.error_estimate && r.frequency->compared().bracketed) try {
-      r.errors = error_estimate<FrequencyModel>(c, r.steady, *r.frequency, observer);
-    } catch (const invalid_input& e) {  // the answers stand without their error bars; say why
-      report(observer, "      no error bars: %s", e.what());
-    }
+  add_theory_and_error_bars<FrequencyModel>(c, which, r, observer);
   if (which.time_domain) r.time = time_domain<TimeModel>(c, r.steady, observer, which.reduced_speeds);
   r.seconds = clock.seconds();
   return r;

@@ -105,11 +105,18 @@ struct forced_runs {
   }
 };
 
+/// The run at (σ, k_b) among `runs`, nullptr if there is none.
+[[nodiscard]] inline const cascade::aero_coefficient* run_at(const std::vector<cascade::aero_coefficient>& runs, double sigma,
+                                                             double kb) {
+  for (const auto& p : runs)
+    if (std::abs(p.sigma_deg - sigma) < 1e-9 && p.reduced_frequency == kb) return &p;
+  return nullptr;
+}
+
 /// Im{c_m} of the run at (σ, k_b) among `runs`, NaN if there is none.
 [[nodiscard]] inline double im_of(const std::vector<cascade::aero_coefficient>& runs, double sigma, double kb) {
-  for (const auto& p : runs)
-    if (std::abs(p.sigma_deg - sigma) < 1e-9 && p.reduced_frequency == kb) return p.cm.imag();
-  return NAN;
+  const auto* p = run_at(runs, sigma, kb);
+  return p ? p->cm.imag() : NAN;
 }
 
 }  // namespace detail
