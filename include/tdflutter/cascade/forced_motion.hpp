@@ -108,12 +108,26 @@ struct forced_step {
   int cycle;
 };
 
+/// How run_to_periodic judges that a cycle repeats the one before.
+enum class periodicity_scale {
+  own_blade,  ///< each blade's change relative to its own first harmonic (every blade moves alike)
+  largest,    ///< every blade's change relative to the largest first harmonic of the group (an
+              ///< influence window, where far blades are barely loaded and would never pass)
+};
+
 /// Runs whole cycles of `steps_per_cycle` steps until the first harmonic of every blade's c_m
-/// changes by less than `tolerance` (relative) between two consecutive cycles, or `max_cycles`.
-/// The observer (core/observer.hpp) receives forced_step after every step.
+/// changes by less than `tolerance` (relative, on `scale`) between two consecutive cycles, or
+/// `max_cycles`. The observer (core/observer.hpp) receives forced_step after every step.
 template <class Group, class Observer = null_observer>
 periodic_response run_to_periodic(const forced_motion& f, Group& g, int steps_per_cycle, int max_cycles, double tolerance,
                                   Observer&& observer = {}) {
+  return run_to_periodic(f, g, steps_per_cycle, max_cycles, tolerance, periodicity_scale::own_blade,
+                         std::forward<Observer>(observer));
+}
+
+template <class Group, class Observer = null_observer>
+periodic_response run_to_periodic(const forced_motion& f, Group& g, int steps_per_cycle, int max_cycles, double tolerance,
+                                  periodicity_scale scale, Observer&& observer = {}) {
   static_assert(run_observer<std::remove_cvref_t<Observer>>, "run_to_periodic: Observer must model tdflutter::run_observer");
   if (steps_per_cycle < 8 || max_cycles < 2)
     throw invalid_input("run_to_periodic: need >= 8 steps per cycle and >= 2 cycles");
@@ -125,6 +139,7 @@ periodic_response run_to_periodic(const forced_motion& f, Group& g, int steps_pe
   r.moment.assign(blades, {0.0, 0.0});
   r.lift.assign(blades, {0.0, 0.0});
   r.mean_moment.assign(blades, 0.0);
+  std::vector<double> change(blades);
   for (r.cycles = 0; r.cycles < max_cycles && !r.periodic;) {
     for (int step = 0; step < steps_per_cycle; ++step) {
       g.advance(dtau);
@@ -137,17 +152,21 @@ periodic_response run_to_periodic(const forced_motion& f, Group& g, int steps_pe
     }
     ++r.cycles;
     const double tau0 = g.passage(0).tau() - (steps_per_cycle - 1) * dtau;
-    double change = 0.0;
+    double largest = 1e-300;
     for (std::size_t k = 0; k < blades; ++k) {
       const double phase = f.pose(static_cast<int>(k)).phase;
       const auto h = analysis::first_harmonic(moment[k], tau0, f.omega(), phase);
       const std::complex<double> c = h.first / f.amplitude();
-      change = std::max(change, std::abs(c - r.moment[k]) / std::max(std::abs(c), 1e-300));
+      change[k] = std::abs(c - r.moment[k]);
       r.moment[k] = c;
       r.mean_moment[k] = h.mean;
       r.lift[k] = analysis::first_harmonic(lift[k], tau0, f.omega(), phase).first / f.amplitude();
+      largest = std::max(largest, std::abs(c));
     }
-    r.periodic = r.cycles > 1 && change < tolerance;
+    double worst = 0.0;
+    for (std::size_t k = 0; k < blades; ++k)
+      worst = std::max(worst, change[k] / (scale == periodicity_scale::largest ? largest : std::max(std::abs(r.moment[k]), 1e-300)));
+    r.periodic = r.cycles > 1 && worst < tolerance;
   }
   return r;
 }

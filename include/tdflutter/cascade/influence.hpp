@@ -1,0 +1,122 @@
+#pragma once
+/// \file influence.hpp  Aerodynamic influence coefficients of a cascade as plain values: C_k, the
+///                      load on blade 0 per radian of blade k's pitch, and what they give — c_m and
+///                      c_l at any interblade phase angle, and between runs at any k_b.
+///
+/// Superposition (linear in the amplitude): with blade k pitching as α₁ e^{i(ωτ + kσ)} (blade k
+/// leads blade 0 by kσ, docs/conventions.md), blade 0 feels
+///   c(σ) = Σ_k C_k e^{ikσ}.
+/// An influence run moves only the window's reference blade; by the row's translation symmetry
+/// the load it causes on blade d is the load blade −d's motion causes on blade 0, so C_k is the
+/// run's load on blade −k (influence_run.hpp).
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "tdflutter/core/error.hpp"
+
+namespace tdflutter::cascade {
+
+/// C_k of one neighbour: first harmonics per radian of blade k's pitch, relative to that pitch
+/// (Re in phase with α_k, Im with α_k'), of blade 0's moment (about its elastic axis, nose-up +)
+/// and lift (normal to the mean chord).
+struct influence_term {
+  int k = 0;
+  std::complex<double> cm, cl;
+};
+
+/// Every C_k of one influence run at one k_b, k ascending.
+struct influence_coefficients {
+  double reduced_frequency = 0.0;
+  std::vector<influence_term> terms;
+  int passages = 0;       ///< of the window
+  int cycles = 0;         ///< forced cycles run
+  bool periodic = false;  ///< the cycle-to-cycle criterion was met within the cap
+
+  /// Blade 0's (c_m, c_l) when every blade pitches at interblade phase angle σ (degrees).
+  [[nodiscard]] std::pair<std::complex<double>, std::complex<double>> at(double sigma_deg) const {
+    const double sigma = sigma_deg * std::numbers::pi / 180.0;
+    std::complex<double> cm, cl;
+    for (const auto& t : terms) {
+      const std::complex<double> phase = std::polar(1.0, t.k * sigma);
+      cm += t.cm * phase;
+      cl += t.cl * phase;
+    }
+    return {cm, cl};
+  }
+  [[nodiscard]] std::complex<double> moment(double sigma_deg) const { return at(sigma_deg).first; }
+
+  /// C_k of neighbour k (zero outside the window).
+  [[nodiscard]] influence_term of(int k) const {
+    for (const auto& t : terms)
+      if (t.k == k) return t;
+    return {k, {}, {}};
+  }
+  /// max_k |C_k| of the moment: the scale on which the coefficients are compared.
+  [[nodiscard]] double largest_moment() const {
+    double m = 0.0;
+    for (const auto& t : terms) m = std::max(m, std::abs(t.cm));
+    return m;
+  }
+};
+
+/// C_k at `kb` from runs at other k_b: the Lagrange polynomial through the (at most) three runs
+/// nearest in k_b, term by term (each C_k is a smooth function of k_b). The runs must share one
+/// window. With one run, that run.
+[[nodiscard]] inline influence_coefficients interpolate_in_frequency(std::vector<influence_coefficients> runs, double kb) {
+  if (runs.empty()) throw invalid_input("interpolate_in_frequency: no influence runs");
+  for (const auto& r : runs)
+    if (r.terms.size() != runs.front().terms.size())
+      throw invalid_input("interpolate_in_frequency: the runs have different windows");
+  std::sort(runs.begin(), runs.end(), [kb](const auto& a, const auto& b) {
+    return std::abs(a.reduced_frequency - kb) < std::abs(b.reduced_frequency - kb);
+  });
+  runs.resize(std::min<std::size_t>(runs.size(), 3));
+  influence_coefficients r = runs.front();
+  r.reduced_frequency = kb;
+  for (auto& t : r.terms) t.cm = t.cl = 0.0;
+  for (std::size_t a = 0; a < runs.size(); ++a) {
+    double weight = 1.0;
+    for (std::size_t b = 0; b < runs.size(); ++b)
+      if (b != a) weight *= (kb - runs[b].reduced_frequency) / (runs[a].reduced_frequency - runs[b].reduced_frequency);
+    for (std::size_t n = 0; n < r.terms.size(); ++n) {
+      r.terms[n].cm += weight * runs[a].terms[n].cm;
+      r.terms[n].cl += weight * runs[a].terms[n].cl;
+    }
+  }
+  return r;
+}
+
+/// The passages of an influence window: `below` and `above` the reference blade.
+struct influence_window {
+  int below = 0;
+  int above = 0;
+  [[nodiscard]] int passages() const { return below + above + 1; }
+  /// The neighbour offset d (−below … above) of passage j of the periodic window (j = 0 is the
+  /// reference blade; passages beyond `above` wrap to the blades below).
+  [[nodiscard]] int offset(int j) const { return j <= above ? j : j - passages(); }
+};
+
+/// The C_k of a window run from the loads it measured: `moment[j]`, `lift[j]` on passage j's
+/// blade per radian of the reference blade's pitch (first harmonics relative to that pitch).
+/// Passage j is neighbour d = window.offset(j), and the load on blade d is C_{−d}.
+[[nodiscard]] inline influence_coefficients from_window_loads(double reduced_frequency, const influence_window& window,
+                                                              const std::vector<std::complex<double>>& moment,
+                                                              const std::vector<std::complex<double>>& lift) {
+  const auto n = static_cast<std::size_t>(window.passages());
+  if (moment.size() != n || lift.size() != n)
+    throw invalid_input("from_window_loads: " + std::to_string(moment.size()) + " moments and " +
+                        std::to_string(lift.size()) + " lifts for a window of " + std::to_string(n) + " passages");
+  influence_coefficients c;
+  c.reduced_frequency = reduced_frequency;
+  c.passages = window.passages();
+  for (std::size_t j = 0; j < n; ++j) c.terms.push_back({-window.offset(static_cast<int>(j)), moment[j], lift[j]});
+  std::sort(c.terms.begin(), c.terms.end(), [](const auto& a, const auto& b) { return a.k < b.k; });
+  return c;
+}
+
+}  // namespace tdflutter::cascade
