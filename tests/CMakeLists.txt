@@ -26,7 +26,7 @@ tdflutter_test(test_aeroelastic cascade/test_aeroelastic.cpp cascade/test_restar
 tdflutter_test(test_adi adi/test_line_solvers.cpp adi/test_freestream.cpp core/test_thread_team.cpp)
 tdflutter_test(test_structure structure/test_newmark.cpp structure/test_response.cpp)
 tdflutter_test(test_theory theory/test_supersonic_cascade.cpp)
-tdflutter_test(test_study study/test_error_estimate.cpp)
+tdflutter_test(test_study study/test_error_estimate.cpp study/test_influence.cpp)
 tdflutter_test(test_allocation adi/test_no_allocation.cpp)
 tdflutter_test(test_verification verification/test_gas_dynamics.cpp verification/test_corner_flows.cpp verification/test_moving_wall.cpp
                verification/test_order_of_accuracy.cpp)
@@ -77,11 +77,20 @@ set_tests_properties(samples.forced_pitching.runs PROPERTIES
 expect_exit_2(samples.forced_pitching.rejects_a_phase_that_does_not_close forced_pitching
               "${cases}/small_flat_plate.toml;--sigma;7.3;--kb;1" "sigma = 7.3 deg does not close within N = 44")
 
-# A reduced sweep (σ = 0, 90, 180, 270 at k_b = 1 and 1.5): the crossing is bracketed at the
-# critical σ and found by regula falsi.
+# The frequency domain by influence coefficients (the default): the window from the Mach-wave
+# geometry, the critical σ, the crossing and the row's boundary.
 add_test(NAME samples.frequency_domain.runs
-         COMMAND frequency_domain ${cases}/small_flat_plate.toml --sigma-step 90 --output ${CMAKE_CURRENT_BINARY_DIR}/frequency_domain_small)
-set_tests_properties(samples.frequency_domain.runs PROPERTIES
+         COMMAND frequency_domain ${cases}/small_flat_plate.toml --output ${CMAKE_CURRENT_BINARY_DIR}/frequency_domain_small)
+set(expect "influence window: 5 passages \\(2 below, 2 above.*by influence coefficients.*critical sigma = 18[0-9.]+ deg")
+string(APPEND expect ".*sigma = 180.00 deg: Im\\{c_m\\} = 0 at k_b = 1\\.[0-9]+ \\(C_k interpolated.*the row's boundary: k_b,F = 1\\.[0-9]+")
+string(APPEND expect ".*influence_coefficients.csv.*stability_boundary.csv")
+set_tests_properties(samples.frequency_domain.runs PROPERTIES PASS_REGULAR_EXPRESSION "${expect}")
+# The paper's way, a reduced sweep of groups (σ = 0, 90, 180, 270 at k_b = 1 and 1.5): the
+# crossing is bracketed at the critical σ and found by regula falsi.
+add_test(NAME samples.frequency_domain.groups
+         COMMAND frequency_domain ${cases}/small_flat_plate.toml --method groups --sigma-step 90
+                 --output ${CMAKE_CURRENT_BINARY_DIR}/frequency_domain_groups)
+set_tests_properties(samples.frequency_domain.groups PROPERTIES
                      PASS_REGULAR_EXPRESSION "critical sigma = 180.0 deg.*sigma = 180.0 deg: Im\\{c_m\\} = 0 at k_b = 1\\.[0-9]+ \\(linear")
 
 if(NOT TARGET tdflutter_cli)
@@ -106,12 +115,14 @@ if(TDFLUTTER_HAS_RENDER)
   string(APPEND flutter_expect ".*animation: [0-9]+ frames")
 endif()
 set_tests_properties(cli.flutter.runs PROPERTIES PASS_REGULAR_EXPRESSION "${flutter_expect}" TIMEOUT 300 COST 8)
-foreach(bad IN ITEMS bad_sigma bad_coupling bad_speeds bad_time_scheme)
+foreach(bad IN ITEMS bad_sigma bad_coupling bad_speeds bad_time_scheme bad_method bad_window)
   set(case "flutter;${cases}/${bad}.toml")
   set(expect_bad_sigma "bad_sigma.toml: unsteady.sigma_deg: .*7.3")
   set(expect_bad_coupling "bad_coupling.toml:3: unsteady.coupling = 'implicit' \\(allowed: sequential, extrapolated\\)")
   set(expect_bad_speeds "bad_speeds.toml: flutter.reduced_speeds must be \\[V1, V2\\] with 0 < V1 < V2")
   set(expect_bad_time_scheme "bad_time_scheme.toml:3: frequency_domain.time_scheme = 'crank_nicolson' \\(allowed: bdf2, euler_implicit\\)")
+  set(expect_bad_method "bad_method.toml:3: frequency_domain.method = 'lane' \\(allowed: influence, groups, both\\)")
+  set(expect_bad_window "bad_window.toml: frequency_domain.window = \\[2, -1\\] must be \\[0, 0\\]")
   expect_exit_2(cli.flutter.rejects_${bad} tdflutter_cli "${case}" "${expect_${bad}}")
 endforeach()
 
@@ -130,4 +141,4 @@ add_test(NAME reliability.kill_and_restart
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/kill_and_restart.sh $<TARGET_FILE:tdflutter_cli>
                  ${PROJECT_SOURCE_DIR}/cases/flat_plate.toml ${CMAKE_CURRENT_BINARY_DIR}/kill_and_restart)
 set_tests_properties(reliability.kill_and_restart PROPERTIES TIMEOUT 300 COST 20
-                     PASS_REGULAR_EXPRESSION "SIGKILL: restarted run identical.*SIGTERM: restarted run identical.*restarted sweep identical")
+                     PASS_REGULAR_EXPRESSION "SIGKILL: restarted run identical.*SIGTERM: restarted run identical.*sweep \\(influence\\) SIGTERM: restarted sweep identical.*sweep \\(groups\\) SIGTERM: restarted sweep identical")

@@ -1,12 +1,15 @@
 // samples/frequency_domain — the paper's frequency-domain analysis (figs. 6, 9b, 11) as one
-// stage of the study API: forced pitching at every σ of the sweep and two k_b, the critical σ
-// (largest Im{c_m} at the lower k_b), and the k_b where Im{c_m} = 0 there, by the paper's
-// linear interpolation and then regula falsi on further forced runs.
+// stage of the study API. By influence coefficients (the default): one forced run per k_b with
+// only the reference blade pitching gives c_m at every σ, the critical σ (largest Im{c_m} at the
+// lower k_b), the stability boundary k_b,F(σ) and the row's worst σ. By groups (the paper's):
+// forced pitching at every σ of the sweep and two k_b, the critical σ among them, and the k_b
+// where Im{c_m} = 0 there, by linear interpolation and then regula falsi on further runs.
 //
-//   frequency_domain CASE.toml [--kb K1 K2] [--sigma-step DEG] [--steps-per-cycle N>=20]
+//   frequency_domain CASE.toml [--method influence|groups|both] [--kb K1 K2] [--sigma-step DEG] [--steps-per-cycle N>=20]
 //                    [--time-scheme bdf2|euler_implicit] [--output DIR]
 //
-// Writes DIR/frequency_domain.csv, and on flat plates the linear theory's DIR/theory.csv (default
+// Writes DIR/frequency_domain.csv (influence: also influence_coefficients.csv and
+// stability_boundary.csv), and on flat plates the linear theory's DIR/theory.csv (default
 // DIR: <steady.output_directory>/frequency_domain).
 
 #include <cstdio>
@@ -25,7 +28,7 @@ namespace {
 using namespace tdflutter;
 
 [[noreturn]] void usage(const std::string& why) {
-  std::fprintf(stderr, "frequency_domain: %s\nusage: frequency_domain CASE.toml [--kb K1 K2] [--sigma-step DEG] "
+  std::fprintf(stderr, "frequency_domain: %s\nusage: frequency_domain CASE.toml [--method influence|groups|both] [--kb K1 K2] [--sigma-step DEG] "
                "[--steps-per-cycle N>=20] [--time-scheme bdf2|euler_implicit] [--output DIR]\n", why.c_str());
   std::exit(2);
 }
@@ -39,6 +42,13 @@ std::filesystem::path configure(int argc, char** argv, study::analysis_case& a, 
     const std::string& key = args.key();
     if (key == "--kb") f.reduced_frequencies = {args.number(), args.number()};
     else if (key == "--sigma-step") f.sigma_step_deg = args.number();
+    else if (key == "--method") {
+      const std::string m = args.value();
+      if (m != "influence" && m != "groups" && m != "both") usage("--method must be influence, groups or both, got '" + m + "'");
+      f.method = m == "influence" ? study::frequency_domain_method::influence
+                 : m == "groups"  ? study::frequency_domain_method::groups
+                                  : study::frequency_domain_method::both;
+    }
     else if (key == "--steps-per-cycle") f.steps_per_cycle = args.integer(20);
     else if (key == "--time-scheme") {
       const std::string s = args.value();
@@ -72,8 +82,13 @@ int main(int argc, char** argv) {
     const auto steady = study::steady_flow(cf.analysis, static_cast<study::observer_base&>(p));
     const auto f = case_file::run_frequency_domain(cf.analysis, steady, p);
     std::filesystem::create_directories(out);
-    study::write_frequency_domain_csv(out / "frequency_domain.csv", f, cf.analysis.structure.elastic_axis);
+    study::write_frequency_domain_csv(out / "frequency_domain.csv", cf.analysis, f);
     std::printf("wrote %s\n", (out / "frequency_domain.csv").string().c_str());
+    if (f.influence) {
+      study::write_influence_csv(out, cf.analysis, *f.influence);
+      std::printf("wrote %s, %s\n", (out / "influence_coefficients.csv").string().c_str(),
+                  (out / "stability_boundary.csv").string().c_str());
+    }
     if (study::theory_not_applicable(cf.analysis).empty()) {  // flat plates: the linear theory beside it
       const auto t = study::linear_theory(cf.analysis, p);
       const auto& kb = cf.analysis.frequency_domain.reduced_frequencies;

@@ -113,8 +113,15 @@ class console_run : public study::run_folder {
   void on(const study::stage_finished& e) override {
     if (e.name == "frequency_domain" && sweep().reused() > 0)
       print("      (" + std::to_string(sweep().reused()) + " forced runs taken from the interrupted run's checkpoints/sweep.csv)");
+    if (e.name == "frequency_domain" && influence().reused() > 0)
+      print("      (" + std::to_string(influence().reused()) +
+            " influence runs taken from the interrupted run's checkpoints/influence.csv)");
   }
   void on(const study::forced_run_done& e) override {
+    run_folder::on(e);
+    if (++forced_runs_ == flags_.signal_after_forced_runs) raise_test_signal();
+  }
+  void on(const study::influence_run_done& e) override {
     run_folder::on(e);
     if (++forced_runs_ == flags_.signal_after_forced_runs) raise_test_signal();
   }

@@ -32,20 +32,23 @@ for signal in KILL TERM; do
   cmp "$work/reference/$csv" "$run/$csv"
   echo "SIG$signal: restarted run identical to the uninterrupted one"
 done
-# The sweep: SIGTERM after three forced runs keeps the finished ones; --restart reuses them
-# and the frequency-domain table is byte-identical to an uninterrupted sweep's.
-sweep=(sweep "$case_file" --no-render --threads 1 --set grid.ni=101 --set grid.nj=14
-       --set unsteady.steps_per_cycle=40 --set frequency_domain.sigma_step_deg=90)
-"$program" "${sweep[@]}" -o "$work/sweep_reference" > "$work/sweep_reference.log"
-run="$work/sweep_stopped"
-status=0
-"$program" "${sweep[@]}" -o "$run" --test-signal TERM --test-signal-after-forced-runs 3 > "$run.log" 2>&1 || status=$?
-echo "sweep SIGTERM: exit status $status"
-[[ $status -eq 130 ]] || { echo "the sweep should stop with status 130" >&2; cat "$run.log"; exit 1; }
-"$program" "${sweep[@]}" -o "$run" --restart > "$run.restart.log"
-grep -h "taken from the interrupted run" "$run.restart.log"
-cmp "$work/sweep_reference/frequency_domain.csv" "$run/frequency_domain.csv"
-echo "sweep SIGTERM: restarted sweep identical to the uninterrupted one"
+# The sweep, by influence runs and by groups: SIGTERM after three runs keeps the finished ones;
+# --restart reuses them and the frequency-domain table is byte-identical to an uninterrupted sweep's.
+for method in influence groups; do
+  sweep=(sweep "$case_file" --no-render --no-error-estimate --threads 1 --set grid.ni=101 --set grid.nj=14
+         --set unsteady.steps_per_cycle=40 --set frequency_domain.sigma_step_deg=90
+         --set "frequency_domain.method=\"$method\"")
+  "$program" "${sweep[@]}" -o "$work/sweep_reference_$method" > "$work/sweep_reference_$method.log"
+  run="$work/sweep_stopped_$method"
+  status=0
+  "$program" "${sweep[@]}" -o "$run" --test-signal TERM --test-signal-after-forced-runs 3 > "$run.log" 2>&1 || status=$?
+  echo "sweep ($method) SIGTERM: exit status $status"
+  [[ $status -eq 130 ]] || { echo "the sweep should stop with status 130" >&2; cat "$run.log"; exit 1; }
+  "$program" "${sweep[@]}" -o "$run" --restart > "$run.restart.log"
+  grep -h "taken from the interrupted run" "$run.restart.log"
+  cmp "$work/sweep_reference_$method/frequency_domain.csv" "$run/frequency_domain.csv"
+  echo "sweep ($method) SIGTERM: restarted sweep identical to the uninterrupted one"
+done
 
 # No temporary file is left where outputs are complete.
 if find "$work" -name '*.tmp*' | grep -q .; then

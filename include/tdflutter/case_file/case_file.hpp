@@ -155,9 +155,17 @@ inline void read_frequency_domain_and_flutter(const std::filesystem::path& file,
                                               study::analysis_case& a) {
   if (const auto* t = sub(file, root, "frequency_domain")) {
     only_keys(file, *t, "frequency_domain",
-              {"reduced_frequencies", "sigma_step_deg", "steps_per_cycle", "max_cycles", "enabled", "time_scheme", "subiterations",
-               "error_estimate"});
+              {"method", "window", "reduced_frequencies", "sigma_step_deg", "steps_per_cycle", "max_cycles", "enabled",
+               "time_scheme", "subiterations", "error_estimate"});
     auto& f = a.frequency_domain;
+    if (t->get("method") != nullptr) {
+      std::string method;
+      read_choice(file, *t, "frequency_domain", "method", method, {"influence", "groups", "both"});
+      f.method = method == "influence" ? study::frequency_domain_method::influence
+                 : method == "groups"  ? study::frequency_domain_method::groups
+                                       : study::frequency_domain_method::both;
+    }
+    read_pair(file, *t, "frequency_domain", "window", f.window);
     read_pair(file, *t, "frequency_domain", "reduced_frequencies", f.reduced_frequencies);
     read(file, *t, "frequency_domain", "sigma_step_deg", f.sigma_step_deg);
     read(file, *t, "frequency_domain", "steps_per_cycle", f.steps_per_cycle);

@@ -3,6 +3,7 @@
 ///                into flow-model types (the configuration edge; the stages themselves take the
 ///                type). Each stage is compiled for study::observer_base once.
 
+#include <cmath>
 #include <vector>
 
 #include "tdflutter/study/flutter_analysis.hpp"
@@ -28,9 +29,11 @@ inline cascade::aero_coefficient run_forced_coefficient(const study::analysis_ca
 
 /// unsteady.time_scheme: euler_implicit (the paper's) → cascade::paper_flow, bdf2 → cascade::bdf2_flow.
 inline study::time_domain_result run_time_domain(const study::analysis_case& c, const study::steady_result& s,
-                                                 study::observer_base& o, const std::vector<double>& speeds = {}) {
-  if (c.unsteady.time_scheme == adi::time_scheme_kind::bdf2) return study::time_domain<cascade::bdf2_flow>(c, s, o, speeds);
-  return study::time_domain<cascade::paper_flow>(c, s, o, speeds);
+                                                 study::observer_base& o, const std::vector<double>& speeds = {},
+                                                 double predicted_v_star = NAN) {
+  if (c.unsteady.time_scheme == adi::time_scheme_kind::bdf2)
+    return study::time_domain<cascade::bdf2_flow>(c, s, o, speeds, predicted_v_star);
+  return study::time_domain<cascade::paper_flow>(c, s, o, speeds, predicted_v_star);
 }
 
 /// Stage 1, then stages 2 (with the linear theory beside it on flat plates) and 3 as `which` and
@@ -45,7 +48,7 @@ inline study::flutter_result run_flutter_analysis(const study::analysis_case& c,
     study::add_theory_and_error_bars<cascade::bdf2_flow>(c, which, r, o);
   else
     study::add_theory_and_error_bars<cascade::paper_flow>(c, which, r, o);
-  if (which.time_domain) r.time = run_time_domain(c, r.steady, o, which.reduced_speeds);
+  if (which.time_domain) r.time = run_time_domain(c, r.steady, o, which.reduced_speeds, study::predicted_flutter_speed(r));
   r.seconds = clock.seconds();
   return r;
 }

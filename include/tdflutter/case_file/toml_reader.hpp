@@ -97,21 +97,22 @@ inline const toml::table* sub(const std::filesystem::path& file, const toml::tab
   return n->as_table();
 }
 
-template <std::size_t N>
+/// An array of N numbers (T = double: integers allowed) or N integers (T = int).
+template <class T, std::size_t N>
 void read_pair(const std::filesystem::path& file, const toml::table& t, const std::string& table, const char* key,
-               std::array<double, N>& out) {
+               std::array<T, N>& out) {
   const toml::node* n = t.get(key);
   if (n == nullptr) return;
   const auto* a = n->as_array();
   const auto bad = [&] {
     return case_file_error(where(file, *n) + ": key '" + table + "." + key + "' must be an array of " + std::to_string(N) +
-                           " numbers");
+                           (std::is_integral_v<T> ? " integers" : " numbers"));
   };
   if (a == nullptr || a->size() != N) throw bad();
   for (std::size_t k = 0; k < N; ++k) {
     const auto& e = *a->get(k);
-    if (e.is_integer()) out[k] = static_cast<double>(*e.value<int64_t>());
-    else if (e.is_floating_point()) out[k] = *e.value<double>();
+    if (e.is_integer()) out[k] = static_cast<T>(*e.value<int64_t>());
+    else if (e.is_floating_point() && !std::is_integral_v<T>) out[k] = static_cast<T>(*e.value<double>());
     else throw bad();
   }
 }

@@ -17,6 +17,7 @@
 /// case's value scaled by that ratio) keeps its shape.
 
 #include <cmath>
+#include <complex>
 #include <optional>
 #include <string>
 
@@ -109,36 +110,56 @@ error_estimate_result error_estimate(const analysis_case& c, const steady_result
   r.sigma_deg = c.unsteady.sigma_deg;
   const auto& x = fine.compared();
   const auto [kb0, kb1] = c.frequency_domain.reduced_frequencies;
-  const double im0 = detail::im_of(fine.coefficients, r.sigma_deg, kb0), im1 = detail::im_of(fine.coefficients, r.sigma_deg, kb1);
-  if (!x.bracketed || std::isnan(im0) || std::isnan(im1))
+  const auto cm0 = fine.moment_at(r.sigma_deg, kb0), cm1 = fine.moment_at(r.sigma_deg, kb1);
+  if (!x.bracketed || !cm0 || !cm1)
     throw invalid_input("error estimate: the frequency domain has no crossing at unsteady.sigma_deg = " +
                         std::to_string(r.sigma_deg) + " to put an error bar on");
+  const double im0 = cm0->imag(), im1 = cm1->imag();
   const detail::quiet_observer<std::remove_reference_t<Observer>> quiet{observer};
 
   // Space: the same crossing on the coarse grid; time: c_m at (σ, k_b₀) with half the steps per
-  // cycle on the case grid. The two are independent: one worker each. A coarse grid the passage
-  // cannot take (its leading-edge fan then ends behind the Mach waves, say) is replaced by a
-  // less coarse one, and the reason reported.
+  // cycle on the case grid — both by the method that made `fine`. The two are independent: one
+  // worker each. A coarse grid the passage cannot take (its leading-edge fan then ends behind
+  // the Mach waves, say) is replaced by a less coarse one, and the reason reported.
   analysis_case half = c;
   half.frequency_domain.steps_per_cycle = std::max(16, c.forced().steps_per_cycle / 2);
-  std::vector<cascade::aero_coefficient> runs;
-  cascade::reduced_frequency_crossing coarse_crossing;
-  cascade::aero_coefficient at_half;
+  const bool by_influence = fine.influence.has_value();
+  std::complex<double> coarse_cm, half_cm;
+  double coarse_crossing = NAN;
+  bool coarse_done = false;
   std::string refused;
+  const int worker_threads = std::max(1, c.thread_count() / 2);
   parallel_for(2, c.thread_count(), [&](int task) {
     if (task == 1) {
-      const detail::forced_runs<Model, const decltype(quiet)> half_runs{half, steady, quiet};
-      at_half = half_runs(r.sigma_deg, kb0);
+      if (by_influence) {
+        half_cm = cascade::influence_run<Model>(steady.flow, half.forced(), kb0, steady.steady.state, fine.influence->window,
+                                                worker_threads)
+                      .moment(r.sigma_deg);
+      } else {
+        const detail::forced_runs<Model, const decltype(quiet)> half_runs{half, steady, quiet};
+        half_cm = half_runs(r.sigma_deg, kb0).cm;
+      }
       return;
     }
     for (const double factor : {2.0, 1.5}) {
-      const analysis_case coarse = coarse_grid_case(c, factor);
+      analysis_case coarse = coarse_grid_case(c, factor);
       r.coarse_ni = coarse.cascade.grid.ni, r.coarse_nj = coarse.cascade.grid.nj;
       try {
         const auto coarse_steady = steady_flow(coarse);
-        const detail::forced_runs<Model, const decltype(quiet)> coarse_runs{coarse, coarse_steady, quiet};
-        runs = {coarse_runs(r.sigma_deg, kb0), coarse_runs(r.sigma_deg, kb1)};
-        coarse_crossing = coarse_runs.crossing(r.sigma_deg, kb0, runs[0].cm.imag(), kb1, runs[1].cm.imag(), runs);
+        if (by_influence) {
+          coarse.frequency_domain.window = {fine.influence->window.below, fine.influence->window.above};
+          coarse.threads = worker_threads;
+          const auto s = influence_sweep<Model>(coarse, coarse_steady, quiet);
+          coarse_cm = s.run_at(kb0)->moment(r.sigma_deg);
+          coarse_crossing = s.boundary_at(r.sigma_deg);
+        } else {
+          const detail::forced_runs<Model, const decltype(quiet)> coarse_runs{coarse, coarse_steady, quiet};
+          std::vector<cascade::aero_coefficient> runs{coarse_runs(r.sigma_deg, kb0), coarse_runs(r.sigma_deg, kb1)};
+          coarse_cm = runs[0].cm;
+          const auto cx = coarse_runs.crossing(r.sigma_deg, kb0, runs[0].cm.imag(), kb1, runs[1].cm.imag(), runs);
+          coarse_crossing = cx.bracketed ? cx.refined : NAN;
+        }
+        coarse_done = true;
         return;
       } catch (const invalid_input& e) {
         refused += std::string(refused.empty() ? "" : "; ") + std::to_string(r.coarse_ni) + " x " +
@@ -146,21 +167,20 @@ error_estimate_result error_estimate(const analysis_case& c, const steady_result
       }
     }
   });
-  if (runs.empty()) throw invalid_input("error estimate: no coarse grid of the family is usable (" + refused + ")");
+  if (!coarse_done) throw invalid_input("error estimate: no coarse grid of the family is usable (" + refused + ")");
   if (!refused.empty()) report(observer, "      error estimate: coarse grids refused: %s", refused.c_str());
   r.grid_ratio = static_cast<double>(c.cascade.grid.nj - 1) / (r.coarse_nj - 1);
-  const auto fine_cm = detail::run_at(fine.coefficients, r.sigma_deg, kb0)->cm;  // present: im0 is not NaN
-  r.crossing = detail::two_grid_bar(x.refined, coarse_crossing.bracketed ? coarse_crossing.refined : NAN, r.grid_ratio,
-                                    r.assumed_order);
-  r.re_cm = detail::two_grid_bar(fine_cm.real(), runs[0].cm.real(), r.grid_ratio, r.assumed_order);
-  r.im_cm = detail::two_grid_bar(fine_cm.imag(), runs[0].cm.imag(), r.grid_ratio, r.assumed_order);
+  const auto fine_cm = *cm0;
+  r.crossing = detail::two_grid_bar(x.refined, coarse_crossing, r.grid_ratio, r.assumed_order);
+  r.re_cm = detail::two_grid_bar(fine_cm.real(), coarse_cm.real(), r.grid_ratio, r.assumed_order);
+  r.im_cm = detail::two_grid_bar(fine_cm.imag(), coarse_cm.imag(), r.grid_ratio, r.assumed_order);
 
   // BDF2's error at the full steps is (f_full − f_half)/(2² − 1) (Euler implicit's: /(2 − 1)).
   // The crossing's Δτ part follows through the slope of Im{c_m} in k_b.
   const double order_time = half.frequency_domain.time_scheme == adi::time_scheme_kind::bdf2 ? 2.0 : 1.0;
   const double time_denominator = std::pow(2.0, order_time) - 1.0;
-  r.re_cm.time_part = (fine_cm.real() - at_half.cm.real()) / time_denominator;
-  r.im_cm.time_part = (fine_cm.imag() - at_half.cm.imag()) / time_denominator;
+  r.re_cm.time_part = (fine_cm.real() - half_cm.real()) / time_denominator;
+  r.im_cm.time_part = (fine_cm.imag() - half_cm.imag()) / time_denominator;
   const double slope = (im1 - im0) / (kb1 - kb0);
   r.crossing.time_part = -r.im_cm.time_part / slope;
   for (auto* b : {&r.crossing, &r.re_cm, &r.im_cm}) {

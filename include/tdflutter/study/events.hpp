@@ -8,9 +8,11 @@
 /// | progress                           | after each unit of work of a stage (a forced run, a step)   |
 /// | log_line                           | a line of the stage's report (what the command line prints) |
 /// | forced_run_done                    | a forced run finished (the sweep's checkpoint)              |
+/// | influence_run_done                 | an influence run finished (likewise)                        |
 /// | response_started, response_frame,  | a response begins, after each of its steps (the flow of    |
 /// | response_done                      | every passage: frames, VTK series), and when it has ended   |
 /// | o.recall(σ, k_b)                   | optional: a forced run already done (restart of a sweep)    |
+/// | o.recall_influence(k_b)            | optional: an influence run already done (likewise)          |
 /// | o.response_checkpoint(V*)          | optional: where and how often a response checkpoints        |
 ///
 /// Events may come from several worker threads at once (independent forced runs and responses
@@ -23,6 +25,7 @@
 
 #include <Eigen/Core>
 
+#include "tdflutter/cascade/influence.hpp"
 #include "tdflutter/cascade/results.hpp"
 #include "tdflutter/core/rigid_pose.hpp"
 #include "tdflutter/core/state.hpp"
@@ -49,6 +52,9 @@ struct log_line {
 };
 struct forced_run_done {
   const cascade::aero_coefficient& coefficient;
+};
+struct influence_run_done {
+  const cascade::influence_coefficients& coefficients;
 };
 
 /// One passage of a group at one time level.
@@ -82,6 +88,12 @@ template <class Observer>
   if constexpr (requires { o.recall(sigma_deg, reduced_frequency); }) return o.recall(sigma_deg, reduced_frequency);
   else return std::nullopt;
 }
+/// The observer's cached influence run at k_b, if it offers one.
+template <class Observer>
+[[nodiscard]] std::optional<cascade::influence_coefficients> recall_influence(Observer& o, double reduced_frequency) {
+  if constexpr (requires { o.recall_influence(reduced_frequency); }) return o.recall_influence(reduced_frequency);
+  else return std::nullopt;
+}
 /// The observer's checkpointing of the response at V* (none if it offers none).
 template <class Observer>
 [[nodiscard]] cascade::response_checkpointing response_checkpoint(Observer& o, double v_star) {
@@ -101,12 +113,14 @@ class observer_base {
   virtual void on(const progress&) {}
   virtual void on(const log_line&) {}
   virtual void on(const forced_run_done&) {}
+  virtual void on(const influence_run_done&) {}
   virtual void on(const response_started&) {}
   virtual void on(const response_frame&) {}
   virtual void on(const response_done&) {}
   [[nodiscard]] virtual std::optional<cascade::aero_coefficient> recall(double /*sigma_deg*/, double /*kb*/) {
     return std::nullopt;
   }
+  [[nodiscard]] virtual std::optional<cascade::influence_coefficients> recall_influence(double /*kb*/) { return std::nullopt; }
   [[nodiscard]] virtual cascade::response_checkpointing response_checkpoint(double /*v_star*/) { return {}; }
 };
 

@@ -69,14 +69,55 @@ inline void write_steady_vts(const std::filesystem::path& file, const steady_res
                  {s.flow.gas().gamma, s.flow.cascade().inlet_mach});
 }
 
-inline void write_frequency_domain_csv(const std::filesystem::path& file, const frequency_domain_result& f, double elastic_axis) {
+/// frequency_domain.csv: c_m and c_l per radian at (k_b, σ), from the influence runs at every
+/// 1° at the sweep's k_b and from every group run, a column naming which.
+inline void write_frequency_domain_csv(const std::filesystem::path& file, const analysis_case& c, const frequency_domain_result& f) {
   io::atomic_ofstream csv(file);
-  csv << "# c_m per radian of pitch about x'/c = " << elastic_axis
-      << " (nose-up +); Im > 0 unstable; blade k leads blade 0 by k sigma\nkb,sigma_deg,re_cm,im_cm,grids,cycles,periodic\n";
+  csv << "# c_m per radian of pitch about x'/c = " << c.structure.elastic_axis
+      << " (nose-up +), c_l normal to the mean chord; Im > 0 unstable; blade k leads blade 0 by k sigma; method: influence "
+         "(sum_k C_k exp(i k sigma), grids = passages of the window) or groups (one run of NGG grids)\n"
+         "kb,sigma_deg,re_cm,im_cm,re_cl,im_cl,method,grids,cycles,periodic\n";
   csv.precision(17);  // exact doubles
+  if (f.influence)
+    for (const double kb : c.frequency_domain.reduced_frequencies) {
+      const auto* run = f.influence->run_at(kb);
+      for (int s = 0; s < 360; ++s) {
+        const auto [cm, cl] = run->at(s);
+        csv << kb << ',' << s << ',' << cm.real() << ',' << cm.imag() << ',' << cl.real() << ',' << cl.imag() << ",influence,"
+            << run->passages << ',' << run->cycles << ',' << run->periodic << '\n';
+      }
+    }
   for (const auto& p : f.coefficients)
-    csv << p.reduced_frequency << ',' << p.sigma_deg << ',' << p.cm.real() << ',' << p.cm.imag() << ',' << p.grids << ','
-        << p.cycles << ',' << p.periodic << '\n';
+    csv << p.reduced_frequency << ',' << p.sigma_deg << ',' << p.cm.real() << ',' << p.cm.imag() << ',' << p.cl.real() << ','
+        << p.cl.imag() << ",groups," << p.grids << ',' << p.cycles << ',' << p.periodic << '\n';
+  csv.commit();
+}
+
+/// influence_coefficients.csv: every C_k of every influence run (k ascending per run), and
+/// stability_boundary.csv: k_b,F(σ) on the σ grid.
+inline void write_influence_csv(const std::filesystem::path& directory, const analysis_case& c, const influence_sweep_result& s) {
+  {
+    io::atomic_ofstream csv(directory / "influence_coefficients.csv");
+    csv << "# C_k: blade 0's c_m (about x'/c = " << c.structure.elastic_axis
+        << ", nose-up +) and c_l (normal to the mean chord) per radian of blade k's pitch, relative to that pitch; "
+           "c(sigma) = sum_k C_k exp(i k sigma); window of " << s.window.passages() << " passages\n"
+        << "kb,k,re_cm,im_cm,re_cl,im_cl,passages,cycles,periodic\n";
+    csv.precision(17);
+    for (const auto& run : s.runs)
+      for (const auto& t : run.terms)
+        csv << run.reduced_frequency << ',' << t.k << ',' << t.cm.real() << ',' << t.cm.imag() << ',' << t.cl.real() << ','
+            << t.cl.imag() << ',' << run.passages << ',' << run.cycles << ',' << run.periodic << '\n';
+    csv.commit();
+  }
+  io::atomic_ofstream csv(directory / "stability_boundary.csv");
+  csv << "# k_b where Im{c_m}(sigma) = 0 (C_k interpolated in k_b through the influence runs); flutter-prone where "
+         "k_b < kb_flutter; empty: no sign change within the runs' k_b\nsigma_deg,kb_flutter\n";
+  csv.precision(12);
+  for (std::size_t n = 0; n < s.boundary_kb.size(); ++n) {
+    csv << static_cast<double>(n) * s.sigma_step_deg << ',';
+    if (std::isfinite(s.boundary_kb[n])) csv << s.boundary_kb[n];
+    csv << '\n';
+  }
   csv.commit();
 }
 
@@ -132,6 +173,11 @@ inline std::string write_last_good_state(const std::filesystem::path& directory,
 }
 
 namespace detail {
+/// A coefficient rounded to 1e-10: the far blades' C_k (~1e-10 and below) are round-off of the
+/// O(1) loads, and their digits change with how the compiler contracts the same arithmetic;
+/// 1e-10 is still far below what the periodicity tolerance resolves.
+inline double above_noise(double v) { return std::round(v * 1e10) / 1e10 + 0.0; }
+
 inline std::string json_number(double v) {
   if (!std::isfinite(v)) return "null";
   char b[40];
@@ -190,6 +236,38 @@ inline std::string json_errors(const flutter_result& r) {
 }
 }  // namespace detail
 
+namespace detail {
+/// The influence answers inside summary.json's "frequency_domain" (nothing for the group method).
+inline std::string json_influence(const flutter_result& r) {
+  if (!r.frequency) return {};
+  const auto& f = *r.frequency;
+  std::ostringstream j;
+  j << ", \"method\": \"" << (f.method == frequency_domain_method::influence ? "influence"
+                             : f.method == frequency_domain_method::groups  ? "groups"
+                                                                             : "both") << "\"";
+  if (f.group_crossing_at_case_sigma)
+    j << ", \"groups_kb_refined_at_time_domain_sigma\": "
+      << json_number(f.group_crossing_at_case_sigma->bracketed ? f.group_crossing_at_case_sigma->refined : NAN);
+  if (!f.influence) return j.str();
+  const auto& s = *f.influence;
+  j << ", \"window\": [" << s.window.below << ", " << s.window.above << "], \"worst_sigma_deg\": " << json_number(s.worst_sigma_deg)
+    << ", \"kb_at_worst_sigma\": " << json_number(s.worst_kb) << ", \"interpolation_error\": {\"cm\": "
+    << json_number(s.interpolation_error_cm) << ", \"kb\": " << json_number(s.interpolation_error_kb)
+    << "}, \"influence_coefficients\": [";
+  bool first = true;
+  for (const auto& run : s.runs)
+    for (const auto& t : run.terms) {
+      j << (first ? "" : ", ") << "{\"kb\": " << json_number(run.reduced_frequency) << ", \"k\": " << t.k
+        << ", \"re_cm\": " << json_number(above_noise(t.cm.real())) << ", \"im_cm\": " << json_number(above_noise(t.cm.imag()))
+        << ", \"re_cl\": " << json_number(above_noise(t.cl.real())) << ", \"im_cl\": " << json_number(above_noise(t.cl.imag()))
+        << "}";
+      first = false;
+    }
+  j << "]";
+  return j.str();
+}
+}  // namespace detail
+
 /// summary.json: the responses, both flutter points, the frequency domain's crossings and the
 /// paper's numbers. Deterministic (no timings: those go to timings.json), so two runs of the
 /// same case compare byte for byte.
@@ -218,7 +296,8 @@ inline std::string summary_json(const analysis_case& c, const flutter_result& r)
        << ", \"kb_linear\": " << json_number(bracketed(crossing, false))
        << ", \"kb_refined\": " << json_number(bracketed(crossing, true))
        << ", \"time_domain_sigma_deg\": " << json_number(c.unsteady.sigma_deg)
-       << ", \"kb_refined_at_time_domain_sigma\": " << json_number(bracketed(compared, true)) << "},\n  \"theory\": "
+       << ", \"kb_refined_at_time_domain_sigma\": " << json_number(bracketed(compared, true))
+       << detail::json_influence(r) << "},\n  \"theory\": "
        << detail::json_theory(c, r.theory) << ",\n  \"error_estimate\": " << detail::json_errors(r)
        << ",\n  \"paper\": {";
   const auto& p = r.paper;
@@ -248,6 +327,40 @@ inline void write_theory_csv(const std::filesystem::path& file, const theory_res
       csv << kbs[n] << ',' << s << ',' << cm.real() << ',' << cm.imag() << '\n';
     }
   csv.commit();
+}
+
+/// The influence answers under the flutter table: the critical and the worst σ with their k_b,F,
+/// and C_k at the sweep's k_b.
+inline std::string influence_table(const analysis_case& c, const frequency_domain_result& f) {
+  const auto& s = *f.influence;
+  const auto [kb0, kb1] = c.frequency_domain.reduced_frequencies;
+  std::ostringstream t;
+  char line[640];
+  std::snprintf(line, sizeof line,
+                "\nInfluence coefficients (%d runs of %d passages, window [%d below, %d above]): critical sigma = %.2f deg "
+                "(largest Im{c_m} at k_b = %g), k_b,F = %.4f there; k_b,F = %.4f at sigma = %.0f deg; the row's worst sigma "
+                "= %.2f deg, k_b,F = %.4f. Interpolation in k_b (one run left out): C_k within %.1e, k_b,F(sigma) within %.1e.\n\n",
+                static_cast<int>(s.runs.size()), s.window.passages(), s.window.below, s.window.above, f.critical_sigma_deg, kb0,
+                f.crossing.refined, f.compared().refined, c.unsteady.sigma_deg, s.worst_sigma_deg, s.worst_kb,
+                s.interpolation_error_cm, s.interpolation_error_kb);
+  t << line << "| k | C_k (c_m), k_b = " << kb0 << " | C_k (c_m), k_b = " << kb1 << " | C_k (c_l), k_b = " << kb0
+    << " | C_k (c_l), k_b = " << kb1 << " |\n|---|---|---|---|---|\n";
+  const auto complex_cell = [](std::complex<double> v) {
+    char b[48];
+    std::snprintf(b, sizeof b, "%+.3e %+.3e i", v.real(), v.imag());
+    return std::string(b);
+  };
+  const auto *a = s.run_at(kb0), *b = s.run_at(kb1);
+  for (std::size_t n = 0; n < a->terms.size(); ++n)
+    t << "| " << a->terms[n].k << " | " << complex_cell(a->terms[n].cm) << " | " << complex_cell(b->terms[n].cm) << " | "
+      << complex_cell(a->terms[n].cl) << " | " << complex_cell(b->terms[n].cl) << " |\n";
+  if (f.group_crossing_at_case_sigma && f.group_crossing_at_case_sigma->bracketed) {
+    std::snprintf(line, sizeof line, "\nGroup runs beside it: k_b,F = %.4f at sigma = %.0f deg (regula falsi), influence %+.3f %%.\n",
+                  f.group_crossing_at_case_sigma->refined, c.unsteady.sigma_deg,
+                  100.0 * (f.compared().refined / f.group_crossing_at_case_sigma->refined - 1.0));
+    t << line;
+  }
+  return t.str();
 }
 
 /// The flutter table beside the paper's (summary.md and the command line's last lines).
@@ -283,6 +396,7 @@ inline std::string summary_table(const analysis_case& c, const flutter_result& r
     << " | " << cell(field(searched, 2), "%.4f") << " | " << cell(crossing(true), "%.4f") << " |\n";
   if (r.theory)
     t << "| linear theory (flat plates) | - | - | - | " << cell(r.theory->kb_at_case_sigma, "%.4f") << " |\n";
+  if (r.frequency && r.frequency->influence) t << influence_table(c, *r.frequency);
   if (r.errors) {
     const auto& e = *r.errors;
     char line[768];
@@ -330,7 +444,8 @@ inline void write_analysis_files(const std::filesystem::path& directory, const a
   std::filesystem::create_directories(directory);
   write_steady_cp_csv(directory / "steady_cp.csv", steady_surface_pressure(r.steady));
   write_steady_vts(directory / "steady_flow.vts", r.steady);
-  if (r.frequency) write_frequency_domain_csv(directory / "frequency_domain.csv", *r.frequency, c.structure.elastic_axis);
+  if (r.frequency) write_frequency_domain_csv(directory / "frequency_domain.csv", c, *r.frequency);
+  if (r.frequency && r.frequency->influence) write_influence_csv(directory, c, *r.frequency->influence);
   if (r.theory)
     write_theory_csv(directory / "theory.csv", *r.theory,
                      {c.frequency_domain.reduced_frequencies.begin(), c.frequency_domain.reduced_frequencies.end()});

@@ -49,6 +49,13 @@ void add_theory_and_error_bars(const analysis_case& c, const stages& which, flut
     }
 }
 
+/// Where the time domain's flutter search starts: V* = 1/k_b,F of the frequency domain at the
+/// case's σ (ω/ω_α ≈ 1: the paper's mass ratios barely shift the frequency); NaN without one.
+[[nodiscard]] inline double predicted_flutter_speed(const flutter_result& r) {
+  if (!r.frequency || !r.frequency->compared().bracketed) return NAN;
+  return 1.0 / r.frequency->compared().refined;
+}
+
 /// Stage 1 always; stage 2 with the flow model FrequencyModel when c.frequency_domain.enabled and
 /// `which` asks for it (with the linear theory beside it on flat plates and its error bars when
 /// c.frequency_domain.error_estimate); stage 3 with TimeModel (by default the same model: the
@@ -60,7 +67,8 @@ flutter_result flutter_analysis(const analysis_case& c, Observer&& observer = {}
   if (which.frequency_domain && c.frequency_domain.enabled)
     r.frequency = frequency_domain<FrequencyModel>(c, r.steady, observer);
   add_theory_and_error_bars<FrequencyModel>(c, which, r, observer);
-  if (which.time_domain) r.time = time_domain<TimeModel>(c, r.steady, observer, which.reduced_speeds);
+  if (which.time_domain)
+    r.time = time_domain<TimeModel>(c, r.steady, observer, which.reduced_speeds, predicted_flutter_speed(r));
   r.seconds = clock.seconds();
   return r;
 }

@@ -27,8 +27,8 @@ extern template error_estimate_result error_estimate<cascade::paper_flow, observ
                                                                                            const frequency_domain_result&,
                                                                                            observer_base&);
 extern template time_domain_result time_domain<cascade::bdf2_flow, observer_base&>(const analysis_case&, const steady_result&,
-                                                                                   observer_base&, std::vector<double>);
+                                                                                   observer_base&, std::vector<double>, double);
 extern template time_domain_result time_domain<cascade::paper_flow, observer_base&>(const analysis_case&, const steady_result&,
-                                                                                    observer_base&, std::vector<double>);
+                                                                                    observer_base&, std::vector<double>, double);
 }  // namespace tdflutter::study
 #endif

@@ -5,6 +5,7 @@
 ///                       last good state. Stop requests come from a flag (a signal handler's).
 ///
 ///   <folder>/checkpoints/sweep.csv             finished forced runs (exact doubles, with the case's identity)
+///   <folder>/checkpoints/influence.csv         finished influence runs (likewise)
 ///   <folder>/checkpoints/response_v*.ckpt      each response's checkpoint (io/checkpoint.hpp)
 ///   <folder>/responses/response_v*.csv         α and c_m of every blade at every step
 ///   <folder>/vtk/flow.pvd, passage*_*.vts      the recorded response's last cycle
@@ -23,6 +24,7 @@
 #include "tdflutter/io/time_series.hpp"
 #include "tdflutter/study/events.hpp"
 #include "tdflutter/study/files.hpp"
+#include "tdflutter/study/influence_sweep.hpp"
 
 namespace tdflutter::study {
 
@@ -31,7 +33,27 @@ namespace tdflutter::study {
 /// settings; a file of another configuration is ignored (and overwritten).
 class sweep_checkpoint {
  public:
-  sweep_checkpoint(std::filesystem::path file, const analysis_case& c, bool restart) : file_(std::move(file)) {
+  sweep_checkpoint(std::filesystem::path file, const analysis_case& c, bool restart)
+      : file_(std::move(file)), identity_(identity(c)) {
+    std::ifstream in(file_);
+    std::string line;
+    if (!restart || !in || !std::getline(in, line) || line != identity_) return;
+    cascade::aero_coefficient a;
+    double re = 0.0, im = 0.0, re_l = 0.0, im_l = 0.0;
+    int periodic = 0;
+    while (std::getline(in, line))
+      if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%d,%d,%d", &a.sigma_deg, &a.reduced_frequency, &re, &im, &re_l,
+                      &im_l, &a.cycles, &a.grids, &periodic) == 9) {
+        a.cm = {re, im};
+        a.cl = {re_l, im_l};
+        a.periodic = periodic != 0;
+        known_.push_back(a);
+      }
+    reused_ = known_.size();
+  }
+  /// The first line: everything a forced run's result depends on (and the row format: "cl"
+  /// since c_l is kept too, so an older file is not misread).
+  [[nodiscard]] static std::string identity(const analysis_case& c) {
     const auto& k = c.cascade;
     const auto s = c.forced();
     char id[640];
@@ -41,21 +63,7 @@ class sweep_checkpoint {
                   s.elastic_axis, s.steps_per_cycle, s.max_cycles, s.tolerance, static_cast<int>(k.section.kind), c.gamma,
                   k.grid.wall_spacing_used(), static_cast<int>(c.frequency_domain.time_scheme), s.numerics.subiterations,
                   k.grid.elliptic ? 1 : 0);
-    identity_ = id;
-    std::ifstream in(file_);
-    std::string line;
-    if (!restart || !in || !std::getline(in, line) || line != identity_) return;
-    cascade::aero_coefficient a;
-    double re = 0.0, im = 0.0;
-    int periodic = 0;
-    while (std::getline(in, line))
-      if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%d,%d,%d", &a.sigma_deg, &a.reduced_frequency, &re, &im, &a.cycles,
-                      &a.grids, &periodic) == 7) {
-        a.cm = {re, im};
-        a.periodic = periodic != 0;
-        known_.push_back(a);
-      }
-    reused_ = known_.size();
+    return std::string(id) + " cl";
   }
   [[nodiscard]] std::optional<cascade::aero_coefficient> find(double sigma, double kb) const {
     std::lock_guard lock(mutex_);
@@ -70,8 +78,8 @@ class sweep_checkpoint {
     out << identity_ << '\n';
     char row[256];
     for (const auto& k : known_) {
-      std::snprintf(row, sizeof row, "%.17g,%.17g,%.17g,%.17g,%d,%d,%d\n", k.sigma_deg, k.reduced_frequency, k.cm.real(),
-                    k.cm.imag(), k.cycles, k.grids, k.periodic ? 1 : 0);
+      std::snprintf(row, sizeof row, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d,%d\n", k.sigma_deg, k.reduced_frequency,
+                    k.cm.real(), k.cm.imag(), k.cl.real(), k.cl.imag(), k.cycles, k.grids, k.periodic ? 1 : 0);
       out << row;
     }
     out.commit();
@@ -83,6 +91,66 @@ class sweep_checkpoint {
   std::filesystem::path file_;
   std::string identity_;
   std::vector<cascade::aero_coefficient> known_;
+  std::size_t reused_ = 0;
+  mutable std::mutex mutex_;
+};
+
+/// Finished influence runs, kept like the sweep's forced runs: one row per C_k (exact doubles),
+/// the first line the sweep's identity and the window (a run of another window is not reused).
+class influence_checkpoint {
+ public:
+  influence_checkpoint(std::filesystem::path file, const analysis_case& c, bool restart)
+      : file_(std::move(file)), identity_(sweep_checkpoint::identity(c)) {
+    if (c.frequency_domain.method == frequency_domain_method::groups) return;
+    cascade::influence_window w;
+    try {
+      w = influence_window_of(c);
+    } catch (const invalid_input&) {
+      return;  // no window closes: the sweep says so when (if) it runs
+    }
+    identity_ += " window " + std::to_string(w.below) + " " + std::to_string(w.above);
+    std::ifstream in(file_);
+    std::string line;
+    if (!restart || !in || !std::getline(in, line) || line != identity_) return;
+    double kb = 0.0, rm = 0.0, im = 0.0, rl = 0.0, il = 0.0;
+    int k = 0, passages = 0, cycles = 0, periodic = 0;
+    while (std::getline(in, line)) {
+      if (std::sscanf(line.c_str(), "%lf,%d,%lf,%lf,%lf,%lf,%d,%d,%d", &kb, &k, &rm, &im, &rl, &il, &passages, &cycles,
+                      &periodic) != 9)
+        continue;
+      if (known_.empty() || known_.back().reduced_frequency != kb)
+        known_.push_back({kb, {}, passages, cycles, periodic != 0});
+      known_.back().terms.push_back({k, {rm, im}, {rl, il}});
+    }
+    std::erase_if(known_, [&](const auto& r) { return static_cast<int>(r.terms.size()) != w.passages(); });
+    reused_ = known_.size();
+  }
+  [[nodiscard]] std::optional<cascade::influence_coefficients> find(double kb) const {
+    std::lock_guard lock(mutex_);
+    for (const auto& r : known_)
+      if (r.reduced_frequency == kb) return r;
+    return std::nullopt;
+  }
+  void add(const cascade::influence_coefficients& r) {
+    std::lock_guard lock(mutex_);
+    known_.push_back(r);
+    io::atomic_ofstream out(file_);
+    out << identity_ << '\n';
+    char row[320];
+    for (const auto& run : known_)
+      for (const auto& t : run.terms) {
+        std::snprintf(row, sizeof row, "%.17g,%d,%.17g,%.17g,%.17g,%.17g,%d,%d,%d\n", run.reduced_frequency, t.k,
+                      t.cm.real(), t.cm.imag(), t.cl.real(), t.cl.imag(), run.passages, run.cycles, run.periodic ? 1 : 0);
+        out << row;
+      }
+    out.commit();
+  }
+  [[nodiscard]] std::size_t reused() const { return reused_; }
+
+ private:
+  std::filesystem::path file_;
+  std::string identity_;
+  std::vector<cascade::influence_coefficients> known_;
   std::size_t reused_ = 0;
   mutable std::mutex mutex_;
 };
@@ -101,17 +169,21 @@ class run_folder : public observer_base {
  public:
   run_folder(std::filesystem::path folder, const analysis_case& c, run_folder_options o)
       : folder_(std::move(folder)), case_(c), options_(o),
-        sweep_(folder_ / "checkpoints" / "sweep.csv", c, o.restart) {
+        sweep_(folder_ / "checkpoints" / "sweep.csv", c, o.restart),
+        influence_(folder_ / "checkpoints" / "influence.csv", c, o.restart) {
     std::filesystem::create_directories(folder_ / "checkpoints");
     std::filesystem::create_directories(folder_ / "responses");
   }
 
   [[nodiscard]] const std::filesystem::path& folder() const { return folder_; }
   [[nodiscard]] const sweep_checkpoint& sweep() const { return sweep_; }
+  [[nodiscard]] const influence_checkpoint& influence() const { return influence_; }
 
   [[nodiscard]] bool stop_requested() const override { return options_.stop != nullptr && options_.stop->load(); }
   std::optional<cascade::aero_coefficient> recall(double sigma, double kb) override { return sweep_.find(sigma, kb); }
   void on(const forced_run_done& e) override { sweep_.add(e.coefficient); }
+  std::optional<cascade::influence_coefficients> recall_influence(double kb) override { return influence_.find(kb); }
+  void on(const influence_run_done& e) override { influence_.add(e.coefficients); }
 
   cascade::response_checkpointing response_checkpoint(double v_star) override {
     cascade::response_checkpointing ck;
@@ -167,6 +239,7 @@ class run_folder : public observer_base {
   analysis_case case_;
   run_folder_options options_;
   sweep_checkpoint sweep_;
+  influence_checkpoint influence_;
   std::mutex mutex_;
   std::vector<io::series_entry> series_;
   std::vector<std::string> divergences_;

@@ -53,8 +53,17 @@ struct unsteady_settings {
   int subiterations = 3;
 };
 
+/// How the frequency domain gets c_m(σ): from influence coefficients (one run per k_b in which
+/// only the reference blade pitches: every σ at once; cascade/influence_run.hpp), from one group
+/// run per (σ, k_b) (the paper's), or both (the influence answers, the group runs beside them).
+enum class frequency_domain_method { influence, groups, both };
+
 /// The forced-motion sweep of the frequency-domain analysis.
 struct frequency_domain_settings {
+  frequency_domain_method method = frequency_domain_method::influence;
+  /// Passages [below, above] the moving blade of an influence window; [0, 0]: from the Mach-wave
+  /// geometry (cascade::mach_wave_window).
+  std::array<int, 2> window = {0, 0};
   std::array<double, 2> reduced_frequencies = {1.0, 1.5};
   double sigma_step_deg = 30.0;
   int steps_per_cycle = 200;  ///< 0: unsteady.steps_per_cycle (the same Δτ per cycle in both domains)
@@ -174,6 +183,10 @@ TDFLUTTER_INLINE void analysis_case::validate() const {
        "frequency_domain.steps_per_cycle must be 0 (as unsteady) or >= 20, and max_cycles >= 2");
   need(f.subiterations >= 1 && f.subiterations <= 20,
        "frequency_domain.subiterations = " + std::to_string(f.subiterations) + " must lie in 1 … 20");
+  need((f.window[0] == 0 && f.window[1] == 0) || (f.window[0] >= 1 && f.window[1] >= 1 && f.window[0] + f.window[1] < k.blades),
+       "frequency_domain.window = [" + std::to_string(f.window[0]) + ", " + std::to_string(f.window[1]) +
+           "] must be [0, 0] (from the Mach-wave geometry) or [below, above] with both >= 1 and below + above < "
+           "geometry.blades = " + std::to_string(k.blades));
   const auto& fl = flutter;
   need(fl.reduced_speeds[0] > 0.0 && fl.reduced_speeds[1] > fl.reduced_speeds[0],
        "flutter.reduced_speeds must be [V1, V2] with 0 < V1 < V2");

@@ -92,11 +92,14 @@ void report_response(Observer& o, const analysis_case& c, const cascade::time_re
 
 /// Responses at `speeds` (default: flutter.reduced_speeds) in parallel, then, with
 /// flutter.search, more responses: V* stepped by 1.25× until the damping changes sign, then
-/// Illinois regula falsi on ζ(V*) (analysis::search_flutter). Each response runs on
-/// max(1, threads / number of speeds) threads across its passages (the search's on all).
+/// Illinois regula falsi on ζ(V*) (analysis::search_flutter). A finite `predicted_v_star` (the
+/// frequency domain's k_b,F at the case's σ as V* = 1/(k_b,F ω/ω_α)) inside the bracket is the
+/// search's first response, and the search goes on from the half-bracket that still changes
+/// sign. Each response runs on max(1, threads / number of speeds) threads across its passages
+/// (the search's on all).
 template <class Model, class Observer = null_observer>
 time_domain_result time_domain(const analysis_case& c, const steady_result& steady, Observer&& observer = {},
-                               std::vector<double> speeds = {}) {
+                               std::vector<double> speeds = {}, double predicted_v_star = NAN) {
   static_assert(run_observer<std::remove_cvref_t<Observer>>, "time_domain: Observer must model tdflutter::run_observer");
   const stopwatch clock;
   notify(observer, stage_started{"time_domain"});
@@ -156,6 +159,14 @@ time_domain_result time_domain(const analysis_case& c, const steady_result& stea
         hi = lo;
         lo = respond(lo.reduced_speed / 1.25);
       }
+    }
+    const auto inside = [&](double v) {
+      return std::isfinite(v) && v > std::min(lo.reduced_speed, hi.reduced_speed) && v < std::max(lo.reduced_speed, hi.reduced_speed);
+    };
+    if ((lo.damping_ratio > 0.0) != (hi.damping_ratio > 0.0) && added < most && inside(predicted_v_star)) {
+      report(observer, "      search starts from the frequency domain's prediction V* = %.4f", predicted_v_star);
+      const auto p = respond(predicted_v_star);
+      ((p.damping_ratio > 0.0) == (lo.damping_ratio > 0.0) ? lo : hi) = p;
     }
     if ((lo.damping_ratio > 0.0) != (hi.damping_ratio > 0.0) && added < most) {
       r.searched = analysis::search_flutter(respond, lo, hi, c.flutter.damping_tolerance, c.flutter.speed_tolerance, most - added);

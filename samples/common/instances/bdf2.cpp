@@ -15,7 +15,7 @@ namespace tdflutter::study {
 template frequency_domain_result frequency_domain<cascade::bdf2_flow, observer_base&>(const analysis_case&, const steady_result&,
                                                                                       observer_base&);
 template time_domain_result time_domain<cascade::bdf2_flow, observer_base&>(const analysis_case&, const steady_result&,
-                                                                            observer_base&, std::vector<double>);
+                                                                            observer_base&, std::vector<double>, double);
 template error_estimate_result error_estimate<cascade::bdf2_flow, observer_base&>(const analysis_case&, const steady_result&,
                                                                                   const frequency_domain_result&, observer_base&);
 }  // namespace tdflutter::study

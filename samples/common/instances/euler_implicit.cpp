@@ -19,5 +19,5 @@ template frequency_domain_result frequency_domain<cascade::paper_flow, observer_
 template error_estimate_result error_estimate<cascade::paper_flow, observer_base&>(const analysis_case&, const steady_result&,
                                                                                    const frequency_domain_result&, observer_base&);
 template time_domain_result time_domain<cascade::paper_flow, observer_base&>(const analysis_case&, const steady_result&,
-                                                                             observer_base&, std::vector<double>);
+                                                                             observer_base&, std::vector<double>, double);
 }  // namespace tdflutter::study

@@ -136,7 +136,8 @@ inline void damping_plot(const std::filesystem::path& dir, const study::analysis
   p.save(dir / "damping_vs_vstar.png");
 }
 
-/// The Euler points (markers) and, on flat plates, the linear theory's curve (dashed) per k_b.
+/// Im{c_m}(σ) per k_b: the influence coefficients' continuous curve (solid), the group runs'
+/// points (markers), and on flat plates the linear theory's curve (dashed).
 inline void im_cm_plot(const std::filesystem::path& dir, const study::analysis_case& c, const study::frequency_domain_result& f,
                        const std::optional<study::theory_result>& theory) {
   plot p(c.cascade.name + ": Im{c_m} of forced pitching", "interblade phase angle sigma (deg)", "Im{c_m} per radian");
@@ -146,18 +147,49 @@ inline void im_cm_plot(const std::filesystem::path& dir, const study::analysis_c
     for (int sigma = 0; sigma <= 360; ++sigma) s.x.push_back(sigma), s.y.push_back(theory->moment(b, sigma).imag());
     p.add(std::move(s));
   }
+  const std::string euler = theory ? "Euler " : "";
   for (int b = 0; b < 2; ++b) {
     const double kb = c.frequency_domain.reduced_frequencies[static_cast<std::size_t>(b)];
-    series s{(theory ? "Euler, k_b = " : "k_b = ") + cell(kb, "%.3g"), {}, {}, series_colour(b), line_style::solid_with_markers, 2};
+    if (f.influence) {
+      const auto* run = f.influence->run_at(kb);
+      series s{euler + "influence, k_b = " + cell(kb, "%.3g"), {}, {}, series_colour(b), line_style::solid, 2};
+      for (int sigma = 0; sigma <= 360; ++sigma) s.x.push_back(sigma), s.y.push_back(run->moment(sigma).imag());
+      p.add(std::move(s));
+    }
+    series s{euler + (f.influence ? "groups, k_b = " : "k_b = ") + cell(kb, "%.3g"), {}, {}, series_colour(b),
+             f.influence ? line_style::markers : line_style::solid_with_markers, 2};
     for (std::size_t n = 0; n < f.coefficients.size(); ++n) {
       const auto& q = f.coefficients[n];
       if (q.reduced_frequency == kb) s.x.push_back(q.sigma_deg), s.y.push_back(q.cm.imag());
     }
     if (!s.x.empty() && s.x.front() == 0.0) s.x.push_back(360.0), s.y.push_back(s.y.front());  // σ = 360° is σ = 0°
-    p.add(std::move(s));
+    if (!s.x.empty()) p.add(std::move(s));
   }
   p.reference_y(0.0).x_range(0.0, 360.0);
   p.save(dir / "im_cm_vs_sigma.png");
+}
+
+/// The stability boundary k_b,F(σ) of the influence coefficients (flutter-prone below it), the
+/// row's worst σ, and the group runs' and the theory's crossings where they were computed.
+inline void boundary_plot(const std::filesystem::path& dir, const study::analysis_case& c, const study::frequency_domain_result& f,
+                          const std::optional<study::theory_result>& theory) {
+  const auto& s = *f.influence;
+  plot p(c.cascade.name + ": stability boundary (flutter-prone where k_b < k_b,F)", "interblade phase angle sigma (deg)",
+         "k_b,F where Im{c_m} = 0");
+  series b{"influence coefficients", {}, {}, series_colour(0), line_style::solid, 2};
+  for (std::size_t n = 0; n < s.boundary_kb.size(); ++n)
+    if (std::isfinite(s.boundary_kb[n])) b.x.push_back(static_cast<double>(n) * s.sigma_step_deg), b.y.push_back(s.boundary_kb[n]);
+  if (b.x.empty()) return;  // no σ flutters within the runs' k_b
+  p.add(std::move(b));
+  p.add({"worst sigma", {s.worst_sigma_deg}, {s.worst_kb}, series_colour(1), line_style::markers, 2});
+  if (f.group_crossing_at_case_sigma && f.group_crossing_at_case_sigma->bracketed)
+    p.add({"groups (regula falsi)", {c.unsteady.sigma_deg}, {f.group_crossing_at_case_sigma->refined}, series_colour(2),
+           line_style::markers, 2});
+  if (theory)
+    p.add({"theory", {c.unsteady.sigma_deg, theory->row.sigma_rad * 180.0 / std::numbers::pi},
+           {theory->kb_at_case_sigma, theory->row.reduced_frequency}, series_colour(3), line_style::markers, 2});
+  p.x_range(0.0, 360.0);
+  p.save(dir / "kb_flutter_vs_sigma.png");
 }
 
 inline void steady_cp_plot(const std::filesystem::path& dir, const study::analysis_case& c, const study::steady_result& s) {
@@ -178,6 +210,7 @@ inline void write_analysis_plots(const std::filesystem::path& dir, const study::
   if (r.time) detail::response_plots(dir, c, *r.time, given_responses);
   if (r.time) detail::damping_plot(dir, c, r);
   if (r.frequency) detail::im_cm_plot(dir, c, *r.frequency, r.theory);
+  if (r.frequency && r.frequency->influence) detail::boundary_plot(dir, c, *r.frequency, r.theory);
   detail::steady_cp_plot(dir, c, r.steady);
 }
 
