@@ -196,9 +196,13 @@ void influence_answers(const analysis_case& c, const steady_result& steady, freq
   const auto paper = paper_reference_for(c.base);
   for (const double sigma : {r.critical_sigma_deg, case_sigma}) {
     const auto x = influence_crossing(c, s, sigma);
-    if (x.bracketed)
+    if (x.bracketed && std::isfinite(x.linear))
       report(observer, "      sigma = %.2f deg: Im{c_m} = 0 at k_b = %.4f (C_k interpolated through %d runs), %.4f (linear, the "
              "paper's method); paper %.3f", sigma, x.refined, x.runs, x.linear, paper ? paper->kb_frequency : 0.0);
+    else if (x.bracketed)
+      report(observer, "      sigma = %.2f deg: Im{c_m} = 0 at k_b = %.4f (C_k interpolated through %d runs; no sign change "
+             "between the case's k_b for the paper's linear method); paper %.3f", sigma, x.refined, x.runs,
+             paper ? paper->kb_frequency : 0.0);
     else
       report(observer, "      sigma = %.2f deg: no sign change of Im{c_m} within the runs' k_b: no crossing", sigma);
     if (std::abs(r.critical_sigma_deg - case_sigma) <= 1e-9) break;

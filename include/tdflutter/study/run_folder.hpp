@@ -16,6 +16,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <istream>
+#include <ostream>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -28,16 +30,67 @@
 
 namespace tdflutter::study {
 
-/// Finished forced runs of a sweep, kept in a CSV (exact doubles, rewritten atomically after
-/// each run) so that a restart does not redo them. The first line identifies the case and
-/// settings; a file of another configuration is ignored (and overwritten).
-class sweep_checkpoint {
+/// Finished runs kept in a CSV (exact doubles, rewritten atomically after each run) so that a
+/// restart does not redo them. The first line identifies the case and settings; a file of
+/// another configuration is ignored (and overwritten). `Rows` reads and writes the records:
+/// `static void read(std::istream&, std::vector<Record>&)`, `static void write(std::ostream&,
+/// const std::vector<Record>&)`.
+template <class Record, class Rows>
+class run_checkpoint {
  public:
-  sweep_checkpoint(std::filesystem::path file, const analysis_case& c, bool restart)
-      : file_(std::move(file)), identity_(identity(c)) {
+  run_checkpoint(std::filesystem::path file, std::string identity, bool restart)
+      : file_(std::move(file)), identity_(std::move(identity)) {
     std::ifstream in(file_);
     std::string line;
     if (!restart || !in || !std::getline(in, line) || line != identity_) return;
+    Rows::read(in, known_);
+    reused_ = known_.size();
+  }
+  template <class Matches>
+  [[nodiscard]] std::optional<Record> find(Matches&& matches) const {
+    std::lock_guard lock(mutex_);
+    for (const auto& r : known_)
+      if (matches(r)) return r;
+    return std::nullopt;
+  }
+  void add(const Record& r) {
+    std::lock_guard lock(mutex_);
+    known_.push_back(r);
+    io::atomic_ofstream out(file_);
+    out << identity_ << '\n';
+    Rows::write(out, known_);
+    out.commit();
+  }
+  [[nodiscard]] std::size_t reused() const { return reused_; }
+  [[nodiscard]] const std::filesystem::path& file() const { return file_; }
+
+ private:
+  std::filesystem::path file_;
+  std::string identity_;
+  std::vector<Record> known_;
+  std::size_t reused_ = 0;
+  mutable std::mutex mutex_;
+};
+
+/// Everything a forced run's result depends on (and the row format: "cl" since c_l is kept
+/// too, so an older file is not misread).
+[[nodiscard]] inline std::string forced_run_identity(const analysis_case& c) {
+  const auto& k = c.cascade;
+  const auto s = c.forced();
+  char id[640];
+  std::snprintf(id, sizeof id, "# %d %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %d %d %.17g %d %.17g %.17g %d %d %d",
+                k.grid.ni, k.grid.nj, k.inlet_mach, k.inlet_angle_deg, k.grid.stagger_deg, k.grid.gap, k.section.thickness,
+                k.section.camber, k.section.leading_edge_radius, k.section.trailing_edge_radius, s.amplitude_deg,
+                s.elastic_axis, s.steps_per_cycle, s.max_cycles, s.tolerance, static_cast<int>(k.section.kind), c.gamma,
+                k.grid.wall_spacing_used(), static_cast<int>(c.frequency_domain.time_scheme), s.numerics.subiterations,
+                k.grid.elliptic ? 1 : 0);
+  return std::string(id) + " cl";
+}
+
+/// A group run per row: σ, k_b, c_m, c_l, cycles, grids, periodic.
+struct group_rows {
+  static void read(std::istream& in, std::vector<cascade::aero_coefficient>& known) {
+    std::string line;
     cascade::aero_coefficient a;
     double re = 0.0, im = 0.0, re_l = 0.0, im_l = 0.0;
     int periodic = 0;
@@ -47,113 +100,61 @@ class sweep_checkpoint {
         a.cm = {re, im};
         a.cl = {re_l, im_l};
         a.periodic = periodic != 0;
-        known_.push_back(a);
+        known.push_back(a);
       }
-    reused_ = known_.size();
   }
-  /// The first line: everything a forced run's result depends on (and the row format: "cl"
-  /// since c_l is kept too, so an older file is not misread).
-  [[nodiscard]] static std::string identity(const analysis_case& c) {
-    const auto& k = c.cascade;
-    const auto s = c.forced();
-    char id[640];
-    std::snprintf(id, sizeof id, "# %d %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %d %d %.17g %d %.17g %.17g %d %d %d",
-                  k.grid.ni, k.grid.nj, k.inlet_mach, k.inlet_angle_deg, k.grid.stagger_deg, k.grid.gap, k.section.thickness,
-                  k.section.camber, k.section.leading_edge_radius, k.section.trailing_edge_radius, s.amplitude_deg,
-                  s.elastic_axis, s.steps_per_cycle, s.max_cycles, s.tolerance, static_cast<int>(k.section.kind), c.gamma,
-                  k.grid.wall_spacing_used(), static_cast<int>(c.frequency_domain.time_scheme), s.numerics.subiterations,
-                  k.grid.elliptic ? 1 : 0);
-    return std::string(id) + " cl";
-  }
-  [[nodiscard]] std::optional<cascade::aero_coefficient> find(double sigma, double kb) const {
-    std::lock_guard lock(mutex_);
-    for (const auto& a : known_)
-      if (a.sigma_deg == sigma && a.reduced_frequency == kb) return a;
-    return std::nullopt;
-  }
-  void add(const cascade::aero_coefficient& a) {
-    std::lock_guard lock(mutex_);
-    known_.push_back(a);
-    io::atomic_ofstream out(file_);
-    out << identity_ << '\n';
+  static void write(std::ostream& out, const std::vector<cascade::aero_coefficient>& known) {
     char row[256];
-    for (const auto& k : known_) {
+    for (const auto& k : known) {
       std::snprintf(row, sizeof row, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d,%d\n", k.sigma_deg, k.reduced_frequency,
                     k.cm.real(), k.cm.imag(), k.cl.real(), k.cl.imag(), k.cycles, k.grids, k.periodic ? 1 : 0);
       out << row;
     }
-    out.commit();
   }
-  [[nodiscard]] std::size_t reused() const { return reused_; }
-  [[nodiscard]] const std::filesystem::path& file() const { return file_; }
-
- private:
-  std::filesystem::path file_;
-  std::string identity_;
-  std::vector<cascade::aero_coefficient> known_;
-  std::size_t reused_ = 0;
-  mutable std::mutex mutex_;
 };
 
-/// Finished influence runs, kept like the sweep's forced runs: one row per C_k (exact doubles),
-/// the first line the sweep's identity and the window (a run of another window is not reused).
-class influence_checkpoint {
- public:
-  influence_checkpoint(std::filesystem::path file, const analysis_case& c, bool restart)
-      : file_(std::move(file)), identity_(sweep_checkpoint::identity(c)) {
-    if (c.frequency_domain.method == frequency_domain_method::groups) return;
-    cascade::influence_window w;
-    try {
-      w = influence_window_of(c);
-    } catch (const invalid_input&) {
-      return;  // no window closes: the sweep says so when (if) it runs
-    }
-    identity_ += " window " + std::to_string(w.below) + " " + std::to_string(w.above);
-    std::ifstream in(file_);
+/// An influence run per group of rows, one per C_k: k_b, k, C_k of c_m and c_l, passages,
+/// cycles, periodic. A run cut short (fewer rows than its passages) is dropped.
+struct influence_rows {
+  static void read(std::istream& in, std::vector<cascade::influence_coefficients>& known) {
     std::string line;
-    if (!restart || !in || !std::getline(in, line) || line != identity_) return;
     double kb = 0.0, rm = 0.0, im = 0.0, rl = 0.0, il = 0.0;
     int k = 0, passages = 0, cycles = 0, periodic = 0;
     while (std::getline(in, line)) {
       if (std::sscanf(line.c_str(), "%lf,%d,%lf,%lf,%lf,%lf,%d,%d,%d", &kb, &k, &rm, &im, &rl, &il, &passages, &cycles,
                       &periodic) != 9)
         continue;
-      if (known_.empty() || known_.back().reduced_frequency != kb)
-        known_.push_back({kb, {}, passages, cycles, periodic != 0});
-      known_.back().terms.push_back({k, {rm, im}, {rl, il}});
+      if (known.empty() || known.back().reduced_frequency != kb) known.push_back({kb, {}, passages, cycles, periodic != 0});
+      known.back().terms.push_back({k, {rm, im}, {rl, il}});
     }
-    std::erase_if(known_, [&](const auto& r) { return static_cast<int>(r.terms.size()) != w.passages(); });
-    reused_ = known_.size();
+    std::erase_if(known, [](const auto& r) { return static_cast<int>(r.terms.size()) != r.passages; });
   }
-  [[nodiscard]] std::optional<cascade::influence_coefficients> find(double kb) const {
-    std::lock_guard lock(mutex_);
-    for (const auto& r : known_)
-      if (r.reduced_frequency == kb) return r;
-    return std::nullopt;
-  }
-  void add(const cascade::influence_coefficients& r) {
-    std::lock_guard lock(mutex_);
-    known_.push_back(r);
-    io::atomic_ofstream out(file_);
-    out << identity_ << '\n';
+  static void write(std::ostream& out, const std::vector<cascade::influence_coefficients>& known) {
     char row[320];
-    for (const auto& run : known_)
+    for (const auto& run : known)
       for (const auto& t : run.terms) {
         std::snprintf(row, sizeof row, "%.17g,%d,%.17g,%.17g,%.17g,%.17g,%d,%d,%d\n", run.reduced_frequency, t.k,
                       t.cm.real(), t.cm.imag(), t.cl.real(), t.cl.imag(), run.passages, run.cycles, run.periodic ? 1 : 0);
         out << row;
       }
-    out.commit();
   }
-  [[nodiscard]] std::size_t reused() const { return reused_; }
-
- private:
-  std::filesystem::path file_;
-  std::string identity_;
-  std::vector<cascade::influence_coefficients> known_;
-  std::size_t reused_ = 0;
-  mutable std::mutex mutex_;
 };
+
+using sweep_checkpoint = run_checkpoint<cascade::aero_coefficient, group_rows>;
+using influence_checkpoint = run_checkpoint<cascade::influence_coefficients, influence_rows>;
+
+/// The influence runs' identity: the forced runs' and the window (a run of another window is
+/// not reused; none where no window closes — the sweep says so when, if, it runs).
+[[nodiscard]] inline std::string influence_run_identity(const analysis_case& c) {
+  std::string id = forced_run_identity(c);
+  if (c.frequency_domain.method == frequency_domain_method::groups) return id;
+  try {
+    const auto w = influence_window_of(c);
+    return id + " window " + std::to_string(w.below) + " " + std::to_string(w.above);
+  } catch (const invalid_input&) {
+    return id;
+  }
+}
 
 /// What a run folder records.
 struct run_folder_options {
@@ -169,8 +170,8 @@ class run_folder : public observer_base {
  public:
   run_folder(std::filesystem::path folder, const analysis_case& c, run_folder_options o)
       : folder_(std::move(folder)), case_(c), options_(o),
-        sweep_(folder_ / "checkpoints" / "sweep.csv", c, o.restart),
-        influence_(folder_ / "checkpoints" / "influence.csv", c, o.restart) {
+        sweep_(folder_ / "checkpoints" / "sweep.csv", forced_run_identity(c), o.restart),
+        influence_(folder_ / "checkpoints" / "influence.csv", influence_run_identity(c), o.restart) {
     std::filesystem::create_directories(folder_ / "checkpoints");
     std::filesystem::create_directories(folder_ / "responses");
   }
@@ -180,9 +181,13 @@ class run_folder : public observer_base {
   [[nodiscard]] const influence_checkpoint& influence() const { return influence_; }
 
   [[nodiscard]] bool stop_requested() const override { return options_.stop != nullptr && options_.stop->load(); }
-  std::optional<cascade::aero_coefficient> recall(double sigma, double kb) override { return sweep_.find(sigma, kb); }
+  std::optional<cascade::aero_coefficient> recall(double sigma, double kb) override {
+    return sweep_.find([&](const auto& a) { return a.sigma_deg == sigma && a.reduced_frequency == kb; });
+  }
   void on(const forced_run_done& e) override { sweep_.add(e.coefficient); }
-  std::optional<cascade::influence_coefficients> recall_influence(double kb) override { return influence_.find(kb); }
+  std::optional<cascade::influence_coefficients> recall_influence(double kb) override {
+    return influence_.find([&](const auto& r) { return r.reduced_frequency == kb; });
+  }
   void on(const influence_run_done& e) override { influence_.add(e.coefficients); }
 
   cascade::response_checkpointing response_checkpoint(double v_star) override {
