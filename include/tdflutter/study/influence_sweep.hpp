@@ -7,7 +7,8 @@
 /// Runs at the sweep's two k_b come first (in parallel). The row's boundary — the k_b where
 /// max_σ Im{c_m}(σ) changes sign — is then found by runs: each new run is placed at the root of
 /// the C_k interpolated in k_b through the runs so far (cascade::interpolate_in_frequency), until
-/// a run itself has |max_σ Im{c_m}| below the tolerance. Every other k_b,F (at the critical σ,
+/// a run itself has |max_σ Im{c_m}| below the tolerance or the interpolated root moves by less
+/// than 0.1 % when the last run joins. Every other k_b,F (at the critical σ,
 /// at the case's σ, the whole curve on the σ grid) is the root of the interpolated C_k; its
 /// error is measured by leaving each interior run out and predicting it from the others.
 
@@ -74,7 +75,7 @@ struct sigma_maximum {
 
 struct influence_sweep_result {
   cascade::influence_window window;
-  std::vector<cascade::influence_coefficients> runs;  ///< in the order run: the sweep's k_b, then the root-finding's
+  std::vector<cascade::influence_coefficients> runs;  ///< the sweep's k_b (k_b ascending after a widening), then the root-finding's
   double critical_sigma_deg = 0.0;                    ///< largest Im{c_m} at the first k_b
   double worst_sigma_deg = NAN;                       ///< the row's: where Im{c_m} = 0 at the highest k_b
   double worst_kb = NAN;                              ///< k_b,F there (by runs)
