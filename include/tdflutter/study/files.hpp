@@ -392,7 +392,8 @@ inline std::string summary_table(const analysis_case& c, const flutter_result& r
     << " | " << cell(paper(p ? p->kb_time : 0.0), "%.3f") << " | " << cell(paper(p ? p->kb_frequency : 0.0), "%.3f") << " |\n";
   t << "| ours, linear (paper's method) | " << cell(field(linear, 0), "%.4f") << " | " << cell(field(linear, 1), "%.4f") << " | "
     << cell(field(linear, 2), "%.4f") << " | " << cell(crossing(false), "%.4f") << " |\n";
-  t << "| ours, search / regula falsi | " << cell(field(searched, 0), "%.4f") << " | " << cell(field(searched, 1), "%.4f")
+  const bool by_influence = r.frequency && r.frequency->influence;
+  t << (by_influence ? "| ours, search / C_k root | " : "| ours, search / regula falsi | ") << cell(field(searched, 0), "%.4f") << " | " << cell(field(searched, 1), "%.4f")
     << " | " << cell(field(searched, 2), "%.4f") << " | " << cell(crossing(true), "%.4f") << " |\n";
   if (r.theory)
     t << "| linear theory (flat plates) | - | - | - | " << cell(r.theory->kb_at_case_sigma, "%.4f") << " |\n";
