@@ -44,10 +44,9 @@ std::filesystem::path configure(int argc, char** argv, study::analysis_case& a, 
     else if (key == "--sigma-step") f.sigma_step_deg = args.number();
     else if (key == "--method") {
       const std::string m = args.value();
-      if (m != "influence" && m != "groups" && m != "both") usage("--method must be influence, groups or both, got '" + m + "'");
-      f.method = m == "influence" ? study::frequency_domain_method::influence
-                 : m == "groups"  ? study::frequency_domain_method::groups
-                                  : study::frequency_domain_method::both;
+      const auto method = study::frequency_domain_method_named(m);
+      if (!method) usage("--method must be influence, groups or both, got '" + m + "'");
+      f.method = *method;
     }
     else if (key == "--steps-per-cycle") f.steps_per_cycle = args.integer(20);
     else if (key == "--time-scheme") {

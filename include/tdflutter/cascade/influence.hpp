@@ -11,6 +11,7 @@
 /// run's load on blade −k (influence_run.hpp).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -64,29 +65,58 @@ struct influence_coefficients {
   }
 };
 
-/// C_k at `kb` from runs at other k_b: the Lagrange polynomial through the (at most) three runs
-/// nearest in k_b, term by term (each C_k is a smooth function of k_b). The runs must share one
-/// window. With one run, that run.
-[[nodiscard]] inline influence_coefficients interpolate_in_frequency(std::vector<influence_coefficients> runs, double kb) {
+/// The Lagrange weights at `kb` of the (at most) three runs nearest in k_b: what C_k, and any
+/// quantity linear in them such as c_m(σ), are interpolated with (each C_k is a smooth function
+/// of k_b). Without allocation: the boundary k_b,F(σ) evaluates them some 10⁵ times.
+struct frequency_weights {
+  std::array<std::size_t, 3> run{};
+  std::array<double, 3> weight{};
+  std::size_t count = 0;
+
+  /// Σ weight · value(run) for a value per run.
+  template <class Value>
+  [[nodiscard]] auto apply(Value&& value) const {
+    auto sum = weight[0] * value(run[0]);
+    for (std::size_t a = 1; a < count; ++a) sum += weight[a] * value(run[a]);
+    return sum;
+  }
+};
+
+[[nodiscard]] inline frequency_weights nearest_weights(const std::vector<influence_coefficients>& runs, double kb) {
   if (runs.empty()) throw invalid_input("interpolate_in_frequency: no influence runs");
+  frequency_weights w;
+  const auto distance = [&](std::size_t n) { return std::abs(runs[n].reduced_frequency - kb); };
+  for (std::size_t n = 0; n < runs.size(); ++n) {  // insertion into the three nearest, nearest first
+    std::size_t at = std::min<std::size_t>(w.count, 2);
+    if (w.count == 3 && distance(n) >= distance(w.run[2])) continue;
+    while (at > 0 && distance(n) < distance(w.run[at - 1])) {
+      w.run[at] = w.run[at - 1];
+      --at;
+    }
+    w.run[at] = n;
+    w.count = std::min<std::size_t>(w.count + 1, 3);
+  }
+  for (std::size_t a = 0; a < w.count; ++a) {
+    w.weight[a] = 1.0;
+    for (std::size_t b = 0; b < w.count; ++b)
+      if (b != a)
+        w.weight[a] *= (kb - runs[w.run[b]].reduced_frequency) / (runs[w.run[a]].reduced_frequency - runs[w.run[b]].reduced_frequency);
+  }
+  return w;
+}
+
+/// C_k at `kb` from runs at other k_b: the Lagrange polynomial through the (at most) three runs
+/// nearest in k_b, term by term. The runs must share one window. With one run, that run.
+[[nodiscard]] inline influence_coefficients interpolate_in_frequency(const std::vector<influence_coefficients>& runs, double kb) {
+  const auto w = nearest_weights(runs, kb);
   for (const auto& r : runs)
     if (r.terms.size() != runs.front().terms.size())
       throw invalid_input("interpolate_in_frequency: the runs have different windows");
-  std::sort(runs.begin(), runs.end(), [kb](const auto& a, const auto& b) {
-    return std::abs(a.reduced_frequency - kb) < std::abs(b.reduced_frequency - kb);
-  });
-  runs.resize(std::min<std::size_t>(runs.size(), 3));
-  influence_coefficients r = runs.front();
+  influence_coefficients r = runs[w.run[0]];
   r.reduced_frequency = kb;
-  for (auto& t : r.terms) t.cm = t.cl = 0.0;
-  for (std::size_t a = 0; a < runs.size(); ++a) {
-    double weight = 1.0;
-    for (std::size_t b = 0; b < runs.size(); ++b)
-      if (b != a) weight *= (kb - runs[b].reduced_frequency) / (runs[a].reduced_frequency - runs[b].reduced_frequency);
-    for (std::size_t n = 0; n < r.terms.size(); ++n) {
-      r.terms[n].cm += weight * runs[a].terms[n].cm;
-      r.terms[n].cl += weight * runs[a].terms[n].cl;
-    }
+  for (std::size_t n = 0; n < r.terms.size(); ++n) {
+    r.terms[n].cm = w.apply([&](std::size_t a) { return runs[a].terms[n].cm; });
+    r.terms[n].cl = w.apply([&](std::size_t a) { return runs[a].terms[n].cl; });
   }
   return r;
 }

@@ -160,10 +160,9 @@ inline void read_frequency_domain_and_flutter(const std::filesystem::path& file,
     auto& f = a.frequency_domain;
     if (t->get("method") != nullptr) {
       std::string method;
-      read_choice(file, *t, "frequency_domain", "method", method, {"influence", "groups", "both"});
-      f.method = method == "influence" ? study::frequency_domain_method::influence
-                 : method == "groups"  ? study::frequency_domain_method::groups
-                                       : study::frequency_domain_method::both;
+      const auto& names = study::frequency_domain_method_names;
+      read_choice(file, *t, "frequency_domain", "method", method, {names[0], names[1], names[2]});
+      f.method = *study::frequency_domain_method_named(method);
     }
     read_pair(file, *t, "frequency_domain", "window", f.window);
     read_pair(file, *t, "frequency_domain", "reduced_frequencies", f.reduced_frequencies);

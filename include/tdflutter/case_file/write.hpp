@@ -12,9 +12,6 @@ namespace tdflutter::case_file {
 
 namespace detail {
 inline toml::array pair(const std::array<double, 2>& v) { return toml::array{v[0], v[1]}; }
-inline const char* method_name(study::frequency_domain_method m) {
-  return m == study::frequency_domain_method::influence ? "influence" : m == study::frequency_domain_method::groups ? "groups" : "both";
-}
 
 inline toml::table cascade_tables(const case_file& c) {
   const auto& a = c.analysis;
@@ -66,7 +63,7 @@ inline toml::table analysis_tables(const case_file& c) {
                                {"coupling", u.coupling == cascade::load_coupling::extrapolated ? "extrapolated" : "sequential"},
                                {"time_scheme", u.time_scheme == adi::time_scheme_kind::bdf2 ? "bdf2" : "euler_implicit"},
                                {"subiterations", u.subiterations}}},
-      {"frequency_domain", toml::table{{"method", method_name(f.method)},
+      {"frequency_domain", toml::table{{"method", std::string(study::name_of(f.method))},
                                        {"window", toml::array{f.window[0], f.window[1]}},
                                        {"reduced_frequencies", pair(f.reduced_frequencies)},
                                        {"sigma_step_deg", f.sigma_step_deg},

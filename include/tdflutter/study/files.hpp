@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <numbers>
 #include <optional>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -93,8 +94,21 @@ inline void write_frequency_domain_csv(const std::filesystem::path& file, const 
   csv.commit();
 }
 
-/// influence_coefficients.csv: every C_k of every influence run (k ascending per run), and
-/// stability_boundary.csv: k_b,F(σ) on the σ grid.
+/// One row per C_k of every run (k ascending per run), exact doubles: k_b, k, C_k of c_m and
+/// c_l, passages, cycles, periodic. influence_coefficients.csv's rows and the run folder's
+/// checkpoint (run_folder.hpp) are these.
+inline void write_influence_rows(std::ostream& out, const std::vector<cascade::influence_coefficients>& runs) {
+  char row[320];
+  for (const auto& run : runs)
+    for (const auto& t : run.terms) {
+      std::snprintf(row, sizeof row, "%.17g,%d,%.17g,%.17g,%.17g,%.17g,%d,%d,%d\n", run.reduced_frequency, t.k, t.cm.real(),
+                    t.cm.imag(), t.cl.real(), t.cl.imag(), run.passages, run.cycles, run.periodic ? 1 : 0);
+      out << row;
+    }
+}
+
+/// influence_coefficients.csv: every C_k of every influence run, and stability_boundary.csv:
+/// k_b,F(σ) on the σ grid.
 inline void write_influence_csv(const std::filesystem::path& directory, const analysis_case& c, const influence_sweep_result& s) {
   {
     io::atomic_ofstream csv(directory / "influence_coefficients.csv");
@@ -102,11 +116,7 @@ inline void write_influence_csv(const std::filesystem::path& directory, const an
         << ", nose-up +) and c_l (normal to the mean chord) per radian of blade k's pitch, relative to that pitch; "
            "c(sigma) = sum_k C_k exp(i k sigma); window of " << s.window.passages() << " passages\n"
         << "kb,k,re_cm,im_cm,re_cl,im_cl,passages,cycles,periodic\n";
-    csv.precision(17);
-    for (const auto& run : s.runs)
-      for (const auto& t : run.terms)
-        csv << run.reduced_frequency << ',' << t.k << ',' << t.cm.real() << ',' << t.cm.imag() << ',' << t.cl.real() << ','
-            << t.cl.imag() << ',' << run.passages << ',' << run.cycles << ',' << run.periodic << '\n';
+    write_influence_rows(csv, s.runs);
     csv.commit();
   }
   io::atomic_ofstream csv(directory / "stability_boundary.csv");
@@ -242,9 +252,7 @@ inline std::string json_influence(const flutter_result& r) {
   if (!r.frequency) return {};
   const auto& f = *r.frequency;
   std::ostringstream j;
-  j << ", \"method\": \"" << (f.method == frequency_domain_method::influence ? "influence"
-                             : f.method == frequency_domain_method::groups  ? "groups"
-                                                                             : "both") << "\"";
+  j << ", \"method\": \"" << name_of(f.method) << "\"";
   if (f.group_crossing_at_case_sigma)
     j << ", \"groups_kb_refined_at_time_domain_sigma\": "
       << json_number(f.group_crossing_at_case_sigma->bracketed ? f.group_crossing_at_case_sigma->refined : NAN);

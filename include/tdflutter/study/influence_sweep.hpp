@@ -106,7 +106,10 @@ struct influence_sweep_result {
   /// k_b,F at σ from the interpolated C_k over the runs' span (NaN: no sign change there).
   [[nodiscard]] double boundary_at(double sigma_deg, const std::vector<cascade::influence_coefficients>* from = nullptr) const {
     const auto& set = from ? *from : runs;
-    return downward_root([&](double kb) { return cascade::interpolate_in_frequency(set, kb).moment(sigma_deg).imag(); },
+    // Im{c_m}(σ) is linear in the C_k: interpolate each run's value at σ, not the C_k.
+    std::vector<double> im(set.size());
+    for (std::size_t n = 0; n < set.size(); ++n) im[n] = set[n].moment(sigma_deg).imag();
+    return downward_root([&](double kb) { return cascade::nearest_weights(set, kb).apply([&](std::size_t a) { return im[a]; }); },
                          lowest_kb(), highest_kb());
   }
 };

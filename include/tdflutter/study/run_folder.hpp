@@ -113,8 +113,8 @@ struct group_rows {
   }
 };
 
-/// An influence run per group of rows, one per C_k: k_b, k, C_k of c_m and c_l, passages,
-/// cycles, periodic. A run cut short (fewer rows than its passages) is dropped.
+/// An influence run per group of rows, one per C_k (files.hpp, write_influence_rows). A run cut
+/// short (fewer rows than its passages) is dropped.
 struct influence_rows {
   static void read(std::istream& in, std::vector<cascade::influence_coefficients>& known) {
     std::string line;
@@ -130,13 +130,7 @@ struct influence_rows {
     std::erase_if(known, [](const auto& r) { return static_cast<int>(r.terms.size()) != r.passages; });
   }
   static void write(std::ostream& out, const std::vector<cascade::influence_coefficients>& known) {
-    char row[320];
-    for (const auto& run : known)
-      for (const auto& t : run.terms) {
-        std::snprintf(row, sizeof row, "%.17g,%d,%.17g,%.17g,%.17g,%.17g,%d,%d,%d\n", run.reduced_frequency, t.k,
-                      t.cm.real(), t.cm.imag(), t.cl.real(), t.cl.imag(), run.passages, run.cycles, run.periodic ? 1 : 0);
-        out << row;
-      }
+    write_influence_rows(out, known);
   }
 };
 

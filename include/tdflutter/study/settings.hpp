@@ -4,7 +4,9 @@
 ///                     (tdflutter/case_file) maps onto this struct key for key.
 
 #include <array>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <thread>
 
 #include "tdflutter/adi/numerics.hpp"
@@ -57,6 +59,18 @@ struct unsteady_settings {
 /// only the reference blade pitches: every σ at once; cascade/influence_run.hpp), from one group
 /// run per (σ, k_b) (the paper's), or both (the influence answers, the group runs beside them).
 enum class frequency_domain_method { influence, groups, both };
+
+/// The methods' names in case files and on command lines, in the enum's order.
+inline constexpr std::array<std::string_view, 3> frequency_domain_method_names = {"influence", "groups", "both"};
+[[nodiscard]] inline std::string_view name_of(frequency_domain_method m) {
+  return frequency_domain_method_names[static_cast<std::size_t>(m)];
+}
+/// The method called `name`, nothing if none is.
+[[nodiscard]] inline std::optional<frequency_domain_method> frequency_domain_method_named(std::string_view name) {
+  for (std::size_t n = 0; n < frequency_domain_method_names.size(); ++n)
+    if (frequency_domain_method_names[n] == name) return static_cast<frequency_domain_method>(n);
+  return std::nullopt;
+}
 
 /// The forced-motion sweep of the frequency-domain analysis.
 struct frequency_domain_settings {
