@@ -24,7 +24,7 @@ tdflutter_test(test_cascade cascade/test_interblade_phase.cpp cascade/test_stead
                cascade/test_loads_and_harmonics.cpp cascade/test_forced_pitching.cpp)
 tdflutter_test(test_aeroelastic cascade/test_aeroelastic.cpp cascade/test_restart.cpp)
 tdflutter_test(test_adi adi/test_line_solvers.cpp adi/test_freestream.cpp core/test_thread_team.cpp)
-tdflutter_test(test_structure structure/test_newmark.cpp structure/test_response.cpp)
+tdflutter_test(test_structure structure/test_newmark.cpp structure/test_response.cpp structure/test_pk_flutter.cpp)
 tdflutter_test(test_theory theory/test_supersonic_cascade.cpp)
 tdflutter_test(test_study study/test_error_estimate.cpp study/test_influence.cpp)
 tdflutter_test(test_allocation adi/test_no_allocation.cpp)

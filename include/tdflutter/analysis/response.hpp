@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <complex>
 #include <numbers>
 #include <span>
 #include <string>
@@ -28,6 +29,15 @@ struct damped_oscillation {
   double amplitude = 0.0;  ///< √(A² + B²) at the window's start (fit) or the first peak-to-peak/2
   int cycles = 0;          ///< full cycles in the window (log decrement: peak pairs used)
   double rms_residual = 0.0;  ///< fit only: RMS of data − model, relative to the amplitude
+};
+
+/// One oscillating mode of a multi-channel response: x_c(τ) ∋ Re{a_c e^{(λ + iω)τ}}·2.
+struct damped_mode {
+  double damping_ratio = 0.0;  ///< −λ/√(λ² + ω²): > 0 decaying
+  double frequency = 0.0;      ///< ω (τ units), > 0
+  double growth_rate = 0.0;    ///< λ
+  std::vector<std::complex<double>> amplitude;  ///< per channel at the window's start (the real part's phasor)
+  double weight = 0.0;         ///< Σ_c |a_c|/scale_c: the mode's share of the response
 };
 
 namespace detail {
