@@ -26,7 +26,7 @@ tdflutter_test(test_aeroelastic cascade/test_aeroelastic.cpp cascade/test_restar
 tdflutter_test(test_adi adi/test_line_solvers.cpp adi/test_freestream.cpp core/test_thread_team.cpp)
 tdflutter_test(test_structure structure/test_newmark.cpp structure/test_response.cpp structure/test_pk_flutter.cpp)
 tdflutter_test(test_theory theory/test_supersonic_cascade.cpp)
-tdflutter_test(test_study study/test_error_estimate.cpp study/test_influence.cpp)
+tdflutter_test(test_study study/test_error_estimate.cpp study/test_influence.cpp study/test_bending_torsion.cpp)
 tdflutter_test(test_allocation adi/test_no_allocation.cpp)
 tdflutter_test(test_verification verification/test_gas_dynamics.cpp verification/test_corner_flows.cpp verification/test_moving_wall.cpp
                verification/test_order_of_accuracy.cpp)
@@ -115,7 +115,8 @@ if(TDFLUTTER_HAS_RENDER)
   string(APPEND flutter_expect ".*animation: [0-9]+ frames")
 endif()
 set_tests_properties(cli.flutter.runs PROPERTIES PASS_REGULAR_EXPRESSION "${flutter_expect}" TIMEOUT 300 COST 8)
-foreach(bad IN ITEMS bad_sigma bad_coupling bad_speeds bad_time_scheme bad_method bad_window)
+foreach(bad IN ITEMS bad_sigma bad_coupling bad_speeds bad_time_scheme bad_method bad_window bad_unbalance bad_structure_model
+                    bad_plunge_start)
   set(case "flutter;${cases}/${bad}.toml")
   set(expect_bad_sigma "bad_sigma.toml: unsteady.sigma_deg: .*7.3")
   set(expect_bad_coupling "bad_coupling.toml:3: unsteady.coupling = 'implicit' \\(allowed: sequential, extrapolated\\)")
@@ -123,6 +124,9 @@ foreach(bad IN ITEMS bad_sigma bad_coupling bad_speeds bad_time_scheme bad_metho
   set(expect_bad_time_scheme "bad_time_scheme.toml:3: frequency_domain.time_scheme = 'crank_nicolson' \\(allowed: bdf2, euler_implicit\\)")
   set(expect_bad_method "bad_method.toml:3: frequency_domain.method = 'lane' \\(allowed: influence, groups, both\\)")
   set(expect_bad_window "bad_window.toml: frequency_domain.window = \\[2, -1\\] must be \\[0, 0\\]")
+  set(expect_bad_unbalance "bad_unbalance.toml:6: structure.static_unbalance = 0.45[0-9]* needs x_alpha\\^2 < r_alpha\\^2 = 0.18[0-9]*.*not a physical section")
+  set(expect_bad_structure_model "bad_structure_model.toml:3: structure.model = 'bending' \\(allowed: pitch, pitch_plunge\\)")
+  set(expect_bad_plunge_start "bad_plunge_start.toml: .*unsteady.plunge_amplitude need structure.model = .pitch_plunge.")
   expect_exit_2(cli.flutter.rejects_${bad} tdflutter_cli "${case}" "${expect_${bad}}")
 endforeach()
 

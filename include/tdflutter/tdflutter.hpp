@@ -81,8 +81,11 @@
 #include "tdflutter/analysis/flutter.hpp"
 #include "tdflutter/analysis/fourier.hpp"
 #include "tdflutter/analysis/gas_dynamics.hpp"
+#include "tdflutter/analysis/matrix_pencil.hpp"
+#include "tdflutter/analysis/pk_flutter.hpp"
 #include "tdflutter/analysis/response.hpp"
 
+#include "tdflutter/cascade/aerodynamic_matrix.hpp"
 #include "tdflutter/cascade/aeroelastic_cascade.hpp"
 #include "tdflutter/cascade/blade_loads.hpp"
 #include "tdflutter/cascade/cascade_flow.hpp"
@@ -101,6 +104,7 @@
 #include "tdflutter/cascade/pose_schedule.hpp"
 #include "tdflutter/cascade/time_response.hpp"
 
+#include "tdflutter/study/bending_torsion.hpp"
 #include "tdflutter/study/console.hpp"
 #include "tdflutter/study/error_estimate.hpp"
 #include "tdflutter/study/events.hpp"

@@ -237,3 +237,53 @@ TEST(aeroelastic, a_coupled_response_runs_with_bdf2_and_sub_iterations) {
   expect_recorded(euler.fit[0].damping_ratio, -4.810548065480e-04, "zeta, Euler implicit");
   expect_recorded(bdf2.fit[0].damping_ratio, -5.816422234831e-04, "zeta, BDF2 with 3 sub-iterations");
 }
+
+// Bending–torsion with the loads off: every blade's (h/b, α) is the 2-DOF section integrated
+// alone from the forced law's pose and rate at release, bit for bit, and the grid follows.
+TEST(aeroelastic, pitch_plunge_with_the_loads_off_is_the_two_dof_structure_alone) {
+  cascade::aeroelastic_settings s;
+  s.section.reduced_speed = 0.8;
+  s.steps_per_cycle = 40;
+  s.forced_cycles = 1;
+  s.sigma_deg = 180.0;
+  s.plunge_amplitude = 0.02;
+  s.plunge_phase_deg = 60.0;
+  s.aerodynamic_loads = false;
+  const cascade::cascade_flow flow(small_flat_plate());
+  s.section.mach = flow.cascade().inlet_mach;
+  const structure::pitch_plunge_section section(s.section, 0.2, 0.6, 0.01);
+  cascade::aeroelastic_cascade<structure::pitch_plunge_section> a(flow, s, section);
+  a.initialize(flow.steady(5000, 8.0).state);
+  a.run_forced();
+  const structure::newmark<>::stepper<2> st(section.mass(), section.damping(), section.stiffness(), a.dtau());
+  const double tau_r = a.release_tau();
+  std::vector<structure::motion_state<2>> reference;
+  for (int k = 0; k < a.size(); ++k) {
+    const auto p = a.forcing().pose(k);
+    reference.push_back(st.start(structure::pitch_plunge_section::coordinates(p(tau_r)),
+                                 structure::pitch_plunge_section::coordinates(p.rate(tau_r)), Eigen::Vector2d::Zero()));
+  }
+  double largest_plunge = 0.0;
+  for (int n = 1; n <= 60; ++n) {
+    a.step();
+    for (int k = 0; k < a.size(); ++k) {
+      auto& r = reference[static_cast<std::size_t>(k)];
+      st.step(r, Eigen::Vector2d::Zero());
+      ASSERT_EQ(a.pose(k).plunge, r.x[0]) << "blade " << k << ", step " << n;
+      ASSERT_EQ(a.pose(k).pitch, r.x[1]) << "blade " << k << ", step " << n;
+      largest_plunge = std::max(largest_plunge, std::abs(r.x[0]));
+    }
+  }
+  EXPECT_GT(largest_plunge, 0.01);  // the plunge moved
+  // The wall is the airfoil rotated about the elastic axis and moved by h/2 chords along −n.
+  const auto& g = a.group().passage(1).grid();
+  const auto& mean = a.forcing().passage().grid;
+  const int i = a.group().layout().leading_edge;
+  const Eigen::Vector2d r0(mean.x()(i, 0), mean.y()(i, 0));
+  const double theta = flow.cascade().grid.stagger_deg * std::numbers::pi / 180.0;
+  const Eigen::Vector2d down(std::sin(theta), -std::cos(theta));  // −n (docs/conventions.md)
+  EXPECT_LT((a.forcing().blade().down - down).norm(), 1e-15);
+  const Eigen::Vector2d moved = r0 + a.forcing().blade().pitch.displacement(r0, a.pose(1).pitch) + 0.5 * a.pose(1).plunge * down;
+  EXPECT_NEAR(g.x()(i, 0), moved[0], 1e-13);
+  EXPECT_NEAR(g.y()(i, 0), moved[1], 1e-13);
+}

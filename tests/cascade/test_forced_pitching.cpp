@@ -305,3 +305,32 @@ TEST(forced_pitching, an_exchange_with_a_history_fits_the_group_and_its_checkpoi
 }
 
 }  // namespace
+
+namespace {
+// Combined plunge and pitch (the rigid displacement of eqs. 11–12 with a translation): the grid
+// velocities and the GCL keep a uniform flow uniform.
+TEST(forced_plunge, a_uniform_flow_stays_uniform_under_plunge_and_pitch) {
+  auto c = cascade::flat_plate_case();
+  c.grid.ni = 101;
+  c.grid.nj = 14;
+  const cascade::forced_motion r(cascade::cascade_flow(c), {180.0, 0.7, 1.5, 0.05, 70.0, 0.35});
+  for (const bool bdf2 : {false, true}) {
+    double worst = 0.0;
+    const auto run = [&](auto g) {
+      g.initialize(r.flow().inflow());
+      const double dtau = 2.0 * std::numbers::pi / r.omega() / 40.0;
+      for (int n = 0; n < 60; ++n) {
+        g.advance(dtau);
+        for (int k = 0; k < 2; ++k)
+          for (const auto& q : g.passage(k).state()) worst = std::max(worst, (q - r.flow().inflow()).cwiseAbs().maxCoeff());
+      }
+    };
+    if (bdf2)
+      run(r.make_group<cascade::bdf2_flow>(2, /*solid_blades=*/false));
+    else
+      run(r.make_group(2, /*solid_blades=*/false));
+    std::printf("plunge 0.05 h/b with pitch 1.5 deg (%s): max |q - q_inf| = %.3g\n", bdf2 ? "bdf2" : "euler implicit", worst);
+    EXPECT_LE(worst, 1e-12);
+  }
+}
+}  // namespace

@@ -55,7 +55,7 @@ class aeroelastic_cascade {
       : settings_(checked(flow.cascade(), s)),
         structure_(std::move(structure)),
         forced_(flow, {settings_.sigma_deg, forced_frequency(settings_), settings_.amplitude_deg, settings_.plunge_amplitude,
-                       0.0, settings_.elastic_axis}),
+                       settings_.plunge_phase_deg, settings_.elastic_axis}),
         schedule_(forced_.schedule(settings_.grids)),
         group_(flow.moving_group<Model>(schedule_, forced_.blade(), settings_.numerics)),
         dtau_(2.0 * std::numbers::pi / forced_.omega() / settings_.steps_per_cycle),

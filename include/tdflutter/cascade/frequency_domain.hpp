@@ -11,13 +11,14 @@
 
 namespace tdflutter::cascade {
 
-/// One forced pitching run of the flow model `Model` (its scheme: Euler implicit is the paper's,
-/// first order in Δτ; bdf2_flow with numerics.subiterations ≥ 2 is second order) from the steady
-/// flow `steady` (the same field in every passage) of `flow`.
+/// One forced run of the flow model `Model` (its scheme: Euler implicit is the paper's, first
+/// order in Δτ; bdf2_flow with numerics.subiterations ≥ 2 is second order) from the steady flow
+/// `steady` (the same field in every passage) of `flow`: the paper's pitching, or plunge
+/// (s.amplitude_deg = 0, coefficients per h₁/b), or both together (per α₁).
 template <class Model = flow_model<>>
 aero_coefficient forced_coefficient(const cascade_flow& flow, const forced_settings& s, double sigma_deg,
                                     double reduced_frequency, const structured_field<conserved<2>>& steady) {
-  forced_motion f(flow, {sigma_deg, reduced_frequency, s.amplitude_deg, 0.0, 0.0, s.elastic_axis});
+  forced_motion f(flow, {sigma_deg, reduced_frequency, s.amplitude_deg, s.plunge_amplitude, s.plunge_phase_deg, s.elastic_axis});
   f.set_numerics(s.numerics);
   auto g = f.template make_group<Model>();
   g.initialize(steady);

@@ -82,11 +82,13 @@ struct frequency_weights {
   }
 };
 
-[[nodiscard]] inline frequency_weights nearest_weights(const std::vector<influence_coefficients>& runs, double kb) {
-  if (runs.empty()) throw invalid_input("interpolate_in_frequency: no influence runs");
+/// The same for any `count` runs whose k_b is `kb_of(n)` (aerodynamic matrices, …).
+template <class KbOf>
+[[nodiscard]] frequency_weights nearest_weights(std::size_t count, KbOf&& kb_of, double kb) {
+  if (count == 0) throw invalid_input("interpolate_in_frequency: no runs to interpolate between");
   frequency_weights w;
-  const auto distance = [&](std::size_t n) { return std::abs(runs[n].reduced_frequency - kb); };
-  for (std::size_t n = 0; n < runs.size(); ++n) {  // insertion into the three nearest, nearest first
+  const auto distance = [&](std::size_t n) { return std::abs(kb_of(n) - kb); };
+  for (std::size_t n = 0; n < count; ++n) {  // insertion into the three nearest, nearest first
     std::size_t at = std::min<std::size_t>(w.count, 2);
     if (w.count == 3 && distance(n) >= distance(w.run[2])) continue;
     while (at > 0 && distance(n) < distance(w.run[at - 1])) {
@@ -99,10 +101,13 @@ struct frequency_weights {
   for (std::size_t a = 0; a < w.count; ++a) {
     w.weight[a] = 1.0;
     for (std::size_t b = 0; b < w.count; ++b)
-      if (b != a)
-        w.weight[a] *= (kb - runs[w.run[b]].reduced_frequency) / (runs[w.run[a]].reduced_frequency - runs[w.run[b]].reduced_frequency);
+      if (b != a) w.weight[a] *= (kb - kb_of(w.run[b])) / (kb_of(w.run[a]) - kb_of(w.run[b]));
   }
   return w;
+}
+
+[[nodiscard]] inline frequency_weights nearest_weights(const std::vector<influence_coefficients>& runs, double kb) {
+  return nearest_weights(runs.size(), [&](std::size_t n) { return runs[n].reduced_frequency; }, kb);
 }
 
 /// C_k at `kb` from runs at other k_b: the Lagrange polynomial through the (at most) three runs

@@ -67,7 +67,8 @@ struct mach_wedge {
 }
 
 /// One influence run: the window's passages start from the steady flow `steady`, the reference
-/// blade (passage 0) pitches by α₁ sin(ωτ) about the elastic axis, every other blade and its
+/// blade (passage 0) pitches by α₁ sin(ωτ) about the elastic axis (or plunges, or both: as
+/// forced_coefficient), every other blade and its
 /// grid stay put (only the ghost lines next to the moving blade follow it), until the first
 /// harmonics of every blade repeat within s.tolerance of the largest (periodicity_scale::largest)
 /// or s.max_cycles. `threads` advance the window's passages in parallel (bit-identical).
@@ -78,7 +79,7 @@ influence_coefficients influence_run(const cascade_flow& flow, const forced_sett
   if (window.below < 1 || window.above < 1)
     throw invalid_input("influence window: need at least one passage below and above the reference blade, got " +
                         std::to_string(window.below) + " and " + std::to_string(window.above));
-  forced_motion f(flow, {0.0, reduced_frequency, s.amplitude_deg, 0.0, 0.0, s.elastic_axis});
+  forced_motion f(flow, {0.0, reduced_frequency, s.amplitude_deg, s.plunge_amplitude, s.plunge_phase_deg, s.elastic_axis});
   f.set_numerics(s.numerics);
   std::vector<harmonic_pose> laws(static_cast<std::size_t>(window.passages()), harmonic_pose{0.0, 0.0, f.omega(), 0.0, 0.0});
   laws.front() = f.pose(0);

@@ -75,7 +75,18 @@ struct time_response {
   std::vector<passage_snapshot> last_good; ///< every passage at the last completed level (diverged runs)
 
   /// Blade 0's damping ratio (fit) and ω/ω_α: what the flutter interpolation uses.
+  /// dofs > 1: blade 0's coupled modes from its (α, h/b) together (analysis::matrix_pencil),
+  /// heaviest first; the lightest ones (below 1 % of the heaviest's weight) are left out.
+  std::vector<analysis::damped_mode> modes;
+
+  /// Blade 0's (V*, ζ, ω/ω_α): of the pitch fit, or with plunge of the least damped coupled mode.
   [[nodiscard]] analysis::response_point point() const {
+    if (dofs > 1 && !modes.empty()) {
+      const auto* m = &modes.front();
+      for (const auto& x : modes)
+        if (x.damping_ratio < m->damping_ratio) m = &x;
+      return {reduced_speed, m->damping_ratio, m->frequency / pitch_frequency};
+    }
     return {reduced_speed, fit[0].damping_ratio, fit[0].frequency / pitch_frequency};
   }
 };

@@ -44,6 +44,7 @@ struct aeroelastic_settings {
   double forced_reduced_frequency = 0.0;  ///< k_b of the forced cycles; 0: at ω_α, k_b = 1/V*
   double amplitude_deg = 1.0;             ///< α₁ of the forced cycles
   double plunge_amplitude = 0.0;          ///< h₁/b of the forced cycles (sections with plunge)
+  double plunge_phase_deg = 0.0;          ///< ψ, the lead of the forced plunge over the pitch
   double elastic_axis = 0.3;              ///< x'/c
   int steps_per_cycle = 400;              ///< of the forced motion; Δτ stays after release
   int forced_cycles = 3;                  ///< the paper: three
@@ -56,7 +57,9 @@ struct aeroelastic_settings {
 
 /// How forced runs are made (the time scheme is the flow model's, a compile-time choice).
 struct forced_settings {
-  double amplitude_deg = 1.0;
+  double amplitude_deg = 1.0;     ///< α₁ (0 with a plunge: a plunge-only run, coefficients per h₁/b)
+  double plunge_amplitude = 0.0;  ///< h₁/b
+  double plunge_phase_deg = 0.0;  ///< ψ, the lead of plunge over pitch
   double elastic_axis = 0.3;
   int steps_per_cycle = 200;
   int max_cycles = 8;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tdflutter/analysis/flutter.hpp"
+#include "tdflutter/analysis/matrix_pencil.hpp"
 #include "tdflutter/analysis/response.hpp"
 #include "tdflutter/cascade/aeroelastic_cascade.hpp"
 #include "tdflutter/cascade/results.hpp"
@@ -28,14 +29,23 @@ struct response_step {
 
 namespace detail {
 /// What identifies a response run in its checkpoint (a checkpoint of another run is refused).
-inline std::vector<double> response_identity(const cascade_case& c, const aeroelastic_settings& s, int free_cycles, int grids) {
-  return {static_cast<double>(c.grid.ni), static_cast<double>(c.grid.nj), static_cast<double>(grids),
+inline std::vector<double> response_identity(const cascade_case& c, const aeroelastic_settings& s, int free_cycles, int grids,
+                                             const structure::pitch_plunge_section* bending = nullptr) {
+  std::vector<double> id{static_cast<double>(c.grid.ni), static_cast<double>(c.grid.nj), static_cast<double>(grids),
           s.section.reduced_speed,         s.section.mass_ratio,           s.section.radius_of_gyration,
           s.section.damping_ratio,         s.sigma_deg,                    s.amplitude_deg,
           s.elastic_axis,                  static_cast<double>(s.steps_per_cycle),
           static_cast<double>(s.forced_cycles), static_cast<double>(free_cycles), s.forced_reduced_frequency,
           static_cast<double>(s.coupling == load_coupling::extrapolated), c.inlet_mach, c.inlet_angle_deg,
           s.plunge_amplitude, static_cast<double>(s.numerics.subiterations)};
+  if (s.plunge_amplitude != 0.0) id.push_back(s.plunge_phase_deg);
+  if (bending) id.insert(id.end(), {bending->static_unbalance, bending->frequency_ratio, bending->plunge_damping});
+  return id;
+}
+inline const structure::pitch_plunge_section* bending_of(const structure::pitch_plunge_section& s) { return &s; }
+template <class Structure>
+const structure::pitch_plunge_section* bending_of(const Structure&) {
+  return nullptr;
 }
 
 /// The histories of a response: one sample per completed level.
@@ -90,7 +100,8 @@ time_response run_time_response(Cascade& a, int free_cycles, Observer&& observer
   if (r.dofs > 1) r.plunge.resize(blades), r.lift.resize(blades);
   const long forced_steps = static_cast<long>(settings.forced_cycles) * settings.steps_per_cycle;
   const long total = forced_steps + static_cast<long>(free_cycles) * settings.steps_per_cycle;
-  const auto identity = detail::response_identity(a.forcing().flow().cascade(), settings, free_cycles, a.size());
+  const auto identity = detail::response_identity(a.forcing().flow().cascade(), settings, free_cycles, a.size(),
+                                                  detail::bending_of(a.structure()));
   const auto histories = [&](auto& io) {
     for (std::size_t k = 0; k < blades; ++k) {
       io.doubles(r.alpha[k]), io.doubles(r.moment[k]);
@@ -159,6 +170,14 @@ time_response run_time_response(Cascade& a, int free_cycles, Observer&& observer
     const std::span<const double> window(x.data() + r.window_start, x.size() - static_cast<std::size_t>(r.window_start));
     r.log_decrement.push_back(analysis::log_decrement(window, r.dtau));
     r.fit.push_back(analysis::fit_damped_sinusoid(window, r.dtau));
+  }
+  if (r.dofs > 1) {  // two coupled modes and the means of α and h: order 5
+    const auto from = static_cast<std::size_t>(r.window_start);
+    const std::vector<std::span<const double>> channels{std::span<const double>(r.alpha[0]).subspan(from),
+                                                        std::span<const double>(r.plunge[0]).subspan(from)};
+    auto modes = analysis::matrix_pencil(channels, r.dtau, 5);
+    for (const auto& m : modes)
+      if (m.weight >= 0.01 * modes.front().weight) r.modes.push_back(m);
   }
   return r;
 }

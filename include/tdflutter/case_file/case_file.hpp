@@ -123,20 +123,42 @@ inline void read_time_scheme(const std::filesystem::path& file, const toml::tabl
 
 inline void read_structure_and_unsteady(const std::filesystem::path& file, const toml::table& root, study::analysis_case& a) {
   if (const auto* t = sub(file, root, "structure")) {
-    only_keys(file, *t, "structure", {"mass_ratio", "radius_of_gyration", "damping_ratio", "elastic_axis"});
+    only_keys(file, *t, "structure", {"model", "mass_ratio", "radius_of_gyration", "damping_ratio", "elastic_axis",
+                                      "frequency_ratio", "static_unbalance", "plunge_damping"});
+    if (t->get("model") != nullptr) {
+      std::string model;
+      const auto& names = study::structure_model_names;
+      read_choice(file, *t, "structure", "model", model, {names[0], names[1]});
+      a.structure.model = *study::structure_model_named(model);
+    }
     read(file, *t, "structure", "mass_ratio", a.structure.mass_ratio);
     read(file, *t, "structure", "radius_of_gyration", a.structure.radius_of_gyration);
     read(file, *t, "structure", "damping_ratio", a.structure.damping_ratio);
     read(file, *t, "structure", "elastic_axis", a.structure.elastic_axis);
+    read(file, *t, "structure", "frequency_ratio", a.structure.frequency_ratio);
+    read(file, *t, "structure", "static_unbalance", a.structure.static_unbalance);
+    read(file, *t, "structure", "plunge_damping", a.structure.plunge_damping);
+    // The one structural check that needs two keys: name the line of the unbalance.
+    const auto& st = a.structure;
+    if (const auto* x = t->get("static_unbalance");
+        x != nullptr && st.model == study::structure_model::pitch_plunge && !(st.static_unbalance * st.static_unbalance <
+                                                                               st.radius_of_gyration * st.radius_of_gyration))
+      throw case_file_error(where(file, *x) + ": structure.static_unbalance = " + std::to_string(st.static_unbalance) +
+                            " needs x_alpha^2 < r_alpha^2 = " + std::to_string(st.radius_of_gyration * st.radius_of_gyration) +
+                            " (structure.radius_of_gyration = " + std::to_string(st.radius_of_gyration) +
+                            "): otherwise the section's mass matrix is not positive definite, not a physical section");
   }
   const auto* t = sub(file, root, "unsteady");
   if (t == nullptr) return;
-  only_keys(file, *t, "unsteady", {"sigma_deg", "amplitude_deg", "forced_reduced_frequency", "steps_per_cycle",
+  only_keys(file, *t, "unsteady", {"sigma_deg", "amplitude_deg", "plunge_amplitude", "plunge_phase_deg",
+                                   "forced_reduced_frequency", "steps_per_cycle",
                                    "forced_cycles", "free_cycles", "skip_cycles", "coupling", "time_scheme",
                                    "subiterations"});
   auto& u = a.unsteady;
   read(file, *t, "unsteady", "sigma_deg", u.sigma_deg);
   read(file, *t, "unsteady", "amplitude_deg", u.amplitude_deg);
+  read(file, *t, "unsteady", "plunge_amplitude", u.plunge_amplitude);
+  read(file, *t, "unsteady", "plunge_phase_deg", u.plunge_phase_deg);
   read(file, *t, "unsteady", "forced_reduced_frequency", u.forced_reduced_frequency);
   read(file, *t, "unsteady", "steps_per_cycle", u.steps_per_cycle);
   read(file, *t, "unsteady", "forced_cycles", u.forced_cycles);

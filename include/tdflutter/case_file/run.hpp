@@ -48,7 +48,14 @@ inline study::flutter_result run_flutter_analysis(const study::analysis_case& c,
     study::add_theory_and_error_bars<cascade::bdf2_flow>(c, which, r, o);
   else
     study::add_theory_and_error_bars<cascade::paper_flow>(c, which, r, o);
-  if (which.time_domain) r.time = run_time_domain(c, r.steady, o, which.reduced_speeds, study::predicted_flutter_speed(r));
+  // The frequency domain's prediction is the pitch section's (m_α alone): it seeds a pitch search
+  // only. Bending–torsion has its p-k prediction in study/bending_torsion.hpp (samples/bending_torsion).
+  const bool pitch = c.structure.model == study::structure_model::pitch;
+  if (which.time_domain && !pitch)
+    study::report(o, "      structure.model = pitch_plunge: the frequency domain above is of pitch alone; the bending-torsion "
+                  "prediction (p-k on the aerodynamic matrices) is samples/bending_torsion");
+  if (which.time_domain)
+    r.time = run_time_domain(c, r.steady, o, which.reduced_speeds, pitch ? study::predicted_flutter_speed(r) : NAN);
   r.seconds = clock.seconds();
   return r;
 }

@@ -48,21 +48,31 @@ inline toml::table analysis_tables(const case_file& c) {
   const auto& a = c.analysis;
   const auto& u = a.unsteady;
   const auto& f = a.frequency_domain;
+  toml::table structure{{"mass_ratio", a.structure.mass_ratio},
+                        {"radius_of_gyration", a.structure.radius_of_gyration},
+                        {"damping_ratio", a.structure.damping_ratio},
+                        {"elastic_axis", a.structure.elastic_axis}};
+  toml::table unsteady{{"sigma_deg", u.sigma_deg},
+                       {"amplitude_deg", u.amplitude_deg},
+                       {"forced_reduced_frequency", u.forced_reduced_frequency},
+                       {"steps_per_cycle", u.steps_per_cycle},
+                       {"forced_cycles", u.forced_cycles},
+                       {"free_cycles", u.free_cycles},
+                       {"skip_cycles", u.skip_cycles},
+                       {"coupling", u.coupling == cascade::load_coupling::extrapolated ? "extrapolated" : "sequential"},
+                       {"time_scheme", u.time_scheme == adi::time_scheme_kind::bdf2 ? "bdf2" : "euler_implicit"},
+                       {"subiterations", u.subiterations}};
+  if (a.structure.model == study::structure_model::pitch_plunge) {  // a pitch case's file stays as it was
+    structure.insert("model", std::string(study::name_of(a.structure.model)));
+    structure.insert("frequency_ratio", a.structure.frequency_ratio);
+    structure.insert("static_unbalance", a.structure.static_unbalance);
+    structure.insert("plunge_damping", a.structure.plunge_damping);
+    unsteady.insert("plunge_amplitude", u.plunge_amplitude);
+    unsteady.insert("plunge_phase_deg", u.plunge_phase_deg);
+  }
   return toml::table{
-      {"structure", toml::table{{"mass_ratio", a.structure.mass_ratio},
-                                {"radius_of_gyration", a.structure.radius_of_gyration},
-                                {"damping_ratio", a.structure.damping_ratio},
-                                {"elastic_axis", a.structure.elastic_axis}}},
-      {"unsteady", toml::table{{"sigma_deg", u.sigma_deg},
-                               {"amplitude_deg", u.amplitude_deg},
-                               {"forced_reduced_frequency", u.forced_reduced_frequency},
-                               {"steps_per_cycle", u.steps_per_cycle},
-                               {"forced_cycles", u.forced_cycles},
-                               {"free_cycles", u.free_cycles},
-                               {"skip_cycles", u.skip_cycles},
-                               {"coupling", u.coupling == cascade::load_coupling::extrapolated ? "extrapolated" : "sequential"},
-                               {"time_scheme", u.time_scheme == adi::time_scheme_kind::bdf2 ? "bdf2" : "euler_implicit"},
-                               {"subiterations", u.subiterations}}},
+      {"structure", std::move(structure)},
+      {"unsteady", std::move(unsteady)},
       {"frequency_domain", toml::table{{"method", std::string(study::name_of(f.method))},
                                        {"window", toml::array{f.window[0], f.window[1]}},
                                        {"reduced_frequencies", pair(f.reduced_frequencies)},

@@ -5,6 +5,7 @@
 ///                      with TDFLUTTER_SEPARATE_COMPILATION undefined, as for every user of the
 ///                      installed headers, they are instantiated where used.
 
+#include "tdflutter/study/bending_torsion.hpp"
 #include "tdflutter/study/error_estimate.hpp"
 #include "tdflutter/study/events.hpp"
 #include "tdflutter/study/frequency_domain.hpp"
@@ -30,5 +31,9 @@ extern template time_domain_result time_domain<cascade::bdf2_flow, observer_base
                                                                                    observer_base&, std::vector<double>, double);
 extern template time_domain_result time_domain<cascade::paper_flow, observer_base&>(const analysis_case&, const steady_result&,
                                                                                     observer_base&, std::vector<double>, double);
+extern template aerodynamic_matrices_result aerodynamic_matrices<cascade::bdf2_flow, observer_base&>(
+    const analysis_case&, const steady_result&, double, std::vector<double>, matrix_source, observer_base&);
+extern template aerodynamic_matrices_result aerodynamic_matrices<cascade::paper_flow, observer_base&>(
+    const analysis_case&, const steady_result&, double, std::vector<double>, matrix_source, observer_base&);
 }  // namespace tdflutter::study
 #endif

@@ -27,18 +27,38 @@ struct steady_settings {
   double orders = 10.0;
 };
 
-/// The typical section of every blade (paper eq. 4) and where it pitches.
+/// The typical section's degrees of freedom: the paper's pitch (eq. 4) or bending–torsion
+/// (structure::pitch_plunge_section).
+enum class structure_model { pitch, pitch_plunge };
+
+/// The models' names in case files, in the enum's order.
+inline constexpr std::array<std::string_view, 2> structure_model_names = {"pitch", "pitch_plunge"};
+[[nodiscard]] inline std::string_view name_of(structure_model m) { return structure_model_names[static_cast<std::size_t>(m)]; }
+[[nodiscard]] inline std::optional<structure_model> structure_model_named(std::string_view name) {
+  for (std::size_t n = 0; n < structure_model_names.size(); ++n)
+    if (structure_model_names[n] == name) return static_cast<structure_model>(n);
+  return std::nullopt;
+}
+
+/// The typical section of every blade (paper eq. 4, or with plunge) and where it pitches.
 struct structure_settings {
+  structure_model model = structure_model::pitch;
   double mass_ratio = 456.0;           ///< μ
   double radius_of_gyration = 0.4311;  ///< r_α
   double damping_ratio = 0.0;          ///< ζ_α
   double elastic_axis = 0.3;           ///< x'/c (flat plate 0.3; rotor and stator "near mid-chord": 0.5)
+  // pitch_plunge only:
+  double frequency_ratio = 0.5;        ///< ω_h/ω_α
+  double static_unbalance = 0.0;       ///< x_α, elastic axis to centre of gravity per semichord (aft +)
+  double plunge_damping = 0.0;         ///< ζ_h
 };
 
 /// Forced start and time stepping of the time-domain responses.
 struct unsteady_settings {
   double sigma_deg = 180.0;              ///< σ of the forced start
-  double amplitude_deg = 1.0;            ///< α₁ of the forced start
+  double amplitude_deg = 1.0;            ///< α₁ of the forced start (0 with a plunge start)
+  double plunge_amplitude = 0.0;         ///< h₁/b of the forced start (structure.model = pitch_plunge)
+  double plunge_phase_deg = 0.0;         ///< ψ, its lead over the pitch (a mode's phase for a modal start)
   double forced_reduced_frequency = 0.0; ///< k_b of the forced cycles; 0: ω = ω_α (k_b = 1/V*)
   int steps_per_cycle = 200;             ///< of the forced motion; Δτ stays after release
   int forced_cycles = 3;
@@ -145,12 +165,20 @@ struct analysis_case {
     s.sigma_deg = unsteady.sigma_deg;
     s.forced_reduced_frequency = unsteady.forced_reduced_frequency;
     s.amplitude_deg = unsteady.amplitude_deg;
+    s.plunge_amplitude = unsteady.plunge_amplitude;
+    s.plunge_phase_deg = unsteady.plunge_phase_deg;
     s.elastic_axis = structure.elastic_axis;
     s.steps_per_cycle = unsteady.steps_per_cycle;
     s.forced_cycles = unsteady.forced_cycles;
     s.coupling = unsteady.coupling;
     if (unsteady.time_scheme == adi::time_scheme_kind::bdf2) s.numerics.subiterations = unsteady.subiterations;
     return s;
+  }
+  /// The bending–torsion section of a response at V* (structure.model = pitch_plunge).
+  [[nodiscard]] structure::pitch_plunge_section pitch_plunge(double v_star) const {
+    auto p = response(v_star).section;
+    p.mach = cascade.inlet_mach;
+    return {p, structure.static_unbalance, structure.frequency_ratio, structure.plunge_damping};
   }
 };
 
@@ -173,9 +201,26 @@ TDFLUTTER_INLINE void analysis_case::validate() const {
   need(s.damping_ratio >= 0.0 && s.damping_ratio < 1.0, "structure.damping_ratio must lie in [0, 1)");
   need(s.elastic_axis > 0.0 && s.elastic_axis < 1.0,
        "structure.elastic_axis = " + std::to_string(s.elastic_axis) + " must lie in (0, 1) (fraction of chord)");
+  const bool plunges = s.model == structure_model::pitch_plunge;
+  if (plunges) {
+    need(s.frequency_ratio > 0.0, "structure.frequency_ratio = " + std::to_string(s.frequency_ratio) + " must be > 0 (omega_h/omega_alpha)");
+    need(s.static_unbalance * s.static_unbalance < s.radius_of_gyration * s.radius_of_gyration,
+         "structure.static_unbalance = " + std::to_string(s.static_unbalance) + ": r_alpha^2 = " +
+             std::to_string(s.radius_of_gyration * s.radius_of_gyration) + " must exceed x_alpha^2 = " +
+             std::to_string(s.static_unbalance * s.static_unbalance) +
+             " (the section's mass matrix is not positive definite: not a physical section)");
+    need(s.plunge_damping >= 0.0 && s.plunge_damping < 1.0, "structure.plunge_damping must lie in [0, 1)");
+  } else {
+    need(s.static_unbalance == 0.0 && s.plunge_damping == 0.0 && unsteady.plunge_amplitude == 0.0,
+         "structure.static_unbalance, structure.plunge_damping and unsteady.plunge_amplitude need structure.model = "
+         "\"pitch_plunge\"");
+  }
   const auto& u = unsteady;
-  need(u.amplitude_deg > 0.0 && u.amplitude_deg <= 4.0,
-       "unsteady.amplitude_deg = " + std::to_string(u.amplitude_deg) + " must lie in (0, 4] (cells stay positive to ~4.3 deg)");
+  need(u.plunge_amplitude >= 0.0 && u.plunge_amplitude <= 0.2,
+       "unsteady.plunge_amplitude = " + std::to_string(u.plunge_amplitude) + " must lie in [0, 0.2] (h1/b)");
+  need((u.amplitude_deg > 0.0 || (plunges && u.plunge_amplitude > 0.0)) && u.amplitude_deg >= 0.0 && u.amplitude_deg <= 4.0,
+       "unsteady.amplitude_deg = " + std::to_string(u.amplitude_deg) +
+           " must lie in (0, 4] (cells stay positive to ~4.3 deg), or be 0 with a plunge start");
   need(u.steps_per_cycle >= 20, "unsteady.steps_per_cycle = " + std::to_string(u.steps_per_cycle) + " must be >= 20");
   need(u.forced_cycles >= 1, "unsteady.forced_cycles must be >= 1");
   need(u.skip_cycles >= 0 && u.free_cycles >= u.skip_cycles + 2,

@@ -29,14 +29,13 @@ struct time_domain_result {
   double total_seconds = 0.0;
 };
 
-/// One response at V* from the steady flow, with the flow model `Model`; the observer sees
-/// response_started, response_frame after every step, response_done, and may checkpoint it.
-template <class Model, class Observer = null_observer>
-cascade::time_response response(const analysis_case& c, const steady_result& steady, double v_star, int group_threads,
-                                Observer&& observer = {}) {
-  auto s = c.response(v_star);
-  s.threads = group_threads;
-  cascade::aeroelastic_cascade<structure::pitch_section, structure::newmark<>, Model> a(steady.flow, s);
+namespace detail {
+/// One response of the structure `section` (its V* in settings) on every blade.
+template <class Model, class Structure, class Observer>
+cascade::time_response response_of(const analysis_case& c, const steady_result& steady, const cascade::aeroelastic_settings& s,
+                                   Structure section, Observer& observer) {
+  const double v_star = s.section.reduced_speed;
+  cascade::aeroelastic_cascade<Structure, structure::newmark<>, Model> a(steady.flow, s, std::move(section));
   a.initialize(steady.steady.state);
   const long total = static_cast<long>(s.forced_cycles + c.unsteady.free_cycles) * s.steps_per_cycle;
   notify(observer, response_started{v_star, total});
@@ -62,26 +61,51 @@ cascade::time_response response(const analysis_case& c, const steady_result& ste
   return cascade::run_time_response(a, c.unsteady.free_cycles, forward{observer, views, v_star}, c.unsteady.skip_cycles,
                                     response_checkpoint(observer, v_star));
 }
+}  // namespace detail
+
+/// One response at V* from the steady flow, with the flow model `Model` and the case's structure
+/// (structure.model: the paper's pitch section, or pitch and plunge); the observer sees
+/// response_started, response_frame after every step, response_done, and may checkpoint it.
+template <class Model, class Observer = null_observer>
+cascade::time_response response(const analysis_case& c, const steady_result& steady, double v_star, int group_threads,
+                                Observer&& observer = {}) {
+  auto s = c.response(v_star);
+  s.threads = group_threads;
+  s.section.mach = c.cascade.inlet_mach;
+  if (c.structure.model == structure_model::pitch_plunge)
+    return detail::response_of<Model>(c, steady, s, c.pitch_plunge(v_star), observer);
+  return detail::response_of<Model>(c, steady, s, structure::pitch_section(s.section), observer);
+}
 
 namespace detail {
 /// The report of one response, and the rule for a diverged one: it counts as unstable at this V*
-/// only if the blade's pitch had grown to at least twice the forced amplitude (physical growth)
-/// and two free cycles could be analysed; any other failure is numerical and stops the analysis.
+/// only if the blade's pitch (or, with plunge, its plunge) had grown to at least twice the forced
+/// amplitude (physical growth) and two free cycles could be analysed; any other failure is
+/// numerical and stops the analysis.
 template <class Observer>
 void report_response(Observer& o, const analysis_case& c, const cascade::time_response& r, double seconds) {
   constexpr double degree = std::numbers::pi / 180.0;
   if (r.diverged) {
-    double largest = 0.0;
+    double largest = 0.0, largest_plunge = 0.0;
+    const auto free = static_cast<std::size_t>(r.first_free_step);
     for (const auto& a : r.alpha)
-      for (std::size_t n = static_cast<std::size_t>(r.first_free_step); n < a.size(); ++n)
-        largest = std::max(largest, std::abs(a[n]) / degree);
+      for (std::size_t n = free; n < a.size(); ++n) largest = std::max(largest, std::abs(a[n]) / degree);
+    for (const auto& h : r.plunge)
+      for (std::size_t n = free; n < h.size(); ++n) largest_plunge = std::max(largest_plunge, std::abs(h[n]));
+    const bool grew = (c.unsteady.amplitude_deg > 0.0 && largest >= 2.0 * c.unsteady.amplitude_deg) ||
+                      (c.unsteady.plunge_amplitude > 0.0 && largest_plunge >= 2.0 * c.unsteady.plunge_amplitude);
     report(o, "      V* = %.4f diverged: %s", r.reduced_speed, r.divergence.c_str());
-    if (r.fit.empty() || largest < 2.0 * c.unsteady.amplitude_deg)
+    if (r.fit.empty() || !grew)
       throw divergence_error("the response at V* = " + std::to_string(r.reduced_speed) +
                              " failed without physical growth (max |alpha| = " + std::to_string(largest) +
                              " deg): " + r.divergence);
     report(o, "      counted as unstable (max |alpha| grew to %.2f deg); damping from the fit before divergence", largest);
   }
+  for (const auto& m : r.modes)
+    report(o, "      V* = %.4f coupled mode (alpha, h/b): zeta = %+.4e, omega/omega_alpha = %.4f, |h/b|/|alpha| = %.3f%s",
+           r.reduced_speed, m.damping_ratio, m.frequency / r.pitch_frequency,
+           m.amplitude.size() > 1 && std::abs(m.amplitude[0]) > 0.0 ? std::abs(m.amplitude[1]) / std::abs(m.amplitude[0]) : 0.0,
+           m.damping_ratio > 0 ? "  converging" : "  diverging");
   for (std::size_t k = 0; k < r.fit.size(); ++k)
     report(o, "      V* = %.4f blade %zu: zeta = %+.4e (fit), %+.4e (log decrement); omega/omega_alpha = %.4f; mean %+.4f deg%s "
            "(%.1f s)", r.reduced_speed, k + 1, r.fit[k].damping_ratio, r.log_decrement[k].damping_ratio,

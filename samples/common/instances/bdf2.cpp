@@ -18,4 +18,7 @@ template time_domain_result time_domain<cascade::bdf2_flow, observer_base&>(cons
                                                                             observer_base&, std::vector<double>, double);
 template error_estimate_result error_estimate<cascade::bdf2_flow, observer_base&>(const analysis_case&, const steady_result&,
                                                                                   const frequency_domain_result&, observer_base&);
+template aerodynamic_matrices_result aerodynamic_matrices<cascade::bdf2_flow, observer_base&>(const analysis_case&, const steady_result&,
+                                                                                         double, std::vector<double>, matrix_source,
+                                                                                         observer_base&);
 }  // namespace tdflutter::study

@@ -20,4 +20,7 @@ template error_estimate_result error_estimate<cascade::paper_flow, observer_base
                                                                                    const frequency_domain_result&, observer_base&);
 template time_domain_result time_domain<cascade::paper_flow, observer_base&>(const analysis_case&, const steady_result&,
                                                                              observer_base&, std::vector<double>, double);
+template aerodynamic_matrices_result aerodynamic_matrices<cascade::paper_flow, observer_base&>(const analysis_case&, const steady_result&,
+                                                                                         double, std::vector<double>, matrix_source,
+                                                                                         observer_base&);
 }  // namespace tdflutter::study
