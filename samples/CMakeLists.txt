@@ -23,6 +23,14 @@ foreach(sample IN ITEMS steady_cascade forced_pitching frequency_domain converge
   target_link_libraries(${sample} PRIVATE tdflutter::case_file tdflutter_instances)
 endforeach()
 
+# Bending–torsion flutter (p-k and the coupled time domain); its plot needs the render library.
+add_executable(bending_torsion bending_torsion/main.cpp)
+target_link_libraries(bending_torsion PRIVATE tdflutter::case_file tdflutter_instances)
+if(TDFLUTTER_HAS_RENDER)
+  target_link_libraries(bending_torsion PRIVATE tdflutter::render)
+  target_compile_definitions(bending_torsion PRIVATE TDFLUTTER_HAS_RENDER)
+endif()
+
 # The command line (CLI11, Debian libcli11-dev): installed with the library.
 find_package(CLI11 CONFIG QUIET)
 if(CLI11_FOUND)

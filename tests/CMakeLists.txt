@@ -130,6 +130,18 @@ foreach(bad IN ITEMS bad_sigma bad_coupling bad_speeds bad_time_scheme bad_metho
   expect_exit_2(cli.flutter.rejects_${bad} tdflutter_cli "${case}" "${expect_${bad}}")
 endforeach()
 
+# Bending–torsion on the reduced plate: the aerodynamic matrices, the p-k sweep (its stiff-plunge
+# limit is the pitch section's V*_F), one time-domain search beside the p-k; a bad list refused.
+add_test(NAME samples.bending_torsion.runs
+         COMMAND bending_torsion ${cases}/small_bending_torsion.toml --kb 0.3,0.45,0.6,0.8,1.0,1.2,1.4,1.7,2.0,2.5 --ratios 0.5,1.2
+                 --time-domain 0.5 --stiff-time-domain 0 --output ${CMAKE_CURRENT_BINARY_DIR}/bending_torsion_small)
+set_tests_properties(samples.bending_torsion.runs PROPERTIES COST 4 PASS_REGULAR_EXPRESSION
+                     "p-k, pitch only: V\\*_F = 0\\.[0-9]+.*omega_h/omega_alpha = 1.20.*[-+]0\\.00[0-9]+ % from pitch only.*time domain, omega_h/omega_alpha = 0.50: V\\*_F = 1\\.0[0-9]+ against the p-k 1\\.0[0-9]+.*wrote")
+expect_exit_2(samples.bending_torsion.rejects_a_bad_list bending_torsion "${cases}/small_bending_torsion.toml;--ratios;0.5,x"
+              "--ratios needs positive numbers separated by commas, got 'x'")
+expect_exit_2(samples.bending_torsion.needs_a_plunging_section bending_torsion "${cases}/small_flat_plate.toml"
+              "the case's structure.model must be .pitch_plunge.")
+
 # The linear theory of the flat-plate case (its own numbers are checked in test_theory), and a
 # case it does not describe refused with the reason and the key.
 add_test(NAME cli.theory.runs COMMAND tdflutter_cli theory ${PROJECT_SOURCE_DIR}/cases/flat_plate.toml
