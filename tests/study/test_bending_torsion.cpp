@@ -34,6 +34,17 @@ struct reduced_plate {
   }();
   study::observer_base quiet;
   study::steady_result steady = study::steady_flow(c, quiet);
+  /// The plate's blades in bending–torsion (x_α = 0.2), 50 steps per cycle in both domains.
+  study::analysis_case bending(double frequency_ratio, int free_cycles) const {
+    auto b = c;
+    b.structure.model = study::structure_model::pitch_plunge;
+    b.structure.static_unbalance = 0.2;
+    b.structure.frequency_ratio = frequency_ratio;
+    b.frequency_domain.steps_per_cycle = 50;
+    b.unsteady.steps_per_cycle = 50;
+    b.unsteady.free_cycles = free_cycles;
+    return b;
+  }
   cascade::forced_settings forced(double amplitude_deg) const {
     auto s = c.forced();
     s.steps_per_cycle = 40;
@@ -106,12 +117,7 @@ TEST(aerodynamic_matrix, influence_runs_in_both_motions_agree_with_group_runs) {
 // Measured: +0.00 % at 0.5, −0.66 % at 1.2.
 TEST(bending_torsion, time_domain_and_pk_agree_on_the_flutter_speed) {
   auto& r = plate();
-  auto c = r.c;
-  c.structure.model = study::structure_model::pitch_plunge;
-  c.structure.static_unbalance = 0.2;
-  c.frequency_domain.steps_per_cycle = 50;
-  c.unsteady.steps_per_cycle = 50;
-  c.unsteady.free_cycles = 8;
+  auto c = r.bending(0.5, 8);
   const auto matrices = study::aerodynamic_matrices<cascade::bdf2_flow>(c, r.steady, 180.0, {0.3, 0.45, 0.6, 0.8, 1.0, 1.2, 1.4, 1.7, 2.0, 2.5},
                                                                          study::matrix_source::groups, r.quiet);
   const auto table = matrices.table();
@@ -149,13 +155,7 @@ TEST(bending_torsion, time_domain_and_pk_agree_on_the_flutter_speed) {
 // (the p-k is exact only at ζ = 0, which the flutter-speed test checks; README).
 TEST(bending_torsion, a_plunge_start_shows_both_coupled_modes_as_the_pk_predicts) {
   auto& r = plate();
-  auto c = r.c;
-  c.structure.model = study::structure_model::pitch_plunge;
-  c.structure.static_unbalance = 0.2;
-  c.structure.frequency_ratio = 0.6;
-  c.frequency_domain.steps_per_cycle = 50;
-  c.unsteady.steps_per_cycle = 50;
-  c.unsteady.free_cycles = 12;
+  auto c = r.bending(0.6, 12);
   c.unsteady.amplitude_deg = 0.0;
   c.unsteady.plunge_amplitude = 0.02;
   c.validate();
