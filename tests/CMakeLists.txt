@@ -24,9 +24,11 @@ tdflutter_test(test_cascade cascade/test_interblade_phase.cpp cascade/test_stead
                cascade/test_loads_and_harmonics.cpp cascade/test_forced_pitching.cpp)
 tdflutter_test(test_aeroelastic cascade/test_aeroelastic.cpp cascade/test_restart.cpp)
 tdflutter_test(test_adi adi/test_line_solvers.cpp adi/test_freestream.cpp core/test_thread_team.cpp)
-tdflutter_test(test_structure structure/test_newmark.cpp structure/test_response.cpp structure/test_pk_flutter.cpp)
+tdflutter_test(test_structure structure/test_newmark.cpp structure/test_response.cpp structure/test_pk_flutter.cpp
+               structure/test_wheel_modes.cpp)
 tdflutter_test(test_theory theory/test_supersonic_cascade.cpp)
-tdflutter_test(test_study study/test_error_estimate.cpp study/test_influence.cpp study/test_bending_torsion.cpp)
+tdflutter_test(test_study study/test_error_estimate.cpp study/test_influence.cpp study/test_bending_torsion.cpp
+               study/test_wheel.cpp)
 tdflutter_test(test_allocation adi/test_no_allocation.cpp)
 tdflutter_test(test_verification verification/test_gas_dynamics.cpp verification/test_corner_flows.cpp verification/test_moving_wall.cpp
                verification/test_order_of_accuracy.cpp)
@@ -158,3 +160,17 @@ add_test(NAME reliability.kill_and_restart
                  ${PROJECT_SOURCE_DIR}/cases/flat_plate.toml ${CMAKE_CURRENT_BINARY_DIR}/kill_and_restart)
 set_tests_properties(reliability.kill_and_restart PROPERTIES TIMEOUT 300 COST 20
                      PASS_REGULAR_EXPRESSION "SIGKILL: restarted run identical.*SIGTERM: restarted run identical.*sweep \\(influence\\) SIGTERM: restarted sweep identical.*sweep \\(groups\\) SIGTERM: restarted sweep identical")
+
+# The whole row: a 4-blade wheel of the reduced plate with the reduced-order model beside it, a
+# small alternate-mistuning study and the Monte Carlo; bad [wheel] tables exit 2 with the key.
+add_test(NAME samples.wheel.runs
+         COMMAND wheel ${cases}/small_wheel.toml --alternate 0.04 --monte-carlo 20 --scatter 0.02
+                 --output ${CMAKE_CURRENT_BINARY_DIR}/wheel_small)
+set_tests_properties(samples.wheel.runs PROPERTIES COST 3 PASS_REGULAR_EXPRESSION
+                     "least stable model mode.*alternate mistuning 0.040: V.F = .*Monte Carlo: 20 rows")
+expect_exit_2(samples.wheel.rejects_a_list_of_the_wrong_length wheel ${cases}/bad_wheel_list.toml
+              "bad_wheel_list.toml:6: wheel.mistuning_list has 3 entries, wheel.blades = 4")
+expect_exit_2(samples.wheel.rejects_an_unknown_pattern wheel ${cases}/bad_wheel_mistuning.toml
+              "bad_wheel_mistuning.toml:4: wheel.mistuning = 'sinusoidal' \\(allowed: none, alternate, random, list\\)")
+expect_exit_2(samples.wheel.rejects_a_negative_frequency wheel ${cases}/bad_wheel_frequency.toml
+              "bad_wheel_frequency.toml: wheel.mistuning_list: blade 1's Delta omega/omega = -1.2[0-9]* must lie in")

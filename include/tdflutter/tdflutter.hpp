@@ -32,6 +32,7 @@
 #include "tdflutter/flux/finite_difference_jacobian.hpp"
 
 #include "tdflutter/structure/concepts.hpp"
+#include "tdflutter/structure/mistuned_row.hpp"
 #include "tdflutter/structure/newmark.hpp"
 #include "tdflutter/structure/typical_section.hpp"
 
@@ -84,6 +85,7 @@
 #include "tdflutter/analysis/matrix_pencil.hpp"
 #include "tdflutter/analysis/pk_flutter.hpp"
 #include "tdflutter/analysis/response.hpp"
+#include "tdflutter/analysis/traveling_waves.hpp"
 
 #include "tdflutter/cascade/aerodynamic_matrix.hpp"
 #include "tdflutter/cascade/aeroelastic_cascade.hpp"
@@ -102,6 +104,7 @@
 #include "tdflutter/cascade/passage_group.hpp"
 #include "tdflutter/cascade/passage_motion.hpp"
 #include "tdflutter/cascade/pose_schedule.hpp"
+#include "tdflutter/cascade/reduced_order_wheel.hpp"
 #include "tdflutter/cascade/time_response.hpp"
 
 #include "tdflutter/study/bending_torsion.hpp"
@@ -121,3 +124,5 @@
 #include "tdflutter/study/steady.hpp"
 #include "tdflutter/study/theory.hpp"
 #include "tdflutter/study/time_domain.hpp"
+#include "tdflutter/study/wheel.hpp"
+#include "tdflutter/study/wheel_settings.hpp"

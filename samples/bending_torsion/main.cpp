@@ -46,24 +46,7 @@ constexpr double degree = std::numbers::pi / 180.0;
   std::exit(2);
 }
 
-std::vector<double> list_of(const std::string& flag, const std::string& text) {
-  std::vector<double> v;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    std::size_t used = 0;
-    double x = 0.0;
-    try {
-      x = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size() || !(x > 0.0) || !std::isfinite(x))
-      usage(flag + " needs positive numbers separated by commas, got '" + item + "'");
-    v.push_back(x);
-  }
-  if (v.empty()) usage(flag + " needs at least one number");
-  return v;
-}
+std::vector<double> list_of(const std::string& flag, const std::string& text) { return samples::parse_list(flag, text, usage); }
 
 struct options {
   double sigma_deg = -1.0;

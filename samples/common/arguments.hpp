@@ -4,8 +4,10 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace samples {
 
@@ -16,6 +18,22 @@ double parse_number(const std::string& key, const char* text, Fail&& fail) {
   char* end = nullptr;
   const double v = std::strtod(text, &end);
   if (end == text || *end != '\0' || !std::isfinite(v)) fail(key + ": '" + text + "' is not a number");
+  return v;
+}
+
+/// Positive numbers separated by commas ("0.5,1,2"); anything else goes to `fail` with the flag.
+template <class Fail>
+std::vector<double> parse_list(const std::string& flag, const std::string& text, Fail&& fail) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    char* end = nullptr;
+    const double x = std::strtod(item.c_str(), &end);
+    if (end == item.c_str() || *end != '\0' || !std::isfinite(x) || !(x > 0.0))
+      fail(flag + " needs positive numbers separated by commas, got '" + item + "'");
+    v.push_back(x);
+  }
+  if (v.empty()) fail(flag + " needs at least one number");
   return v;
 }
 

@@ -23,66 +23,104 @@
 
 namespace tdflutter::analysis {
 
-/// The modes (oscillating ones only, ω > 0; the mean and real exponentials are fitted, not
-/// returned) of `channels` sampled every `dtau`, heaviest first. `order` counts complex
-/// exponentials (2 per oscillating mode, 1 per mean); samples are decimated to at most
-/// `max_samples` per channel. Channels are scaled by their RMS so none dominates by its units.
-inline std::vector<damped_mode> matrix_pencil(std::span<const std::span<const double>> channels, double dtau, int order,
-                                              std::size_t max_samples = 480) {
+namespace detail {
+/// Every pole s_i (τ units) of a pencil of `order` and its amplitude per channel (unscaled).
+struct pencil_poles {
+  Eigen::VectorXcd s;
+  Eigen::MatrixXcd amplitude;  ///< order × channels
+  std::vector<double> scale;   ///< per channel: the RMS the Hankel rows were divided by
+};
+
+/// The pencil of real or complex channels: the same algebra, the eigenvalues taken complex.
+template <class Scalar>
+pencil_poles pencil(std::span<const std::span<const Scalar>> channels, double dtau, int order, std::size_t max_samples) {
+  using matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
   if (channels.empty()) throw invalid_input("matrix_pencil: no channels");
   const std::size_t length = channels[0].size();
   for (const auto& c : channels)
     if (c.size() != length) throw invalid_input("matrix_pencil: the channels have different lengths");
   const std::size_t stride = std::max<std::size_t>(1, (length + max_samples - 1) / max_samples);
   const auto n = static_cast<Eigen::Index>(length / stride);
-  const Eigen::Index pencil = n / 3;  // L in N/3 … N/2 keeps the noise sensitivity lowest
-  if (order < 1 || pencil < 2 * order)
+  const Eigen::Index rows = n / 3;  // L in N/3 … N/2 keeps the noise sensitivity lowest
+  if (order < 1 || rows < 2 * order)
     throw invalid_input("matrix_pencil: " + std::to_string(n) + " samples are too few for order " + std::to_string(order));
   const double step = dtau * static_cast<double>(stride);
   const auto nc = static_cast<Eigen::Index>(channels.size());
-  std::vector<double> scale(channels.size(), 1.0);
-  Eigen::MatrixXd y(nc * (n - pencil), pencil + 1);
+  const auto at = [&](Eigen::Index c, Eigen::Index k) {
+    return channels[static_cast<std::size_t>(c)][static_cast<std::size_t>(k) * stride];
+  };
+  pencil_poles p;
+  p.scale.assign(channels.size(), 1.0);
+  matrix y(nc * (n - rows), rows + 1);
   for (Eigen::Index c = 0; c < nc; ++c) {
-    const auto& x = channels[static_cast<std::size_t>(c)];
     double ss = 0.0;
-    for (Eigen::Index k = 0; k < n; ++k) ss += x[static_cast<std::size_t>(k) * stride] * x[static_cast<std::size_t>(k) * stride];
-    scale[static_cast<std::size_t>(c)] = ss > 0.0 ? std::sqrt(ss / static_cast<double>(n)) : 1.0;
-    for (Eigen::Index r = 0; r < n - pencil; ++r)
-      for (Eigen::Index k = 0; k <= pencil; ++k)
-        y(c * (n - pencil) + r, k) = x[static_cast<std::size_t>(r + k) * stride] / scale[static_cast<std::size_t>(c)];
+    for (Eigen::Index k = 0; k < n; ++k) ss += std::norm(at(c, k));
+    const double scale = ss > 0.0 ? std::sqrt(ss / static_cast<double>(n)) : 1.0;
+    p.scale[static_cast<std::size_t>(c)] = scale;
+    for (Eigen::Index r = 0; r < n - rows; ++r)
+      for (Eigen::Index k = 0; k <= rows; ++k) y(c * (n - rows) + r, k) = at(c, r + k) / scale;
   }
-  const Eigen::BDCSVD<Eigen::MatrixXd> svd(y, Eigen::ComputeThinV);
+  const Eigen::BDCSVD<matrix> svd(y, Eigen::ComputeThinV);
   const Eigen::Index m = std::min<Eigen::Index>(order, svd.rank());
-  const Eigen::MatrixXd v = svd.matrixV().leftCols(m);
-  const Eigen::MatrixXd v1 = v.topRows(pencil), v2 = v.bottomRows(pencil);
-  const Eigen::MatrixXd shift = v1.completeOrthogonalDecomposition().solve(v2);  // V1⁺ V2 (m × m)
-  const Eigen::EigenSolver<Eigen::MatrixXd> eig(shift.transpose());
-  const Eigen::VectorXcd z = eig.eigenvalues();
+  // y = U Σ Vᴴ: the rows of y, shifted copies of the exponentials' samples, span the columns of
+  // conj(V) (for real channels V itself).
+  const matrix v = svd.matrixV().leftCols(m).conjugate();
+  const matrix v1 = v.topRows(rows), v2 = v.bottomRows(rows);
+  const matrix shift = v1.completeOrthogonalDecomposition().solve(v2);  // V1⁺ V2 (m × m)
+  const Eigen::MatrixXcd shift_t = shift.transpose().template cast<std::complex<double>>();
+  const Eigen::VectorXcd z = Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(shift_t, false).eigenvalues();
   // Amplitudes: least squares of every channel on z_iⁿ.
-  Eigen::MatrixXcd vandermonde(n, m);
+  Eigen::MatrixXcd vandermonde(n, m), data(n, nc);
   for (Eigen::Index k = 0; k < n; ++k)
     for (Eigen::Index i = 0; i < m; ++i) vandermonde(k, i) = std::pow(z[i], static_cast<double>(k));
-  const auto solver = vandermonde.completeOrthogonalDecomposition();
-  Eigen::MatrixXcd data(n, nc);
   for (Eigen::Index c = 0; c < nc; ++c)
-    for (Eigen::Index k = 0; k < n; ++k)
-      data(k, c) = channels[static_cast<std::size_t>(c)][static_cast<std::size_t>(k) * stride];
-  const Eigen::MatrixXcd a = solver.solve(data);  // m × channels
-  std::vector<damped_mode> modes;
-  for (Eigen::Index i = 0; i < m; ++i) {
-    const std::complex<double> s = std::log(z[i]) / step;
-    if (!(s.imag() > 1e-9 / step)) continue;  // the conjugate, the mean, real exponentials
-    damped_mode mode;
-    mode.growth_rate = s.real();
-    mode.frequency = s.imag();
-    mode.damping_ratio = -s.real() / std::abs(s);
-    for (Eigen::Index c = 0; c < nc; ++c) {
-      mode.amplitude.push_back(a(i, c));
-      mode.weight += std::abs(a(i, c)) / scale[static_cast<std::size_t>(c)];
-    }
-    modes.push_back(std::move(mode));
+    for (Eigen::Index k = 0; k < n; ++k) data(k, c) = at(c, k);
+  p.amplitude = vandermonde.completeOrthogonalDecomposition().solve(data);  // m × channels
+  p.s.resize(m);
+  for (Eigen::Index i = 0; i < m; ++i) p.s[i] = std::log(z[i]) / step;
+  return p;
+}
+
+/// The damped_mode of pole i (amplitudes per channel and the weight Σ|a_c|/scale_c).
+inline damped_mode mode_of(const pencil_poles& p, Eigen::Index i) {
+  damped_mode mode;
+  const std::complex<double> s = p.s[i];
+  mode.growth_rate = s.real();
+  mode.frequency = s.imag();
+  mode.damping_ratio = -s.real() / std::abs(s);
+  for (Eigen::Index c = 0; c < p.amplitude.cols(); ++c) {
+    mode.amplitude.push_back(p.amplitude(i, c));
+    mode.weight += std::abs(p.amplitude(i, c)) / p.scale[static_cast<std::size_t>(c)];
   }
-  std::sort(modes.begin(), modes.end(), [](const auto& p, const auto& q) { return p.weight > q.weight; });
+  return mode;
+}
+}  // namespace detail
+
+/// The modes (oscillating ones only, ω > 0; the mean and real exponentials are fitted, not
+/// returned) of `channels` sampled every `dtau`, heaviest first. `order` counts complex
+/// exponentials (2 per oscillating mode, 1 per mean); samples are decimated to at most
+/// `max_samples` per channel. Channels are scaled by their RMS so none dominates by its units.
+inline std::vector<damped_mode> matrix_pencil(std::span<const std::span<const double>> channels, double dtau, int order,
+                                              std::size_t max_samples = 480) {
+  const auto p = detail::pencil<double>(channels, dtau, order, max_samples);
+  const double step = dtau * static_cast<double>(std::max<std::size_t>(1, (channels[0].size() + max_samples - 1) / max_samples));
+  std::vector<damped_mode> modes;
+  for (Eigen::Index i = 0; i < p.s.size(); ++i)
+    if (p.s[i].imag() > 1e-9 / step) modes.push_back(detail::mode_of(p, i));  // not the conjugate, the mean, real exponentials
+  std::sort(modes.begin(), modes.end(), [](const auto& a, const auto& b) { return a.weight > b.weight; });
+  return modes;
+}
+
+/// The poles of one complex signal x(τ_n) = Σ_i a_i e^{s_i τ_n}: both signs of frequency are
+/// kept (a traveling wave's positive and negative frequencies are different modes), heaviest
+/// first; damping_ratio = −Re s/|s| and `frequency` = Im s (negative for the backward content).
+inline std::vector<damped_mode> complex_pencil(std::span<const std::complex<double>> x, double dtau, int order,
+                                               std::size_t max_samples = 480) {
+  const std::span<const std::complex<double>> one[] = {x};
+  const auto p = detail::pencil<std::complex<double>>(one, dtau, order, max_samples);
+  std::vector<damped_mode> modes;
+  for (Eigen::Index i = 0; i < p.s.size(); ++i) modes.push_back(detail::mode_of(p, i));
+  std::sort(modes.begin(), modes.end(), [](const auto& a, const auto& b) { return a.weight > b.weight; });
   return modes;
 }
 

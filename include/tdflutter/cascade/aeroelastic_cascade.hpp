@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -50,18 +51,27 @@ class aeroelastic_cascade {
   aeroelastic_cascade(const cascade_flow& flow, const aeroelastic_settings& s)
       : aeroelastic_cascade(flow, s, Structure(checked(flow.cascade(), s).section)) {}
 
-  /// With a structure built by the caller (a pitch_plunge_section's x_α, ω_h/ω_α, …).
+  /// With a structure built by the caller (a pitch_plunge_section's x_α, ω_h/ω_α, …), on every blade.
   aeroelastic_cascade(const cascade_flow& flow, const aeroelastic_settings& s, Structure structure)
+      : aeroelastic_cascade(flow, s, std::vector<Structure>{std::move(structure)}) {}
+
+  /// With one structure per blade of the group (a mistuned row: each blade its own ω_α, ζ_α), or
+  /// one for all. Δτ comes from the settings' section (the nominal blade).
+  aeroelastic_cascade(const cascade_flow& flow, const aeroelastic_settings& s, std::vector<Structure> structures)
       : settings_(checked(flow.cascade(), s)),
-        structure_(std::move(structure)),
+        structures_(std::move(structures)),
         forced_(flow, {settings_.sigma_deg, forced_frequency(settings_), settings_.amplitude_deg, settings_.plunge_amplitude,
                        settings_.plunge_phase_deg, settings_.elastic_axis}),
         schedule_(forced_.schedule(settings_.grids)),
         group_(flow.moving_group<Model>(schedule_, forced_.blade(), settings_.numerics)),
-        dtau_(2.0 * std::numbers::pi / forced_.omega() / settings_.steps_per_cycle),
-        stepper_(structure_.mass(), structure_.damping(), structure_.stiffness(), dtau_) {
+        dtau_(2.0 * std::numbers::pi / forced_.omega() / settings_.steps_per_cycle) {
     group_.set_threads(settings_.threads);
     const auto n = static_cast<std::size_t>(group_.size());
+    if (structures_.size() == 1) structures_.resize(n, structures_.front());
+    if (structures_.size() != n)
+      throw invalid_input("aeroelastic_cascade: " + std::to_string(structures_.size()) + " structures for a group of " +
+                          std::to_string(n) + " blades");
+    for (const auto& b : structures_) steppers_.emplace_back(b.mass(), b.damping(), b.stiffness(), dtau_);
     blades_.resize(n);
     loads_.assign(n, section_load{});
     previous_loads_.assign(n, section_load{});
@@ -84,7 +94,7 @@ class aeroelastic_cascade {
     if (schedule_->released())
       for (int k = 0; k < size(); ++k) {
         auto& b = blades_[static_cast<std::size_t>(k)];
-        stepper_.step(b, coupling_load(k));
+        steppers_[static_cast<std::size_t>(k)].step(b, coupling_load(k));
         schedule_->set(k, Structure::pose(b.x));
       }
     group_.advance(dtau_);
@@ -105,11 +115,23 @@ class aeroelastic_cascade {
     for (int k = 0; k < size(); ++k) {
       const rigid_pose pose = (*schedule_)(k, tau);
       const vector x = Structure::coordinates(pose), v = Structure::coordinates(schedule_->forced_rate(k, tau));
-      blades_[static_cast<std::size_t>(k)] = stepper_.start(x, v, forces(loads_[static_cast<std::size_t>(k)]));
-      schedule_->set(k, pose);
+      start_blade(k, x, v);
     }
     schedule_->release();
     release_tau_ = tau;
+  }
+
+  /// Ends the forced motion now from given coordinates x[k] and rates v[k] of every blade (a
+  /// wheel's random start), the accelerations from the current loads. The grids follow from the
+  /// next step on: a start with x ≠ 0 moves them to it within that step (an impulsive start).
+  void release(std::span<const vector> x, std::span<const vector> v) {
+    if (schedule_->released()) throw invalid_input("aeroelastic_cascade::release: already released");
+    if (x.size() != blades_.size() || v.size() != blades_.size())
+      throw invalid_input("aeroelastic_cascade::release: " + std::to_string(x.size()) + " initial states for " +
+                          std::to_string(blades_.size()) + " blades");
+    for (int k = 0; k < size(); ++k) start_blade(k, x[static_cast<std::size_t>(k)], v[static_cast<std::size_t>(k)]);
+    schedule_->release();
+    release_tau_ = tau();
   }
 
   /// The whole coupled state — the group's flow and grids, each blade's structure (x, v, a),
@@ -163,8 +185,9 @@ class aeroelastic_cascade {
   [[nodiscard]] const section_load& loads(int k) const { return loads_[static_cast<std::size_t>(k)]; }
   [[nodiscard]] double moment(int k) const { return loads(k).moment; }
   [[nodiscard]] const state_type& structure_state(int k) const { return blades_[static_cast<std::size_t>(k)]; }
-  [[nodiscard]] const stepper_type& stepper() const { return stepper_; }
-  [[nodiscard]] const Structure& structure() const { return structure_; }
+  [[nodiscard]] const stepper_type& stepper(int k = 0) const { return steppers_[static_cast<std::size_t>(k)]; }
+  /// Blade k's structure (blade 0's: the nominal one of a tuned group).
+  [[nodiscard]] const Structure& structure(int k = 0) const { return structures_[static_cast<std::size_t>(k)]; }
   [[nodiscard]] const forced_motion& forcing() const { return forced_; }
   [[nodiscard]] const aeroelastic_settings& settings() const { return settings_; }
   [[nodiscard]] const group_type& group() const { return group_; }
@@ -187,27 +210,32 @@ class aeroelastic_cascade {
     return s.forced_reduced_frequency > 0.0 ? s.forced_reduced_frequency : 1.0 / s.section.reduced_speed;
   }
 
-  [[nodiscard]] vector forces(const section_load& l) const {
-    return settings_.aerodynamic_loads ? structure_.forces(l) : vector::Zero().eval();
+  [[nodiscard]] vector forces(int k, const section_load& l) const {
+    return settings_.aerodynamic_loads ? structure(k).forces(l) : vector::Zero().eval();
   }
   [[nodiscard]] vector coupling_load(int k) const {
     const auto b = static_cast<std::size_t>(k);
-    if (settings_.coupling == load_coupling::sequential) return forces(loads_[b]);
+    if (settings_.coupling == load_coupling::sequential) return forces(k, loads_[b]);
     const section_load& n = loads_[b];
     const section_load& m = previous_loads_[b];
-    return forces({2.0 * n.lift - m.lift, 2.0 * n.moment - m.moment});
+    return forces(k, {2.0 * n.lift - m.lift, 2.0 * n.moment - m.moment});
+  }
+  void start_blade(int k, const vector& x, const vector& v) {
+    const auto b = static_cast<std::size_t>(k);
+    blades_[b] = steppers_[b].start(x, v, forces(k, loads_[b]));
+    schedule_->set(k, Structure::pose(x));
   }
   void update_loads() {
     for (int k = 0; k < size(); ++k) loads_[static_cast<std::size_t>(k)] = forced_.loads(group_, k).section();
   }
 
   aeroelastic_settings settings_;
-  Structure structure_;
+  std::vector<Structure> structures_;
   forced_motion forced_;
   std::shared_ptr<pose_schedule> schedule_;
   group_type group_;
   double dtau_;
-  stepper_type stepper_;
+  std::vector<stepper_type> steppers_;
   std::vector<state_type> blades_;
   std::vector<section_load> loads_, previous_loads_;
   double release_tau_ = 0.0;

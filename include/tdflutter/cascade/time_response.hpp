@@ -100,8 +100,15 @@ time_response run_time_response(Cascade& a, int free_cycles, Observer&& observer
   if (r.dofs > 1) r.plunge.resize(blades), r.lift.resize(blades);
   const long forced_steps = static_cast<long>(settings.forced_cycles) * settings.steps_per_cycle;
   const long total = forced_steps + static_cast<long>(free_cycles) * settings.steps_per_cycle;
-  const auto identity = detail::response_identity(a.forcing().flow().cascade(), settings, free_cycles, a.size(),
-                                                  detail::bending_of(a.structure()));
+  auto identity = detail::response_identity(a.forcing().flow().cascade(), settings, free_cycles, a.size(),
+                                            detail::bending_of(a.structure()));
+  for (int k = 1; k < a.size(); ++k)  // a mistuned group: every blade's stiffness and damping
+    if (a.structure(k).stiffness() != a.structure(0).stiffness() || a.structure(k).damping() != a.structure(0).damping()) {
+      for (int b = 0; b < a.size(); ++b)
+        for (int d = 0; d < Cascade::structure_type::dofs; ++d)
+          identity.insert(identity.end(), {a.structure(b).stiffness()(d, d), a.structure(b).damping()(d, d)});
+      break;
+    }
   const auto histories = [&](auto& io) {
     for (std::size_t k = 0; k < blades; ++k) {
       io.doubles(r.alpha[k]), io.doubles(r.moment[k]);

@@ -20,6 +20,7 @@
 #include "tdflutter/io/atomic_file.hpp"
 #include "tdflutter/study/paper.hpp"
 #include "tdflutter/study/picture_settings.hpp"
+#include "tdflutter/study/wheel_settings.hpp"
 
 namespace tdflutter::case_file {
 
@@ -29,6 +30,7 @@ struct case_file {
   study::analysis_case analysis;
   std::string output_directory = "out";  ///< steady.output_directory: runs go to <it>/<subcommand>
   render_settings render;
+  study::wheel_settings wheel;  ///< [wheel]: the whole row (samples/wheel)
 };
 
 /// The ranges of [render] (the analysis validates itself); throws invalid_input naming the key.
@@ -42,6 +44,7 @@ inline void validate(const case_file& c) {
   need(r.frames_per_cycle >= 2 && r.cycles >= 1 && r.cycles <= c.analysis.unsteady.free_cycles,
        "render.frames_per_cycle >= 2 and 1 <= render.cycles <= unsteady.free_cycles");
   need(r.blades_shown >= 1 && r.blades_shown <= 64, "render.blades_shown must lie in [1, 64]");
+  c.wheel.validate(c.analysis.cascade.blades);
 }
 
 namespace detail {
@@ -221,6 +224,66 @@ inline void read_render(const std::filesystem::path& file, const toml::table& ro
   read(file, *t, "render", "enabled", r.enabled);
 }
 
+/// An array of numbers of any length (integers allowed).
+inline void read_list(const std::filesystem::path& file, const toml::table& t, const std::string& table, const char* key,
+                      std::vector<double>& out) {
+  const toml::node* n = t.get(key);
+  if (n == nullptr) return;
+  const auto* a = n->as_array();
+  if (a == nullptr) throw case_file_error(where(file, *n) + ": key '" + table + "." + key + "' must be an array of numbers");
+  out.clear();
+  for (std::size_t k = 0; k < a->size(); ++k) {
+    const auto& e = *a->get(k);
+    if (e.is_integer()) out.push_back(static_cast<double>(*e.value<int64_t>()));
+    else if (e.is_floating_point()) out.push_back(*e.value<double>());
+    else
+      throw case_file_error(where(file, e) + ": key '" + table + "." + key + "': entry " + std::to_string(k) +
+                            " is not a number");
+  }
+}
+
+/// A name key of the wheel: one of `names`, mapped to its enum.
+template <class Enum, std::size_t N>
+void read_named(const std::filesystem::path& file, const toml::table& t, const char* key, const std::array<std::string_view, N>& names,
+                Enum& out) {
+  if (t.get(key) == nullptr) return;
+  std::string name;
+  read(file, t, "wheel", key, name);
+  if (const auto e = study::enum_named<Enum>(names, name)) {
+    out = *e;
+    return;
+  }
+  std::string list;
+  for (const auto a : names) list += (list.empty() ? "" : ", ") + std::string(a);
+  throw case_file_error(where(file, *t.get(key)) + ": wheel." + key + " = '" + name + "' (allowed: " + list + ")");
+}
+
+inline void read_wheel(const std::filesystem::path& file, const toml::table& root, study::wheel_settings& w) {
+  const auto* t = sub(file, root, "wheel");
+  if (t == nullptr) return;
+  only_keys(file, *t, "wheel", {"blades", "mistuning", "mistuning_delta", "mistuning_list", "mistuning_seed", "start",
+                                "start_amplitude_deg", "start_seed", "start_mode", "free_cycles", "skip_cycles",
+                                "reduced_speeds", "influence_frequencies"});
+  read(file, *t, "wheel", "blades", w.blades);
+  read_named(file, *t, "mistuning", study::mistuning_pattern_names, w.mistuning);
+  read(file, *t, "wheel", "mistuning_delta", w.mistuning_delta);
+  read_list(file, *t, "wheel", "mistuning_list", w.mistuning_list);
+  read(file, *t, "wheel", "mistuning_seed", w.mistuning_seed);
+  read_named(file, *t, "start", study::wheel_start_names, w.start);
+  read(file, *t, "wheel", "start_amplitude_deg", w.start_amplitude_deg);
+  read(file, *t, "wheel", "start_seed", w.start_seed);
+  read(file, *t, "wheel", "start_mode", w.start_mode);
+  read(file, *t, "wheel", "free_cycles", w.free_cycles);
+  read(file, *t, "wheel", "skip_cycles", w.skip_cycles);
+  read_list(file, *t, "wheel", "reduced_speeds", w.reduced_speeds);
+  read_list(file, *t, "wheel", "influence_frequencies", w.influence_frequencies);
+  // The one wheel check that needs the file's line: a list that does not match the blades.
+  if (const auto* l = t->get("mistuning_list");
+      l != nullptr && w.mistuning == study::mistuning_pattern::list && static_cast<int>(w.mistuning_list.size()) != w.blades)
+    throw case_file_error(where(file, *l) + ": wheel.mistuning_list has " + std::to_string(w.mistuning_list.size()) +
+                          " entries, wheel.blades = " + std::to_string(w.blades) + " (one Delta omega/omega per blade)");
+}
+
 }  // namespace detail
 
 /// A case from a parsed table; keys not given keep the defaults of `base` (one of the paper's
@@ -230,7 +293,7 @@ inline case_file from_table(const std::filesystem::path& file, toml::table root,
   using namespace detail;
   apply_overrides(file, root, overrides);
   only_keys(file, root, "", {"name", "base", "flow", "geometry", "grid", "steady", "structure", "unsteady",
-                             "frequency_domain", "flutter", "render"});
+                             "frequency_domain", "flutter", "render", "wheel"});
   std::string base = "flat_plate";
   if (root.get("base") != nullptr) read_choice(file, root, "", "base", base, {"flat_plate", "sstf_rotor", "sstf_stator"});
   case_file c;
@@ -241,6 +304,7 @@ inline case_file from_table(const std::filesystem::path& file, toml::table root,
   read_structure_and_unsteady(file, root, c.analysis);
   read_frequency_domain_and_flutter(file, root, c.analysis);
   read_render(file, root, c.render);
+  read_wheel(file, root, c.wheel);
   try {  // ranges the library checks, reported against this file
     validate(c);
   } catch (const invalid_input& e) {

@@ -44,6 +44,29 @@ inline toml::table cascade_tables(const case_file& c) {
   };
 }
 
+inline toml::array numbers(const std::vector<double>& v) {
+  toml::array a;
+  for (double x : v) a.push_back(x);
+  return a;
+}
+
+inline toml::table wheel_table(const study::wheel_settings& w) {
+  toml::table t{{"blades", w.blades},
+                {"mistuning", std::string(study::mistuning_pattern_names[static_cast<std::size_t>(w.mistuning)])},
+                {"mistuning_delta", w.mistuning_delta},
+                {"mistuning_seed", static_cast<std::int64_t>(w.mistuning_seed)},
+                {"start", std::string(study::wheel_start_names[static_cast<std::size_t>(w.start)])},
+                {"start_amplitude_deg", w.start_amplitude_deg},
+                {"start_seed", static_cast<std::int64_t>(w.start_seed)},
+                {"start_mode", w.start_mode},
+                {"free_cycles", w.free_cycles},
+                {"skip_cycles", w.skip_cycles},
+                {"reduced_speeds", numbers(w.reduced_speeds)}};
+  if (!w.mistuning_list.empty()) t.insert("mistuning_list", numbers(w.mistuning_list));
+  if (!w.influence_frequencies.empty()) t.insert("influence_frequencies", numbers(w.influence_frequencies));
+  return t;
+}
+
 inline toml::table analysis_tables(const case_file& c) {
   const auto& a = c.analysis;
   const auto& u = a.unsteady;
@@ -88,6 +111,7 @@ inline toml::table analysis_tables(const case_file& c) {
                               {"damping_tolerance", a.flutter.damping_tolerance},
                               {"speed_tolerance", a.flutter.speed_tolerance},
                               {"max_responses", a.flutter.max_responses}}},
+      {"wheel", wheel_table(c.wheel)},
       {"render", toml::table{{"width", c.render.width},
                              {"height", c.render.height},
                              {"frames_per_cycle", c.render.frames_per_cycle},

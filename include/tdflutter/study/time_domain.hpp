@@ -30,36 +30,43 @@ struct time_domain_result {
 };
 
 namespace detail {
+/// What a stage's observer sees of a coupled cascade after every step: progress (`label`) and a
+/// response_frame of every passage (its grid, flow and blade pose), through plain events.
+template <class Cascade, class Observer>
+struct response_events {
+  Observer& o;
+  double v_star;
+  const char* label;
+  std::vector<passage_view> views;
+
+  response_events(Observer& observer, const Cascade& a, double v, const char* what) : o(observer), v_star(v), label(what) {
+    for (int k = 0; k < a.size(); ++k) {
+      const auto& p = a.group().passage(k);
+      views.push_back({p.grid().x(), p.grid().y(), p.state(), a.pose(k)});
+    }
+  }
+  [[nodiscard]] bool stop_requested() const { return o.stop_requested(); }
+  void on(const cascade::response_step<Cascade>& e) {
+    const auto& a = e.cascade;
+    notify(o, progress{label, e.step, e.total});
+    for (int k = 0; k < a.size(); ++k) views[static_cast<std::size_t>(k)].pose = a.pose(k);
+    notify(o, response_frame{v_star, e.step, e.total, a.tau(), a.release_tau(), a.dtau(), a.settings().steps_per_cycle,
+                             a.group().layout(), views});
+  }
+};
+
 /// One response of the structure `section` (its V* in settings) on every blade.
 template <class Model, class Structure, class Observer>
 cascade::time_response response_of(const analysis_case& c, const steady_result& steady, const cascade::aeroelastic_settings& s,
                                    Structure section, Observer& observer) {
   const double v_star = s.section.reduced_speed;
-  cascade::aeroelastic_cascade<Structure, structure::newmark<>, Model> a(steady.flow, s, std::move(section));
+  using cascade_type = cascade::aeroelastic_cascade<Structure, structure::newmark<>, Model>;
+  cascade_type a(steady.flow, s, std::move(section));
   a.initialize(steady.steady.state);
   const long total = static_cast<long>(s.forced_cycles + c.unsteady.free_cycles) * s.steps_per_cycle;
   notify(observer, response_started{v_star, total});
-  std::vector<passage_view> views;
-  for (int k = 0; k < a.size(); ++k) {
-    const auto& p = a.group().passage(k);
-    views.push_back({p.grid().x(), p.grid().y(), p.state(), a.pose(k)});
-  }
-  // The stage's observer sees the coupled cascade through plain events.
-  struct forward {
-    Observer& o;
-    std::vector<passage_view>& views;
-    double v_star;
-    [[nodiscard]] bool stop_requested() const { return o.stop_requested(); }
-    void on(const cascade::response_step<decltype(a)>& e) {
-      const auto& a = e.cascade;
-      notify(o, progress{"response", e.step, e.total});
-      for (int k = 0; k < a.size(); ++k) views[static_cast<std::size_t>(k)].pose = a.pose(k);
-      notify(o, response_frame{v_star, e.step, e.total, a.tau(), a.release_tau(), a.dtau(), a.settings().steps_per_cycle,
-                               a.group().layout(), views});
-    }
-  };
-  return cascade::run_time_response(a, c.unsteady.free_cycles, forward{observer, views, v_star}, c.unsteady.skip_cycles,
-                                    response_checkpoint(observer, v_star));
+  return cascade::run_time_response(a, c.unsteady.free_cycles, response_events<cascade_type, Observer>(observer, a, v_star, "response"),
+                                    c.unsteady.skip_cycles, response_checkpoint(observer, v_star));
 }
 }  // namespace detail
 

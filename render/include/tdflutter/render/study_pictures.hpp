@@ -215,13 +215,15 @@ inline void write_analysis_plots(const std::filesystem::path& dir, const study::
 }
 
 /// Renders the recorded frames as PNGs and a video into dir/animation; returns a report line.
+/// The frames as PNGs and a video in dir/animation; `title` replaces the default (case, V*, σ).
 inline std::string write_animation(const std::filesystem::path& dir, const study::analysis_case& c,
-                                   const study::picture_settings& p, const frame_recorder& frames) {
+                                   const study::picture_settings& p, const frame_recorder& frames, const std::string& title = {}) {
   if (frames.frames().empty()) return {};
   const auto [lo, hi] = robust_range(frames.frames());
   auto ss = scene_settings_for(p, c.cascade.grid.gap, p.field, lo, hi);
   ss.title = c.cascade.name + ", V* = " + detail::cell(frames.v_star(), "%.3f") + ", sigma = " +
              detail::cell(c.unsteady.sigma_deg, "%.0f") + " deg (free response)";
+  if (!title.empty()) ss.title = title;
   cascade_renderer renderer(ss);
   const int frame_every = std::max(1, c.unsteady.steps_per_cycle / p.frames_per_cycle);
   frame_sink sink(dir / "animation", "flutter", static_cast<double>(c.unsteady.steps_per_cycle) / frame_every);
