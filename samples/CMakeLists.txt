@@ -31,6 +31,14 @@ if(TDFLUTTER_HAS_RENDER)
   target_compile_definitions(bending_torsion PRIVATE TDFLUTTER_HAS_RENDER)
 endif()
 
+# The whole row (wheel): modes from one free response, mistuning, the reduced-order model.
+add_executable(wheel wheel/main.cpp)
+target_link_libraries(wheel PRIVATE tdflutter::case_file tdflutter_instances)
+if(TDFLUTTER_HAS_RENDER)
+  target_link_libraries(wheel PRIVATE tdflutter::render)
+  target_compile_definitions(wheel PRIVATE TDFLUTTER_HAS_RENDER)
+endif()
+
 # The command line (CLI11, Debian libcli11-dev): installed with the library.
 find_package(CLI11 CONFIG QUIET)
 if(CLI11_FOUND)
