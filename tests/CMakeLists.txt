@@ -167,7 +167,7 @@ add_test(NAME samples.wheel.runs
          COMMAND wheel ${cases}/small_wheel.toml --alternate 0.04 --monte-carlo 20 --scatter 0.02
                  --output ${CMAKE_CURRENT_BINARY_DIR}/wheel_small)
 set_tests_properties(samples.wheel.runs PROPERTIES COST 3 PASS_REGULAR_EXPRESSION
-                     "least stable model mode.*alternate mistuning 0.040: V.F = .*Monte Carlo: 20 rows")
+                     "least stable model mode.*alternate mistuning 0.040: V\\*_F = .*Monte Carlo: 20 rows")
 expect_exit_2(samples.wheel.rejects_a_list_of_the_wrong_length wheel ${cases}/bad_wheel_list.toml
               "bad_wheel_list.toml:6: wheel.mistuning_list has 3 entries, wheel.blades = 4")
 expect_exit_2(samples.wheel.rejects_an_unknown_pattern wheel ${cases}/bad_wheel_mistuning.toml
