@@ -23,21 +23,17 @@ foreach(sample IN ITEMS steady_cascade forced_pitching frequency_domain converge
   target_link_libraries(${sample} PRIVATE tdflutter::case_file tdflutter_instances)
 endforeach()
 
-# Bending–torsion flutter (p-k and the coupled time domain); its plot needs the render library.
-add_executable(bending_torsion bending_torsion/main.cpp)
-target_link_libraries(bending_torsion PRIVATE tdflutter::case_file tdflutter_instances)
-if(TDFLUTTER_HAS_RENDER)
-  target_link_libraries(bending_torsion PRIVATE tdflutter::render)
-  target_compile_definitions(bending_torsion PRIVATE TDFLUTTER_HAS_RENDER)
-endif()
-
-# The whole row (wheel): modes from one free response, mistuning, the reduced-order model.
-add_executable(wheel wheel/main.cpp)
-target_link_libraries(wheel PRIVATE tdflutter::case_file tdflutter_instances)
-if(TDFLUTTER_HAS_RENDER)
-  target_link_libraries(wheel PRIVATE tdflutter::render)
-  target_compile_definitions(wheel PRIVATE TDFLUTTER_HAS_RENDER)
-endif()
+# Case-file samples whose plots need the render library when it is there: bending–torsion
+# flutter (p-k and the coupled time domain) and the whole row (wheel: modes from one free
+# response, mistuning, the reduced-order model).
+foreach(sample IN ITEMS bending_torsion wheel)
+  add_executable(${sample} ${sample}/main.cpp)
+  target_link_libraries(${sample} PRIVATE tdflutter::case_file tdflutter_instances)
+  if(TDFLUTTER_HAS_RENDER)
+    target_link_libraries(${sample} PRIVATE tdflutter::render)
+    target_compile_definitions(${sample} PRIVATE TDFLUTTER_HAS_RENDER)
+  endif()
+endforeach()
 
 # The command line (CLI11, Debian libcli11-dev): installed with the library.
 find_package(CLI11 CONFIG QUIET)

@@ -18,20 +18,15 @@
 #include <tdflutter/study/steady.hpp>
 #include <tdflutter/study/time_domain.hpp>
 
+#include "reduced_plate.hpp"
+
 namespace {
 
 using namespace tdflutter;
 using complex = std::complex<double>;
 
 struct reduced_plate {
-  study::analysis_case c = [] {
-    auto c = study::paper_case("flat_plate");
-    c.cascade.grid.ni = 101;
-    c.cascade.grid.nj = 14;
-    c.steady.orders = 8.0;
-    c.threads = 2;
-    return c;
-  }();
+  study::analysis_case c = tdflutter_tests::reduced_flat_plate_case();
   study::observer_base quiet;
   study::steady_result steady = study::steady_flow(c, quiet);
   /// The plate's blades in bending–torsion (x_α = 0.2), 50 steps per cycle in both domains.
@@ -52,10 +47,7 @@ struct reduced_plate {
     return s;
   }
 };
-reduced_plate& plate() {
-  static reduced_plate r;
-  return r;
-}
+reduced_plate& plate() { return tdflutter_tests::shared<reduced_plate>(); }
 
 // Pitch α₁ about x_a/c = a, against pitch α₁ about b with a plunge ξ₁ = 2(b − a)α₁ in phase
 // (docs/conventions.md: z = −α(x − x_ea) − ξ/2). The lift normal to the mean chord is the same;

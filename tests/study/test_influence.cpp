@@ -14,6 +14,8 @@
 #include <tdflutter/study/frequency_domain.hpp>
 #include <tdflutter/study/instances.hpp>
 
+#include "reduced_plate.hpp"
+
 namespace {
 
 using namespace tdflutter;
@@ -91,13 +93,9 @@ TEST(influence, the_flat_plate_window_follows_the_mach_wedge) {
 }
 
 study::analysis_case reduced_flat_plate() {
-  auto c = study::paper_case("flat_plate");
-  c.cascade.grid.ni = 101;
-  c.cascade.grid.nj = 14;
-  c.steady.orders = 8.0;
+  auto c = tdflutter_tests::reduced_flat_plate_case();
   c.frequency_domain.steps_per_cycle = 40;
   c.frequency_domain.sigma_step_deg = 90.0;
-  c.threads = 2;
   return c;
 }
 
@@ -113,10 +111,7 @@ struct reduced_runs {
     return study::frequency_domain<cascade::bdf2_flow>(b, steady, quiet);
   }();
 };
-reduced_runs& reduced() {
-  static reduced_runs r;
-  return r;
-}
+reduced_runs& reduced() { return tdflutter_tests::shared<reduced_runs>(); }
 
 // Superposition against the tuned groups with the case's own settings: c_m(σ) = Σ C_k e^{ikσ}
 // against NGG-passage runs at σ = 0, 90, 180, 270° and both k_b. The difference is the scheme's

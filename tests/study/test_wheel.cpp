@@ -14,21 +14,14 @@
 #include <tdflutter/study/time_domain.hpp>
 #include <tdflutter/study/wheel.hpp>
 
+#include "reduced_plate.hpp"
+
 namespace {
 
 using namespace tdflutter;
 
 struct wheel_plate {
-  study::analysis_case c = [] {
-    auto c = study::paper_case("flat_plate");
-    c.cascade.grid.ni = 101;
-    c.cascade.grid.nj = 14;
-    c.steady.orders = 8.0;
-    c.unsteady.steps_per_cycle = 50;
-    c.frequency_domain.steps_per_cycle = 50;
-    c.threads = 2;
-    return c;
-  }();
+  study::analysis_case c = tdflutter_tests::reduced_flat_plate_case(50);
   study::observer_base quiet;
   study::steady_result steady = study::steady_flow(c, quiet);
   study::wheel_settings wheel(int blades) const {
@@ -44,10 +37,7 @@ struct wheel_plate {
     return influence;
   }
 };
-wheel_plate& wheel_case() {
-  static wheel_plate r;
-  return r;
-}
+wheel_plate& wheel_case() { return tdflutter_tests::shared<wheel_plate>(); }
 
 TEST(wheel, mistuned_structures_alone_are_the_newmark_integrator_bit_for_bit) {
   auto& r = wheel_case();
@@ -158,7 +148,9 @@ TEST(wheel, the_reduced_order_model_agrees_with_the_time_domain_wheel) {
                     t->mode.damping_ratio, t->dominant_wave, assurance(*t), 100.0 * (t->mode.damping_ratio - m.damping_ratio) / std::abs(m.damping_ratio));
         EXPECT_LE(std::abs(t->mode.damping_ratio - m.damping_ratio), std::max(0.10 * std::abs(m.damping_ratio), 2e-5))
             << "alternate " << delta << ", V* = " << v << ", wave " << m.dominant_wave;
-        if (!degenerate) EXPECT_GT(assurance(*t), 0.9);
+        if (!degenerate) {
+          EXPECT_GT(assurance(*t), 0.9);
+        }
       }
       const double zt = wheel.least_stable().mode.damping_ratio, zm = model.front().damping_ratio;
       EXPECT_LE(std::abs(zt - zm), 0.10 * std::abs(zm)) << "least stable, alternate " << delta << ", V* = " << v;
