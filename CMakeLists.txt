@@ -41,6 +41,20 @@ if(tomlplusplus_FOUND)
 else()
   message(STATUS "tdflutter: case files disabled (needs toml++: apt-get install libtomlplusplus-dev)")
 endif()
+# ---- tdflutter::mpi: a whole row's passages across processes (optional, header-only) ---------
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  add_library(tdflutter_mpi INTERFACE)
+  add_library(tdflutter::mpi ALIAS tdflutter_mpi)
+  set_target_properties(tdflutter_mpi PROPERTIES EXPORT_NAME mpi)
+  target_link_libraries(tdflutter_mpi INTERFACE tdflutter::tdflutter MPI::MPI_CXX)
+  install(TARGETS tdflutter_mpi EXPORT tdflutterMpiTargets)
+  install(EXPORT tdflutterMpiTargets NAMESPACE tdflutter:: DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/tdflutter)
+  message(STATUS "tdflutter: MPI on (${MPIEXEC_EXECUTABLE}, MPI ${MPI_CXX_VERSION}): tdflutter wheel runs across processes")
+else()
+  message(STATUS "tdflutter: MPI off: the wheel runs on one process (for mpirun -np P tdflutter wheel: "
+                 "apt-get install libopenmpi-dev openmpi-bin, or bash scripts/setup.sh as root)")
+endif()
 configure_package_config_file(cmake/tdflutterConfig.cmake.in
   ${PROJECT_BINARY_DIR}/tdflutterConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/tdflutter)

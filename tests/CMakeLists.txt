@@ -40,6 +40,26 @@ endif()
 
 add_subdirectory(compile)
 
+# The whole row across processes: one test program on 1, 2 and 3 MPI processes (3 on two cores:
+# oversubscribed), each run compared bit for bit with the one-process wheel. OpenMPI's mpirun
+# refuses to run as root unless told (CI runs as root): the two variables below tell it.
+set(mpi_environment "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+function(tdflutter_mpi_test name ranks)
+  add_test(NAME ${name} COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe ${MPIEXEC_PREFLAGS} ${ARGN})
+  set(cores ${ranks})
+  if(cores GREATER 2)
+    set(cores 2)
+  endif()
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${mpi_environment}" PROCESSORS ${cores} TIMEOUT 300)
+endfunction()
+if(TARGET tdflutter::mpi)
+  add_executable(test_mpi mpi/test_distributed_wheel.cpp)
+  target_link_libraries(test_mpi PRIVATE tdflutter_instances tdflutter::mpi GTest::gtest)
+  foreach(ranks 1 2 3)
+    tdflutter_mpi_test(mpi.distributed_wheel.ranks_${ranks} ${ranks} $<TARGET_FILE:test_mpi>)
+  endforeach()
+endif()
+
 if(NOT TARGET tdflutter::case_file)
   return()
 endif()
@@ -174,3 +194,27 @@ expect_exit_2(samples.wheel.rejects_an_unknown_pattern wheel ${cases}/bad_wheel_
               "bad_wheel_mistuning.toml:4: wheel.mistuning = 'sinusoidal' \\(allowed: none, alternate, random, list\\)")
 expect_exit_2(samples.wheel.rejects_a_negative_frequency wheel ${cases}/bad_wheel_frequency.toml
               "bad_wheel_frequency.toml: wheel.mistuning_list: blade 1's Delta omega/omega = -1.2[0-9]* must lie in")
+
+# `tdflutter wheel`: the row's free response on one process and (with MPI) on two and three,
+# whose histories must be the one process's byte for byte; more processes than passages exit 2.
+set(cli_wheel ${cases}/small_wheel.toml --v-star 1.0 --set wheel.free_cycles=4 --set unsteady.steps_per_cycle=40)
+add_test(NAME cli.wheel.runs COMMAND tdflutter_cli wheel ${cli_wheel} --output ${CMAKE_CURRENT_BINARY_DIR}/wheel_cli_1)
+set_tests_properties(cli.wheel.runs PROPERTIES FIXTURES_SETUP wheel_cli_1 ENVIRONMENT "${mpi_environment}"
+                     PASS_REGULAR_EXPRESSION "free cycles, 1 process.*least stable coupled mode.*wrote")
+if(TARGET tdflutter::mpi)
+  foreach(ranks 2 3)
+    tdflutter_mpi_test(cli.wheel.processes_${ranks} ${ranks} $<TARGET_FILE:tdflutter_cli> wheel ${cli_wheel}
+                       --output ${CMAKE_CURRENT_BINARY_DIR}/wheel_cli_${ranks})
+    set_tests_properties(cli.wheel.processes_${ranks} PROPERTIES FIXTURES_SETUP wheel_cli_${ranks}
+                         PASS_REGULAR_EXPRESSION "${ranks} processes.*least stable coupled mode.*wrote")
+    add_test(NAME cli.wheel.processes_${ranks}_match_one_process
+             COMMAND ${CMAKE_COMMAND} -E compare_files ${CMAKE_CURRENT_BINARY_DIR}/wheel_cli_1/alpha_v1.0000.csv
+                     ${CMAKE_CURRENT_BINARY_DIR}/wheel_cli_${ranks}/alpha_v1.0000.csv)
+    set_tests_properties(cli.wheel.processes_${ranks}_match_one_process PROPERTIES FIXTURES_REQUIRED "wheel_cli_1;wheel_cli_${ranks}")
+  endforeach()
+  add_test(NAME cli.wheel.rejects_more_processes_than_passages
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MPIEXEC_EXECUTABLE}
+                   "-DCASE=${MPIEXEC_NUMPROC_FLAG};3;--oversubscribe;$<TARGET_FILE:tdflutter_cli>;wheel;${cases}/small_wheel.toml;--set;wheel.blades=2"
+                   "-DEXPECT=3 processes for a row of 2 passages" -P ${cases}/expect_exit_2.cmake)
+  set_tests_properties(cli.wheel.rejects_more_processes_than_passages PROPERTIES ENVIRONMENT "${mpi_environment}" PROCESSORS 2)
+endif()

@@ -45,7 +45,7 @@ struct options {
 };
 
 struct command_set {
-  CLI::App *grid, *steady, *forced, *sweep, *theory, *respond, *flutter, *render;
+  CLI::App *grid, *steady, *forced, *sweep, *theory, *respond, *flutter, *wheel, *render;
 };
 
 /// Set by SIGINT/SIGTERM: running stages write their checkpoint and stop.
@@ -90,6 +90,9 @@ inline command_set add_commands(CLI::App& app, options& o) {
   c.flutter->add_flag("!--no-frequency-domain", o.frequency_domain, "skip the sweep");
   for (auto* s : {c.sweep, c.flutter})
     s->add_flag("!--no-error-estimate", o.error_estimate, "no error bars (they cost a coarse-grid crossing and one forced run)");
+  c.wheel = analysis(app.add_subcommand("wheel", "the whole row: every blade free from one start, its traveling waves and "
+                                                  "coupled modes (mpirun -np P: the passages over P processes)"));
+  c.wheel->add_option("--v-star", o.reduced_speeds, "reduced speeds V* (default: wheel.reduced_speeds)")->check(CLI::PositiveNumber);
   c.render = common(app.add_subcommand("render", "re-render a saved run's ParaView series (vtk/flow.pvd) as frames and video"));
   c.render->add_option("run", o.run_dir, "the run's output folder")->required()->check(CLI::ExistingDirectory);
   c.render->add_option("--field", o.field, "cp, mach, density or entropy")->check(CLI::IsMember({"cp", "mach", "density", "entropy"}));

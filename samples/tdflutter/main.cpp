@@ -7,6 +7,8 @@
 //   tdflutter theory  CASE.toml                     linear theory of a flat-plate case: C_k, c_m(σ), k_b,F
 //   tdflutter respond CASE.toml --v-star V [V …]    time responses at the given V*
 //   tdflutter flutter CASE.toml                     the whole analysis (sweep, responses, search)
+//   tdflutter wheel   CASE.toml [--v-star V …]      the whole row free at once: traveling waves, coupled modes;
+//                                                   mpirun -np P tdflutter wheel …: its passages over P processes
 //   tdflutter render  CASE.toml RUN_DIR             re-render a saved run's ParaView series
 //
 // Every subcommand takes --output DIR and any number of --set table.key=value, which override
@@ -30,6 +32,7 @@
 
 #include "../common/exit_status.hpp"
 #include "commands.hpp"
+#include "wheel_command.hpp"
 
 namespace {
 
@@ -117,6 +120,7 @@ int main(int argc, char** argv) {
     if (commands.forced->parsed()) return forced_command(o);
     if (commands.theory->parsed()) return theory_command(o);
     if (commands.render->parsed()) return cli::render_command(o);
+    if (commands.wheel->parsed()) return cli::wheel_command(o, argc, argv);
     return cli::analysis_command(o, commands);
   });
 }

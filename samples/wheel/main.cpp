@@ -28,9 +28,11 @@
 #include <tdflutter/study/instances.hpp>
 #include <tdflutter/study/time_domain.hpp>
 #include <tdflutter/study/wheel.hpp>
+#include <tdflutter/study/wheel_files.hpp>
 #if defined(TDFLUTTER_HAS_RENDER)
 #include <tdflutter/render/plot.hpp>
 #include <tdflutter/render/study_pictures.hpp>
+#include <tdflutter/render/wheel_pictures.hpp>
 #endif
 
 #include "../common/arguments.hpp"
@@ -103,38 +105,6 @@ const cascade::wheel_mode* model_mode(const std::vector<cascade::wheel_mode>& mo
   return best;
 }
 
-void write_histories(const fs::path& file, const study::wheel_response_result& w) {
-  std::ofstream csv(file);
-  const auto& r = w.response;
-  csv << "# every blade's pitch (deg) against tau; V* = " << w.reduced_speed << "\ntau";
-  for (std::size_t k = 0; k < r.alpha.size(); ++k) csv << ",alpha_" << k;
-  csv << '\n';
-  for (std::size_t n = 0; n < r.tau.size(); ++n) {
-    csv << r.tau[n];
-    for (const auto& a : r.alpha) csv << ',' << a[n] / degree;
-    csv << '\n';
-  }
-}
-
-void write_mode_map(const fs::path& file, const study::wheel_response_result& w) {
-  std::ofstream csv(file);
-  csv << "# the coupled modes from all blades (matrix pencil): |amplitude| per blade normalised to the largest, then the "
-         "share of each traveling wave n\nmode,zeta,omega_over_omega_alpha,dominant_wave";
-  const auto n = w.response.alpha.size();
-  for (std::size_t k = 0; k < n; ++k) csv << ",blade_" << k;
-  for (std::size_t k = 0; k < n; ++k) csv << ",wave_" << k;
-  csv << '\n';
-  for (std::size_t m = 0; m < w.modes.size(); ++m) {
-    const auto& x = w.modes[m];
-    double big = 0.0;
-    for (const auto& a : x.mode.amplitude) big = std::max(big, std::abs(a));
-    csv << m << ',' << x.mode.damping_ratio << ',' << x.mode.frequency / w.response.pitch_frequency << ',' << x.dominant_wave;
-    for (const auto& a : x.mode.amplitude) csv << ',' << std::abs(a) / big;
-    for (double c : x.wave_content) csv << ',' << c;
-    csv << '\n';
-  }
-}
-
 /// The least stable ζ of a time-domain wheel and of the model, and their relative difference.
 struct least_pair {
   double time = NAN, model = NAN;
@@ -164,6 +134,7 @@ int run(const case_file::case_file& cf, const options& o) {
                 influence.front().reduced_frequency, influence.back().reduced_frequency, influence.front().passages, seconds_since(t0));
   }
   const auto model_at = [&](const study::wheel_settings& ws, double v) { return study::wheel_reduced_order(c, ws, influence, v); };
+  const auto at_kb = [&](double kb) { return cascade::interpolate_in_frequency(influence, kb); };
   // The wheel as the case has it, at every V*.
   for (const double v : w.reduced_speeds) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -188,8 +159,8 @@ int run(const case_file::case_file& cf, const options& o) {
 #endif
     char tag[32];
     std::snprintf(tag, sizeof tag, "v%.4f", v);
-    write_histories(o.out / (std::string("alpha_") + tag + ".csv"), r);
-    write_mode_map(o.out / (std::string("mode_map_") + tag + ".csv"), r);
+    study::write_wheel_histories(o.out / (std::string("alpha_") + tag + ".csv"), r);
+    study::write_wheel_mode_map(o.out / (std::string("mode_map_") + tag + ".csv"), r);
     if (r.response.diverged) std::printf("V* = %.4f: the wheel diverged: %s\n", v, r.response.divergence.c_str());
     if (r.modes.empty()) {
       std::printf("V* = %.4f: too short a free response to analyse\n", v);
@@ -240,27 +211,12 @@ int run(const case_file::case_file& cf, const options& o) {
                   model.front().damping_ratio, model.front().frequency_ratio, model.front().dominant_wave,
                   100.0 * model.front().wave_content[static_cast<std::size_t>(model.front().dominant_wave)]);
 #if defined(TDFLUTTER_HAS_RENDER)
-    render::plot plot(c.cascade.name + ", V* = " + std::to_string(v) + ": damping of every traveling wave", "sigma (deg)", "zeta");
-    render::series sw{"wheel, one run", {}, {}, render::series_colour(0), render::line_style::markers, 3};
-    render::series st{"tuned group responses", {}, {}, render::series_colour(1), render::line_style::markers, 2};
-    render::series sm{"reduced-order model", {}, {}, render::series_colour(2), render::line_style::solid, 2};
+    std::vector<double> model_zeta;
     for (const auto& x : r.waves) {
-      sw.x.push_back(x.sigma_deg), sw.y.push_back(x.mode.damping_ratio);
-      if (std::isfinite(tuned[static_cast<std::size_t>(x.index)])) st.x.push_back(x.sigma_deg), st.y.push_back(tuned[static_cast<std::size_t>(x.index)]);
-      if (const auto* m = o.reduced_order ? model_mode(model, x.index) : nullptr) sm.x.push_back(x.sigma_deg), sm.y.push_back(m->damping_ratio);
+      const auto* m = o.reduced_order ? model_mode(model, x.index) : nullptr;
+      model_zeta.push_back(m ? m->damping_ratio : NAN);
     }
-    plot.reference_y(0.0);
-    plot.add(std::move(sw));
-    if (!st.x.empty()) plot.add(std::move(st));
-    if (!sm.x.empty()) plot.add(std::move(sm));
-    plot.save(o.out / (std::string("zeta_vs_sigma_") + tag + ".png"));
-    render::plot blades(c.cascade.name + ", V* = " + std::to_string(v) + ": pitch of every blade", "tau", "alpha (deg)");
-    for (std::size_t k = 0; k < r.response.alpha.size(); ++k) {
-      render::series s{k == 0 ? "blade 0" : "", {}, {}, render::series_colour(static_cast<int>(k)), render::line_style::solid, 1};
-      for (std::size_t t = 0; t < r.response.tau.size(); t += 4) s.x.push_back(r.response.tau[t]), s.y.push_back(r.response.alpha[k][t] / degree);
-      blades.add(std::move(s));
-    }
-    blades.save(o.out / (std::string("alpha_") + tag + ".png"));
+    render::write_wheel_plots(o.out, c.cascade.name, r, tuned, model_zeta);
 #endif
   }
   // Mistuning: alternate ±Δ (and one seeded random row) in the time domain and the model.
@@ -310,10 +266,8 @@ int run(const case_file::case_file& cf, const options& o) {
           v_time = v0 + (v1 - v0) * z0 / (z0 - z1);
         }
       const auto [lo, hi] = std::minmax_element(w.reduced_speeds.begin(), w.reduced_speeds.end());
-      const double v_model = o.reduced_order ? cascade::reduced_order_flutter_speed(
-                                                   study::wheel_row(c, m, 1.0),
-                                                   [&](double kb) { return cascade::interpolate_in_frequency(influence, kb); }, *lo, *hi)
-                                             : NAN;
+      const double v_model =
+          o.reduced_order ? cascade::reduced_order_flutter_speed(study::wheel_row(c, m, 1.0), at_kb, *lo, *hi) : NAN;
       std::printf("%s mistuning %.3f: V*_F = %.4f (time domain, linear between the speeds) vs %.4f (model)\n", kind, m.mistuning_delta,
                   v_time, v_model);
       csv << "# " << kind << ' ' << m.mistuning_delta << ": V*_F time domain " << v_time << ", model " << v_model << '\n';
@@ -323,7 +277,6 @@ int run(const case_file::case_file& cf, const options& o) {
   if (o.reduced_order && o.monte_carlo > 0) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto [lo, hi] = std::minmax_element(w.reduced_speeds.begin(), w.reduced_speeds.end());
-    const auto at_kb = [&](double kb) { return cascade::interpolate_in_frequency(influence, kb); };
     auto tuned_row = w;
     tuned_row.mistuning = study::mistuning_pattern::none;
     const double v_tuned = cascade::reduced_order_flutter_speed(study::wheel_row(c, tuned_row, 1.0), at_kb, *lo, *hi);

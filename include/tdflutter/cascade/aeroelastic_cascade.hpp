@@ -40,6 +40,7 @@ class aeroelastic_cascade {
  public:
   using structure_type = Structure;
   using group_type = passage_group<Model, passage_motion>;
+  using exchange_type = typename Model::exchange_type;
   using stepper_type = typename Integrator::template stepper<Structure::dofs>;
   using state_type = structure::motion_state<Structure::dofs>;
   using vector = typename stepper_type::vector;
@@ -56,17 +57,22 @@ class aeroelastic_cascade {
       : aeroelastic_cascade(flow, s, std::vector<Structure>{std::move(structure)}) {}
 
   /// With one structure per blade of the group (a mistuned row: each blade its own ω_α, ζ_α), or
-  /// one for all. Δτ comes from the settings' section (the nominal blade).
-  aeroelastic_cascade(const cascade_flow& flow, const aeroelastic_settings& s, std::vector<Structure> structures)
+  /// one for all. Δτ comes from the settings' section (the nominal blade). With a distributed
+  /// exchange (mpi::ring) the group holds this process's passages only, while every blade's
+  /// structure is integrated on every process from the loads gathered each step (2N numbers):
+  /// the poses every passage's grid and ghost lines need are then known everywhere, and equal.
+  aeroelastic_cascade(const cascade_flow& flow, const aeroelastic_settings& s, std::vector<Structure> structures,
+                      exchange_type exchange = {})
       : settings_(checked(flow.cascade(), s)),
         structures_(std::move(structures)),
         forced_(flow, {settings_.sigma_deg, forced_frequency(settings_), settings_.amplitude_deg, settings_.plunge_amplitude,
                        settings_.plunge_phase_deg, settings_.elastic_axis}),
         schedule_(forced_.schedule(settings_.grids)),
-        group_(flow.moving_group<Model>(schedule_, forced_.blade(), settings_.numerics)),
+        part_(partition_of(exchange, schedule_->blades())),
+        group_(flow.moving_group<Model>(schedule_, forced_.blade(), settings_.numerics, part_, std::move(exchange))),
         dtau_(2.0 * std::numbers::pi / forced_.omega() / settings_.steps_per_cycle) {
     group_.set_threads(settings_.threads);
-    const auto n = static_cast<std::size_t>(group_.size());
+    const auto n = static_cast<std::size_t>(part_.total);
     if (structures_.size() == 1) structures_.resize(n, structures_.front());
     if (structures_.size() != n)
       throw invalid_input("aeroelastic_cascade: " + std::to_string(structures_.size()) + " structures for a group of " +
@@ -170,7 +176,10 @@ class aeroelastic_cascade {
     }
   }
 
-  [[nodiscard]] int size() const { return group_.size(); }
+  /// Blades of the row (all of them, also when this process's group holds only some passages).
+  [[nodiscard]] int size() const { return part_.total; }
+  /// The row's index of this process's first passage; its group holds group().size() passages.
+  [[nodiscard]] int first_passage() const { return part_.first; }
   [[nodiscard]] double tau() const { return group_.passage(0).tau(); }
   [[nodiscard]] double dtau() const { return dtau_; }
   [[nodiscard]] bool released() const { return schedule_->released(); }
@@ -225,14 +234,30 @@ class aeroelastic_cascade {
     blades_[b] = steppers_[b].start(x, v, forces(k, loads_[b]));
     schedule_->set(k, Structure::pose(x));
   }
+  static row_partition partition_of(const exchange_type& e, int blades) {
+    if constexpr (distributed_exchange<exchange_type>) {
+      if (e.partition().total != blades)
+        throw invalid_input("aeroelastic_cascade: the exchange spreads a row of " + std::to_string(e.partition().total) +
+                            " passages, the group has " + std::to_string(blades) + " blades");
+      return e.partition();
+    } else {
+      return row_partition::whole(blades);
+    }
+  }
+  /// The loads of this process's blades, then (distributed) everyone's from everyone.
   void update_loads() {
-    for (int k = 0; k < size(); ++k) loads_[static_cast<std::size_t>(k)] = forced_.loads(group_, k).section();
+    for (int k = 0; k < group_.size(); ++k) loads_[static_cast<std::size_t>(part_.first + k)] = forced_.loads(group_, k).section();
+    if constexpr (distributed_exchange<exchange_type>) {
+      static_assert(sizeof(section_load) == 2 * sizeof(double), "section_load: two doubles, gathered as such");
+      group_.exchange_policy().all_gather({reinterpret_cast<double*>(loads_.data()), 2 * loads_.size()}, 2);
+    }
   }
 
   aeroelastic_settings settings_;
   std::vector<Structure> structures_;
   forced_motion forced_;
   std::shared_ptr<pose_schedule> schedule_;
+  row_partition part_;
   group_type group_;
   double dtau_;
   std::vector<stepper_type> steppers_;

@@ -15,6 +15,7 @@
 #include "tdflutter/cascade/flow_model.hpp"
 #include "tdflutter/cascade/paper_cases.hpp"
 #include "tdflutter/cascade/passage_group.hpp"
+#include "tdflutter/cascade/row_partition.hpp"
 #include "tdflutter/cascade/passage_motion.hpp"
 #include "tdflutter/core/state.hpp"
 #include "tdflutter/motion/rigid_blade.hpp"
@@ -65,12 +66,28 @@ class cascade_flow {
                                                                   const motion::rigid_blade& blade,
                                                                   const adi::numerics& numerics = {},
                                                                   bool solid_blades = true) const {
+    const auto whole = row_partition::whole(schedule->blades());
+    return moving_group<Model>(std::move(schedule), blade, numerics, whole, {}, solid_blades);
+  }
+
+  /// The passages `part` of a row of one passage per blade of `schedule` (a group spread over
+  /// processes holds its own share; its exchange policy connects it to the others).
+  template <class Model>
+  [[nodiscard]] passage_group<Model, passage_motion> moving_group(std::shared_ptr<const pose_schedule> schedule,
+                                                                  const motion::rigid_blade& blade, const adi::numerics& numerics,
+                                                                  row_partition part, typename Model::exchange_type exchange,
+                                                                  bool solid_blades = true) const {
     const int n = schedule->blades();
-    return passage_group<Model, passage_motion>(passage_, n, typename Model::flux_type{gas_}, inflow_, numerics, solid_blades,
-                                                [&](int k) {
-                                                  return passage_motion(passage_, blade, schedule, k, (k + n - 1) % n,
-                                                                        (k + 1) % n);
-                                                });
+    if (part.total != n || part.first < 0 || part.count < 1 || part.first + part.count > n)
+      throw invalid_input("cascade_flow::moving_group: passages " + std::to_string(part.first) + " + " + std::to_string(part.count) +
+                          " of a row of " + std::to_string(part.total) + " do not fit the schedule's " + std::to_string(n) + " blades");
+    return passage_group<Model, passage_motion>(
+        passage_, part.count, typename Model::flux_type{gas_}, inflow_, numerics, solid_blades,
+        [&](int local) {
+          const int k = part.first + local;
+          return passage_motion(passage_, blade, schedule, k, (k + n - 1) % n, (k + 1) % n);
+        },
+        std::move(exchange));
   }
 
   /// The converged steady flow of one passage on the mean grid (every blade at α₀), local time

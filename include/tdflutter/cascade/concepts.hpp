@@ -2,9 +2,11 @@
 /// \file concepts.hpp  The passage-conditions and interface-exchange roles of the cascade layer
 ///                     (table in core/concepts.hpp).
 
+#include <concepts>
 #include <span>
 
 #include "tdflutter/cascade/passage_grid.hpp"
+#include "tdflutter/cascade/row_partition.hpp"
 #include "tdflutter/flux/euler.hpp"
 #include "tdflutter/io/checkpoint.hpp"
 
@@ -25,6 +27,18 @@ concept interface_exchange = requires(E& e, const E& ce, std::span<Solver> passa
   e.exchange(passages, l);
   ce.save(w);
   e.load(r);
+};
+
+/// An interface exchange that spans processes (e.g. mpi::ring): the passages this process owns
+/// and the reductions that keep every process's decisions equal — the sub-iteration stop, a
+/// divergence, the loads every blade's structure needs.
+template <class E>
+concept distributed_exchange = requires(const E& e, double x, bool b, std::span<double> all) {
+  { e.partition() } -> std::convertible_to<cascade::row_partition>;
+  { e.global_max(x) } -> std::same_as<double>;
+  { e.global_sum(x) } -> std::same_as<double>;
+  { e.any(b) } -> std::same_as<bool>;
+  e.all_gather(all, 2);
 };
 
 }  // namespace tdflutter

@@ -48,6 +48,8 @@ class passage_group {
                 "passage_group: Model::conditions_type must model tdflutter::passage_conditions");
   static_assert(interface_exchange<exchange_type, solver_type>,
                 "passage_group: Model::exchange_type must model tdflutter::interface_exchange");
+  /// The group holds only this process's passages of a row spread over processes.
+  static constexpr bool distributed = distributed_exchange<exchange_type>;
 
   passage_group(const passage_grid& p, int grids, flux_type flux, const state_type& inflow, adi::numerics numerics = {},
                 bool solid_blades = true)
@@ -70,7 +72,13 @@ class passage_group {
     std::iota(order_.begin(), order_.end(), 0);
   }
 
+  /// The passages this group holds (a distributed group: this process's share of the row).
   [[nodiscard]] int size() const { return static_cast<int>(passages_.size()); }
+  /// The row's passage index of this group's passage 0 (0 unless distributed).
+  [[nodiscard]] int first_passage() const {
+    if constexpr (distributed) return exchange_.partition().first;
+    else return 0;
+  }
   [[nodiscard]] solver_type& passage(int k) { return passages_[static_cast<std::size_t>(k)]; }
   [[nodiscard]] const solver_type& passage(int k) const { return passages_[static_cast<std::size_t>(k)]; }
   [[nodiscard]] const grid::c_grid_layout& layout() const { return layout_; }
@@ -147,10 +155,38 @@ class passage_group {
       try {
         work(passages_[static_cast<std::size_t>(k)]);
       } catch (const divergence_error& e) {
-        throw divergence_error("passage " + std::to_string(k) + " (blade " + std::to_string(k + 1) + "): " + e.what());
+        const int passage = first_passage() + k;
+        throw divergence_error("passage " + std::to_string(passage) + " (blade " + std::to_string(passage + 1) + "): " + e.what());
       }
     };
     for_each_passage(task);
+  }
+
+  /// work(), then then(). Spread over processes, a divergence in work() on any of them is raised
+  /// on all, after then() — which communicates, so every process must reach it — and none is
+  /// left waiting in an exchange.
+  template <class Work, class Then>
+  void collectively(Work&& work, Then&& then) {
+    if constexpr (!distributed) {
+      work();
+      then();
+    } else {
+      std::string failure;
+      try {
+        work();
+      } catch (const divergence_error& e) {
+        failure = e.what();
+      }
+      then();
+      if (exchange_.any(!failure.empty()))
+        throw divergence_error(failure.empty() ? std::string("a passage of another process diverged (its message is in that "
+                                                             "process's error output)")
+                                               : failure);
+    }
+  }
+  template <class Work>
+  void collectively(Work&& work) {
+    collectively(std::forward<Work>(work), [] {});
   }
 
   template <class Task>
@@ -188,9 +224,7 @@ void passage_group<Model, Motion>::initialize(const structured_field<state_type>
 
 template <class Model, class Motion>
 double passage_group<Model, Motion>::iterate() {
-  auto task = [this](int n) { passages_[static_cast<std::size_t>(order_[static_cast<std::size_t>(n)])].iterate(); };
-  for_each_passage(task);
-  exchange();
+  collectively([this] { on_each_passage([](solver_type& s) { s.iterate(); }); }, [this] { exchange(); });
   return residual_norm();
 }
 
@@ -207,17 +241,20 @@ double passage_group<Model, Motion>::residual_norm() const {
         sum += r * r;
         ++count;
       }
-  return std::sqrt(sum / static_cast<double>(count));
+  if constexpr (distributed) return std::sqrt(exchange_.global_sum(sum) / exchange_.global_sum(static_cast<double>(count)));
+  else return std::sqrt(sum / static_cast<double>(count));
 }
 
 template <class Model, class Motion>
 void passage_group<Model, Motion>::advance(double dtau) {
   const auto& numerics = passages_.front().numerics();
-  on_each_passage([dtau](solver_type& s) { s.begin_step(dtau); });
+  collectively([&] { on_each_passage([dtau](solver_type& s) { s.begin_step(dtau); }); });
   for (int m = 0; m < numerics.subiterations; ++m) {
-    on_each_passage([this, dtau](solver_type& s) { change_[index_of(s)] = s.subiterate(dtau); });
-    exchange();
-    if (*std::max_element(change_.begin(), change_.end()) < numerics.subiteration_tolerance) break;
+    collectively([&] { on_each_passage([this, dtau](solver_type& s) { change_[index_of(s)] = s.subiterate(dtau); }); },
+                 [this] { exchange(); });
+    double change = *std::max_element(change_.begin(), change_.end());
+    if constexpr (distributed) change = exchange_.global_max(change);  // every process sub-iterates alike
+    if (change < numerics.subiteration_tolerance) break;
   }
   for (auto& s : passages_) s.end_step(dtau);
 }

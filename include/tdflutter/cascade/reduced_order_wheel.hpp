@@ -45,16 +45,32 @@ struct wheel_eigen {
   Eigen::MatrixXcd shapes;  ///< N × modes
 };
 
-inline wheel_eigen solve_wheel(const structure::mistuned_row& row, const influence_coefficients& c) {
-  const int n = row.blades();
-  Eigen::MatrixXcd a = Eigen::MatrixXcd::Zero(2 * n, 2 * n);
-  a.topRightCorner(n, n).setIdentity();
+/// The row's structure in the 2N first-order system, and each blade's mass and moment factor:
+/// built once per row, while the aerodynamics change with every p-k iterate.
+struct wheel_structure {
+  Eigen::MatrixXcd a;
+  std::vector<double> mass, moment_factor;
+  explicit wheel_structure(const structure::mistuned_row& row) {
+    const int n = row.blades();
+    a = Eigen::MatrixXcd::Zero(2 * n, 2 * n);
+    a.topRightCorner(n, n).setIdentity();
+    for (int j = 0; j < n; ++j) {
+      const auto s = row.blade(j);
+      const double m = s.mass()(0, 0);
+      mass.push_back(m);
+      moment_factor.push_back(s.forces(section_load{0.0, 1.0})[0]);
+      a(n + j, j) -= s.stiffness()(0, 0) / m;
+      a(n + j, n + j) -= s.damping()(0, 0) / m;
+    }
+  }
+};
+
+inline wheel_eigen solve_wheel(const wheel_structure& s, const influence_coefficients& c) {
+  const int n = static_cast<int>(s.mass.size());
+  Eigen::MatrixXcd a = s.a;
   for (int j = 0; j < n; ++j) {
-    const auto s = row.blade(j);
-    const double m = s.mass()(0, 0), f = s.forces(section_load{0.0, 1.0})[0];
-    a(n + j, j) -= s.stiffness()(0, 0) / m;
-    a(n + j, n + j) -= s.damping()(0, 0) / m;
-    for (const auto& t : c.terms) a(n + j, ((j + t.k) % n + n) % n) += f * t.cm / m;
+    const auto b = static_cast<std::size_t>(j);
+    for (const auto& t : c.terms) a(n + j, ((j + t.k) % n + n) % n) += s.moment_factor[b] * t.cm / s.mass[b];
   }
   const Eigen::ComplexEigenSolver<Eigen::MatrixXcd> eig(a);
   wheel_eigen e;
@@ -86,7 +102,8 @@ std::vector<wheel_mode> reduced_order_wheel(const structure::mistuned_row& row, 
   row.validate();
   const double mach = row.nominal.mach, omega_alpha = row.nominal.pitch_frequency();
   const double kb0 = 1.0 / row.nominal.reduced_speed;  // ω = ω_α: k_b = ω_α/(2M₁) = 1/V*
-  const auto start = detail::solve_wheel(row, at_kb(kb0));
+  const detail::wheel_structure structure(row);
+  const auto start = detail::solve_wheel(structure, at_kb(kb0));
   std::vector<wheel_mode> modes;
   for (Eigen::Index m = 0; m < start.p.size(); ++m) {
     wheel_mode w;
@@ -96,7 +113,7 @@ std::vector<wheel_mode> reduced_order_wheel(const structure::mistuned_row& row, 
     w.converged = !per_mode_frequency;
     for (int it = 0; per_mode_frequency && it < max_iterations; ++it) {
       const double kb = w.p.imag() / (2.0 * mach);
-      const auto e = detail::solve_wheel(row, at_kb(kb));
+      const auto e = detail::solve_wheel(structure, at_kb(kb));
       Eigen::Index best = 0;
       for (Eigen::Index i = 1; i < e.p.size(); ++i)
         if (detail::assurance(e.shapes.col(i), w.shape) > detail::assurance(e.shapes.col(best), w.shape)) best = i;

@@ -64,8 +64,8 @@ void record(time_response& r, const Cascade& a) {
 
 template <class Cascade>
 std::vector<passage_snapshot> last_good_level(const Cascade& a) {
-  std::vector<passage_snapshot> s;
-  for (int k = 0; k < a.size(); ++k) {
+  std::vector<passage_snapshot> s;  // this process's passages (all of them unless distributed)
+  for (int k = 0; k < a.group().size(); ++k) {
     const auto& p = a.group().passage(k);
     s.push_back({p.previous_x(), p.previous_y(), p.previous_state(), p.flux().gas.gamma});
   }

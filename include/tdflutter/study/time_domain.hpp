@@ -40,16 +40,16 @@ struct response_events {
   std::vector<passage_view> views;
 
   response_events(Observer& observer, const Cascade& a, double v, const char* what) : o(observer), v_star(v), label(what) {
-    for (int k = 0; k < a.size(); ++k) {
+    for (int k = 0; k < a.group().size(); ++k) {  // this process's passages
       const auto& p = a.group().passage(k);
-      views.push_back({p.grid().x(), p.grid().y(), p.state(), a.pose(k)});
+      views.push_back({p.grid().x(), p.grid().y(), p.state(), a.pose(a.first_passage() + k)});
     }
   }
   [[nodiscard]] bool stop_requested() const { return o.stop_requested(); }
   void on(const cascade::response_step<Cascade>& e) {
     const auto& a = e.cascade;
     notify(o, progress{label, e.step, e.total});
-    for (int k = 0; k < a.size(); ++k) views[static_cast<std::size_t>(k)].pose = a.pose(k);
+    for (std::size_t k = 0; k < views.size(); ++k) views[k].pose = a.pose(a.first_passage() + static_cast<int>(k));
     notify(o, response_frame{v_star, e.step, e.total, a.tau(), a.release_tau(), a.dtau(), a.settings().steps_per_cycle,
                              a.group().layout(), views});
   }

@@ -84,10 +84,11 @@ struct wheel_response_result {
 /// One free response of the whole wheel at V* with the flow model `Model`: N = w.blades passages
 /// periodic around the row, every blade its own section (mistuning), on c.thread_count() threads
 /// across the passages (bit-identical for any count); then its modes. The observer sees
-/// progress ("wheel") and may stop and checkpoint it like any response.
+/// progress ("wheel") and may stop and checkpoint it like any response. `exchange`: the
+/// model's exchange policy (mpi::ring spreads the passages over processes: mpi/wheel.hpp).
 template <class Model, class Observer = null_observer>
 wheel_response_result wheel_response(const analysis_case& c, const wheel_settings& w, const steady_result& steady, double v_star,
-                                     Observer& observer) {
+                                     Observer& observer, typename Model::exchange_type exchange = {}) {
   w.validate(c.cascade.blades);
   if (c.structure.model != structure_model::pitch)
     throw invalid_input("wheel: structure.model = \"pitch_plunge\" is not supported by the wheel yet (pitch sections only)");
@@ -104,7 +105,7 @@ wheel_response_result wheel_response(const analysis_case& c, const wheel_setting
   s.sigma_deg = modal ? 360.0 * w.start_mode / w.blades : 0.0;
   if (!modal) s.forced_cycles = 0;
   using cascade_type = cascade::aeroelastic_cascade<structure::pitch_section, structure::newmark<>, Model>;
-  cascade_type a(steady.flow, s, row.sections());
+  cascade_type a(steady.flow, s, row.sections(), std::move(exchange));
   a.initialize(steady.steady.state);
   if (!modal) {
     using vector = typename decltype(a)::vector;
