@@ -25,6 +25,8 @@
 /// | passage_conditions    | cascade/concepts.hpp      | C::set_type<State> (a bc_set)         | C::make(passage_grid, inflow, solid_blades) → the set of one passage  |
 /// | interface_exchange    | cascade/concepts.hpp      | —                                     | e.exchange(passages, layout): ghost lines from the neighbours, one    |
 /// |                       |                           |                                       | time level; e.save(w) / e.load(r): its own state, for checkpoints     |
+/// | distributed_exchange  | cascade/concepts.hpp      | —                                     | an exchange across processes: e.partition() → row_partition;         |
+/// |                       |                           |                                       | global_max, global_sum, any, all_gather (e.g. mpi::ring)              |
 /// | study_observer        | study/observer.hpp        | —                                     | o.stop_requested() → bool; o.on(event) for the events it wants        |
 ///
 /// Composites `static_assert` their arguments against these concepts with a message that names
