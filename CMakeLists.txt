@@ -28,28 +28,29 @@ install(DIRECTORY include/tdflutter DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT tdflutterTargets NAMESPACE tdflutter::
         DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/tdflutter)
 
-# ---- tdflutter::case_file: the TOML case files (optional, header-only like the core) ---------
+# An optional header-only component tdflutter::<name> on top of the core, linking `dependency`,
+# installed with its own export set (tdflutter<Exports>Targets.cmake, included by the package
+# config when its dependency is found).
+function(tdflutter_component name exports dependency)
+  add_library(tdflutter_${name} INTERFACE)
+  add_library(tdflutter::${name} ALIAS tdflutter_${name})
+  set_target_properties(tdflutter_${name} PROPERTIES EXPORT_NAME ${name})
+  target_link_libraries(tdflutter_${name} INTERFACE tdflutter::tdflutter ${dependency})
+  install(TARGETS tdflutter_${name} EXPORT tdflutter${exports}Targets)
+  install(EXPORT tdflutter${exports}Targets NAMESPACE tdflutter:: DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/tdflutter)
+endfunction()
+
+# ---- tdflutter::case_file: the TOML case files ----------------------------------------------
 find_package(tomlplusplus 3 QUIET)
 if(tomlplusplus_FOUND)
-  add_library(tdflutter_case_file INTERFACE)
-  add_library(tdflutter::case_file ALIAS tdflutter_case_file)
-  set_target_properties(tdflutter_case_file PROPERTIES EXPORT_NAME case_file)
-  target_link_libraries(tdflutter_case_file INTERFACE tdflutter::tdflutter tomlplusplus::tomlplusplus)
-  install(TARGETS tdflutter_case_file EXPORT tdflutterCaseFileTargets)
-  install(EXPORT tdflutterCaseFileTargets NAMESPACE tdflutter::
-          DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/tdflutter)
+  tdflutter_component(case_file CaseFile tomlplusplus::tomlplusplus)
 else()
   message(STATUS "tdflutter: case files disabled (needs toml++: apt-get install libtomlplusplus-dev)")
 endif()
-# ---- tdflutter::mpi: a whole row's passages across processes (optional, header-only) ---------
+# ---- tdflutter::mpi: a whole row's passages across processes ---------------------------------
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)
-  add_library(tdflutter_mpi INTERFACE)
-  add_library(tdflutter::mpi ALIAS tdflutter_mpi)
-  set_target_properties(tdflutter_mpi PROPERTIES EXPORT_NAME mpi)
-  target_link_libraries(tdflutter_mpi INTERFACE tdflutter::tdflutter MPI::MPI_CXX)
-  install(TARGETS tdflutter_mpi EXPORT tdflutterMpiTargets)
-  install(EXPORT tdflutterMpiTargets NAMESPACE tdflutter:: DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/tdflutter)
+  tdflutter_component(mpi Mpi MPI::MPI_CXX)
   message(STATUS "tdflutter: MPI on (${MPIEXEC_EXECUTABLE}, MPI ${MPI_CXX_VERSION}): tdflutter wheel runs across processes")
 else()
   message(STATUS "tdflutter: MPI off: the wheel runs on one process (for mpirun -np P tdflutter wheel: "
