@@ -202,6 +202,10 @@ int run(const case_file::case_file& cf, const options& o) {
       csv << x.index << ',' << x.sigma_deg << ',' << z << ',' << x.mode.frequency / r.response.pitch_frequency << ',' << zt << ',' << zm
           << ',' << (m ? m->frequency_ratio : NAN) << ',' << tuned_seconds[static_cast<std::size_t>(x.index)] << '\n';
     }
+    if (r.modes.size() > static_cast<std::size_t>(n))
+      std::printf("  warning: %zu candidate coupled modes for %d blades: this record does not resolve the coupled modes (mistuned "
+                  "frequencies closer than about 1/free_cycles); the least stable one is not to be trusted: run more free cycles\n",
+                  r.modes.size(), n);
     const auto& least = r.least_stable();
     std::printf("  least stable coupled mode (pencil of all blades): zeta = %+.5e, omega/omega_alpha = %.5f, dominant wave n = %d "
                 "(%.0f %%)\n", least.mode.damping_ratio, least.mode.frequency / r.response.pitch_frequency, least.dominant_wave,
@@ -252,9 +256,12 @@ int run(const case_file::case_file& cf, const options& o) {
           lp.model_wave = model.front().dominant_wave;
         }
         zeta_v.emplace_back(v, lp.time);
+        const bool resolved = r.modes.size() <= static_cast<std::size_t>(n);
         std::printf("%s mistuning %.3f, V* = %.4f: least stable zeta = %+.5e (time domain, wave %d) vs %+.5e (model, wave %d): "
-                    "%+.2f %%\n", kind, m.mistuning_delta, v, lp.time, lp.time_wave, lp.model, lp.model_wave,
-                    100.0 * (lp.time - lp.model) / std::abs(lp.model));
+                    "%+.2f %%%s\n", kind, m.mistuning_delta, v, lp.time, lp.time_wave, lp.model, lp.model_wave,
+                    100.0 * (lp.time - lp.model) / std::abs(lp.model),
+                    resolved ? "" : (" [unresolved: " + std::to_string(r.modes.size()) + " candidate modes for " + std::to_string(n) +
+                                     " blades; run more free cycles]").c_str());
         csv << kind << ',' << m.mistuning_delta << ',' << v << ',' << lp.time << ',' << lp.time_wave << ',' << lp.model << ','
             << lp.model_wave << ',' << (lp.time - lp.model) / std::abs(lp.model) << '\n';
       }
