@@ -90,10 +90,8 @@ class communicator {
     check(MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LOR, comm_), "MPI_Allreduce");
     return out != 0;
   }
-  /// values[counts[0] + … + counts[r−1] …] from process r, in place, to every process.
-  void all_gather(std::span<double> values, const std::vector<int>& counts) const {
-    std::vector<int> displacements(counts.size(), 0);
-    for (std::size_t r = 1; r < counts.size(); ++r) displacements[r] = displacements[r - 1] + counts[r - 1];
+  /// counts[r] values from offset displacements[r] of process r, in place, to every process.
+  void all_gather(std::span<double> values, std::span<const int> counts, std::span<const int> displacements) const {
     check(MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, values.data(), counts.data(), displacements.data(), MPI_DOUBLE,
                          comm_),
           "MPI_Allgatherv");

@@ -95,9 +95,15 @@ class ring {
   /// Every process's block of `per_passage` values per owned passage, in place, to every process.
   void all_gather(std::span<double> all, int per_passage) const {
     counted();
-    std::vector<int> counts;
-    for (int c : counts_) counts.push_back(c * per_passage);
-    comm_.all_gather(all, counts);
+    if (per_passage != gathered_per_passage_) {  // once: the loads are gathered every step
+      gather_counts_.clear(), gather_offsets_.clear();
+      for (int c : counts_) {
+        gather_offsets_.push_back(gather_counts_.empty() ? 0 : gather_offsets_.back() + gather_counts_.back());
+        gather_counts_.push_back(c * per_passage);
+      }
+      gathered_per_passage_ = per_passage;
+    }
+    comm_.all_gather(all, gather_counts_, gather_offsets_);
   }
 
   template <class Writer>
@@ -115,6 +121,8 @@ class ring {
   std::shared_ptr<ring_traffic> traffic_;  // shared by the copies the group and its builders make
   std::vector<int> counts_;
   mutable std::vector<double> send_up_, send_down_, received_below_, received_above_;
+  mutable std::vector<int> gather_counts_, gather_offsets_;
+  mutable int gathered_per_passage_ = 0;
 };
 
 /// A flow model with its passages spread over processes: Model's flux, scheme and conditions,

@@ -50,16 +50,17 @@ class collective_observer {
 /// builds the same passage grid; the flow field arrives bit for bit).
 template <class Observer = null_observer>
 study::steady_result steady_flow(const communicator& comm, const study::analysis_case& c, Observer&& observer = {}) {
+  constexpr std::size_t per_node = conserved<2>::SizeAtCompileTime;
   if (comm.root()) {
     auto r = study::steady_flow(c, observer);
-    comm.broadcast({reinterpret_cast<double*>(r.steady.state.data()), r.steady.state.size() * 4});
+    comm.broadcast({reinterpret_cast<double*>(r.steady.state.data()), r.steady.state.size() * per_node});
     return r;
   }
   c.validate();
   cascade::cascade_flow flow(c.cascade, c.gas());
   const auto& g = flow.passage().grid;
   structured_field<conserved<2>> q(g.ni(), g.nj(), conserved<2>::Zero());
-  comm.broadcast({reinterpret_cast<double*>(q.data()), q.size() * 4});
+  comm.broadcast({reinterpret_cast<double*>(q.data()), q.size() * per_node});
   return {std::move(flow), {std::move(q), {}}, 0.0};
 }
 
