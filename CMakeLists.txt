@@ -83,7 +83,8 @@ endif()
 # template instances (core/config.hpp). Internal: not installed; users of the headers are
 # header-only.
 if(TDFLUTTER_BUILD_TESTS OR TDFLUTTER_BUILD_SAMPLES OR TDFLUTTER_BUILD_BENCH)
-  set(units samples/common/instances/kernels.cpp samples/common/instances/euler_implicit.cpp samples/common/instances/bdf2.cpp)
+  set(units samples/common/instances/kernels.cpp samples/common/instances/euler_implicit.cpp samples/common/instances/bdf2.cpp
+            samples/common/instances/mode_fits.cpp)
   add_library(tdflutter_instances STATIC ${units})
   target_link_libraries(tdflutter_instances PUBLIC tdflutter::tdflutter tdflutter_build_flags)
   target_compile_definitions(tdflutter_instances PUBLIC TDFLUTTER_SEPARATE_COMPILATION)

@@ -151,7 +151,7 @@ std::pair<double, double> difference(const structured_field<state>& a, const str
 
 TEST(euler_solver, dissipation_on_lanes_and_face_by_face_give_the_same_flow) {
   // Sizes with full groups, partial groups and lines shorter than one group of eight.
-  for (const auto [ni, nj] : {std::pair{41, 31}, std::pair{18, 10}, std::pair{5, 4}, std::pair{9, 17}}) {
+  for (const auto& [ni, nj] : {std::pair{41, 31}, std::pair{18, 10}, std::pair{5, 4}, std::pair{9, 17}}) {
     const auto [worst, moved] = difference(bump_after_steps<flux::euler<2>>(20, ni, nj),
                                            bump_after_steps<flux::euler<2>, limited_one_face_at_a_time>(20, ni, nj));
     std::printf("%d x %d, 20 steps of a pressure bump: largest difference %.3g (flow moved by %.3g)\n", ni, nj, worst, moved);
@@ -172,7 +172,7 @@ struct euler_without_lane_frame : flux::euler<2> {
 static_assert(flux::has_lane_characteristics<flux::euler<2>> && !flux::has_lane_characteristics<euler_without_lane_frame>);
 
 TEST(diagonal_pentadiagonal, lanes_and_one_line_at_a_time_give_the_same_flow) {
-  for (const auto [ni, nj] : {std::pair{41, 31}, std::pair{18, 10}, std::pair{5, 4}}) {
+  for (const auto& [ni, nj] : {std::pair{41, 31}, std::pair{18, 10}, std::pair{5, 4}}) {
     const auto [worst, moved] =
         difference(bump_after_steps<flux::euler<2>, flux::limited_dissipation, adi::diagonal_pentadiagonal>(20, ni, nj),
                    bump_after_steps<euler_without_lane_frame, flux::limited_dissipation, adi::diagonal_pentadiagonal>(20, ni, nj));

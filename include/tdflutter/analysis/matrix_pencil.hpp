@@ -14,8 +14,10 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <concepts>
 #include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "tdflutter/analysis/response.hpp"
@@ -100,9 +102,15 @@ inline damped_mode mode_of(const pencil_poles& p, Eigen::Index i) {
 /// returned) of `channels` sampled every `dtau`, heaviest first. `order` counts complex
 /// exponentials (2 per oscillating mode, 1 per mean); samples are decimated to at most
 /// `max_samples` per channel. Channels are scaled by their RMS so none dominates by its units.
-inline std::vector<damped_mode> matrix_pencil(std::span<const std::span<const double>> channels, double dtau, int order,
-                                              std::size_t max_samples = 480) {
-  const auto p = detail::pencil<double>(channels, dtau, order, max_samples);
+///
+/// The two fits are function templates (over the sample type, double unless named) so that
+/// Eigen's SVD and eigensolvers are compiled only where a pencil is fitted: called from inline
+/// functions they were instantiated in every translation unit that included the library, which
+/// was 60–90 s of each one's compile (BDCSVD alone, real and complex: 55 s at -O0).
+template <std::floating_point Real = double>
+std::vector<damped_mode> matrix_pencil(std::span<const std::span<const std::type_identity_t<Real>>> channels, double dtau, int order,
+                                       std::size_t max_samples = 480) {
+  const auto p = detail::pencil<Real>(channels, dtau, order, max_samples);
   const double step = dtau * static_cast<double>(std::max<std::size_t>(1, (channels[0].size() + max_samples - 1) / max_samples));
   std::vector<damped_mode> modes;
   for (Eigen::Index i = 0; i < p.s.size(); ++i)
@@ -114,14 +122,20 @@ inline std::vector<damped_mode> matrix_pencil(std::span<const std::span<const do
 /// The poles of one complex signal x(τ_n) = Σ_i a_i e^{s_i τ_n}: both signs of frequency are
 /// kept (a traveling wave's positive and negative frequencies are different modes), heaviest
 /// first; damping_ratio = −Re s/|s| and `frequency` = Im s (negative for the backward content).
-inline std::vector<damped_mode> complex_pencil(std::span<const std::complex<double>> x, double dtau, int order,
-                                               std::size_t max_samples = 480) {
-  const std::span<const std::complex<double>> one[] = {x};
-  const auto p = detail::pencil<std::complex<double>>(one, dtau, order, max_samples);
+template <std::floating_point Real = double>
+std::vector<damped_mode> complex_pencil(std::span<const std::complex<std::type_identity_t<Real>>> x, double dtau, int order,
+                                        std::size_t max_samples = 480) {
+  const std::span<const std::complex<Real>> one[] = {x};
+  const auto p = detail::pencil<std::complex<Real>>(one, dtau, order, max_samples);
   std::vector<damped_mode> modes;
   for (Eigen::Index i = 0; i < p.s.size(); ++i) modes.push_back(detail::mode_of(p, i));
   std::sort(modes.begin(), modes.end(), [](const auto& a, const auto& b) { return a.weight > b.weight; });
   return modes;
 }
+
+#if defined(TDFLUTTER_SEPARATE_COMPILATION)  // this project's programs: compiled once (samples/common/instances/)
+extern template std::vector<damped_mode> matrix_pencil<double>(std::span<const std::span<const double>>, double, int, std::size_t);
+extern template std::vector<damped_mode> complex_pencil<double>(std::span<const std::complex<double>>, double, int, std::size_t);
+#endif
 
 }  // namespace tdflutter::analysis

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <concepts>
 #include <numbers>
 #include <span>
 #include <string>
@@ -25,8 +26,9 @@
 namespace tdflutter::analysis {
 
 /// a_n(τ) for every n, from sample `from` on: dft[n][t] = (1/N) Σ_k alpha[k][from + t] e^{−2πikn/N}.
-[[nodiscard]] inline std::vector<std::vector<std::complex<double>>> spatial_dft(const std::vector<std::vector<double>>& alpha,
-                                                                               std::size_t from = 0) {
+template <std::floating_point Real>
+[[nodiscard]] std::vector<std::vector<std::complex<double>>> spatial_dft(const std::vector<std::vector<Real>>& alpha,
+                                                                       std::size_t from = 0) {
   const auto n = alpha.size();
   if (n < 2) throw invalid_input("spatial_dft: need at least two blades, got " + std::to_string(n));
   const std::size_t length = alpha[0].size();
@@ -37,7 +39,7 @@ namespace tdflutter::analysis {
     for (std::size_t k = 0; k < n; ++k) {
       const std::complex<double> w =
           std::polar(1.0 / static_cast<double>(n), -2.0 * std::numbers::pi * static_cast<double>((k * m) % n) / static_cast<double>(n));
-      for (std::size_t t = from; t < length; ++t) dft[m][t - from] += w * alpha[k][t];
+      for (std::size_t t = from; t < length; ++t) dft[m][t - from] += w * static_cast<double>(alpha[k][t]);
     }
   return dft;
 }
@@ -87,8 +89,11 @@ struct wave_mode {
 /// Every traveling wave of a tuned row of N = alpha.size() blades from one free response
 /// (sampled every dtau, from sample `from`): a complex pencil of order `order` on each a_n, the
 /// heaviest pole of positive frequency.
-[[nodiscard]] inline std::vector<wave_mode> traveling_wave_modes(const std::vector<std::vector<double>>& alpha, std::size_t from,
-                                                                 double dtau, int order = 4) {
+///
+/// This and row_modes are templates (over the sample type) for the reason matrix_pencil is.
+template <std::floating_point Real>
+[[nodiscard]] std::vector<wave_mode> traveling_wave_modes(const std::vector<std::vector<Real>>& alpha, std::size_t from, double dtau,
+                                                          int order = 4) {
   const auto dft = spatial_dft(alpha, from);
   const auto n = static_cast<int>(alpha.size());
   std::vector<wave_mode> w(static_cast<std::size_t>(n));
@@ -129,9 +134,9 @@ struct row_mode {
 /// their own. `same` must lie below the closest distinct poles: on the tuned flat plate (12
 /// blades, V* = 0.6) waves 6 and 7 are 7.5e-5·|s| apart, waves 0 and 1 5e-5; with one tolerance
 /// of 1e-4 they were taken for one mode and the least stable one hidden.
-[[nodiscard]] inline std::vector<row_mode> row_modes(const std::vector<std::vector<double>>& alpha, std::size_t from, double dtau,
-                                                     int order = 6, double significant = 0.1, double tolerance = 1e-4,
-                                                     double same = 1e-5) {
+template <std::floating_point Real>
+[[nodiscard]] std::vector<row_mode> row_modes(const std::vector<std::vector<Real>>& alpha, std::size_t from, double dtau, int order = 6,
+                                              double significant = 0.1, double tolerance = 1e-4, double same = 1e-5) {
   const auto dft = spatial_dft(alpha, from);
   const auto n = dft.size();
   struct candidate {
@@ -185,5 +190,11 @@ struct row_mode {
   std::sort(modes.begin(), modes.end(), [](const auto& a, const auto& b) { return a.mode.weight > b.mode.weight; });
   return modes;
 }
+
+#if defined(TDFLUTTER_SEPARATE_COMPILATION)  // this project's programs: compiled once (samples/common/instances/)
+extern template std::vector<wave_mode> traveling_wave_modes<double>(const std::vector<std::vector<double>>&, std::size_t, double, int);
+extern template std::vector<row_mode> row_modes<double>(const std::vector<std::vector<double>>&, std::size_t, double, int, double,
+                                                        double, double);
+#endif
 
 }  // namespace tdflutter::analysis

@@ -65,7 +65,10 @@ struct wheel_structure {
   }
 };
 
-inline wheel_eigen solve_wheel(const wheel_structure& s, const influence_coefficients& c) {
+/// (A template over the coefficients' type so that the complex eigensolver is compiled only where
+/// a wheel is solved, not in every unit that includes the library.)
+template <class Coefficients>
+wheel_eigen solve_wheel(const wheel_structure& s, const Coefficients& c) {
   const int n = static_cast<int>(s.mass.size());
   Eigen::MatrixXcd a = s.a;
   for (int j = 0; j < n; ++j) {
@@ -86,6 +89,10 @@ inline wheel_eigen solve_wheel(const wheel_structure& s, const influence_coeffic
   }
   return e;
 }
+
+#if defined(TDFLUTTER_SEPARATE_COMPILATION)  // this project's programs: compiled once (samples/common/instances/)
+extern template wheel_eigen solve_wheel(const wheel_structure&, const influence_coefficients&);
+#endif
 
 inline double assurance(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b) {
   return std::norm(a.dot(b)) / (a.squaredNorm() * b.squaredNorm());

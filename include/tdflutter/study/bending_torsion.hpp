@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <concepts>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -138,25 +139,41 @@ template <class Structure>
   return speed_grid(lo, hi, count);
 }
 
+/// The aerodynamics of a bending–torsion section at k_b: the 2×2 complex matrix of (c_n, m_α) per
+/// (h/b, α), as cascade::aerodynamic_table interpolates it between runs (or a theory gives it).
+template <class A>
+concept section_aerodynamics = requires(const A& a, double kb) {
+  { a(kb) } -> std::convertible_to<Eigen::Matrix2cd>;
+};
+
 /// The p-k method on the case's bending–torsion section (structure.frequency_ratio,
-/// static_unbalance, …) with the table's aerodynamics.
-[[nodiscard]] inline analysis::pk_sweep_result<2> pk_bending_torsion(const analysis_case& c, const cascade::aerodynamic_table& table,
-                                                                     const std::vector<double>& speeds) {
+/// static_unbalance, …) with the table's aerodynamics. (The p-k functions are templates so that
+/// their complex eigensolvers are compiled only where they are called: inline, they added ~30 s
+/// to every translation unit that included the library.)
+template <section_aerodynamics Aerodynamics>
+[[nodiscard]] analysis::pk_sweep_result<2> pk_bending_torsion(const analysis_case& c, const Aerodynamics& table,
+                                                              const std::vector<double>& speeds) {
   const auto make = [&](double v) { return c.pitch_plunge(v); };
-  const auto aero = [&](double kb) { return table(kb); };
+  const auto aero = [&](double kb) { return Eigen::Matrix2cd(table(kb)); };
   return analysis::pk_sweep(make, aero, speeds);
 }
 
 /// The p-k method on the paper's pitch section (eq. 4) with the table's m_α, c_n per α.
-[[nodiscard]] inline analysis::pk_sweep_result<1> pk_pitch(const analysis_case& c, const cascade::aerodynamic_table& table,
-                                                           const std::vector<double>& speeds) {
+template <section_aerodynamics Aerodynamics>
+[[nodiscard]] analysis::pk_sweep_result<1> pk_pitch(const analysis_case& c, const Aerodynamics& table, const std::vector<double>& speeds) {
   const auto make = [&](double v) {
     auto p = c.response(v).section;
     p.mach = c.cascade.inlet_mach;
     return structure::pitch_section(p);
   };
-  const auto aero = [&](double kb) { return Eigen::Matrix<std::complex<double>, 2, 1>(table(kb).col(1)); };
+  const auto aero = [&](double kb) { return Eigen::Matrix<std::complex<double>, 2, 1>(Eigen::Matrix2cd(table(kb)).col(1)); };
   return analysis::pk_sweep(make, aero, speeds);
 }
+
+#if defined(TDFLUTTER_SEPARATE_COMPILATION)  // this project's programs: compiled once (samples/common/instances/)
+extern template analysis::pk_sweep_result<2> pk_bending_torsion(const analysis_case&, const cascade::aerodynamic_table&,
+                                                                const std::vector<double>&);
+extern template analysis::pk_sweep_result<1> pk_pitch(const analysis_case&, const cascade::aerodynamic_table&, const std::vector<double>&);
+#endif
 
 }  // namespace tdflutter::study
