@@ -194,6 +194,8 @@ expect_exit_2(samples.wheel.rejects_an_unknown_pattern wheel ${cases}/bad_wheel_
               "bad_wheel_mistuning.toml:4: wheel.mistuning = 'sinusoidal' \\(allowed: none, alternate, random, list\\)")
 expect_exit_2(samples.wheel.rejects_a_negative_frequency wheel ${cases}/bad_wheel_frequency.toml
               "bad_wheel_frequency.toml: wheel.mistuning_list: blade 1's Delta omega/omega = -1.2[0-9]* must lie in")
+expect_exit_2(samples.wheel.rejects_an_unknown_identification wheel ${cases}/bad_wheel_identification.toml
+              "bad_wheel_identification.toml:4: wheel.identification = 'svd' \\(allowed: waves, blades\\)")
 
 # `tdflutter wheel`: the row's free response on one process and (with MPI) on two and three,
 # whose histories must be the one process's byte for byte; more processes than passages exit 2.

@@ -129,10 +129,7 @@ int wheel_run(const options& o, const case_file::case_file& cf, [[maybe_unused]]
                     x.mode.frequency / r.response.pitch_frequency, x.mode.damping_ratio < 0.0 ? "  (unstable)" : "");
       say(line);
     }
-    if (r.modes.size() > static_cast<std::size_t>(w.blades))
-      say("  warning: " + std::to_string(r.modes.size()) + " candidate coupled modes for " + std::to_string(w.blades) +
-          " blades: this record does not resolve the coupled modes (mistuned frequencies closer than about 1/free_cycles); the "
-          "least stable one below is not to be trusted: run more free cycles");
+    for (const auto& warning : study::wheel_mode_warnings(r, w.blades)) say("  " + warning);
     const auto& least = r.least_stable();
     std::snprintf(line, sizeof line, "  least stable coupled mode: zeta = %+.5e, omega/omega_alpha = %.5f, dominant wave n = %d (%.0f %%)",
                   least.mode.damping_ratio, least.mode.frequency / r.response.pitch_frequency, least.dominant_wave,

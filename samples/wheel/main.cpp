@@ -21,6 +21,7 @@
 #include <fstream>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -110,6 +111,36 @@ struct least_pair {
   double time = NAN, model = NAN;
   int time_wave = -1, model_wave = -1;
 };
+
+/// A random row's least stable model mode checked in the time domain: the wheel released in that
+/// mode (study::modal_start), the damping of that mode's coordinate in the record against the
+/// model's ζ, and the shape of the record's heaviest mode (the pencil over all blades) against
+/// the model's (assurance 1: the same blade shape). One free response from a
+/// random start holds all N modes at once, too close for its record to part (the note the run
+/// prints); released in one mode, the record holds mostly that one.
+template <class Model>
+double modal_check(const study::analysis_case& c, study::wheel_settings m, const study::steady_result& steady, double v,
+                   const cascade::wheel_mode& model, study::observer_base& log, std::ofstream& csv) {
+  m.start_states = study::modal_start(model, m.start_amplitude_deg);
+  m.identification = study::mode_identification::blades;
+  const auto r = study::wheel_response<Model>(c, m, steady, v, log);
+  if (r.modes.empty()) return NAN;
+  // The shape: the pencil's heaviest mode against the model's; the damping: the modal coordinate's.
+  const auto& heaviest = r.modes.front();
+  const Eigen::VectorXcd shape = Eigen::Map<const Eigen::VectorXcd>(heaviest.mode.amplitude.data(),
+                                                                    static_cast<Eigen::Index>(heaviest.mode.amplitude.size()));
+  const double mac = cascade::detail::assurance(shape, model.shape);
+  const auto q = analysis::modal_coordinate(r.response.alpha, static_cast<std::size_t>(r.response.window_start),
+                                            std::span<const std::complex<double>>(model.shape.data(), static_cast<std::size_t>(model.shape.size())));
+  const auto fit = analysis::fit_damped_sinusoid(q, r.response.dtau);
+  const double z = fit.damping_ratio;
+  std::printf("  released in the model's least stable mode: modal coordinate zeta = %+.5e, omega/omega_alpha = %.5f (shape "
+              "assurance %.4f with the model's) vs %+.5e, %.5f (model): %+.2f %%\n", z, fit.frequency / r.response.pitch_frequency,
+              mac, model.damping_ratio, model.frequency_ratio, 100.0 * (z - model.damping_ratio) / std::abs(model.damping_ratio));
+  csv << "random_modal_start," << m.mistuning_delta << ',' << v << ',' << z << ',' << heaviest.dominant_wave << ','
+      << model.damping_ratio << ',' << model.dominant_wave << ',' << (z - model.damping_ratio) / std::abs(model.damping_ratio) << '\n';
+  return z;
+}
 
 template <class Model>
 int run(const case_file::case_file& cf, const options& o) {
@@ -202,10 +233,7 @@ int run(const case_file::case_file& cf, const options& o) {
       csv << x.index << ',' << x.sigma_deg << ',' << z << ',' << x.mode.frequency / r.response.pitch_frequency << ',' << zt << ',' << zm
           << ',' << (m ? m->frequency_ratio : NAN) << ',' << tuned_seconds[static_cast<std::size_t>(x.index)] << '\n';
     }
-    if (r.modes.size() > static_cast<std::size_t>(n))
-      std::printf("  warning: %zu candidate coupled modes for %d blades: this record does not resolve the coupled modes (mistuned "
-                  "frequencies closer than about 1/free_cycles); the least stable one is not to be trusted: run more free cycles\n",
-                  r.modes.size(), n);
+    for (const auto& warning : study::wheel_mode_warnings(r, n)) std::printf("  %s\n", warning.c_str());
     const auto& least = r.least_stable();
     std::printf("  least stable coupled mode (pencil of all blades): zeta = %+.5e, omega/omega_alpha = %.5f, dominant wave n = %d "
                 "(%.0f %%)\n", least.mode.damping_ratio, least.mode.frequency / r.response.pitch_frequency, least.dominant_wave,
@@ -239,7 +267,8 @@ int run(const case_file::case_file& cf, const options& o) {
   }
   if (!rows.empty()) {
     std::ofstream csv(o.out / "mistuning.csv");
-    csv << "# least stable mode of the mistuned wheel: time domain (pencil of all blades) against the reduced-order model; "
+    csv << "# least stable mode of the mistuned wheel: time domain (the coupled modes of a random start; random_modal_start: "
+           "released in the model's least stable mode, its modal coordinate) against the reduced-order model; "
            "V*_F: time domain linear between the speeds, model by bisection\npattern,delta,v_star,zeta_time,dominant_wave_time,"
            "zeta_model,dominant_wave_model,relative_difference\n";
     for (const auto& m : rows) {
@@ -250,20 +279,24 @@ int run(const case_file::case_file& cf, const options& o) {
         if (r.modes.empty()) continue;
         const auto& t = r.least_stable();
         least_pair lp{t.mode.damping_ratio, NAN, t.dominant_wave, -1};
+        const auto model = o.reduced_order ? model_at(m, v) : std::vector<cascade::wheel_mode>{};
         if (o.reduced_order) {
-          const auto model = model_at(m, v);
           lp.model = model.front().damping_ratio;
           lp.model_wave = model.front().dominant_wave;
         }
-        zeta_v.emplace_back(v, lp.time);
-        const bool resolved = r.modes.size() <= static_cast<std::size_t>(n);
+        const auto warnings = study::wheel_mode_warnings(r, n);
         std::printf("%s mistuning %.3f, V* = %.4f: least stable zeta = %+.5e (time domain, wave %d) vs %+.5e (model, wave %d): "
                     "%+.2f %%%s\n", kind, m.mistuning_delta, v, lp.time, lp.time_wave, lp.model, lp.model_wave,
                     100.0 * (lp.time - lp.model) / std::abs(lp.model),
-                    resolved ? "" : (" [unresolved: " + std::to_string(r.modes.size()) + " candidate modes for " + std::to_string(n) +
-                                     " blades; run more free cycles]").c_str());
+                    warnings.empty() ? "" : (" [" + warnings.back() + "]").c_str());
         csv << kind << ',' << m.mistuning_delta << ',' << v << ',' << lp.time << ',' << lp.time_wave << ',' << lp.model << ','
             << lp.model_wave << ',' << (lp.time - lp.model) / std::abs(lp.model) << '\n';
+        // A random row's time-domain flutter speed from its release in the model's least stable
+        // mode: the random start's record does not part its modes (the note above).
+        const double released = m.mistuning == study::mistuning_pattern::random && o.reduced_order
+                                    ? modal_check<Model>(c, m, steady, v, model.front(), log, csv)
+                                    : NAN;
+        zeta_v.emplace_back(v, std::isnan(released) ? lp.time : released);
       }
       double v_time = NAN;
       for (std::size_t k = 1; k < zeta_v.size(); ++k)
@@ -275,8 +308,9 @@ int run(const case_file::case_file& cf, const options& o) {
       const auto [lo, hi] = std::minmax_element(w.reduced_speeds.begin(), w.reduced_speeds.end());
       const double v_model =
           o.reduced_order ? cascade::reduced_order_flutter_speed(study::wheel_row(c, m, 1.0), at_kb, *lo, *hi) : NAN;
-      std::printf("%s mistuning %.3f: V*_F = %.4f (time domain, linear between the speeds) vs %.4f (model)\n", kind, m.mistuning_delta,
-                  v_time, v_model);
+      std::printf("%s mistuning %.3f: V*_F = %.4f (time domain%s, linear between the speeds) vs %.4f (model)\n", kind,
+                  m.mistuning_delta, v_time, m.mistuning == study::mistuning_pattern::random && o.reduced_order
+                                                 ? " released in the model's least stable mode" : "", v_model);
       csv << "# " << kind << ' ' << m.mistuning_delta << ": V*_F time domain " << v_time << ", model " << v_model << '\n';
     }
   }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <complex>
 #include <numbers>
@@ -110,6 +111,76 @@ TEST(traveling_waves, coupled_modes_of_a_mistuned_row_come_with_their_wave_conte
       EXPECT_NEAR(best->wave_content[static_cast<std::size_t>(w)], std::norm(m.waves[static_cast<std::size_t>(w)]) / total, 1e-6)
           << "omega " << m.omega << ", wave " << w;
   }
+}
+
+// A randomly mistuned row: every mode a mixture of all the waves (random shapes), the poles
+// scattered and close (Δω down to 0.6 % of ω), a mean. One real pencil over the blades finds
+// every mode, its damping and its blade shape.
+TEST(traveling_waves, the_pencil_over_all_blades_finds_the_modes_of_a_randomly_mistuned_row) {
+  const int n = 6;
+  const double dtau = 2.0 * pi / 5.0 / 50.0;
+  const std::vector<double> zeta = {0.012, -0.003, 0.02, 0.006, 0.009, 0.0015};
+  const std::vector<double> omega = {5.0, 5.03, 5.1, 4.93, 4.86, 5.17};
+  std::uint32_t state = 12345u;  // a fixed LCG: the same shapes on every platform
+  const auto uniform = [&] {
+    state = 1664525u * state + 1013904223u;
+    return static_cast<double>(state) / 4294967296.0 - 0.5;
+  };
+  std::vector<std::vector<complex>> shapes(n, std::vector<complex>(n));
+  for (auto& shape : shapes)
+    for (auto& x : shape) x = complex(uniform(), uniform());
+  std::vector<std::vector<double>> alpha(n, std::vector<double>(900, 2e-4));
+  for (int m = 0; m < n; ++m) {
+    const double z = zeta[static_cast<std::size_t>(m)], w = omega[static_cast<std::size_t>(m)];
+    const complex s(-z * w, w * std::sqrt(1.0 - z * z));
+    for (int k = 0; k < n; ++k)
+      for (std::size_t t = 0; t < 900; ++t)
+        alpha[static_cast<std::size_t>(k)][t] +=
+            1e-3 * std::real(shapes[static_cast<std::size_t>(m)][static_cast<std::size_t>(k)] * std::exp(s * (dtau * static_cast<double>(t))));
+  }
+  std::printf("the waves' fit (row_modes) finds %zu candidates for %d blades\n", analysis::row_modes(alpha, 0, dtau).size(), n);
+  const auto found = analysis::coupled_modes(alpha, 0, dtau);
+  ASSERT_EQ(found.size(), static_cast<std::size_t>(n));
+  for (int m = 0; m < n; ++m) {
+    const double z = zeta[static_cast<std::size_t>(m)], w = omega[static_cast<std::size_t>(m)];
+    const complex s(-z * w, w * std::sqrt(1.0 - z * z));
+    const auto distance = [&](const analysis::row_mode& f) { return std::abs(complex(f.mode.growth_rate, f.mode.frequency) - s); };
+    const analysis::row_mode* best = &found.front();
+    for (const auto& f : found)
+      if (distance(f) < distance(*best)) best = &f;
+    // Exact data: the poles to round-off of the SVD; ζ of 1e-3 is resolved to 1e-8.
+    EXPECT_LT(distance(*best), 1e-8 * std::abs(s)) << "mode " << m;
+    EXPECT_NEAR(best->mode.damping_ratio, z, 1e-8) << "mode " << m;
+    // The blade shape (the pole's amplitude per blade) is the synthetic shape: A_k = 1e-3 x_k / 2.
+    ASSERT_EQ(best->mode.amplitude.size(), static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k)
+      EXPECT_LT(std::abs(best->mode.amplitude[static_cast<std::size_t>(k)] - 0.5e-3 * shapes[static_cast<std::size_t>(m)][static_cast<std::size_t>(k)]),
+                1e-9)
+          << "mode " << m << ", blade " << k;
+    double content = 0.0;
+    for (const double c : best->wave_content) content += c;
+    EXPECT_NEAR(content, 1.0, 1e-12);
+  }
+  EXPECT_THROW((void)analysis::coupled_modes(std::vector<std::vector<double>>{alpha[0]}, 0, dtau), invalid_input);
+}
+
+// A release in one complex mode: its modal coordinate is one damped sinusoid of that mode's ζ and
+// ω, whatever the shape's phases, with the other modes' small content projected out.
+TEST(traveling_waves, the_modal_coordinate_of_a_mode_is_one_damped_sinusoid) {
+  const int n = 5;
+  const double dtau = 2.0 * pi / 5.0 / 60.0;
+  const std::vector<complex> phi = {1.0, complex(0.3, -0.8), complex(-0.6, 0.2), complex(0.1, 0.9), complex(-0.4, -0.5)};
+  const complex s(-0.004 * 5.0, 5.0 * std::sqrt(1.0 - 0.004 * 0.004));
+  std::vector<std::vector<double>> alpha(n, std::vector<double>(1200, 0.0));
+  for (int k = 0; k < n; ++k)
+    for (std::size_t t = 0; t < 1200; ++t)
+      alpha[static_cast<std::size_t>(k)][t] = 1e-3 * std::real(phi[static_cast<std::size_t>(k)] * std::exp(s * (dtau * static_cast<double>(t))));
+  const auto q = analysis::modal_coordinate(alpha, 100, phi);
+  ASSERT_EQ(q.size(), 1100u);
+  const auto fit = analysis::fit_damped_sinusoid(q, dtau);
+  EXPECT_NEAR(fit.damping_ratio, 0.004, 1e-9);
+  EXPECT_NEAR(fit.frequency, s.imag(), 1e-8);
+  EXPECT_THROW((void)analysis::modal_coordinate(alpha, 0, std::span<const complex>(phi).first(4)), invalid_input);
 }
 
 /// Influence coefficients that vary with k_b (so that the p-k iteration matters).

@@ -173,7 +173,9 @@ TEST(bending_torsion, a_plunge_start_shows_both_coupled_modes_as_the_pk_predicts
                 m.damping_ratio, w, nearest->damping_ratio);
     EXPECT_NEAR(w, m.frequency_ratio, 0.01 * m.frequency_ratio);
     EXPECT_GT(nearest->damping_ratio, 0.0);
-    if (&m == &pk.front()) EXPECT_NEAR(nearest->damping_ratio, m.damping_ratio, 0.1 * std::abs(m.damping_ratio)) << "bending mode";
+    if (&m == &pk.front()) {
+      EXPECT_NEAR(nearest->damping_ratio, m.damping_ratio, 0.1 * std::abs(m.damping_ratio)) << "bending mode";
+    }
   }
 }
 

@@ -4,9 +4,12 @@
 // coefficients agrees with the time-domain wheel, tuned and mistuned.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <numbers>
+#include <span>
 #include <vector>
 
 #include <tdflutter/study/instances.hpp>
@@ -156,6 +159,49 @@ TEST(wheel, the_reduced_order_model_agrees_with_the_time_domain_wheel) {
       EXPECT_LE(std::abs(zt - zm), 0.10 * std::abs(zm)) << "least stable, alternate " << delta << ", V* = " << v;
     }
   }
+}
+
+// A seeded random row released in the model's least stable mode (study::modal_start): the record
+// holds mostly that mode, and its damping from the pencil over all blades is the model's.
+TEST(wheel, a_random_row_released_in_the_models_least_stable_mode_decays_as_the_model_says) {
+  auto& r = wheel_case();
+  auto w = r.wheel(4);
+  w.mistuning = study::mistuning_pattern::random, w.mistuning_delta = 0.03, w.mistuning_seed = 3;
+  const auto& runs = r.influence_runs(w);
+  const double v = 1.0;
+  const auto model = study::wheel_reduced_order(r.c, w, runs, v);
+  w.start_states = study::modal_start(model.front(), w.start_amplitude_deg);
+  ASSERT_EQ(w.start_states.size(), 4u);
+  // The release is the mode at τ = 0: α = a Re φ, α' = a Re(p φ), the largest |φ_k| = 1.
+  double largest = 0.0;
+  for (const auto& x : w.start_states) largest = std::max(largest, std::abs(x[0]));
+  EXPECT_LE(largest, w.start_amplitude_deg * std::numbers::pi / 180.0 * (1.0 + 1e-12));
+  w.identification = study::mode_identification::blades;
+  const auto wheel = study::wheel_response<cascade::bdf2_flow>(r.c, w, r.steady, v, r.quiet);
+  ASSERT_FALSE(wheel.modes.empty());
+  EXPECT_EQ(wheel.identified_by, study::mode_identification::blades);
+  // The record's dominant mode (the pencil over all blades) has the model's blade shape ...
+  const auto& heaviest = wheel.modes.front();
+  const Eigen::VectorXcd shape =
+      Eigen::Map<const Eigen::VectorXcd>(heaviest.mode.amplitude.data(), static_cast<Eigen::Index>(heaviest.mode.amplitude.size()));
+  const double mac = cascade::detail::assurance(shape, model.front().shape);
+  EXPECT_GT(mac, 0.99) << "the time domain's dominant mode has the model's blade shape";
+  // ... and its modal coordinate decays as the model says (measured +2.3 %; the tuned modes of
+  // this reduced plate agree within 2–5 %, as in the test above).
+  const auto& phi = model.front().shape;
+  const auto q = analysis::modal_coordinate(wheel.response.alpha, static_cast<std::size_t>(wheel.response.window_start),
+                                            std::span<const std::complex<double>>(phi.data(), static_cast<std::size_t>(phi.size())));
+  const auto fit = analysis::fit_damped_sinusoid(q, wheel.response.dtau);
+  const double zt = fit.damping_ratio, zm = model.front().damping_ratio;
+  std::printf("random 0.03 (seed 3), V* = 1: released in the model's least stable mode (omega/omega_alpha %.5f): modal coordinate "
+              "zeta %+.5e (omega/omega_alpha %.5f; the pencil's heaviest mode: zeta %+.5e, MAC %.4f) vs model %+.5e: %+.2f %%\n",
+              model.front().frequency_ratio, zt, fit.frequency / wheel.response.pitch_frequency, heaviest.mode.damping_ratio, mac, zm,
+              100.0 * (zt - zm) / std::abs(zm));
+  EXPECT_LE(std::abs(zt - zm), std::max(0.10 * std::abs(zm), 2e-5));
+  EXPECT_NEAR(fit.frequency / wheel.response.pitch_frequency, model.front().frequency_ratio, 0.005);
+  // Bad start states are refused with the key named.
+  w.start_states.pop_back();
+  EXPECT_THROW(w.validate(r.c.cascade.blades), invalid_input);
 }
 
 }  // namespace

@@ -191,7 +191,80 @@ template <std::floating_point Real>
   return modes;
 }
 
+/// The coupled modes of a row from one multi-channel real pencil over its blades (every blade's
+/// α from sample `from` a channel), heaviest first: the `count` heaviest oscillating poles
+/// (default N) of `order` complex exponentials (default 2N + 16: each mode's pair, and room for
+/// what is not a mode, so that it does not bend the modes' poles).
+///
+/// Why beside row_modes: row_modes fits each traveling wave on its own and so assumes every mode
+/// lies near a few waves; a random mistuning mixes all of them, and row_modes then finds more
+/// candidates than blades (12 blades, 2 % scatter: 32). Here no wave structure is assumed — each
+/// mode's blade shape is its amplitude per channel, its wave content the DFT of that shape — but
+/// all N modes must be told apart in one fit: the record must be long against 1/Δω of the two
+/// closest (measured on that row: 60 free cycles resolve it, 13 do not). Needs the record's
+/// samples (after decimation to `max_samples` per channel) ≥ 6 × order; the default order is
+/// lowered to that on short records.
+template <std::floating_point Real>
+[[nodiscard]] std::vector<row_mode> coupled_modes(const std::vector<std::vector<Real>>& alpha, std::size_t from, double dtau,
+                                                  int order = 0, std::size_t count = 0, std::size_t max_samples = 960) {
+  const auto n = alpha.size();
+  if (n < 2) throw invalid_input("coupled_modes: need at least two blades, got " + std::to_string(n));
+  std::vector<std::span<const Real>> channels;
+  for (const auto& a : alpha) {
+    if (a.size() != alpha[0].size() || a.size() <= from)
+      throw invalid_input("coupled_modes: the blades' histories differ in length or are empty");
+    channels.emplace_back(a.data() + from, a.size() - from);
+  }
+  if (order <= 0) {  // 2N + 16, or as many as the record holds (its decimated samples / 6)
+    const std::size_t length = alpha[0].size() - from, stride = std::max<std::size_t>(1, (length + max_samples - 1) / max_samples);
+    order = std::min(2 * static_cast<int>(n) + 16, static_cast<int>(length / stride / 6));
+  }
+  if (count == 0) count = n;
+  auto poles = matrix_pencil<Real>(channels, dtau, order, max_samples);  // oscillating only, heaviest first
+  if (poles.size() > count) poles.resize(count);
+  std::vector<row_mode> modes;
+  for (auto& p : poles) {
+    row_mode r;
+    r.mode = std::move(p);  // amplitude: per blade
+    r.waves.assign(n, {});
+    for (std::size_t m = 0; m < n; ++m)  // a_n = Σ_k x_k e^{−ikσ_n}/N, as spatial_dft
+      for (std::size_t k = 0; k < n; ++k)
+        r.waves[m] += r.mode.amplitude[k] *
+                      std::polar(1.0 / static_cast<double>(n), -2.0 * std::numbers::pi * static_cast<double>((k * m) % n) / static_cast<double>(n));
+    r.wave_content = wave_content_of(r.waves);
+    r.dominant_wave = dominant(r.wave_content);
+    modes.push_back(std::move(r));
+  }
+  return modes;
+}
+
+/// The modal coordinate of a blade shape φ in the row's response, from sample `from` on:
+/// q(τ) = Re(φᴴ α(τ)) / |φ|². A record that holds mostly the mode of shape φ (a release in it)
+/// is a single damped sinusoid in q, whatever φ's phases, so the existing one-channel fits
+/// (fit_damped_sinusoid, log_decrement) give its damping. Why not the pencil over all blades
+/// there: it may split one mode whose first cycles are not yet exponential (the flow's own
+/// transient after the release) into two close poles — measured on a random 4-blade row: poles
+/// at ζ = 1.33e-3 and 2.5e-4 for a mode that q gives as 1.168e-3 by every fit and pencil order.
+template <std::floating_point Real>
+[[nodiscard]] std::vector<double> modal_coordinate(const std::vector<std::vector<Real>>& alpha, std::size_t from,
+                                                   std::span<const std::complex<double>> shape) {
+  if (shape.size() != alpha.size() || alpha.empty())
+    throw invalid_input("modal_coordinate: a shape of " + std::to_string(shape.size()) + " blades for " + std::to_string(alpha.size()));
+  double norm = 0.0;
+  for (const auto& x : shape) norm += std::norm(x);
+  if (!(norm > 0.0)) throw invalid_input("modal_coordinate: the shape is zero");
+  const std::size_t length = alpha[0].size();
+  for (const auto& a : alpha)
+    if (a.size() != length || length <= from) throw invalid_input("modal_coordinate: the blades' histories differ in length or are empty");
+  std::vector<double> q(length - from, 0.0);
+  for (std::size_t k = 0; k < alpha.size(); ++k)
+    for (std::size_t t = from; t < length; ++t) q[t - from] += (std::conj(shape[k]) * static_cast<double>(alpha[k][t])).real() / norm;
+  return q;
+}
+
 #if defined(TDFLUTTER_SEPARATE_COMPILATION)  // this project's programs: compiled once (samples/common/instances/)
+extern template std::vector<row_mode> coupled_modes<double>(const std::vector<std::vector<double>>&, std::size_t, double, int,
+                                                            std::size_t, std::size_t);
 extern template std::vector<wave_mode> traveling_wave_modes<double>(const std::vector<std::vector<double>>&, std::size_t, double, int);
 extern template std::vector<row_mode> row_modes<double>(const std::vector<std::vector<double>>&, std::size_t, double, int, double,
                                                         double, double);

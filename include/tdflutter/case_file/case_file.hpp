@@ -263,7 +263,7 @@ inline void read_wheel(const std::filesystem::path& file, const toml::table& roo
   if (t == nullptr) return;
   only_keys(file, *t, "wheel", {"blades", "mistuning", "mistuning_delta", "mistuning_list", "mistuning_seed", "start",
                                 "start_amplitude_deg", "start_seed", "start_mode", "free_cycles", "skip_cycles",
-                                "reduced_speeds", "influence_frequencies"});
+                                "identification", "reduced_speeds", "influence_frequencies"});
   read(file, *t, "wheel", "blades", w.blades);
   read_named(file, *t, "mistuning", study::mistuning_pattern_names, w.mistuning);
   read(file, *t, "wheel", "mistuning_delta", w.mistuning_delta);
@@ -275,6 +275,7 @@ inline void read_wheel(const std::filesystem::path& file, const toml::table& roo
   read(file, *t, "wheel", "start_mode", w.start_mode);
   read(file, *t, "wheel", "free_cycles", w.free_cycles);
   read(file, *t, "wheel", "skip_cycles", w.skip_cycles);
+  read_named(file, *t, "identification", study::mode_identification_names, w.identification);
   read_list(file, *t, "wheel", "reduced_speeds", w.reduced_speeds);
   read_list(file, *t, "wheel", "influence_frequencies", w.influence_frequencies);
   // The one wheel check that needs the file's line: a list that does not match the blades.

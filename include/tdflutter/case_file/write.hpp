@@ -61,6 +61,7 @@ inline toml::table wheel_table(const study::wheel_settings& w) {
                 {"start_mode", w.start_mode},
                 {"free_cycles", w.free_cycles},
                 {"skip_cycles", w.skip_cycles},
+                {"identification", std::string(study::mode_identification_names[static_cast<std::size_t>(w.identification)])},
                 {"reduced_speeds", numbers(w.reduced_speeds)}};
   if (!w.mistuning_list.empty()) t.insert("mistuning_list", numbers(w.mistuning_list));
   if (!w.influence_frequencies.empty()) t.insert("influence_frequencies", numbers(w.influence_frequencies));

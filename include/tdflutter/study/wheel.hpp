@@ -5,10 +5,12 @@
 ///                  pencil), and the reduced-order model from influence coefficients beside it.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <numbers>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "tdflutter/analysis/traveling_waves.hpp"
@@ -31,6 +33,8 @@ struct wheel_response_result {
   cascade::time_response response;            ///< every blade's α(τ), c_m(τ)
   std::vector<analysis::wave_mode> waves;     ///< per σ_n, from the spatial DFT (exact modes of a tuned row)
   std::vector<analysis::row_mode> modes;      ///< the coupled modes from all blades at once, heaviest first
+  mode_identification identified_by = mode_identification::waves;  ///< how `modes` were found: waves or blades
+  std::size_t wave_candidates = 0;            ///< how many modes the waves' fit found (more than N: it did not resolve them)
   double seconds = 0.0;
 
   /// The least damped of `modes` (NaN-free: the response must have been analysed).
@@ -101,7 +105,7 @@ wheel_response_result wheel_response(const analysis_case& c, const wheel_setting
   s.section.mach = c.cascade.inlet_mach;
   s.grids = w.blades;
   s.threads = c.thread_count();
-  const bool modal = w.start == wheel_start::mode;
+  const bool modal = w.start == wheel_start::mode && w.start_states.empty();  // forced in a traveling wave, then released
   s.sigma_deg = modal ? 360.0 * w.start_mode / w.blades : 0.0;
   if (!modal) s.forced_cycles = 0;
   using cascade_type = cascade::aeroelastic_cascade<structure::pitch_section, structure::newmark<>, Model>;
@@ -110,7 +114,7 @@ wheel_response_result wheel_response(const analysis_case& c, const wheel_setting
   if (!modal) {
     using vector = typename decltype(a)::vector;
     std::vector<vector> x, v;
-    for (const auto& z : wheel_initial_states(w, s.section.pitch_frequency())) {
+    for (const auto& z : w.start_states.empty() ? wheel_initial_states(w, s.section.pitch_frequency()) : w.start_states) {
       x.push_back(vector::Constant(z[0]));
       v.push_back(vector::Constant(z[1]));
     }
@@ -124,6 +128,14 @@ wheel_response_result wheel_response(const analysis_case& c, const wheel_setting
     const auto from = static_cast<std::size_t>(h.window_start);
     r.waves = analysis::traveling_wave_modes(h.alpha, from, h.dtau);
     r.modes = analysis::row_modes(h.alpha, from, h.dtau);
+    r.wave_candidates = r.modes.size();
+    if (w.identification == mode_identification::blades) {
+      try {  // a record too short for the blades' pencil keeps the waves' modes (and their warning)
+        r.modes = analysis::coupled_modes(h.alpha, from, h.dtau);
+        r.identified_by = mode_identification::blades;
+      } catch (const invalid_input&) {
+      }
+    }
   }
   r.seconds = clock.seconds();
   return r;
@@ -157,6 +169,35 @@ std::vector<cascade::influence_coefficients> influence_runs(const analysis_case&
 }
 
 /// The reduced-order model of the wheel at V* from influence runs (interpolated in k_b).
+/// A release in one mode of the reduced-order model (wheel_settings::start_states): the free
+/// response x(τ) = Re{a φ e^{pτ}} at τ = 0, α_k = a Re φ_k and dα_k/dτ = a Re(p φ_k), with a the
+/// amplitude (the shape's largest entry is 1). The flow does not start in that mode's unsteady
+/// state, so the other modes are excited a little; the chosen one dominates the record.
+[[nodiscard]] inline std::vector<std::array<double, 2>> modal_start(const cascade::wheel_mode& m, double amplitude_deg) {
+  const double a = amplitude_deg * std::numbers::pi / 180.0;
+  std::vector<std::array<double, 2>> s;
+  for (Eigen::Index k = 0; k < m.shape.size(); ++k) s.push_back({a * m.shape[k].real(), a * (m.p * m.shape[k]).real()});
+  return s;
+}
+
+/// The warnings a program shows beside a wheel's modes: how they were identified, and whether
+/// the record resolved them.
+[[nodiscard]] inline std::vector<std::string> wheel_mode_warnings(const wheel_response_result& r, int blades) {
+  std::vector<std::string> w;
+  const auto n = static_cast<std::size_t>(blades);
+  if (r.identified_by == mode_identification::blades)
+    w.push_back("note: the coupled modes are from one pencil over all blades (wheel.identification = \"blades\"), which "
+                "needs a record long against 1/(the closest modes' frequency difference); the traveling waves' fit found " +
+                std::to_string(r.wave_candidates) + " candidate modes for " + std::to_string(blades) + " blades");
+  if (r.identified_by == mode_identification::waves && r.modes.size() > n)
+    w.push_back("warning: " + std::to_string(r.modes.size()) + " candidate coupled modes for " + std::to_string(blades) +
+                " blades: the mistuning mixes the traveling waves. On alternately mistuned rows the least stable one has still "
+                "been right (within 5.5 % of the reduced-order model with up to 17 candidates for 12); on randomly mistuned rows "
+                "it is not to be trusted: release the row in a mode of the reduced-order model (study::modal_start; samples/wheel "
+                "--random-scatter does)");
+  return w;
+}
+
 [[nodiscard]] inline std::vector<cascade::wheel_mode> wheel_reduced_order(const analysis_case& c, const wheel_settings& w,
                                                                         const std::vector<cascade::influence_coefficients>& runs,
                                                                         double v_star, bool per_mode_frequency = true) {

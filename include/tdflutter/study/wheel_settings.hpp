@@ -25,6 +25,18 @@ inline constexpr std::array<std::string_view, 4> mistuning_pattern_names = {"non
 enum class wheel_start { random_rate, random_pitch, mode };
 inline constexpr std::array<std::string_view, 3> wheel_start_names = {"random_rate", "random_pitch", "mode"};
 
+/// How the coupled modes are found in the free response (analysis/traveling_waves.hpp): a complex
+/// pencil per traveling wave (row_modes; the default) or one real pencil over all blades
+/// (coupled_modes). Why the waves by default, measured on the 12-blade flat plate over 13 free
+/// cycles: on alternately mistuned rows the waves' fit gave the least stable ζ within 5.5 % of
+/// the reduced-order model at all 15 points, even where it found 14–17 candidates for 12 blades,
+/// while the blades' pencil on the same records was off by 33–125 % at three of them (a rule
+/// "the blades' pencil when the waves find too many" was tried and dropped for that). On a
+/// randomly mistuned row neither parts the 12 modes in 13 cycles; a release in one mode of the
+/// model does (study::modal_start, analysis::modal_coordinate).
+enum class mode_identification { waves, blades };
+inline constexpr std::array<std::string_view, 2> mode_identification_names = {"waves", "blades"};
+
 template <class Enum, std::size_t N>
 [[nodiscard]] std::optional<Enum> enum_named(const std::array<std::string_view, N>& names, std::string_view name) {
   for (std::size_t n = 0; n < N; ++n)
@@ -44,6 +56,10 @@ struct wheel_settings {
   int start_mode = 0;                ///< mode start: n of σ_n
   int free_cycles = 13;
   int skip_cycles = 1;               ///< free cycles left out of the fits
+  mode_identification identification = mode_identification::waves;
+  /// Set by programs (not a case-file key): every blade's (α, dα/dτ) at the release, rad and rad
+  /// per τ unit — e.g. one mode of the reduced-order model (study::modal_start); overrides `start`.
+  std::vector<std::array<double, 2>> start_states;
   std::vector<double> reduced_speeds = {0.6, 1.0};
   /// k_b of the influence runs of the reduced-order model; empty: 0.8/V* … 1.25/V* over the speeds.
   std::vector<double> influence_frequencies;
@@ -82,6 +98,8 @@ struct wheel_settings {
          "wheel.start_amplitude_deg = " + std::to_string(start_amplitude_deg) + " must lie in (0, 1]");
     need(start_mode >= 0 && start_mode < blades,
          "wheel.start_mode = " + std::to_string(start_mode) + " must lie in [0, wheel.blades)");
+    need(start_states.empty() || static_cast<int>(start_states.size()) == blades,
+         "wheel: " + std::to_string(start_states.size()) + " start states for wheel.blades = " + std::to_string(blades));
     need(skip_cycles >= 0 && free_cycles >= skip_cycles + 3,
          "wheel.free_cycles = " + std::to_string(free_cycles) + " must be >= wheel.skip_cycles + 3");
     need(!reduced_speeds.empty(), "wheel.reduced_speeds must not be empty");

@@ -8,6 +8,8 @@ namespace tdflutter::analysis {
 template std::vector<damped_mode> matrix_pencil<double>(std::span<const std::span<const double>>, double, int, std::size_t);
 template std::vector<damped_mode> complex_pencil<double>(std::span<const std::complex<double>>, double, int, std::size_t);
 template std::vector<wave_mode> traveling_wave_modes<double>(const std::vector<std::vector<double>>&, std::size_t, double, int);
+template std::vector<row_mode> coupled_modes<double>(const std::vector<std::vector<double>>&, std::size_t, double, int, std::size_t,
+                                                     std::size_t);
 template std::vector<row_mode> row_modes<double>(const std::vector<std::vector<double>>&, std::size_t, double, int, double, double,
                                                  double);
 }  // namespace tdflutter::analysis
