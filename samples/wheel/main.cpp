@@ -142,32 +142,30 @@ double modal_check(const study::analysis_case& c, study::wheel_settings m, const
   return z;
 }
 
+/// The whole study of one case's wheel: its state (the case, the options, the steady flow, the
+/// model's influence runs) and one member per part of the output.
 template <class Model>
-int run(const case_file::case_file& cf, const options& o) {
-  const auto& c = cf.analysis;
-  const auto& w = cf.wheel;
-  printer p;
-  study::observer_base& log = p;
-  fs::create_directories(o.out);
-  const auto steady = study::steady_flow(c, log);
-  const int n = w.blades;
-  std::printf("wheel: %s, N = %d blades around the row (sigma_n = 360 n/%d deg), mistuning %s, start %s (%.2f deg, seed %u), "
-              "%d free cycles, %d steps per cycle, %d threads\n", c.cascade.name.c_str(), n, n,
-              std::string(study::mistuning_pattern_names[static_cast<std::size_t>(w.mistuning)]).c_str(),
-              std::string(study::wheel_start_names[static_cast<std::size_t>(w.start)]).c_str(), w.start_amplitude_deg, w.start_seed,
-              w.free_cycles, c.unsteady.steps_per_cycle, c.thread_count());
-  // The reduced-order model's aerodynamics: influence runs over the k_b the speeds need.
-  std::vector<cascade::influence_coefficients> influence;
-  if (o.reduced_order) {
-    const auto t0 = std::chrono::steady_clock::now();
-    influence = study::influence_runs<Model>(c, steady, study::wheel_influence_frequencies(w), log);
-    std::printf("reduced-order model: %zu influence runs (k_b %.3f ... %.3f, window of %d passages) in %.1f s\n", influence.size(),
-                influence.front().reduced_frequency, influence.back().reduced_frequency, influence.front().passages, seconds_since(t0));
+class wheel_study {
+ public:
+  wheel_study(const case_file::case_file& cf, const options& o)
+      : cf(cf), o(o), c(cf.analysis), w(cf.wheel), n(w.blades), steady(study::steady_flow(c, log)) {
+    fs::create_directories(o.out);
+    std::printf("wheel: %s, N = %d blades around the row (sigma_n = 360 n/%d deg), mistuning %s, start %s (%.2f deg, seed %u), "
+                "%d free cycles, %d steps per cycle, %d threads\n", c.cascade.name.c_str(), n, n,
+                std::string(study::mistuning_pattern_names[static_cast<std::size_t>(w.mistuning)]).c_str(),
+                std::string(study::wheel_start_names[static_cast<std::size_t>(w.start)]).c_str(), w.start_amplitude_deg, w.start_seed,
+                w.free_cycles, c.unsteady.steps_per_cycle, c.thread_count());
+    // The reduced-order model's aerodynamics: influence runs over the k_b the speeds need.
+    if (o.reduced_order) {
+      const auto t0 = std::chrono::steady_clock::now();
+      influence = study::influence_runs<Model>(c, steady, study::wheel_influence_frequencies(w), log);
+      std::printf("reduced-order model: %zu influence runs (k_b %.3f ... %.3f, window of %d passages) in %.1f s\n", influence.size(),
+                  influence.front().reduced_frequency, influence.back().reduced_frequency, influence.front().passages, seconds_since(t0));
+    }
   }
-  const auto model_at = [&](const study::wheel_settings& ws, double v) { return study::wheel_reduced_order(c, ws, influence, v); };
-  const auto at_kb = [&](double kb) { return cascade::interpolate_in_frequency(influence, kb); };
-  // The wheel as the case has it, at every V*.
-  for (const double v : w.reduced_speeds) {
+
+  /// The wheel as the case has it at V*: its waves beside the tuned group responses and the model.
+  void case_wheel(double v) {
     const auto t0 = std::chrono::steady_clock::now();
     auto pictures = cf.render;  // the row unrolled: every blade of the wheel
     pictures.blades_shown = n;
@@ -195,7 +193,7 @@ int run(const case_file::case_file& cf, const options& o) {
     if (r.response.diverged) std::printf("V* = %.4f: the wheel diverged: %s\n", v, r.response.divergence.c_str());
     if (r.modes.empty()) {
       std::printf("V* = %.4f: too short a free response to analyse\n", v);
-      continue;
+      return;
     }
     // Tuned group responses at every σ_n, in parallel (each on one thread).
     std::vector<double> tuned(static_cast<std::size_t>(n), NAN), tuned_seconds(static_cast<std::size_t>(n), 0.0);
@@ -213,45 +211,11 @@ int run(const case_file::case_file& cf, const options& o) {
       });
       tuned_wall = seconds_since(t1);
     }
-    const auto model = o.reduced_order ? model_at(w, v) : std::vector<cascade::wheel_mode>{};
-    std::printf("V* = %.4f: wheel response %.1f s (%d passages, %ld steps)%s\n", v, wheel_seconds, n,
-                static_cast<long>(r.response.tau.size()) - 1,
-                o.tuned_reference ? (", tuned group responses " + std::to_string(tuned_wall) + " s wall").c_str() : "");
-    std::printf("  n  sigma   zeta (wheel, DFT)  omega/omega_a   zeta (tuned group)  diff      zeta (model)  diff\n");
-    std::ofstream csv(o.out / (std::string("wheel_modes_") + tag + ".csv"));
-    csv << "# " << c.cascade.name << ", V* = " << v << ", N = " << n << "; traveling waves of the wheel's free response (spatial DFT, "
-        << "complex matrix pencil), the tuned group response at sigma_n (forced start, blade 0's fit) and the reduced-order model "
-        << "(influence coefficients, p-k per mode)\nn,sigma_deg,zeta_wheel,omega_over_omega_alpha_wheel,zeta_tuned,zeta_model,"
-           "omega_over_omega_alpha_model,tuned_seconds\n";
-    for (const auto& x : r.waves) {
-      const auto* m = o.reduced_order ? model_mode(model, x.index) : nullptr;
-      const double zt = tuned[static_cast<std::size_t>(x.index)], zm = m ? m->damping_ratio : NAN;
-      const double z = x.mode.damping_ratio;
-      std::printf("  %2d %6.1f   %+.5e       %.5f        %+.5e        %+6.2f %%   %+.5e  %+6.2f %%\n", x.index, x.sigma_deg, z,
-                  x.mode.frequency / r.response.pitch_frequency, zt, 100.0 * (z - zt) / std::abs(zt), zm,
-                  100.0 * (z - zm) / std::abs(zm));
-      csv << x.index << ',' << x.sigma_deg << ',' << z << ',' << x.mode.frequency / r.response.pitch_frequency << ',' << zt << ',' << zm
-          << ',' << (m ? m->frequency_ratio : NAN) << ',' << tuned_seconds[static_cast<std::size_t>(x.index)] << '\n';
-    }
-    for (const auto& warning : study::wheel_mode_warnings(r, n)) std::printf("  %s\n", warning.c_str());
-    const auto& least = r.least_stable();
-    std::printf("  least stable coupled mode (pencil of all blades): zeta = %+.5e, omega/omega_alpha = %.5f, dominant wave n = %d "
-                "(%.0f %%)\n", least.mode.damping_ratio, least.mode.frequency / r.response.pitch_frequency, least.dominant_wave,
-                100.0 * least.wave_content[static_cast<std::size_t>(least.dominant_wave)]);
-    if (o.reduced_order)
-      std::printf("  least stable model mode: zeta = %+.5e, omega/omega_alpha = %.5f, dominant wave n = %d (%.0f %%)\n",
-                  model.front().damping_ratio, model.front().frequency_ratio, model.front().dominant_wave,
-                  100.0 * model.front().wave_content[static_cast<std::size_t>(model.front().dominant_wave)]);
-#if defined(TDFLUTTER_HAS_RENDER)
-    std::vector<double> model_zeta;
-    for (const auto& x : r.waves) {
-      const auto* m = o.reduced_order ? model_mode(model, x.index) : nullptr;
-      model_zeta.push_back(m ? m->damping_ratio : NAN);
-    }
-    render::write_wheel_plots(o.out, c.cascade.name, r, tuned, model_zeta);
-#endif
+    print_waves(v, r, tuned, tuned_seconds, tuned_wall, wheel_seconds, tag);
   }
-  // Mistuning: alternate ±Δ (and one seeded random row) in the time domain and the model.
+
+  /// Mistuning: alternate ±Δ (and one seeded random row) in the time domain and the model.
+  void mistuning() {
   std::vector<study::wheel_settings> rows;
   for (double d : o.alternate) {
     auto m = w;
@@ -265,62 +229,23 @@ int run(const case_file::case_file& cf, const options& o) {
     m.mistuning_delta = o.random_scatter;
     rows.push_back(m);
   }
-  if (!rows.empty()) {
+    if (rows.empty()) return;
     std::ofstream csv(o.out / "mistuning.csv");
     csv << "# least stable mode of the mistuned wheel: time domain (the coupled modes of a random start; random_modal_start: "
            "released in the model's least stable mode, its modal coordinate) against the reduced-order model; "
            "V*_F: time domain linear between the speeds, model by bisection\npattern,delta,v_star,zeta_time,dominant_wave_time,"
            "zeta_model,dominant_wave_model,relative_difference\n";
-    for (const auto& m : rows) {
-      const char* kind = m.mistuning == study::mistuning_pattern::alternate ? "alternate" : "random";
-      std::vector<std::pair<double, double>> zeta_v;
-      for (const double v : w.reduced_speeds) {
-        const auto r = study::wheel_response<Model>(c, m, steady, v, log);
-        if (r.modes.empty()) continue;
-        const auto& t = r.least_stable();
-        least_pair lp{t.mode.damping_ratio, NAN, t.dominant_wave, -1};
-        const auto model = o.reduced_order ? model_at(m, v) : std::vector<cascade::wheel_mode>{};
-        if (o.reduced_order) {
-          lp.model = model.front().damping_ratio;
-          lp.model_wave = model.front().dominant_wave;
-        }
-        const auto warnings = study::wheel_mode_warnings(r, n);
-        std::printf("%s mistuning %.3f, V* = %.4f: least stable zeta = %+.5e (time domain, wave %d) vs %+.5e (model, wave %d): "
-                    "%+.2f %%%s\n", kind, m.mistuning_delta, v, lp.time, lp.time_wave, lp.model, lp.model_wave,
-                    100.0 * (lp.time - lp.model) / std::abs(lp.model),
-                    warnings.empty() ? "" : (" [" + warnings.back() + "]").c_str());
-        csv << kind << ',' << m.mistuning_delta << ',' << v << ',' << lp.time << ',' << lp.time_wave << ',' << lp.model << ','
-            << lp.model_wave << ',' << (lp.time - lp.model) / std::abs(lp.model) << '\n';
-        // A random row's time-domain flutter speed from its release in the model's least stable
-        // mode: the random start's record does not part its modes (the note above).
-        const double released = m.mistuning == study::mistuning_pattern::random && o.reduced_order
-                                    ? modal_check<Model>(c, m, steady, v, model.front(), log, csv)
-                                    : NAN;
-        zeta_v.emplace_back(v, std::isnan(released) ? lp.time : released);
-      }
-      double v_time = NAN;
-      for (std::size_t k = 1; k < zeta_v.size(); ++k)
-        if ((zeta_v[k - 1].second > 0.0) != (zeta_v[k].second > 0.0)) {
-          const auto [v0, z0] = zeta_v[k - 1];
-          const auto [v1, z1] = zeta_v[k];
-          v_time = v0 + (v1 - v0) * z0 / (z0 - z1);
-        }
-      const auto [lo, hi] = std::minmax_element(w.reduced_speeds.begin(), w.reduced_speeds.end());
-      const double v_model =
-          o.reduced_order ? cascade::reduced_order_flutter_speed(study::wheel_row(c, m, 1.0), at_kb, *lo, *hi) : NAN;
-      std::printf("%s mistuning %.3f: V*_F = %.4f (time domain%s, linear between the speeds) vs %.4f (model)\n", kind,
-                  m.mistuning_delta, v_time, m.mistuning == study::mistuning_pattern::random && o.reduced_order
-                                                 ? " released in the model's least stable mode" : "", v_model);
-      csv << "# " << kind << ' ' << m.mistuning_delta << ": V*_F time domain " << v_time << ", model " << v_model << '\n';
-    }
+    for (const auto& m : rows) mistuned_row(m, csv);
   }
-  // The Monte Carlo of the flutter speed over random scatter, with the model.
-  if (o.reduced_order && o.monte_carlo > 0) {
+
+  /// The Monte Carlo of the flutter speed over random scatter, with the model.
+  void monte_carlo() {
+    if (!o.reduced_order || o.monte_carlo <= 0) return;
     const auto t0 = std::chrono::steady_clock::now();
     const auto [lo, hi] = std::minmax_element(w.reduced_speeds.begin(), w.reduced_speeds.end());
     auto tuned_row = w;
     tuned_row.mistuning = study::mistuning_pattern::none;
-    const double v_tuned = cascade::reduced_order_flutter_speed(study::wheel_row(c, tuned_row, 1.0), at_kb, *lo, *hi);
+    const double v_tuned = model_flutter_speed(tuned_row);
     std::ofstream csv(o.out / "monte_carlo.csv");
     csv << "# reduced-order flutter speed of random rows (normal scatter of omega_alpha, mean removed, seeds 1 ... samples); "
            "tuned V*_F = " << v_tuned << "\nscatter,seed,v_star_flutter\n";
@@ -336,7 +261,7 @@ int run(const case_file::case_file& cf, const options& o) {
       std::vector<double> v;
       for (int seed = 1; seed <= o.monte_carlo; ++seed) {
         m.mistuning_seed = static_cast<std::uint32_t>(seed);
-        v.push_back(cascade::reduced_order_flutter_speed(study::wheel_row(c, m, 1.0), at_kb, *lo, *hi));
+        v.push_back(model_flutter_speed(m));
         csv << o.scatter[s] << ',' << seed << ',' << v.back() << '\n';
         ++count;
       }
@@ -359,14 +284,125 @@ int run(const case_file::case_file& cf, const options& o) {
         cdf.x.push_back(sorted[k]), cdf.y.push_back((static_cast<double>(k) + 0.5) / static_cast<double>(sorted.size()));
       plot.add(std::move(cdf));
 #endif
-    }
-#if defined(TDFLUTTER_HAS_RENDER)
-    plot.add({"tuned", {v_tuned, v_tuned}, {0.0, 1.0}, render::series_colour(7), render::line_style::dashed, 1});
-    plot.save(o.out / "monte_carlo.png");
-#endif
-    std::printf("Monte Carlo: %d rows in %.2f s (%.1f ms per flutter speed)\n", count, seconds_since(t0),
-                1e3 * seconds_since(t0) / std::max(1, count));
   }
+#if defined(TDFLUTTER_HAS_RENDER)
+  plot.add({"tuned", {v_tuned, v_tuned}, {0.0, 1.0}, render::series_colour(7), render::line_style::dashed, 1});
+  plot.save(o.out / "monte_carlo.png");
+#endif
+  std::printf("Monte Carlo: %d rows in %.2f s (%.1f ms per flutter speed)\n", count, seconds_since(t0),
+              1e3 * seconds_since(t0) / std::max(1, count));
+  }
+
+ private:
+  std::vector<cascade::wheel_mode> model_at(const study::wheel_settings& ws, double v) const {
+    return study::wheel_reduced_order(c, ws, influence, v);
+  }
+  [[nodiscard]] double model_flutter_speed(const study::wheel_settings& ws) const {
+    const auto at_kb = [&](double kb) { return cascade::interpolate_in_frequency(influence, kb); };
+    const auto [lo, hi] = std::minmax_element(w.reduced_speeds.begin(), w.reduced_speeds.end());
+    return cascade::reduced_order_flutter_speed(study::wheel_row(c, ws, 1.0), at_kb, *lo, *hi);
+  }
+
+  void print_waves(double v, const study::wheel_response_result& r, const std::vector<double>& tuned,
+                   const std::vector<double>& tuned_seconds, double tuned_wall, double wheel_seconds, const char* tag) const {
+    const auto model = o.reduced_order ? model_at(w, v) : std::vector<cascade::wheel_mode>{};
+    std::printf("V* = %.4f: wheel response %.1f s (%d passages, %ld steps)%s\n", v, wheel_seconds, n,
+                static_cast<long>(r.response.tau.size()) - 1,
+                o.tuned_reference ? (", tuned group responses " + std::to_string(tuned_wall) + " s wall").c_str() : "");
+    std::printf("  n  sigma   zeta (wheel, DFT)  omega/omega_a   zeta (tuned group)  diff      zeta (model)  diff\n");
+    std::ofstream csv(o.out / (std::string("wheel_modes_") + tag + ".csv"));
+    csv << "# " << c.cascade.name << ", V* = " << v << ", N = " << n << "; traveling waves of the wheel's free response (spatial DFT, "
+        << "complex matrix pencil), the tuned group response at sigma_n (forced start, blade 0's fit) and the reduced-order model "
+        << "(influence coefficients, p-k per mode)\nn,sigma_deg,zeta_wheel,omega_over_omega_alpha_wheel,zeta_tuned,zeta_model,"
+           "omega_over_omega_alpha_model,tuned_seconds\n";
+    for (const auto& x : r.waves) {
+      const auto* m = o.reduced_order ? model_mode(model, x.index) : nullptr;
+      const double zt = tuned[static_cast<std::size_t>(x.index)], zm = m ? m->damping_ratio : NAN;
+      const double z = x.mode.damping_ratio;
+      std::printf("  %2d %6.1f   %+.5e       %.5f        %+.5e        %+6.2f %%   %+.5e  %+6.2f %%\n", x.index, x.sigma_deg, z,
+                  x.mode.frequency / r.response.pitch_frequency, zt, 100.0 * (z - zt) / std::abs(zt), zm,
+                  100.0 * (z - zm) / std::abs(zm));
+      csv << x.index << ',' << x.sigma_deg << ',' << z << ',' << x.mode.frequency / r.response.pitch_frequency << ',' << zt << ',' << zm
+          << ',' << (m ? m->frequency_ratio : NAN) << ',' << tuned_seconds[static_cast<std::size_t>(x.index)] << '\n';
+  }
+  for (const auto& warning : study::wheel_mode_warnings(r, n)) std::printf("  %s\n", warning.c_str());
+  const auto& least = r.least_stable();
+  std::printf("  least stable coupled mode (pencil of all blades): zeta = %+.5e, omega/omega_alpha = %.5f, dominant wave n = %d "
+              "(%.0f %%)\n", least.mode.damping_ratio, least.mode.frequency / r.response.pitch_frequency, least.dominant_wave,
+              100.0 * least.wave_content[static_cast<std::size_t>(least.dominant_wave)]);
+  if (o.reduced_order)
+    std::printf("  least stable model mode: zeta = %+.5e, omega/omega_alpha = %.5f, dominant wave n = %d (%.0f %%)\n",
+                model.front().damping_ratio, model.front().frequency_ratio, model.front().dominant_wave,
+                100.0 * model.front().wave_content[static_cast<std::size_t>(model.front().dominant_wave)]);
+#if defined(TDFLUTTER_HAS_RENDER)
+  std::vector<double> model_zeta;
+  for (const auto& x : r.waves) {
+    const auto* m = o.reduced_order ? model_mode(model, x.index) : nullptr;
+    model_zeta.push_back(m ? m->damping_ratio : NAN);
+  }
+  render::write_wheel_plots(o.out, c.cascade.name, r, tuned, model_zeta);
+#endif
+  }
+
+  /// One mistuned row over the speeds: the least stable mode in both domains, and V*_F.
+  void mistuned_row(const study::wheel_settings& m, std::ofstream& csv) {
+    const char* kind = m.mistuning == study::mistuning_pattern::alternate ? "alternate" : "random";
+    std::vector<std::pair<double, double>> zeta_v;
+    for (const double v : w.reduced_speeds) {
+      const auto r = study::wheel_response<Model>(c, m, steady, v, log);
+      if (r.modes.empty()) continue;
+      const auto& t = r.least_stable();
+      least_pair lp{t.mode.damping_ratio, NAN, t.dominant_wave, -1};
+      const auto model = o.reduced_order ? model_at(m, v) : std::vector<cascade::wheel_mode>{};
+      if (o.reduced_order) {
+        lp.model = model.front().damping_ratio;
+        lp.model_wave = model.front().dominant_wave;
+      }
+      const auto warnings = study::wheel_mode_warnings(r, n);
+      std::printf("%s mistuning %.3f, V* = %.4f: least stable zeta = %+.5e (time domain, wave %d) vs %+.5e (model, wave %d): "
+                  "%+.2f %%%s\n", kind, m.mistuning_delta, v, lp.time, lp.time_wave, lp.model, lp.model_wave,
+                  100.0 * (lp.time - lp.model) / std::abs(lp.model),
+                  warnings.empty() ? "" : (" [" + warnings.back() + "]").c_str());
+      csv << kind << ',' << m.mistuning_delta << ',' << v << ',' << lp.time << ',' << lp.time_wave << ',' << lp.model << ','
+          << lp.model_wave << ',' << (lp.time - lp.model) / std::abs(lp.model) << '\n';
+      // A random row's time-domain flutter speed from its release in the model's least stable
+      // mode: the random start's record does not part its modes (the note above).
+      const double released = m.mistuning == study::mistuning_pattern::random && o.reduced_order
+                                  ? modal_check<Model>(c, m, steady, v, model.front(), log, csv)
+                                  : NAN;
+      zeta_v.emplace_back(v, std::isnan(released) ? lp.time : released);
+  }
+  double v_time = NAN;
+  for (std::size_t k = 1; k < zeta_v.size(); ++k)
+    if ((zeta_v[k - 1].second > 0.0) != (zeta_v[k].second > 0.0)) {
+      const auto [v0, z0] = zeta_v[k - 1];
+      const auto [v1, z1] = zeta_v[k];
+      v_time = v0 + (v1 - v0) * z0 / (z0 - z1);
+    }
+  const double v_model = o.reduced_order ? model_flutter_speed(m) : NAN;
+  std::printf("%s mistuning %.3f: V*_F = %.4f (time domain%s, linear between the speeds) vs %.4f (model)\n", kind,
+              m.mistuning_delta, v_time, m.mistuning == study::mistuning_pattern::random && o.reduced_order
+                                             ? " released in the model's least stable mode" : "", v_model);
+  csv << "# " << kind << ' ' << m.mistuning_delta << ": V*_F time domain " << v_time << ", model " << v_model << '\n';
+  }
+
+  const case_file::case_file& cf;
+  const options& o;
+  const study::analysis_case& c;
+  const study::wheel_settings& w;
+  const int n;
+  printer p;
+  study::observer_base& log = p;
+  study::steady_result steady;
+  std::vector<cascade::influence_coefficients> influence;
+};
+
+template <class Model>
+int run(const case_file::case_file& cf, const options& o) {
+  wheel_study<Model> s(cf, o);
+  for (const double v : cf.wheel.reduced_speeds) s.case_wheel(v);
+  s.mistuning();
+  s.monte_carlo();
   std::printf("wrote %s\n", o.out.string().c_str());
   return 0;
 }
