@@ -39,6 +39,40 @@ struct world {
 };
 #endif
 
+/// One wheel response's cost: steps, seconds, and µs per point per step over the whole row.
+template <class Say>
+void print_wheel_cost(const Say& say, const study::wheel_response_result& r, const study::analysis_case& a, int blades) {
+  const double steps = std::max(1.0, static_cast<double>(r.response.tau.size() - 1));
+  char line[256];
+  std::snprintf(line, sizeof line, "V* = %.4f: %ld steps in %.1f s (%.3g us per point per step over the row)", r.reduced_speed,
+                static_cast<long>(r.response.tau.size()) - 1, r.seconds,
+                1e6 * r.seconds / steps / (static_cast<double>(blades) * a.cascade.grid.ni * a.cascade.grid.nj));
+  say(line);
+}
+
+/// One wheel response's modes: every traveling wave's ζ and ω, the warnings, the least stable
+/// coupled mode.
+template <class Say>
+void print_wheel_modes(const Say& say, const study::wheel_response_result& r, int blades) {
+  if (r.modes.empty()) {
+    say("  too short a free response to analyse");
+    return;
+  }
+  char line[512];
+  say("   n   sigma (deg)   zeta            omega/omega_alpha");
+  for (const auto& x : r.waves) {
+    std::snprintf(line, sizeof line, "  %2d   %9.1f   %+.5e   %.5f%s", x.index, x.sigma_deg, x.mode.damping_ratio,
+                  x.mode.frequency / r.response.pitch_frequency, x.mode.damping_ratio < 0.0 ? "  (unstable)" : "");
+    say(line);
+  }
+  for (const auto& warning : study::wheel_mode_warnings(r, blades)) say("  " + warning);
+  const auto& least = r.least_stable();
+  std::snprintf(line, sizeof line, "  least stable coupled mode: zeta = %+.5e, omega/omega_alpha = %.5f, dominant wave n = %d (%.0f %%)",
+                least.mode.damping_ratio, least.mode.frequency / r.response.pitch_frequency, least.dominant_wave,
+                100.0 * least.wave_content[static_cast<std::size_t>(least.dominant_wave)]);
+  say(line);
+}
+
 template <class Model>
 int wheel_run(const options& o, const case_file::case_file& cf, [[maybe_unused]] const world& comm) {
   const bool root = comm.root();
@@ -101,11 +135,7 @@ int wheel_run(const options& o, const case_file::case_file& cf, [[maybe_unused]]
       run.frames.reset();
     }
 #endif
-    std::snprintf(line, sizeof line, "V* = %.4f: %ld steps in %.1f s (%.3g us per point per step over the row)", v,
-                  static_cast<long>(r.response.tau.size()) - 1, r.seconds,
-                  1e6 * r.seconds / std::max(1.0, static_cast<double>(r.response.tau.size() - 1)) /
-                      (static_cast<double>(w.blades) * a.cascade.grid.ni * a.cascade.grid.nj));
-    say(line);
+    print_wheel_cost(say, r, a, w.blades);
 #ifdef TDFLUTTER_HAS_MPI
     if (comm.size() > 1 && traffic->exchanges > 0) {
       const double steps = static_cast<double>(r.response.tau.size() - 1);
@@ -119,22 +149,7 @@ int wheel_run(const options& o, const case_file::case_file& cf, [[maybe_unused]]
       say("  the wheel diverged: " + r.response.divergence);
       status = 1;
     }
-    if (r.modes.empty()) {
-      say("  too short a free response to analyse");
-      continue;
-    }
-    say("   n   sigma (deg)   zeta            omega/omega_alpha");
-    for (const auto& x : r.waves) {
-      std::snprintf(line, sizeof line, "  %2d   %9.1f   %+.5e   %.5f%s", x.index, x.sigma_deg, x.mode.damping_ratio,
-                    x.mode.frequency / r.response.pitch_frequency, x.mode.damping_ratio < 0.0 ? "  (unstable)" : "");
-      say(line);
-    }
-    for (const auto& warning : study::wheel_mode_warnings(r, w.blades)) say("  " + warning);
-    const auto& least = r.least_stable();
-    std::snprintf(line, sizeof line, "  least stable coupled mode: zeta = %+.5e, omega/omega_alpha = %.5f, dominant wave n = %d (%.0f %%)",
-                  least.mode.damping_ratio, least.mode.frequency / r.response.pitch_frequency, least.dominant_wave,
-                  100.0 * least.wave_content[static_cast<std::size_t>(least.dominant_wave)]);
-    say(line);
+    print_wheel_modes(say, r, w.blades);
   }
   say("wrote " + folder.string());
   return status;
