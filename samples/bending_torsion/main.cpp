@@ -131,42 +131,37 @@ pk_row pk_row_of(double ratio, const analysis::pk_sweep_result<2>& s, const casc
   return r;
 }
 
-}  // namespace
+/// What the p-k and time-domain parts share: the case, the options, the steady flow, the table;
+/// and what they found.
+class bending_torsion_run {
+ public:
+  bending_torsion_run(const study::analysis_case& base, const options& o, printer& p, const study::steady_result& steady,
+                      const cascade::aerodynamic_table& table)
+      : base(base), o(o), p(p), steady(steady), table(table) {}
 
-int main(int argc, char** argv) {
-  if (argc < 2) usage("missing case file");
-  return samples::exit_status_of("bending_torsion", argv[1], [&] {
-    auto cf = case_file::read(argv[1]);
-    const auto& base = cf.analysis;
-    const auto o = configure(argc, argv, base, cf.output_directory);
-    std::filesystem::create_directories(o.out);
-    printer p;
-    const auto steady = study::steady_flow(base, static_cast<study::observer_base&>(p));
-    study::observer_base& log = p;
-    const auto matrices = base.frequency_domain.time_scheme == adi::time_scheme_kind::bdf2
-                              ? study::aerodynamic_matrices<cascade::bdf2_flow>(base, steady, o.sigma_deg, o.kb, o.source, log)
-                              : study::aerodynamic_matrices<cascade::paper_flow>(base, steady, o.sigma_deg, o.kb, o.source, log);
-    const auto table = matrices.table();
-    {
-      std::ofstream csv(o.out / "aerodynamic_matrices.csv");
-      csv << "# " << base.cascade.name << ", sigma = " << o.sigma_deg << " deg; rows c_n (normal to the mean chord, per 1/2 rho V^2 c) "
-          << "and c_m (nose-up about x/c = " << base.structure.elastic_axis << "), per unit h/b (down) and per radian (nose-up), "
-          << "e^{+i omega tau}; leave_one_out: max |A - A(without this run)| / max |A|\n"
-          << "k_b,re_l_h,im_l_h,re_l_a,im_l_a,re_m_h,im_m_h,re_m_a,im_m_a,cycles,periodic,leave_one_out\n";
-      for (std::size_t n = 0; n < matrices.runs.size(); ++n) {
-        const auto& a = matrices.runs[n];
-        csv << a.reduced_frequency;
-        for (const auto& v : {a.loads(0, 0), a.loads(0, 1), a.loads(1, 0), a.loads(1, 1)}) csv << ',' << v.real() << ',' << v.imag();
-        csv << ',' << a.cycles << ',' << a.periodic << ',' << matrices.interpolation_errors[n] << '\n';
-      }
-    }
-    // The p-k method for every frequency ratio, and the pitch-only section beside it, each over
-    // the V* at which the runs' k_b cover its modes (no extrapolation in k_b).
+ private:
+  const study::analysis_case& base;
+  const options& o;
+  printer& p;
+  const study::steady_result& steady;
+  const cascade::aerodynamic_table& table;
+  double pitch_v = NAN;  ///< the pitch-only p-k V*_F
+  std::vector<pk_row> rows;
+  struct td_row {
+    double ratio, pk, time;
+    int responses;
+  };
+  std::vector<td_row> td;
+  double stiff_v = NAN, pitch_only_v = NAN;
+
+ public:
+  /// The p-k method for every frequency ratio, and the pitch-only section beside it.
+  void pk_sweeps() {
+    // Each over the V* at which the runs' k_b cover its modes (no extrapolation in k_b).
     const auto pitch = study::pk_pitch(base, table, study::covered_speeds(structure::pitch_section(base.pitch_plunge(1.0).p), table));
-    const double pitch_v = pitch.first() ? pitch.first()->reduced_speed : NAN;
+    pitch_v = pitch.first() ? pitch.first()->reduced_speed : NAN;
     std::printf("p-k, pitch only: V*_F = %.4f, omega/omega_alpha = %.4f, k_b,F = %.4f\n", pitch_v,
                 pitch.first() ? pitch.first()->frequency_ratio : NAN, pitch.first() ? pitch.first()->reduced_frequency : NAN);
-    std::vector<pk_row> rows;
     for (const double ratio : o.ratios) {
       auto c = base;
       c.structure.frequency_ratio = ratio;
@@ -182,20 +177,24 @@ int main(int argc, char** argv) {
         std::printf("  WARNING: a branch is unstable already at V* = %.4f, the lowest the runs' k_b cover: its flutter speed lies "
                     "below; add higher k_b (--kb)\n", r.lowest_speed);
     }
-    {
-      std::ofstream csv(o.out / "pk_flutter.csv");
-      csv << "# p-k method, " << base.cascade.name << ", sigma = " << o.sigma_deg << " deg, mu = " << base.structure.mass_ratio
-          << ", r_alpha = " << base.structure.radius_of_gyration << ", x_alpha = " << base.structure.static_unbalance
-          << ", elastic axis x/c = " << base.structure.elastic_axis << "; pitch only: V*_F = " << pitch_v << "\n"
-          << "# branch: the mode that started at the lower / upper natural frequency; plunge_energy: xi^2/(xi^2 + r_alpha^2 alpha^2)\n"
-          << "omega_h_over_omega_alpha,v_star_flutter,omega_over_omega_alpha,k_b,branch,v_star_lower_branch,v_star_upper_branch,"
-             "abs_h_over_b_per_alpha,phase_deg,plunge_energy,inside_runs\n";
-      for (const auto& r : rows)
-        csv << r.ratio << ',' << r.v_star << ',' << r.frequency_ratio << ',' << r.kb << ',' << (r.critical == 0 ? "lower" : "upper") << ','
-            << r.branch_v[0] << ',' << r.branch_v[1] << ',' << r.xi_over_alpha << ',' << r.phase_deg << ',' << r.plunge_energy << ','
-            << r.inside << '\n';
-    }
-    // x_α → 0 with the plunge stiffening: the torsion mode's V*_F → the pitch-only one.
+  }
+
+  void write_pk_csv() const {
+    std::ofstream csv(o.out / "pk_flutter.csv");
+    csv << "# p-k method, " << base.cascade.name << ", sigma = " << o.sigma_deg << " deg, mu = " << base.structure.mass_ratio
+        << ", r_alpha = " << base.structure.radius_of_gyration << ", x_alpha = " << base.structure.static_unbalance
+        << ", elastic axis x/c = " << base.structure.elastic_axis << "; pitch only: V*_F = " << pitch_v << "\n"
+        << "# branch: the mode that started at the lower / upper natural frequency; plunge_energy: xi^2/(xi^2 + r_alpha^2 alpha^2)\n"
+        << "omega_h_over_omega_alpha,v_star_flutter,omega_over_omega_alpha,k_b,branch,v_star_lower_branch,v_star_upper_branch,"
+           "abs_h_over_b_per_alpha,phase_deg,plunge_energy,inside_runs\n";
+    for (const auto& r : rows)
+      csv << r.ratio << ',' << r.v_star << ',' << r.frequency_ratio << ',' << r.kb << ',' << (r.critical == 0 ? "lower" : "upper") << ','
+          << r.branch_v[0] << ',' << r.branch_v[1] << ',' << r.xi_over_alpha << ',' << r.phase_deg << ',' << r.plunge_energy << ','
+          << r.inside << '\n';
+  }
+
+  /// x_α → 0 with the plunge stiffening: the torsion mode's V*_F → the pitch-only one.
+  void stiff_plunge() const {
     std::vector<std::pair<double, double>> stiff;
     for (const double ratio : o.stiff) {
       auto c = base;
@@ -210,19 +209,15 @@ int main(int argc, char** argv) {
       std::printf("p-k, x_alpha = 0, omega_h/omega_alpha = %.1f: torsion V*_F = %.6f, %+.4f %% from pitch only\n", ratio, v,
                   100.0 * (v / pitch_v - 1.0));
     }
-    {
-      std::ofstream csv(o.out / "stiff_plunge.csv");
-      csv << "# x_alpha = 0, the plunge stiffened: the torsion mode's V*_F against the pitch-only p-k V*_F = " << pitch_v << "\n"
-          << "omega_h_over_omega_alpha,v_star_flutter,relative_to_pitch_only\n";
-      for (const auto& [ratio, v] : stiff) csv << ratio << ',' << v << ',' << v / pitch_v - 1.0 << '\n';
-    }
-    // The coupled time domain at the ratios asked: a forced start in the p-k flutter mode, then
-    // the search between ±8 % of the p-k V*_F, starting at it.
-    struct td_row {
-      double ratio, pk, time;
-      int responses;
-    };
-    std::vector<td_row> td;
+    std::ofstream csv(o.out / "stiff_plunge.csv");
+    csv << "# x_alpha = 0, the plunge stiffened: the torsion mode's V*_F against the pitch-only p-k V*_F = " << pitch_v << "\n"
+        << "omega_h_over_omega_alpha,v_star_flutter,relative_to_pitch_only\n";
+    for (const auto& [ratio, v] : stiff) csv << ratio << ',' << v << ',' << v / pitch_v - 1.0 << '\n';
+  }
+
+  /// The coupled time domain at the ratios asked: a forced start in the p-k flutter mode, then
+  /// the search between ±8 % of the p-k V*_F, starting at it.
+  void time_domain() {
     for (const double ratio : o.time_domain) {
       auto c = base;
       c.structure.frequency_ratio = ratio;
@@ -245,9 +240,11 @@ int main(int argc, char** argv) {
       std::printf("time domain, omega_h/omega_alpha = %.2f: V*_F = %.4f against the p-k %.4f (%+.2f %%), %d responses\n", ratio, v,
                   f.reduced_speed, 100.0 * (v / f.reduced_speed - 1.0), static_cast<int>(t.responses.size()));
     }
-    // And the stiff-plunge limit in the time domain: x_α = 0 and ω_h/ω_α = stiff_time_domain against
-    // the paper's pitch section, both searched from the pitch-only p-k V*_F (a forced start in pitch).
-    double stiff_v = NAN, pitch_only_v = NAN;
+  }
+
+  /// And the stiff-plunge limit in the time domain: x_α = 0 and ω_h/ω_α = stiff_time_domain
+  /// against the paper's pitch section, both searched from the pitch-only p-k V*_F.
+  void stiff_time_domain() {
     if (o.stiff_time_domain > 0.0 && std::isfinite(pitch_v)) {
       const auto search = [&](const study::analysis_case& c, const char* what) {
         std::printf("time domain, %s:\n", what);
@@ -265,33 +262,79 @@ int main(int argc, char** argv) {
       std::printf("time domain, x_alpha = 0, omega_h/omega_alpha = %.1f: V*_F = %.5f against the pitch section's %.5f (%+.3f %%)\n",
                   o.stiff_time_domain, stiff_v, pitch_only_v, 100.0 * (stiff_v / pitch_only_v - 1.0));
     }
-    {
-      std::ofstream csv(o.out / "time_domain.csv");
-      csv << "# coupled time domain (Newmark, c_l and c_m every step, forced start in the p-k mode) against the p-k method\n"
-          << "omega_h_over_omega_alpha,v_star_pk,v_star_time_domain,relative_difference,responses\n";
-      for (const auto& r : td) csv << r.ratio << ',' << r.pk << ',' << r.time << ',' << r.time / r.pk - 1.0 << ',' << r.responses << '\n';
-      if (std::isfinite(stiff_v))
-        csv << "# x_alpha = 0, omega_h/omega_alpha = " << o.stiff_time_domain << ": time-domain V*_F " << stiff_v
-            << " against the pitch section's " << pitch_only_v << " (" << stiff_v / pitch_only_v - 1.0 << ")\n";
-    }
+  }
+
+  void write_time_domain_csv() const {
+    std::ofstream csv(o.out / "time_domain.csv");
+    csv << "# coupled time domain (Newmark, c_l and c_m every step, forced start in the p-k mode) against the p-k method\n"
+        << "omega_h_over_omega_alpha,v_star_pk,v_star_time_domain,relative_difference,responses\n";
+    for (const auto& r : td) csv << r.ratio << ',' << r.pk << ',' << r.time << ',' << r.time / r.pk - 1.0 << ',' << r.responses << '\n';
+    if (std::isfinite(stiff_v))
+      csv << "# x_alpha = 0, omega_h/omega_alpha = " << o.stiff_time_domain << ": time-domain V*_F " << stiff_v
+          << " against the pitch section's " << pitch_only_v << " (" << stiff_v / pitch_only_v - 1.0 << ")\n";
+  }
+
 #if defined(TDFLUTTER_HAS_RENDER)
-    {
-      render::plot plot(base.cascade.name + ", sigma = " + std::to_string(static_cast<int>(o.sigma_deg)) +
-                            " deg: flutter speed by p-k and time domain", "omega_h / omega_alpha", "V*_F");
-      render::series lower{"p-k, lower branch", {}, {}, render::series_colour(0), render::line_style::solid_with_markers, 2};
-      render::series upper{"p-k, upper branch", {}, {}, render::series_colour(1), render::line_style::solid_with_markers, 2};
-      for (const auto& r : rows) {
-        if (std::isfinite(r.branch_v[0])) lower.x.push_back(r.ratio), lower.y.push_back(r.branch_v[0]);
-        if (std::isfinite(r.branch_v[1])) upper.x.push_back(r.ratio), upper.y.push_back(r.branch_v[1]);
-      }
-      if (!lower.x.empty()) plot.add(std::move(lower));
-      if (!upper.x.empty()) plot.add(std::move(upper));
-      plot.add({"pitch only", {o.ratios.front(), o.ratios.back()}, {pitch_v, pitch_v}, render::series_colour(2), render::line_style::dashed, 2});
-      render::series time{"time domain", {}, {}, render::series_colour(3), render::line_style::markers, 3};
-      for (const auto& r : td) time.x.push_back(r.ratio), time.y.push_back(r.time);
-      if (!time.x.empty()) plot.add(std::move(time));
-      plot.save(o.out / "vf_vs_frequency_ratio.png");
+  void plot_flutter_speeds() const {
+    render::plot plot(base.cascade.name + ", sigma = " + std::to_string(static_cast<int>(o.sigma_deg)) +
+                          " deg: flutter speed by p-k and time domain", "omega_h / omega_alpha", "V*_F");
+    render::series lower{"p-k, lower branch", {}, {}, render::series_colour(0), render::line_style::solid_with_markers, 2};
+    render::series upper{"p-k, upper branch", {}, {}, render::series_colour(1), render::line_style::solid_with_markers, 2};
+    for (const auto& r : rows) {
+      if (std::isfinite(r.branch_v[0])) lower.x.push_back(r.ratio), lower.y.push_back(r.branch_v[0]);
+      if (std::isfinite(r.branch_v[1])) upper.x.push_back(r.ratio), upper.y.push_back(r.branch_v[1]);
     }
+    if (!lower.x.empty()) plot.add(std::move(lower));
+    if (!upper.x.empty()) plot.add(std::move(upper));
+    plot.add({"pitch only", {o.ratios.front(), o.ratios.back()}, {pitch_v, pitch_v}, render::series_colour(2), render::line_style::dashed, 2});
+    render::series time{"time domain", {}, {}, render::series_colour(3), render::line_style::markers, 3};
+    for (const auto& r : td) time.x.push_back(r.ratio), time.y.push_back(r.time);
+    if (!time.x.empty()) plot.add(std::move(time));
+    plot.save(o.out / "vf_vs_frequency_ratio.png");
+  }
+#endif
+};
+
+void write_matrices_csv(const options& o, const study::analysis_case& base, const study::aerodynamic_matrices_result& matrices) {
+  std::ofstream csv(o.out / "aerodynamic_matrices.csv");
+  csv << "# " << base.cascade.name << ", sigma = " << o.sigma_deg << " deg; rows c_n (normal to the mean chord, per 1/2 rho V^2 c) "
+      << "and c_m (nose-up about x/c = " << base.structure.elastic_axis << "), per unit h/b (down) and per radian (nose-up), "
+      << "e^{+i omega tau}; leave_one_out: max |A - A(without this run)| / max |A|\n"
+      << "k_b,re_l_h,im_l_h,re_l_a,im_l_a,re_m_h,im_m_h,re_m_a,im_m_a,cycles,periodic,leave_one_out\n";
+  for (std::size_t n = 0; n < matrices.runs.size(); ++n) {
+    const auto& a = matrices.runs[n];
+    csv << a.reduced_frequency;
+    for (const auto& v : {a.loads(0, 0), a.loads(0, 1), a.loads(1, 0), a.loads(1, 1)}) csv << ',' << v.real() << ',' << v.imag();
+    csv << ',' << a.cycles << ',' << a.periodic << ',' << matrices.interpolation_errors[n] << '\n';
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) usage("missing case file");
+  return samples::exit_status_of("bending_torsion", argv[1], [&] {
+    auto cf = case_file::read(argv[1]);
+    const auto& base = cf.analysis;
+    const auto o = configure(argc, argv, base, cf.output_directory);
+    std::filesystem::create_directories(o.out);
+    printer p;
+    const auto steady = study::steady_flow(base, static_cast<study::observer_base&>(p));
+    study::observer_base& log = p;
+    const auto matrices = base.frequency_domain.time_scheme == adi::time_scheme_kind::bdf2
+                              ? study::aerodynamic_matrices<cascade::bdf2_flow>(base, steady, o.sigma_deg, o.kb, o.source, log)
+                              : study::aerodynamic_matrices<cascade::paper_flow>(base, steady, o.sigma_deg, o.kb, o.source, log);
+    const auto table = matrices.table();
+    write_matrices_csv(o, base, matrices);
+    bending_torsion_run run(base, o, p, steady, table);
+    run.pk_sweeps();
+    run.write_pk_csv();
+    run.stiff_plunge();
+    run.time_domain();
+    run.stiff_time_domain();
+    run.write_time_domain_csv();
+#if defined(TDFLUTTER_HAS_RENDER)
+    run.plot_flutter_speeds();
 #endif
     std::printf("wrote %s: aerodynamic_matrices.csv, pk_flutter.csv, stiff_plunge.csv, time_domain.csv\n", o.out.string().c_str());
     return 0;
