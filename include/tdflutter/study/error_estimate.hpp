@@ -98,6 +98,64 @@ inline error_bar two_grid_bar(double fine, double coarse, double ratio, double o
   return coarse;
 }
 
+namespace detail {
+/// c_m at (σ, k_b) on the case grid with half the steps per cycle (`half`), by the method that
+/// made `fine`.
+template <class Model, class Quiet>
+std::complex<double> moment_at_half_steps(const analysis_case& half, const steady_result& steady, const frequency_domain_result& fine,
+                                          double sigma_deg, double kb, int threads, const Quiet& quiet) {
+  if (fine.influence)
+    return cascade::influence_run<Model>(steady.flow, half.forced(), kb, steady.steady.state, fine.influence->window, threads)
+        .moment(sigma_deg);
+  const forced_runs<Model, const Quiet> runs{half, steady, quiet};
+  return runs(sigma_deg, kb).cm;
+}
+
+/// The coarse grid's c_m at (σ, k_b₀) and its crossing; `refused`: the coarse grids tried first
+/// and why they failed.
+struct coarse_grid_result {
+  std::complex<double> cm;
+  double crossing = NAN;
+  int ni = 0, nj = 0;
+  bool done = false;
+  std::string refused;
+};
+
+/// The same crossing on the coarse grid, by the method that made `fine`. A coarse grid the
+/// passage cannot take (its leading-edge fan then ends behind the Mach waves, say) is replaced
+/// by a less coarse one, and the reason kept.
+template <class Model, class Quiet>
+coarse_grid_result coarse_grid_crossing(const analysis_case& c, const frequency_domain_result& fine, double sigma_deg, double kb0,
+                                        double kb1, int threads, const Quiet& quiet) {
+  coarse_grid_result r;
+  for (const double factor : {2.0, 1.5}) {
+    analysis_case coarse = coarse_grid_case(c, factor);
+    r.ni = coarse.cascade.grid.ni, r.nj = coarse.cascade.grid.nj;
+    try {
+      const auto coarse_steady = steady_flow(coarse);
+      if (fine.influence) {
+        coarse.frequency_domain.window = {fine.influence->window.below, fine.influence->window.above};
+        coarse.threads = threads;
+        const auto s = influence_sweep<Model>(coarse, coarse_steady, quiet);
+        r.cm = s.run_at(kb0)->moment(sigma_deg);
+        r.crossing = s.boundary_at(sigma_deg);
+      } else {
+        const forced_runs<Model, const Quiet> coarse_runs{coarse, coarse_steady, quiet};
+        std::vector<cascade::aero_coefficient> runs{coarse_runs(sigma_deg, kb0), coarse_runs(sigma_deg, kb1)};
+        r.cm = runs[0].cm;
+        const auto cx = coarse_runs.crossing(sigma_deg, kb0, runs[0].cm.imag(), kb1, runs[1].cm.imag(), runs);
+        r.crossing = cx.bracketed ? cx.refined : NAN;
+      }
+      r.done = true;
+      return r;
+    } catch (const invalid_input& e) {
+      r.refused += std::string(r.refused.empty() ? "" : "; ") + std::to_string(r.ni) + " x " + std::to_string(r.nj) + ": " + e.what();
+    }
+  }
+  return r;
+}
+}  // namespace detail
+
 /// Error bars of the crossing and c_m at unsteady.sigma_deg, from the case grid's frequency
 /// domain `fine` (which must hold runs at σ at both k_b and the crossing there), a coarse-grid
 /// crossing at the same σ, and one case-grid run at half the steps per cycle.
@@ -119,61 +177,26 @@ error_estimate_result error_estimate(const analysis_case& c, const steady_result
 
   // Space: the same crossing on the coarse grid; time: c_m at (σ, k_b₀) with half the steps per
   // cycle on the case grid — both by the method that made `fine`. The two are independent: one
-  // worker each. A coarse grid the passage cannot take (its leading-edge fan then ends behind
-  // the Mach waves, say) is replaced by a less coarse one, and the reason reported.
+  // worker each.
   analysis_case half = c;
   half.frequency_domain.steps_per_cycle = std::max(16, c.forced().steps_per_cycle / 2);
-  const bool by_influence = fine.influence.has_value();
-  std::complex<double> coarse_cm, half_cm;
-  double coarse_crossing = NAN;
-  bool coarse_done = false;
-  std::string refused;
   const int worker_threads = std::max(1, c.thread_count() / 2);
+  std::complex<double> half_cm;
+  detail::coarse_grid_result coarse;
   parallel_for(2, c.thread_count(), [&](int task) {
-    if (task == 1) {
-      if (by_influence) {
-        half_cm = cascade::influence_run<Model>(steady.flow, half.forced(), kb0, steady.steady.state, fine.influence->window,
-                                                worker_threads)
-                      .moment(r.sigma_deg);
-      } else {
-        const detail::forced_runs<Model, const decltype(quiet)> half_runs{half, steady, quiet};
-        half_cm = half_runs(r.sigma_deg, kb0).cm;
-      }
-      return;
-    }
-    for (const double factor : {2.0, 1.5}) {
-      analysis_case coarse = coarse_grid_case(c, factor);
-      r.coarse_ni = coarse.cascade.grid.ni, r.coarse_nj = coarse.cascade.grid.nj;
-      try {
-        const auto coarse_steady = steady_flow(coarse);
-        if (by_influence) {
-          coarse.frequency_domain.window = {fine.influence->window.below, fine.influence->window.above};
-          coarse.threads = worker_threads;
-          const auto s = influence_sweep<Model>(coarse, coarse_steady, quiet);
-          coarse_cm = s.run_at(kb0)->moment(r.sigma_deg);
-          coarse_crossing = s.boundary_at(r.sigma_deg);
-        } else {
-          const detail::forced_runs<Model, const decltype(quiet)> coarse_runs{coarse, coarse_steady, quiet};
-          std::vector<cascade::aero_coefficient> runs{coarse_runs(r.sigma_deg, kb0), coarse_runs(r.sigma_deg, kb1)};
-          coarse_cm = runs[0].cm;
-          const auto cx = coarse_runs.crossing(r.sigma_deg, kb0, runs[0].cm.imag(), kb1, runs[1].cm.imag(), runs);
-          coarse_crossing = cx.bracketed ? cx.refined : NAN;
-        }
-        coarse_done = true;
-        return;
-      } catch (const invalid_input& e) {
-        refused += std::string(refused.empty() ? "" : "; ") + std::to_string(r.coarse_ni) + " x " +
-                   std::to_string(r.coarse_nj) + ": " + e.what();
-      }
-    }
+    if (task == 1)
+      half_cm = detail::moment_at_half_steps<Model>(half, steady, fine, r.sigma_deg, kb0, worker_threads, quiet);
+    else
+      coarse = detail::coarse_grid_crossing<Model>(c, fine, r.sigma_deg, kb0, kb1, worker_threads, quiet);
   });
-  if (!coarse_done) throw invalid_input("error estimate: no coarse grid of the family is usable (" + refused + ")");
-  if (!refused.empty()) report(observer, "      error estimate: coarse grids refused: %s", refused.c_str());
+  r.coarse_ni = coarse.ni, r.coarse_nj = coarse.nj;
+  if (!coarse.done) throw invalid_input("error estimate: no coarse grid of the family is usable (" + coarse.refused + ")");
+  if (!coarse.refused.empty()) report(observer, "      error estimate: coarse grids refused: %s", coarse.refused.c_str());
   r.grid_ratio = static_cast<double>(c.cascade.grid.nj - 1) / (r.coarse_nj - 1);
   const auto fine_cm = *cm0;
-  r.crossing = detail::two_grid_bar(x.refined, coarse_crossing, r.grid_ratio, r.assumed_order);
-  r.re_cm = detail::two_grid_bar(fine_cm.real(), coarse_cm.real(), r.grid_ratio, r.assumed_order);
-  r.im_cm = detail::two_grid_bar(fine_cm.imag(), coarse_cm.imag(), r.grid_ratio, r.assumed_order);
+  r.crossing = detail::two_grid_bar(x.refined, coarse.crossing, r.grid_ratio, r.assumed_order);
+  r.re_cm = detail::two_grid_bar(fine_cm.real(), coarse.cm.real(), r.grid_ratio, r.assumed_order);
+  r.im_cm = detail::two_grid_bar(fine_cm.imag(), coarse.cm.imag(), r.grid_ratio, r.assumed_order);
 
   // BDF2's error at the full steps is (f_full − f_half)/(2² − 1) (Euler implicit's: /(2 − 1)).
   // The crossing's Δτ part follows through the slope of Im{c_m} in k_b.
