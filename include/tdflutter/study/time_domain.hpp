@@ -119,6 +119,25 @@ void report_response(Observer& o, const analysis_case& c, const cascade::time_re
            r.fit[k].frequency / r.pitch_frequency, r.fit[k].mean / degree,
            k == 0 ? (r.fit[k].damping_ratio > 0 ? "  converging" : "  diverging") : "", seconds);
 }
+
+/// The paper's method: linear interpolation of ζ between the first two speeds of r.points that
+/// bracket ζ = 0, into r.linear; the upper one's index (0: none bracket).
+template <class Observer>
+std::size_t paper_interpolation(Observer& observer, time_domain_result& r) {
+  const auto& points = r.points;
+  std::size_t bracket = 0;
+  for (std::size_t k = 1; k < points.size() && !r.linear; ++k)
+    if ((points[k - 1].damping_ratio > 0.0) != (points[k].damping_ratio > 0.0)) {
+      r.linear = analysis::interpolate_flutter(points[k - 1], points[k]);
+      bracket = k;
+      report(observer, "      paper's method (linear between V* = %.3f and %.3f): V*_F = %.4f, omega/omega_alpha = %.4f, "
+             "k_b = %.4f", points[k - 1].reduced_speed, points[k].reduced_speed, r.linear->reduced_speed,
+             r.linear->frequency_ratio, r.linear->reduced_frequency);
+    }
+  if (!r.linear && points.size() > 1)
+    report(observer, "      the V* given do not bracket zero damping (all %s)", points[0].damping_ratio > 0 ? "converge" : "diverge");
+  return bracket;
+}
 }  // namespace detail
 
 /// Responses at `speeds` (default: flutter.reduced_speeds) in parallel, then, with
@@ -154,19 +173,8 @@ time_domain_result time_domain(const analysis_case& c, const steady_result& stea
     detail::report_response(observer, c, r.responses[k], r.seconds[k]);
     r.points.push_back(r.responses[k].point());
   }
-  // The paper's method: linear interpolation of ζ between the two speeds that bracket ζ = 0.
+  const std::size_t bracket = detail::paper_interpolation(observer, r);
   auto& points = r.points;
-  std::size_t bracket = 0;
-  for (std::size_t k = 1; k < points.size() && !r.linear; ++k)
-    if ((points[k - 1].damping_ratio > 0.0) != (points[k].damping_ratio > 0.0)) {
-      r.linear = analysis::interpolate_flutter(points[k - 1], points[k]);
-      bracket = k;
-      report(observer, "      paper's method (linear between V* = %.3f and %.3f): V*_F = %.4f, omega/omega_alpha = %.4f, "
-             "k_b = %.4f", points[k - 1].reduced_speed, points[k].reduced_speed, r.linear->reduced_speed,
-             r.linear->frequency_ratio, r.linear->reduced_frequency);
-    }
-  if (!r.linear && points.size() > 1)
-    report(observer, "      the V* given do not bracket zero damping (all %s)", points[0].damping_ratio > 0 ? "converge" : "diverge");
   if (c.flutter.search && points.size() >= 2) {
     int added = 0;
     const auto respond = [&](double v) {
