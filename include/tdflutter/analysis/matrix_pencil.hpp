@@ -33,6 +33,17 @@ struct pencil_poles {
   std::vector<double> scale;   ///< per channel: the RMS the Hankel rows were divided by
 };
 
+/// The decimation of a channel of `length` samples to at most `max_samples`: every stride-th.
+inline std::size_t decimation_stride(std::size_t length, std::size_t max_samples) {
+  return std::max<std::size_t>(1, (length + max_samples - 1) / max_samples);
+}
+
+/// The largest order a record of `length` samples (decimated to `max_samples`) holds: the
+/// Hankel matrices' N/3 rows must be at least twice the order.
+inline int largest_order(std::size_t length, std::size_t max_samples) {
+  return static_cast<int>(length / decimation_stride(length, max_samples) / 6);
+}
+
 /// The pencil of real or complex channels: the same algebra, the eigenvalues taken complex.
 template <class Scalar>
 pencil_poles pencil(std::span<const std::span<const Scalar>> channels, double dtau, int order, std::size_t max_samples) {
@@ -41,7 +52,7 @@ pencil_poles pencil(std::span<const std::span<const Scalar>> channels, double dt
   const std::size_t length = channels[0].size();
   for (const auto& c : channels)
     if (c.size() != length) throw invalid_input("matrix_pencil: the channels have different lengths");
-  const std::size_t stride = std::max<std::size_t>(1, (length + max_samples - 1) / max_samples);
+  const std::size_t stride = decimation_stride(length, max_samples);
   const auto n = static_cast<Eigen::Index>(length / stride);
   const Eigen::Index rows = n / 3;  // L in N/3 … N/2 keeps the noise sensitivity lowest
   if (order < 1 || rows < 2 * order)
@@ -111,7 +122,7 @@ template <std::floating_point Real = double>
 std::vector<damped_mode> matrix_pencil(std::span<const std::span<const std::type_identity_t<Real>>> channels, double dtau, int order,
                                        std::size_t max_samples = 480) {
   const auto p = detail::pencil<Real>(channels, dtau, order, max_samples);
-  const double step = dtau * static_cast<double>(std::max<std::size_t>(1, (channels[0].size() + max_samples - 1) / max_samples));
+  const double step = dtau * static_cast<double>(detail::decimation_stride(channels[0].size(), max_samples));
   std::vector<damped_mode> modes;
   for (Eigen::Index i = 0; i < p.s.size(); ++i)
     if (p.s[i].imag() > 1e-9 / step) modes.push_back(detail::mode_of(p, i));  // not the conjugate, the mean, real exponentials

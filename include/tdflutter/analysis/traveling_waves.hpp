@@ -44,18 +44,23 @@ template <std::floating_point Real>
   return dft;
 }
 
+/// The unscaled spatial DFT of a blade shape: Σ_k x_k e^{−2πikm/N} for every wave m.
+[[nodiscard]] inline std::vector<std::complex<double>> wave_sums(std::span<const std::complex<double>> shape) {
+  const auto n = shape.size();
+  std::vector<std::complex<double>> s(n);
+  for (std::size_t m = 0; m < n; ++m)
+    for (std::size_t k = 0; k < n; ++k)
+      s[m] += shape[k] * std::polar(1.0, -2.0 * std::numbers::pi * static_cast<double>((k * m) % n) / static_cast<double>(n));
+  return s;
+}
+
 /// The share of each traveling wave n in a mode shape (complex amplitude per blade, positive
 /// frequency): |Σ_k a_k e^{−2πikn/N}|² normalised to sum 1.
 [[nodiscard]] inline std::vector<double> wave_content(std::span<const std::complex<double>> shape) {
-  const auto n = shape.size();
-  std::vector<double> c(n, 0.0);
+  const auto sums = wave_sums(shape);
+  std::vector<double> c(sums.size(), 0.0);
   double total = 0.0;
-  for (std::size_t m = 0; m < n; ++m) {
-    std::complex<double> s;
-    for (std::size_t k = 0; k < n; ++k)
-      s += shape[k] * std::polar(1.0, -2.0 * std::numbers::pi * static_cast<double>((k * m) % n) / static_cast<double>(n));
-    total += c[m] = std::norm(s);
-  }
+  for (std::size_t m = 0; m < sums.size(); ++m) total += c[m] = std::norm(sums[m]);
   if (total > 0.0)
     for (auto& x : c) x /= total;
   return c;
@@ -215,10 +220,7 @@ template <std::floating_point Real>
       throw invalid_input("coupled_modes: the blades' histories differ in length or are empty");
     channels.emplace_back(a.data() + from, a.size() - from);
   }
-  if (order <= 0) {  // 2N + 16, or as many as the record holds (its decimated samples / 6)
-    const std::size_t length = alpha[0].size() - from, stride = std::max<std::size_t>(1, (length + max_samples - 1) / max_samples);
-    order = std::min(2 * static_cast<int>(n) + 16, static_cast<int>(length / stride / 6));
-  }
+  if (order <= 0) order = std::min(2 * static_cast<int>(n) + 16, detail::largest_order(alpha[0].size() - from, max_samples));
   if (count == 0) count = n;
   auto poles = matrix_pencil<Real>(channels, dtau, order, max_samples);  // oscillating only, heaviest first
   if (poles.size() > count) poles.resize(count);
@@ -226,11 +228,8 @@ template <std::floating_point Real>
   for (auto& p : poles) {
     row_mode r;
     r.mode = std::move(p);  // amplitude: per blade
-    r.waves.assign(n, {});
-    for (std::size_t m = 0; m < n; ++m)  // a_n = Σ_k x_k e^{−ikσ_n}/N, as spatial_dft
-      for (std::size_t k = 0; k < n; ++k)
-        r.waves[m] += r.mode.amplitude[k] *
-                      std::polar(1.0 / static_cast<double>(n), -2.0 * std::numbers::pi * static_cast<double>((k * m) % n) / static_cast<double>(n));
+    r.waves = wave_sums(r.mode.amplitude);
+    for (auto& a : r.waves) a /= static_cast<double>(n);  // a_n = Σ_k x_k e^{−ikσ_n}/N, as spatial_dft
     r.wave_content = wave_content_of(r.waves);
     r.dominant_wave = dominant(r.wave_content);
     modes.push_back(std::move(r));

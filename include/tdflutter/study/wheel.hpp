@@ -168,7 +168,6 @@ std::vector<cascade::influence_coefficients> influence_runs(const analysis_case&
   return runs;
 }
 
-/// The reduced-order model of the wheel at V* from influence runs (interpolated in k_b).
 /// A release in one mode of the reduced-order model (wheel_settings::start_states): the free
 /// response x(τ) = Re{a φ e^{pτ}} at τ = 0, α_k = a Re φ_k and dα_k/dτ = a Re(p φ_k), with a the
 /// amplitude (the shape's largest entry is 1). The flow does not start in that mode's unsteady
@@ -198,6 +197,7 @@ std::vector<cascade::influence_coefficients> influence_runs(const analysis_case&
   return w;
 }
 
+/// The reduced-order model of the wheel at V* from influence runs (interpolated in k_b).
 [[nodiscard]] inline std::vector<cascade::wheel_mode> wheel_reduced_order(const analysis_case& c, const wheel_settings& w,
                                                                         const std::vector<cascade::influence_coefficients>& runs,
                                                                         double v_star, bool per_mode_frequency = true) {
