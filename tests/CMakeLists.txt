@@ -19,7 +19,8 @@ endfunction()
 
 tdflutter_test(test_flux flux/test_euler.cpp flux/test_dissipation.cpp flux/test_boundary_conditions.cpp)
 tdflutter_test(test_grid grid/test_metrics.cpp grid/test_airfoil.cpp grid/test_c_grid.cpp grid/test_elliptic_smoothing.cpp
-               grid/test_weighted_deformation.cpp)
+               grid/test_weighted_deformation.cpp grid/test_section_file.cpp)
+target_compile_definitions(test_grid PRIVATE TDFLUTTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tdflutter_test(test_cascade cascade/test_interblade_phase.cpp cascade/test_steady_cascade.cpp
                cascade/test_loads_and_harmonics.cpp cascade/test_forced_pitching.cpp)
 tdflutter_test(test_aeroelastic cascade/test_aeroelastic.cpp cascade/test_restart.cpp)
@@ -72,6 +73,12 @@ target_link_libraries(fuzz_case_file_replay PRIVATE tdflutter::case_file tdflutt
 add_test(NAME reliability.fuzz_corpus_replay
          COMMAND fuzz_case_file_replay ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_SOURCE_DIR}/cases
                  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions)
+
+# The coordinate-file reader's fuzz target, replayed on every section file of the project.
+add_executable(fuzz_section_file_replay fuzz/replay.cpp fuzz/fuzz_section_file.cpp)
+target_link_libraries(fuzz_section_file_replay PRIVATE tdflutter tdflutter_build_flags)
+add_test(NAME reliability.fuzz_section_corpus_replay
+         COMMAND fuzz_section_file_replay ${PROJECT_SOURCE_DIR}/cases/sections ${CMAKE_CURRENT_SOURCE_DIR}/sections)
 
 set(cases ${CMAKE_CURRENT_SOURCE_DIR}/cases)
 # A program on a bad case file: exit status 2 and a message matching `expect`.
@@ -130,6 +137,26 @@ set_tests_properties(downstream_find_package PROPERTIES TIMEOUT 400 COST 90)
 # search ends, and the plots, animation and ParaView series are written.
 set(small_flutter ${cases}/small_flat_plate.toml --set unsteady.steps_per_cycle=60 --set unsteady.free_cycles=5
                   --set frequency_domain.sigma_step_deg=90)
+# A section from a coordinate file: `tdflutter grid` builds its grid and writes the section back
+# (tests/grid checks the reader itself); every kind of bad file exits 2 naming its line.
+set(sections ${CMAKE_CURRENT_SOURCE_DIR}/sections)
+add_test(NAME cli.grid.reads_a_coordinate_file COMMAND tdflutter_cli grid ${cases}/small_coordinates.toml
+                                                       --output ${CMAKE_CURRENT_BINARY_DIR}/grid_coordinates)
+set_tests_properties(cli.grid.reads_a_coordinate_file PROPERTIES
+                     PASS_REGULAR_EXPRESSION "all > 0.*t/c = 0.04[0-9]+, leading edge sharp, trailing edge sharp.*section.dat")
+foreach(bad "empty.dat:2: no points" "too_few.dat:6: too few points" "text_in_number.dat:22: '0.0abc' is not a number"
+            "nan.dat:22: 'nan' is not a finite number" "three_columns.dat:22: expected two numbers" "doubled.dat:23: doubled point"
+            "out_of_order.dat:12: x goes back" "self_intersecting.dat:25: the contour crosses itself" "not_closed.dat:61: not closed"
+            "lednicer_counts.dat:2: Lednicer counts" "no_area.dat:42: the points enclose no area"
+            "text_after_points.dat:32: text where a point")
+  string(REGEX REPLACE "\\.dat:.*" "" kind "${bad}")
+  string(REGEX MATCH "^[^:]*:(.*)$" whole "${bad}")  # (REGEX REPLACE would strip "^[^:]*:" again and again)
+  set(expect "${CMAKE_MATCH_1}")
+  expect_exit_2(cli.grid.rejects_section_${kind} tdflutter_cli
+                "grid;${cases}/small_coordinates.toml;--set;geometry.file=${sections}/bad/${kind}.dat;--output;${CMAKE_CURRENT_BINARY_DIR}/grid_bad"
+                "bad/${kind}.dat:${expect}")
+endforeach()
+
 add_test(NAME cli.flutter.runs COMMAND tdflutter_cli flutter ${small_flutter} --output ${CMAKE_CURRENT_BINARY_DIR}/flutter_small)
 set(flutter_expect "paper's method \\(linear between V\\* = 0.600 and 1.000\\): V\\*_F = 0\\.[0-9]+.*automatic search")
 string(APPEND flutter_expect ".*Error bars at sigma = 180 deg.*V\\*_F = 0\\.[0-9]+ \\+- 0\\.[0-9]+")

@@ -24,7 +24,10 @@
 #include "tdflutter/grid/c_grid_layout.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
 #include "tdflutter/grid/elliptic_smoothing.hpp"
+#include "tdflutter/grid/parametric_spline.hpp"
 #include "tdflutter/grid/quality.hpp"
+#include "tdflutter/grid/section_contour.hpp"
+#include "tdflutter/grid/section_file.hpp"
 
 #include "tdflutter/flux/concepts.hpp"
 #include "tdflutter/flux/dissipation.hpp"

@@ -27,6 +27,7 @@
 #include <tdflutter/case_file/run.hpp>
 #include <tdflutter/case_file/write.hpp>
 #include <tdflutter/grid/quality.hpp>
+#include <tdflutter/grid/section_file.hpp>
 #include <tdflutter/study/console.hpp>
 #include <tdflutter/study/run_folder.hpp>
 
@@ -44,15 +45,23 @@ int grid_command(const cli::options& o) {
   const auto& c = cf.analysis.cascade;
   const auto g = grid::make_c_grid(c.section, c.grid);
   const auto cq = grid::quality(g);
+  const auto edge = [](double r) {
+    char b[48];
+    std::snprintf(b, sizeof b, r > 0.0 ? "round (r/c = %.4g)" : "sharp", r);
+    return std::string(b);
+  };
   const fs::path out = o.output.empty() ? fs::path(cf.output_directory) / "grid" : fs::path(o.output);
   fs::create_directories(out);
   io::write_vts(out / "grid.vts", g.grid);
   io::write_plot3d(out / "grid.x", g.grid);
+  grid::write_section_file(out / "section.dat", c.section, c.name + " (tdflutter grid: the section this grid was built from)");
   std::printf("%s: %s C-grid %d x %d; cell volume 1/J in [%.3g, %.3g] (all > 0), wall skew <= %.2f deg aft of the "
-              "leading-edge fan and <= %.2f deg in it, stretching <= %.2f\nwrote %s and %s\n",
+              "leading-edge fan and <= %.2f deg in it, stretching <= %.2f\n"
+              "section: t/c = %.4f, leading edge %s, trailing edge %s\nwrote %s, %s and %s (the section, Selig format)\n",
               c.name.c_str(), c.grid.elliptic ? "elliptic" : "algebraic", c.grid.ni, c.grid.nj, cq.overall.min_volume,
-              cq.overall.max_volume, cq.aft_wall_skew_deg, cq.fan_wall_skew_deg, cq.overall.max_stretching,
-              (out / "grid.vts").string().c_str(), (out / "grid.x").string().c_str());
+              cq.overall.max_volume, cq.aft_wall_skew_deg, cq.fan_wall_skew_deg, cq.overall.max_stretching, c.section.thickness,
+              edge(c.section.leading_edge_radius).c_str(), edge(c.section.trailing_edge_radius).c_str(),
+              (out / "grid.vts").string().c_str(), (out / "grid.x").string().c_str(), (out / "section.dat").string().c_str());
   return 0;
 }
 

@@ -8,6 +8,7 @@
 ///                      [render] for the pictures and steady.output_directory for the folder.
 ///                      Part of the optional target tdflutter::case_file (needs toml++).
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "tdflutter/case_file/toml_reader.hpp"
+#include "tdflutter/grid/section_file.hpp"
 #include "tdflutter/io/atomic_file.hpp"
 #include "tdflutter/study/paper.hpp"
 #include "tdflutter/study/picture_settings.hpp"
@@ -61,6 +63,34 @@ inline void read_choice(const std::filesystem::path& file, const toml::table& t,
   throw case_file_error(where(file, *t.get(key)) + ": " + name + " = '" + out + "' (allowed: " + list + ")");
 }
 
+/// geometry.section's names, in the order of grid::airfoil_section::shape.
+inline constexpr std::string_view section_names[] = {"flat_plate", "biconvex", "coordinates"};
+inline std::string section_name(grid::airfoil_section::shape kind) { return std::string(section_names[static_cast<int>(kind)]); }
+
+/// geometry.file: the coordinate file of a "coordinates" section, relative to the case file's
+/// folder; its faults are reported with the file's own line and the case file's key.
+inline void read_coordinates_file(const std::filesystem::path& file, const toml::table& t, grid::airfoil_section& section) {
+  const toml::node* n = t.get("file");
+  const bool wanted = section.kind == grid::airfoil_section::shape::coordinates;
+  if (n == nullptr) {
+    if (wanted && !section.points)
+      throw case_file_error(file.string() + ": geometry.section = 'coordinates' needs geometry.file = \"<coordinate file>\"");
+    return;
+  }
+  if (!wanted)
+    throw case_file_error(where(file, *n) + ": geometry.file is read only with geometry.section = 'coordinates' (section is '" +
+                          section_name(section.kind) + "')");
+  std::string name;
+  read(file, t, "geometry", "file", name);
+  const std::filesystem::path path = std::filesystem::path(name).is_absolute() ? std::filesystem::path(name)
+                                                                                : file.parent_path() / name;
+  try {
+    section = grid::section_of_file(path);
+  } catch (const invalid_input& e) {
+    throw case_file_error(std::string(e.what()) + " (geometry.file, " + where(file, *n) + ")");
+  }
+}
+
 inline void read_flow_and_geometry(const std::filesystem::path& file, const toml::table& root, study::analysis_case& a) {
   auto& k = a.cascade;
   if (const auto* t = sub(file, root, "flow")) {
@@ -71,12 +101,13 @@ inline void read_flow_and_geometry(const std::filesystem::path& file, const toml
   }
   const auto* t = sub(file, root, "geometry");
   if (t == nullptr) return;
-  only_keys(file, *t, "geometry", {"section", "thickness", "camber", "leading_edge_radius", "trailing_edge_radius",
+  only_keys(file, *t, "geometry", {"section", "file", "thickness", "camber", "leading_edge_radius", "trailing_edge_radius",
                                    "stagger_deg", "gap", "blades", "chord_inches"});
   using shape = grid::airfoil_section::shape;
-  std::string section = k.section.kind == shape::flat_plate ? "flat_plate" : "biconvex";
-  if (t->get("section") != nullptr) read_choice(file, *t, "geometry", "section", section, {"flat_plate", "biconvex"});
-  k.section.kind = section == "flat_plate" ? shape::flat_plate : shape::biconvex;
+  std::string section = section_name(k.section.kind);
+  if (t->get("section") != nullptr)
+    read_choice(file, *t, "geometry", "section", section, {section_names[0], section_names[1], section_names[2]});
+  k.section.kind = static_cast<shape>(std::find(std::begin(section_names), std::end(section_names), section) - std::begin(section_names));
   read(file, *t, "geometry", "thickness", k.section.thickness);
   read(file, *t, "geometry", "camber", k.section.camber);
   read(file, *t, "geometry", "leading_edge_radius", k.section.leading_edge_radius);
@@ -86,13 +117,14 @@ inline void read_flow_and_geometry(const std::filesystem::path& file, const toml
   read(file, *t, "geometry", "blades", k.blades);
   read(file, *t, "geometry", "chord_inches", k.chord_inches);
   if (k.section.kind == shape::flat_plate) k.section.leading_edge_radius = k.section.trailing_edge_radius = 0.5 * k.section.thickness;
+  read_coordinates_file(file, *t, k.section);
 }
 
 inline void read_grid_and_steady(const std::filesystem::path& file, const toml::table& root, case_file& c) {
   auto& g = c.analysis.cascade.grid;
   if (const auto* t = sub(file, root, "grid")) {
     only_keys(file, *t, "grid", {"ni", "nj", "inlet_distance", "exit_distance", "wake_points", "wall_spacing",
-                                 "surface_clustering", "fan_fraction", "smoothing"});
+                                 "surface_clustering", "curvature_clustering", "fan_fraction", "smoothing"});
     read(file, *t, "grid", "ni", g.ni);
     read(file, *t, "grid", "nj", g.nj);
     read(file, *t, "grid", "inlet_distance", g.inlet_distance);
@@ -100,6 +132,7 @@ inline void read_grid_and_steady(const std::filesystem::path& file, const toml::
     read(file, *t, "grid", "wake_points", g.wake_points);
     read(file, *t, "grid", "wall_spacing", g.wall_spacing);
     read(file, *t, "grid", "surface_clustering", g.surface_clustering);
+    read(file, *t, "grid", "curvature_clustering", g.curvature_clustering);
     read(file, *t, "grid", "fan_fraction", g.fan_fraction);
     std::string smoothing = g.elliptic ? "elliptic" : "algebraic";
     if (t->get("smoothing") != nullptr) read_choice(file, *t, "grid", "smoothing", smoothing, {"algebraic", "elliptic"});

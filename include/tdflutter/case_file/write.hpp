@@ -13,21 +13,33 @@ namespace tdflutter::case_file {
 namespace detail {
 inline toml::array pair(const std::array<double, 2>& v) { return toml::array{v[0], v[1]}; }
 
+/// [geometry]; a coordinates section names its file by its absolute path, so the run folder's
+/// case.toml reads it from anywhere.
+inline toml::table geometry_table(const case_file& c) {
+  const auto& k = c.analysis.cascade;
+  using shape = grid::airfoil_section::shape;
+  toml::table t{{"section", section_name(k.section.kind)},
+                {"stagger_deg", k.grid.stagger_deg},
+                {"gap", k.grid.gap},
+                {"blades", k.blades},
+                {"chord_inches", k.chord_inches}};
+  if (k.section.kind == shape::coordinates) {
+    t.insert("file", std::filesystem::absolute(k.section.points->source).lexically_normal().string());
+  } else {
+    t.insert("thickness", k.section.thickness);
+    t.insert("camber", k.section.camber);
+    t.insert("leading_edge_radius", k.section.leading_edge_radius);
+    t.insert("trailing_edge_radius", k.section.trailing_edge_radius);
+  }
+  return t;
+}
+
 inline toml::table cascade_tables(const case_file& c) {
   const auto& a = c.analysis;
   const auto& k = a.cascade;
-  return toml::table{
+  toml::table t{
       {"flow", toml::table{{"mach", k.inlet_mach}, {"inlet_angle_deg", k.inlet_angle_deg}, {"gamma", a.gamma}}},
-      {"geometry",
-       toml::table{{"section", k.section.kind == grid::airfoil_section::shape::flat_plate ? "flat_plate" : "biconvex"},
-                   {"thickness", k.section.thickness},
-                   {"camber", k.section.camber},
-                   {"leading_edge_radius", k.section.leading_edge_radius},
-                   {"trailing_edge_radius", k.section.trailing_edge_radius},
-                   {"stagger_deg", k.grid.stagger_deg},
-                   {"gap", k.grid.gap},
-                   {"blades", k.blades},
-                   {"chord_inches", k.chord_inches}}},
+      {"geometry", geometry_table(c)},
       {"grid", toml::table{{"ni", k.grid.ni},
                            {"nj", k.grid.nj},
                            {"inlet_distance", k.grid.inlet_distance},
@@ -42,6 +54,9 @@ inline toml::table cascade_tables(const case_file& c) {
                              {"orders", a.steady.orders},
                              {"output_directory", c.output_directory}}},
   };
+  // Written only when set, so the case.toml of a run without it stays as it was.
+  if (k.grid.curvature_clustering > 0.0) t["grid"].as_table()->insert("curvature_clustering", k.grid.curvature_clustering);
+  return t;
 }
 
 inline toml::array numbers(const std::vector<double>& v) {

@@ -1,16 +1,19 @@
 #pragma once
 /// \file airfoil.hpp  Blade sections: the paper's flat plate with rounded edges and a
-///                    parameterized thin supersonic section (cambered biconvex with round edges).
+///                    parameterized thin supersonic section (cambered biconvex, round or sharp
+///                    edges), or any section read from a coordinate file (section_file.hpp).
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <string>
 #include <vector>
 
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
+#include "tdflutter/grid/section_contour.hpp"
 
 namespace tdflutter::grid {
 
@@ -21,30 +24,62 @@ namespace tdflutter::grid {
 ///   t/2 (the paper rounded its 0.5 % plate "to aid in the generation of the C-grid").
 /// - `biconvex`: half-thickness 2t·x(1 − x) (peak t at mid-chord), leading and trailing edges
 ///   replaced by circles of the given radii tangent to it, on a parabolic camber line
-///   y_c = 4·camber·x(1 − x); rescaled to unit chord. The SSTF sections of NASA TM-88908 are not
+///   y_c = 4·camber·x(1 − x); rescaled to unit chord. A radius of 0 keeps that edge sharp (the
+///   biconvex's wedge of half-angle atan 2t). The SSTF sections of NASA TM-88908 are not
 ///   available here; this is a *representative* thin supersonic section with the paper's
 ///   "about 5 percent" thickness, and every parameter is a case parameter.
+/// - `coordinates`: the contour of a coordinate file (section_file.hpp); thickness and radii are
+///   then what was measured on it, for reports and the grid's trailing-edge spacing.
 struct airfoil_section {
-  enum class shape { flat_plate, biconvex };
+  enum class shape { flat_plate, biconvex, coordinates };
   shape kind = shape::flat_plate;
   double thickness = 0.005;            ///< t/c
   double camber = 0.0;                 ///< maximum camber / c (biconvex only)
-  double leading_edge_radius = 0.002;  ///< / c (biconvex only; the flat plate's is t/2)
-  double trailing_edge_radius = 0.001; ///< / c (biconvex only)
+  double leading_edge_radius = 0.002;  ///< / c (biconvex: 0 = sharp; the flat plate's is t/2)
+  double trailing_edge_radius = 0.001; ///< / c (biconvex: 0 = sharp)
+  std::shared_ptr<const section_contour> points;  ///< coordinates only
 
-  static airfoil_section flat_plate(double t) { return {shape::flat_plate, t, 0.0, 0.5 * t, 0.5 * t}; }
+  static airfoil_section flat_plate(double t) {
+    airfoil_section s;
+    s.kind = shape::flat_plate;
+    s.thickness = t;
+    s.camber = 0.0;
+    s.leading_edge_radius = s.trailing_edge_radius = 0.5 * t;
+    return s;
+  }
   static airfoil_section biconvex(double t, double camber, double r_le, double r_te) {
-    return {shape::biconvex, t, camber, r_le, r_te};
+    airfoil_section s;
+    s.kind = shape::biconvex;
+    s.thickness = t;
+    s.camber = camber;
+    s.leading_edge_radius = r_le;
+    s.trailing_edge_radius = r_te;
+    return s;
+  }
+  static airfoil_section from_points(std::shared_ptr<const section_contour> c) {
+    airfoil_section s;
+    s.kind = shape::coordinates;
+    s.thickness = c->thickness;
+    s.camber = 0.0;
+    s.leading_edge_radius = c->leading_edge_radius;
+    s.trailing_edge_radius = c->trailing_edge_radius;
+    s.points = std::move(c);
+    return s;
   }
 
   void validate() const {
+    if (kind == shape::coordinates) {
+      if (!points || points->points.size() < 10)
+        throw invalid_input("airfoil: a coordinates section needs its points (geometry.file)");
+      return;
+    }
     if (!(thickness > 0.0 && thickness <= 0.2))
       throw invalid_input("airfoil: thickness t/c = " + std::to_string(thickness) + " must be in (0, 0.2]");
     if (kind == shape::biconvex) {
       if (!(std::abs(camber) <= 0.1)) throw invalid_input("airfoil: |camber| = " + std::to_string(camber) + " must be <= 0.1");
       for (const double r : {leading_edge_radius, trailing_edge_radius})
-        if (!(r > 0.0 && r < thickness))
-          throw invalid_input("airfoil: edge radius " + std::to_string(r) + " must be in (0, t)");
+        if (!(r >= 0.0 && r < thickness))
+          throw invalid_input("airfoil: edge radius " + std::to_string(r) + " must be in [0, t) (0: a sharp edge)");
     }
   }
 };
@@ -100,18 +135,20 @@ TDFLUTTER_INLINE std::vector<Eigen::Vector2d> half_profile_unscaled(const airfoi
     p.emplace_back(1.0, 0.0);
     return p;
   }
-  const auto [x_le, c_le] = edge_circle(s.thickness, s.leading_edge_radius);
-  const auto [x_te_mirror, c_te_mirror] = edge_circle(s.thickness, s.trailing_edge_radius);
+  // A zero radius is a sharp edge: no cap, the biconvex law runs to x = 0 (or 1).
+  const auto circle = [&](double r) { return r > 0.0 ? edge_circle(s.thickness, r) : std::pair<double, double>{0.0, 0.0}; };
+  const auto [x_le, c_le] = circle(s.leading_edge_radius);
+  const auto [x_te_mirror, c_te_mirror] = circle(s.trailing_edge_radius);
   const double x_te = 1.0 - x_te_mirror, c_te = 1.0 - c_te_mirror;
   const double r_le = s.leading_edge_radius, r_te = s.trailing_edge_radius;
   const double a_le = std::atan2(biconvex_half(s.thickness, x_le), x_le - c_le);
   const double a_te = std::atan2(biconvex_half(s.thickness, x_te), x_te - c_te);
-  arc(c_le, r_le, std::numbers::pi, a_le);
+  if (r_le > 0.0) arc(c_le, r_le, std::numbers::pi, a_le);
   for (int k = 0; k < samples; ++k) {
     const double x = x_le + (x_te - x_le) * k / samples;
     p.emplace_back(x, biconvex_half(s.thickness, x));
   }
-  arc(c_te, r_te, a_te, 0.0);
+  if (r_te > 0.0) arc(c_te, r_te, a_te, 0.0);
   p.emplace_back(c_te + r_te, 0.0);
   // Rescale so that the rounded section spans exactly 0 … 1.
   const double x0 = c_le - r_le;
@@ -150,6 +187,7 @@ TDFLUTTER_INLINE std::vector<Eigen::Vector2d> half_profile(const airfoil_section
 TDFLUTTER_INLINE dense_contour contour(const airfoil_section& s, int samples)
 #if TDFLUTTER_DEFINITIONS
 {
+  if (s.kind == airfoil_section::shape::coordinates) return {s.points->points, s.points->leading_edge};
   const auto half = half_profile(s, samples);
   const auto camber_line = [&](double x) { return 4.0 * s.camber * x * (1.0 - x); };
   const auto camber_slope = [&](double x) { return 4.0 * s.camber * (1.0 - 2.0 * x); };
@@ -193,6 +231,58 @@ TDFLUTTER_INLINE Eigen::Vector2d at_arc_length(const std::vector<Eigen::Vector2d
 ;
 #endif
 
+/// The arc-length positions, along a contour with cumulative lengths `len`, that a curvature
+/// weight c ∈ [0, 1) gives the parameters u ∈ [0, 1] of the side from node `from` to node `to`
+/// (either direction): u = (1 − c) d/D + c A(d)/A(D), d the arc length from `from` and A the
+/// integral of the turning rate averaged over a window of 2 % of the contour's length, so that a
+/// sharp corner's turn (at an end of the side too) spreads over the nodes near it. Returns d(u)
+/// by inverting that monotone map on the contour's nodes.
+TDFLUTTER_INLINE std::vector<double> curvature_weighted_lengths(const std::vector<Eigen::Vector2d>& p, const std::vector<double>& len,
+                                                                int from, int to, const std::vector<double>& u, double c)
+#if TDFLUTTER_DEFINITIONS
+{
+  const int step = to > from ? 1 : -1, n = std::abs(to - from) + 1;
+  const int size = static_cast<int>(p.size());  // closed: p[0] = p[size − 1]
+  const auto wrap = [&](int k) { return static_cast<std::size_t>(k < 0 ? k + size - 1 : k >= size ? k - size + 1 : k); };
+  std::vector<double> d(static_cast<std::size_t>(n)), prefix(static_cast<std::size_t>(n) + 1, 0.0);
+  for (int m = 0; m < n; ++m) {
+    const int k = from + step * m;
+    d[static_cast<std::size_t>(m)] = std::abs(len[static_cast<std::size_t>(k)] - len[static_cast<std::size_t>(from)]);
+    const Eigen::Vector2d a = p[wrap(k)] - p[wrap(k - step)], b = p[wrap(k + step)] - p[wrap(k)];
+    prefix[static_cast<std::size_t>(m) + 1] = prefix[static_cast<std::size_t>(m)] + std::abs(std::atan2(a[0] * b[1] - a[1] * b[0], a.dot(b)));
+  }
+  // The turning rate averaged over the window (two pointers over the monotone d), integrated.
+  const double half_window = 0.01 * len.back();
+  std::vector<double> rate(static_cast<std::size_t>(n)), map(static_cast<std::size_t>(n), 0.0);
+  for (int m = 0, lo = 0, hi = 0; m < n; ++m) {
+    while (d[static_cast<std::size_t>(lo)] < d[static_cast<std::size_t>(m)] - half_window) ++lo;
+    while (hi + 1 < n && d[static_cast<std::size_t>(hi) + 1] <= d[static_cast<std::size_t>(m)] + half_window) ++hi;
+    rate[static_cast<std::size_t>(m)] = (prefix[static_cast<std::size_t>(hi) + 1] - prefix[static_cast<std::size_t>(lo)]) / (2.0 * half_window);
+  }
+  for (int m = 1; m < n; ++m) {
+    const auto i = static_cast<std::size_t>(m);
+    map[i] = map[i - 1] + 0.5 * (rate[i] + rate[i - 1]) * (d[i] - d[i - 1]);
+  }
+  const double total = d.back(), turned = map.back();
+  const double weight = turned > 1e-12 ? c : 0.0;
+  for (int m = 0; m < n; ++m) {
+    const auto i = static_cast<std::size_t>(m);
+    map[i] = (1.0 - weight) * d[i] / total + (weight > 0.0 ? weight * map[i] / turned : 0.0);
+  }
+  std::vector<double> out;
+  out.reserve(u.size());
+  for (const double v : u) {
+    const auto it = std::lower_bound(map.begin(), map.end(), v);
+    const auto m = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(it - map.begin(), 1, n - 1));
+    const double w = (v - map[m - 1]) / std::max(map[m] - map[m - 1], 1e-300);
+    out.push_back(d[m - 1] + std::clamp(w, 0.0, 1.0) * (d[m] - d[m - 1]));
+  }
+  return out;
+}
+#else
+;
+#endif
+
 }  // namespace detail
 
 /// Two-sided clustering on [0, 1]: u ↦ (1 − w)u + w(1 − cos πu)/2, fine at both ends for w → 1.
@@ -202,9 +292,11 @@ TDFLUTTER_INLINE Eigen::Vector2d at_arc_length(const std::vector<Eigen::Vector2d
 
 /// The section's surface as `points` nodes from the trailing edge along the lower surface to the
 /// leading edge and back along the upper surface to the trailing edge (first = last = TE),
-/// clustered towards both edges of each side by `clustering` ∈ [0, 1]. `points` must be odd so
-/// the leading edge is a node (index points/2).
-[[nodiscard]] TDFLUTTER_INLINE std::vector<Eigen::Vector2d> surface_points(const airfoil_section& s, int points, double clustering = 0.9)
+/// clustered towards both edges of each side by `clustering` ∈ [0, 1] and, with `curvature` c ∈
+/// [0, 1), towards where the surface turns (detail::curvature_weighted_lengths; c = 0 is plain
+/// arc length, the default). `points` must be odd so the leading edge is a node (index points/2).
+[[nodiscard]] TDFLUTTER_INLINE std::vector<Eigen::Vector2d> surface_points(const airfoil_section& s, int points, double clustering = 0.9,
+                                                                   double curvature = 0.0)
 #if TDFLUTTER_DEFINITIONS
 {
   s.validate();
@@ -219,14 +311,27 @@ TDFLUTTER_INLINE Eigen::Vector2d at_arc_length(const std::vector<Eigen::Vector2d
   // fold its first cells (the flat plate at 797 × 22): the spacing at the tip is kept at least
   // that, a limit coarser grids never reach (199 × 22 starts at 0.8 r, 597 × 22 at 0.22 r).
   const double tip_spacing = 0.2 * s.trailing_edge_radius;
+  if (!(curvature >= 0.0 && curvature < 1.0))
+    throw invalid_input("surface_points: grid.curvature_clustering = " + std::to_string(curvature) + " must be in [0, 1)");
   std::vector<Eigen::Vector2d> out(static_cast<std::size_t>(points));
+  std::vector<double> lower_at, upper_at;  // curvature-weighted arc lengths of each side's nodes
+  if (curvature > 0.0) {
+    std::vector<double> us;
+    for (int k = 0; k <= half; ++k) us.push_back(cluster_both_ends(static_cast<double>(k) / half, clustering));
+    lower_at = detail::curvature_weighted_lengths(c.points, len, 0, c.leading_edge, us, curvature);
+    upper_at = detail::curvature_weighted_lengths(c.points, len, static_cast<int>(c.points.size()) - 1, c.leading_edge, us, curvature);
+  }
   for (int k = 0; k <= half; ++k) {
     const double u = cluster_both_ends(static_cast<double>(k) / half, clustering);
     // (The tests compare u, not u × length, so that an unclamped node's arc length is the same
     // single product as before and rounds, FMA-contracted, exactly as before.)
     const double floor = k * tip_spacing;
-    const double lower = u < floor / s_le ? std::min(floor, s_le) : u * s_le;
-    const double upper = u < floor / (s_total - s_le) ? s_total - std::min(floor, s_total - s_le) : s_total - u * (s_total - s_le);
+    double lower = u < floor / s_le ? std::min(floor, s_le) : u * s_le;
+    double upper = u < floor / (s_total - s_le) ? s_total - std::min(floor, s_total - s_le) : s_total - u * (s_total - s_le);
+    if (curvature > 0.0) {  // the same floor on the weighted arc lengths
+      lower = std::max(lower_at[static_cast<std::size_t>(k)], std::min(floor, s_le));
+      upper = s_total - std::max(upper_at[static_cast<std::size_t>(k)], std::min(floor, s_total - s_le));
+    }
     out[static_cast<std::size_t>(k)] = detail::at_arc_length(c.points, len, lower);
     out[static_cast<std::size_t>(points - 1 - k)] = detail::at_arc_length(c.points, len, upper);
   }

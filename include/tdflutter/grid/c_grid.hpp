@@ -33,6 +33,7 @@ struct c_grid_options {
   /// refined in η are the same family, and a refined nj never needs this key changed).
   double wall_spacing = 0.0;
   double surface_clustering = 0.9;  ///< edge clustering of the surface nodes (airfoil.hpp)
+  double curvature_clustering = 0.0;  ///< share of the surface nodes placed by the surface's turning, [0, 1) (airfoil.hpp)
   double fan_fraction = 0.1;    ///< front part of each surface whose η-lines fan out to the inlet
   bool elliptic = true;         ///< smooth the algebraic grid by the Poisson system (elliptic_smoothing.hpp)
   elliptic_options elliptic_settings;
@@ -58,6 +59,8 @@ struct c_grid_options {
       bad("grid.wall_spacing = " + num(wall_spacing) + " must be in (0, 1/(nj-1) = " + num(1.0 / (nj - 1)) + ") for grid.nj = " +
           std::to_string(nj) + "; leave it out (or 0) to scale it with nj (" + num(scaled_wall_spacing) + "/(nj-1))");
     if (!(fan_fraction > 0.0 && fan_fraction < 1.0)) bad("grid.fan_fraction = " + num(fan_fraction) + " must be in (0, 1)");
+    if (!(curvature_clustering >= 0.0 && curvature_clustering < 1.0))
+      bad("grid.curvature_clustering = " + num(curvature_clustering) + " must be in [0, 1)");
     elliptic_settings.validate();
   }
 };
@@ -127,7 +130,7 @@ struct c_grid_nodes {
   if (ns < 9 || ns % 2 == 0)
     throw invalid_input("c_grid: ni - 2 * wake_points = " + std::to_string(ns) + " surface nodes must be odd and >= 9");
   // Blade surface in the cascade frame: rotate the section by the stagger.
-  auto surface = surface_points(section, ns, o.surface_clustering);
+  auto surface = surface_points(section, ns, o.surface_clustering, o.curvature_clustering);
   for (auto& p : surface) p = Eigen::Vector2d(p[0] * chord[0] - p[1] * chord[1], p[0] * chord[1] + p[1] * chord[0]);
   const Eigen::Vector2d te = surface.front();
   const double x_in = -o.inlet_distance, x_out = te[0] + o.exit_distance;

@@ -84,7 +84,13 @@ class run_checkpoint {
                 s.elastic_axis, s.steps_per_cycle, s.max_cycles, s.tolerance, static_cast<int>(k.section.kind), c.gamma,
                 k.grid.wall_spacing_used(), static_cast<int>(c.frequency_domain.time_scheme), s.numerics.subiterations,
                 k.grid.elliptic ? 1 : 0);
-  return std::string(id) + " cl";
+  // A coordinates section is told apart by its points (kept out of the built-in sections'
+  // identity, so their cached runs stay valid).
+  std::string section;
+  if (k.section.kind == grid::airfoil_section::shape::coordinates)
+    section = " section " + std::to_string(k.section.points->fingerprint);
+  if (k.grid.curvature_clustering > 0.0) section += " curvature " + std::to_string(k.grid.curvature_clustering);
+  return std::string(id) + section + " cl";
 }
 
 /// A group run per row: σ, k_b, c_m, c_l, cycles, grids, periodic.
