@@ -157,6 +157,14 @@ foreach(bad "empty.dat:2: no points" "too_few.dat:6: too few points" "text_in_nu
                 "bad/${kind}.dat:${expect}")
 endforeach()
 
+# A sharp biconvex row against shock–expansion theory (M 2.61, t/c 0.03, α₀ 0; README, "Any
+# blade section"): on 399 × 43 the surface pressure is within 1 % of the theory from s = 0.05
+# to 0.1 chord before the neighbour's wave (measured 0.86 %; 2.5 % on 199 × 22).
+add_test(NAME samples.sharp_sections.within_one_percent_of_shock_expansion
+         COMMAND sharp_sections --quick --ni 399 --nj 43 --output ${CMAKE_CURRENT_BINARY_DIR}/sharp_sections)
+set_tests_properties(samples.sharp_sections.within_one_percent_of_shock_expansion PROPERTIES
+                     PASS_REGULAR_EXPRESSION "2\\.61   0\\.03    0\\.0   \\| [^|]+\\| 0\\.00[0-9]+ \\(")
+
 add_test(NAME cli.flutter.runs COMMAND tdflutter_cli flutter ${small_flutter} --output ${CMAKE_CURRENT_BINARY_DIR}/flutter_small)
 set(flutter_expect "paper's method \\(linear between V\\* = 0.600 and 1.000\\): V\\*_F = 0\\.[0-9]+.*automatic search")
 string(APPEND flutter_expect ".*Error bars at sigma = 180 deg.*V\\*_F = 0\\.[0-9]+ \\+- 0\\.[0-9]+")
