@@ -383,8 +383,11 @@ TDFLUTTER_INLINE double contour_thickness(const std::vector<Eigen::Vector2d>& p,
   c.points[static_cast<std::size_t>(c.leading_edge)] = Eigen::Vector2d(0.0, 0.0);
   const auto& q = c.points;
   const std::size_t l = static_cast<std::size_t>(c.leading_edge), n = q.size();
-  c.leading_edge_radius = c.sharp_leading_edge ? 0.0 : detail::three_point_radius(q[l - sub], q[l], q[l + sub]);
-  c.trailing_edge_radius = c.sharp_trailing_edge ? 0.0 : detail::three_point_radius(q[n - 1 - sub], q[0], q[sub]);
+  // (A straight run through an edge — a flat base drawn with its midpoint as the trailing edge —
+  // has no finite radius: it counts as 0, so the grid's trailing-edge spacing floor stays off.)
+  const auto finite_or_zero = [](double r) { return std::isfinite(r) ? r : 0.0; };
+  c.leading_edge_radius = c.sharp_leading_edge ? 0.0 : finite_or_zero(detail::three_point_radius(q[l - sub], q[l], q[l + sub]));
+  c.trailing_edge_radius = c.sharp_trailing_edge ? 0.0 : finite_or_zero(detail::three_point_radius(q[n - 1 - sub], q[0], q[sub]));
   c.thickness = detail::contour_thickness(c.points, c.leading_edge);
   c.fingerprint = detail::fnv1a(c.points);
   return c;
