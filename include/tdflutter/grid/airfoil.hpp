@@ -231,6 +231,12 @@ TDFLUTTER_INLINE Eigen::Vector2d at_arc_length(const std::vector<Eigen::Vector2d
 ;
 #endif
 
+/// The angle (radians, 0 = straight on) a polyline turns through at b on its way a → b → c.
+inline double turning_angle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+  const Eigen::Vector2d u = b - a, v = c - b;
+  return std::abs(std::atan2(u[0] * v[1] - u[1] * v[0], u.dot(v)));
+}
+
 /// The arc-length positions, along a contour with cumulative lengths `len`, that a curvature
 /// weight c ∈ [0, 1) gives the parameters u ∈ [0, 1] of the side from node `from` to node `to`
 /// (either direction): u = (1 − c) d/D + c A(d)/A(D), d the arc length from `from` and A the
@@ -248,8 +254,8 @@ TDFLUTTER_INLINE std::vector<double> curvature_weighted_lengths(const std::vecto
   for (int m = 0; m < n; ++m) {
     const int k = from + step * m;
     d[static_cast<std::size_t>(m)] = std::abs(len[static_cast<std::size_t>(k)] - len[static_cast<std::size_t>(from)]);
-    const Eigen::Vector2d a = p[wrap(k)] - p[wrap(k - step)], b = p[wrap(k + step)] - p[wrap(k)];
-    prefix[static_cast<std::size_t>(m) + 1] = prefix[static_cast<std::size_t>(m)] + std::abs(std::atan2(a[0] * b[1] - a[1] * b[0], a.dot(b)));
+    prefix[static_cast<std::size_t>(m) + 1] =
+        prefix[static_cast<std::size_t>(m)] + turning_angle(p[wrap(k - step)], p[wrap(k)], p[wrap(k + step)]);
   }
   // The turning rate averaged over the window (two pointers over the monotone d), integrated.
   const double half_window = 0.01 * len.back();

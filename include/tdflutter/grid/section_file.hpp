@@ -168,10 +168,9 @@ TDFLUTTER_INLINE std::vector<file_point> read_section_points(const std::string& 
 ;
 #endif
 
-/// Turning angle of a polyline at point k (degrees, 0 = straight on).
+/// Turning angle of a polyline at b (degrees, 0 = straight on).
 inline double turn_deg(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
-  const Eigen::Vector2d u = b - a, v = c - b;
-  return std::abs(std::atan2(u[0] * v[1] - u[1] * v[0], u.dot(v))) * 180.0 / std::numbers::pi;
+  return turning_angle(a, b, c) * 180.0 / std::numbers::pi;
 }
 
 /// Radius of the circle through three points (∞ when they are in line).
