@@ -32,6 +32,7 @@ cascade::cascade_case small_flat_plate() {
   c.grid.ni = 101;
   c.grid.nj = 14;
   c.grid.wall_spacing = 0.04;  // the spacing the recorded values were taken with (not nj-scaled)
+  c.wall = bc::wall_closure::zeroth_order;  // and the wall closure (the default is normal_momentum)
   return c;
 }
 

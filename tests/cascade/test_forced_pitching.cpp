@@ -23,6 +23,7 @@ cascade::forced_motion make_run(double sigma_deg, double amplitude_deg) {
   c.grid.ni = 101;
   c.grid.nj = 14;
   c.grid.wall_spacing = 0.04;  // the spacing the recorded values were taken with (not nj-scaled)
+  c.wall = bc::wall_closure::zeroth_order;  // and the wall closure (the default is normal_momentum)
   return cascade::forced_pitching(c, sigma_deg, 1.0, amplitude_deg, 0.3);
 }
 
@@ -218,6 +219,7 @@ TEST(forced_pitching, bdf2_with_sub_iterations_is_second_order_in_the_time_step_
   c.grid.ni = 101;
   c.grid.nj = 14;
   c.grid.wall_spacing = 0.04;  // the spacing the recorded values were taken with (not nj-scaled)
+  c.wall = bc::wall_closure::zeroth_order;  // and the wall closure (the default is normal_momentum)
   cascade::forced_settings s;
   s.max_cycles = 10;
   s.tolerance = 1e-4;

@@ -81,10 +81,12 @@ TEST(restart, corrupt_truncated_and_foreign_checkpoints_are_refused) {
   const auto file = scratch("refuse.ckpt");
   EXPECT_THROW((void)r.run({file, 0, true}, 10), run_interrupted);
   const auto size = fs::file_size(file);
-  {  // flip one byte in the middle
+  {  // flip the bits of one byte in the middle (setting it to a constant may leave it as it was)
     std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(static_cast<std::streamoff>(size / 2));
+    const char byte = static_cast<char>(f.get());
     f.seekp(static_cast<std::streamoff>(size / 2));
-    f.put('\x5a');
+    f.put(static_cast<char>(~byte));
   }
   try {
     (void)r.run({file, 0, true});

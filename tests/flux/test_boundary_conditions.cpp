@@ -1,6 +1,9 @@
 // Boundary-condition policies: slip wall (moving), inflow validation, outflow, periodic.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+
 #include <tdflutter/tdflutter.hpp>
 
 namespace {
@@ -59,6 +62,72 @@ TEST(slip_wall, the_linear_closure_extrapolates_a_wall_normal_pressure_gradient_
     EXPECT_NEAR(f.pressure(linear(i, 0)), pressure_at(0.0), 1e-14) << "node " << i;
     EXPECT_NEAR(f.pressure(zeroth(i, 0)), pressure_at(g.y()(i, 1)), 1e-14) << "node " << i;
   }
+}
+
+/// Largest wall-pressure error of `closure` over the interior wall nodes of a circular arc of
+/// radius 1 (the wall, j = 0) in a swirling flow with tangential velocity w everywhere, whose exact
+/// pressure p = p₀ + ρw² ln r satisfies ∂p/∂r = ρw²/r, while the wall (and the grid with it)
+/// rotates at Ω: the centripetal, Coriolis and wall-acceleration terms of the normal-momentum
+/// closure all act. Per ρw² (the size of the pressure gradient times the radius).
+double swirl_wall_error(int n, double omega, bc::wall_closure closure) {
+  const ideal_gas gas{1.4};
+  const flux::euler<2> f{gas};
+  const double rho = 1.0, w = 0.8, p0 = 1.0 / 1.4, arc = 1.0, depth = 0.2;
+  Eigen::ArrayXXd x(n, n), y(n, n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double theta = arc * i / (n - 1.0) - 0.5 * arc, r = 1.0 + depth * std::pow(j / (n - 1.0), 1.3);
+      x(i, j) = r * std::sin(theta), y(i, j) = r * std::cos(theta);  // ξ clockwise, η outward: right-handed
+    }
+  grid::curvilinear_grid g(x, y);
+  structured_field<state> q(g.ni(), g.nj(), state::Zero());
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d position(x(i, j), y(i, j));
+      const double r = position.norm();
+      const Eigen::Vector2d tangent(-position.y() / r, position.x() / r), rotation(-position.y(), position.x());
+      const Eigen::Vector2d u = w * tangent;
+      q(i, j) << rho, rho * u, gas.total_energy(p0 + rho * w * w * std::log(r), 0.5 * rho * w * w);
+      g.x_velocity()(i, j) = omega * rotation.x(), g.y_velocity()(i, j) = omega * rotation.y();
+    }
+  g.x_acceleration() = -omega * omega * x;  // the rigid rotation's centripetal acceleration
+  g.y_acceleration() = -omega * omega * y;
+  g.update_metrics();
+  bc::slip_wall({{bc::side::j_min}}, closure).apply(q, g, f);
+  double worst = 0.0;
+  for (int i = 1; i < n - 1; ++i) worst = std::max(worst, std::abs(f.pressure(q(i, 0)) - p0));
+  return worst / (rho * w * w);
+}
+
+// The normal-momentum closure is second order in the wall spacing on a curved, rotating wall
+// (n and the wall spacing refined together); the zeroth-order wall is first order there.
+TEST(slip_wall, the_normal_momentum_closure_is_second_order_on_a_curved_rotating_wall) {
+  for (const double omega : {0.0, 0.5}) {
+    const double nm[3] = {swirl_wall_error(11, omega, bc::wall_closure::normal_momentum),
+                          swirl_wall_error(21, omega, bc::wall_closure::normal_momentum),
+                          swirl_wall_error(41, omega, bc::wall_closure::normal_momentum)};
+    const double zeroth[2] = {swirl_wall_error(21, omega, bc::wall_closure::zeroth_order),
+                              swirl_wall_error(41, omega, bc::wall_closure::zeroth_order)};
+    std::printf("Omega %.1f: normal momentum %.3e / %.3e / %.3e (orders %.2f, %.2f), zeroth order %.3e / %.3e (%.2f)\n",
+                omega, nm[0], nm[1], nm[2], std::log2(nm[0] / nm[1]), std::log2(nm[1] / nm[2]), zeroth[0], zeroth[1],
+                std::log2(zeroth[0] / zeroth[1]));
+    EXPECT_GE(std::log2(nm[1] / nm[2]), 1.8) << "Omega " << omega;
+    EXPECT_LT(nm[2], 0.05 * zeroth[1]) << "Omega " << omega;
+    EXPECT_LT(std::log2(zeroth[0] / zeroth[1]), 1.5) << "Omega " << omega;  // the first spacing goes as n^-1.3
+  }
+}
+
+// The normal acceleration of a particle on a wall whose nodes move: a circle of radius R turning
+// at Ω with the particle at absolute speed w has n·a = −w²/R, whatever Ω (exact discrete check of
+// the centripetal, Coriolis and wall terms together, up to the chord-versus-arc error of the nodes).
+TEST(slip_wall, the_normal_acceleration_on_a_turning_circle_is_the_absolute_centripetal_one) {
+  const double radius = 2.0, omega = 0.7, w = 1.3, step = 1e-3;
+  const auto on = [&](double theta) { return Eigen::Vector2d(radius * std::cos(theta), radius * std::sin(theta)); };
+  const auto wall_velocity = [&](double theta) { return Eigen::Vector2d(omega * Eigen::Vector2d(-on(theta).y(), on(theta).x())); };
+  const Eigen::Vector2d normal = on(0.0) / radius, tangent(0.0, 1.0);
+  const double a = bc::normal_acceleration(normal, -omega * omega * on(0.0), (w - omega * radius) * tangent, on(-step), on(0.0),
+                                           on(step), wall_velocity(-step), wall_velocity(step));
+  EXPECT_NEAR(a, -w * w / radius, 1e-6);
 }
 
 TEST(supersonic_inflow, rejects_a_subsonic_normal_mach_number_naming_the_side) {

@@ -31,8 +31,9 @@ TEST(error_estimate, two_grid_richardson_is_exact_for_a_first_order_error) {
 }
 
 // On the reduced flat plate the whole estimate runs, its crossing is the frequency domain's, and
-// the parts have the signs of the discretization (the coarse grid is less damped, as the grid
-// studies found on every grid pair).
+// the parts have the signs of the discretization: with the normal-momentum wall the coarse grid
+// is more damped (Im{c_m} rises under refinement, as in the README's 199 × 22 → 793 × 85 study;
+// with the zeroth-order wall it was the other way round).
 TEST(error_estimate, runs_on_a_reduced_case_and_brackets_its_own_crossing) {
   auto c = study::paper_case("flat_plate");
   c.cascade.grid.ni = 101;
@@ -46,7 +47,7 @@ TEST(error_estimate, runs_on_a_reduced_case_and_brackets_its_own_crossing) {
   const auto e = study::error_estimate<cascade::bdf2_flow>(c, steady, f, quiet);
   EXPECT_EQ(e.crossing.value, f.compared().refined);
   EXPECT_TRUE(std::isfinite(e.crossing.coarse));
-  EXPECT_GT(e.im_cm.coarse, e.im_cm.value);
+  EXPECT_LT(e.im_cm.coarse, e.im_cm.value);
   EXPECT_GT(e.crossing.band(), e.crossing.grid_index - 1e-15);
   EXPECT_TRUE(std::isfinite(e.crossing.time_part));
   std::printf("101 x 14 against %d x %d: k_b,F = %.4f (coarse %.4f, Richardson %.4f, GCI %.4f, dtau %.5f)\n", e.coarse_ni,

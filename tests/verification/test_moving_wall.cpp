@@ -55,21 +55,23 @@ double piston_error(int nj, bc::wall_closure closure) {
   return worst / (rho_a * amplitude * omega);
 }
 
-// Measured: the zeroth-order wall (p_b = p₁, the default) is first order — it misses the wall's
-// acceleration term ρ a_w Δn of ∂p/∂n — with 24 % of the acoustic load still wrong at 81 nodes;
-// the linear closure is second order (2.46, 2.16). The cascade keeps the zeroth-order wall by
-// default: the linear closure diverges at the rounded leading edge on 793 × 85 (README).
-TEST(moving_wall, the_linear_closure_is_second_order_on_the_acoustic_piston_and_the_zeroth_order_wall_first) {
-  double order[2] = {};
-  for (const auto closure : {bc::wall_closure::zeroth_order, bc::wall_closure::linear}) {
+// Measured: the zeroth-order wall (p_b = p₁) is first order — it misses the wall's acceleration
+// term ρ a_w Δn of ∂p/∂n — with 24 % of the acoustic load still wrong at 81 nodes; the linear
+// closure and the normal-momentum closure (which forms that term from the grid's acceleration) are
+// second order.
+TEST(moving_wall, the_normal_momentum_and_linear_closures_are_second_order_on_the_acoustic_piston) {
+  double order[3] = {};
+  const char* names[3] = {"zeroth-order", "linear", "normal-momentum"};
+  for (const auto closure : {bc::wall_closure::zeroth_order, bc::wall_closure::linear, bc::wall_closure::normal_momentum}) {
     const double e1 = piston_error(21, closure), e2 = piston_error(41, closure), e3 = piston_error(81, closure);
-    const bool linear = closure == bc::wall_closure::linear;
+    const int k = static_cast<int>(closure);
     std::printf("%s wall: relative wall-pressure error %.3e / %.3e / %.3e (21 / 41 / 81 nodes): orders %.2f, %.2f\n",
-                linear ? "linear" : "zeroth-order", e1, e2, e3, std::log2(e1 / e2), std::log2(e2 / e3));
-    order[linear ? 1 : 0] = std::log2(e2 / e3);
+                names[k], e1, e2, e3, std::log2(e1 / e2), std::log2(e2 / e3));
+    order[k] = std::log2(e2 / e3);
   }
+  EXPECT_LT(order[0], 1.3);  // the zeroth-order wall's known limit, so a change to it is seen
   EXPECT_GE(order[1], 1.8);
-  EXPECT_LT(order[0], 1.3);  // the default's known limit, so a change to it is seen
+  EXPECT_GE(order[2], 1.8);
 }
 
 }  // namespace piston_check

@@ -193,8 +193,14 @@ class euler_solver {
     x_n_ = grid_.x();
     y_n_ = grid_.y();
     motion_.displace(grid_, tau_ + dtau);
+    // The velocity's change over the step is the nodes' acceleration (first order in Δτ: a wall
+    // condition multiplies it by the first spacing). Kept out of checkpoints: the next step makes it.
+    grid_.x_acceleration() = -grid_.x_velocity() / dtau;
+    grid_.y_acceleration() = -grid_.y_velocity() / dtau;
     grid_.x_velocity() = (a.a0 * grid_.x() + a.a1 * x_n_ + a.a2 * x_nm1_) / dtau;
     grid_.y_velocity() = (a.a0 * grid_.y() + a.a1 * y_n_ + a.a2 * y_nm1_) / dtau;
+    grid_.x_acceleration() += grid_.x_velocity() / dtau;
+    grid_.y_acceleration() += grid_.y_velocity() / dtau;
     grid_.update_metrics();
     std::swap(volume_nm1_, volume_n_);
     volume_n_ = volume_;

@@ -2,10 +2,13 @@
 /// \file slip_wall.hpp  Inviscid wall that may move: zero normal velocity relative to the wall.
 
 #include <Eigen/Core>
+#include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "tdflutter/core/structured_field.hpp"
 #include "tdflutter/bc/patch.hpp"
+#include "tdflutter/bc/wall_closure.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
 
 namespace tdflutter::bc {
@@ -15,16 +18,23 @@ namespace tdflutter::bc {
 /// interior values ρ, p, u carried to the wall:
 ///   w = u − v_w,  u_b = v_w + w − (w·n) n   (no flow through the wall, tangential slip),
 ///   ρ_b = ρ, p_b = p.
-/// How the interior values are carried to the wall (`wall_closure`):
-/// - zeroth_order (the paper era's): the first interior node's. For p this is the zeroth-order
-///   form of the normal-momentum equation: it neglects wall curvature and acceleration, an
-///   error of first order in the wall-normal spacing.
-/// - linear: p extrapolated linearly from nodes 1 and 2 along the grid line (ρ and u as above),
-///   second order in p on smooth flow (∂p/∂n = −ρ a_w·n + ρκ|w|² is then carried without being
-///   formed); where it would leave p non-positive (a strong expansion at a sharp corner) the node
-///   keeps p₁. Extrapolating ρ and u as well was tried and rejected: on the flat plate at
-///   199 × 43 it moved Im{c_m}(180°, k_b = 1) to +0.161 against +0.118 / +0.107 at 22 / 85 points.
-enum class wall_closure { zeroth_order, linear };
+/// How the interior values are carried to the wall: bc::wall_closure (bc/wall_closure.hpp).
+
+/// The normal component, towards the fluid, of the acceleration of a fluid particle that slides
+/// along a moving wall with relative velocity w (tangential): with s the node index along the wall
+/// (the wall's nodes move with it) and ṡ = w·x_s/|x_s|²,
+///   n·a = n·a_w + 2ṡ n·∂_s v_w + ṡ² n·x_ss,
+/// the wall's own acceleration, the Coriolis term of its rotation and the centripetal term of its
+/// curvature; then ∂p/∂n = −ρ n·a at the wall. Exact for any smooth wall motion; the derivatives
+/// along the wall are central differences over the neighbours (x_m, v_m) and (x_p, v_p).
+[[nodiscard]] inline double normal_acceleration(const Eigen::Vector2d& normal, const Eigen::Vector2d& wall_acceleration,
+                                                const Eigen::Vector2d& relative, const Eigen::Vector2d& x_m,
+                                                const Eigen::Vector2d& x_b, const Eigen::Vector2d& x_p,
+                                                const Eigen::Vector2d& v_m, const Eigen::Vector2d& v_p) {
+  const Eigen::Vector2d x_s = 0.5 * (x_p - x_m), x_ss = x_p - 2.0 * x_b + x_m, v_s = 0.5 * (v_p - v_m);
+  const double s_dot = relative.dot(x_s) / x_s.squaredNorm();
+  return normal.dot(wall_acceleration) + 2.0 * s_dot * normal.dot(v_s) + s_dot * s_dot * normal.dot(x_ss);
+}
 
 class slip_wall {
  public:
@@ -36,13 +46,17 @@ class slip_wall {
     for (const auto& p : patches_) p.validate(g.ni(), g.nj(), "slip_wall");
   }
 
+  [[nodiscard]] wall_closure closure() const { return closure_; }
+
   template <class State, class Flux>
   void apply(structured_field<State>& q, const grid::curvilinear_grid& g, const Flux& flux) const {
+    const auto at = [&](int i, int j) { return Eigen::Vector2d(g.x()(i, j), g.y()(i, j)); };
     for (const auto& p : patches_) {
       const bool along_i = p.where == side::i_min || p.where == side::i_max;
+      const int last = p.last_node(g.ni(), g.nj());
       for_each_node(p, g.ni(), g.nj(), [&](const patch_node& n) {
         const State& qi = q(n.i1, n.j1);
-        const double rho = qi[0];
+        double rho = qi[0];
         double pressure = flux.pressure(qi);
         const auto f = along_i ? g.xi_face(n.i, n.j) : g.eta_face(n.i, n.j);
         const Eigen::Vector2d normal = f.normal / f.normal.norm();
@@ -50,10 +64,13 @@ class slip_wall {
         const Eigen::Vector2d relative = qi.template segment<2>(1) / rho - wall_velocity;
         if (closure_ == wall_closure::linear) {
           const State& q2 = q(n.i2, n.j2);
-          const auto at = [&](int i, int j) { return Eigen::Vector2d(g.x()(i, j), g.y()(i, j)); };
           const double ratio = (at(n.i1, n.j1) - at(n.i, n.j)).norm() / (at(n.i2, n.j2) - at(n.i1, n.j1)).norm();
           const double p_b = pressure + ratio * (pressure - flux.pressure(q2));
           if (p_b > 0.0) pressure = p_b;
+        } else if (closure_ == wall_closure::normal_momentum) {
+          const double p_1 = pressure;
+          pressure = normal_momentum_pressure(q, g, flux, p, n, along_i, along_i ? n.j : n.i, last, relative);
+          rho *= std::pow(pressure / p_1, 1.0 / flux.gas.gamma);
         }
         const Eigen::Vector2d u = wall_velocity + relative - relative.dot(normal) * normal;
         State& qb = q(n.i, n.j);
@@ -65,6 +82,45 @@ class slip_wall {
   }
 
  private:
+  /// p_b of the normal_momentum closure at wall node n, the k-th of its patch (along the side).
+  template <class State, class Flux>
+  static double normal_momentum_pressure(const structured_field<State>& q, const grid::curvilinear_grid& g,
+                                         const Flux& flux, const patch& p, const patch_node& n, bool along_i, int k,
+                                         int last, const Eigen::Vector2d& relative) {
+    constexpr double r_max = 0.5;
+    const auto at = [&](int i, int j) { return Eigen::Vector2d(g.x()(i, j), g.y()(i, j)); };
+    const auto velocity = [&](int i, int j) { return Eigen::Vector2d(g.x_velocity()(i, j), g.y_velocity()(i, j)); };
+    const State& q1 = q(n.i1, n.j1);
+    const double rho = q1[0], p_1 = flux.pressure(q1);
+    const Eigen::Vector2d x_b = at(n.i, n.j), d = at(n.i1, n.j1) - x_b;
+    const auto f = along_i ? g.xi_face(n.i, n.j) : g.eta_face(n.i, n.j);
+    Eigen::Vector2d normal = f.normal / f.normal.norm();
+    if (normal.dot(d) < 0.0) normal = -normal;  // towards the fluid
+    Eigen::Vector2d wall_acceleration = Eigen::Vector2d::Zero();
+    if (g.x_acceleration().size() != 0)
+      wall_acceleration = Eigen::Vector2d(g.x_acceleration()(n.i, n.j), g.y_acceleration()(n.i, n.j));
+    double acceleration = normal.dot(wall_acceleration), tangential_gradient = 0.0;
+    const int span = along_i ? g.nj() : g.ni();
+    if (k > p.first && k < last && k > 0 && k < span - 1) {
+      // neighbours along the wall (m: k − 1, p: k + 1), and along line 1 for ∂p/∂t
+      const int di = along_i ? 0 : 1, dj = along_i ? 1 : 0;
+      const Eigen::Vector2d x_m = at(n.i - di, n.j - dj), x_p = at(n.i + di, n.j + dj);
+      // A corner (a sharp edge: the wall turns by more than 45° at the node) has no curvature.
+      if ((x_b - x_m).dot(x_p - x_b) < std::cos(std::numbers::pi / 4.0) * (x_b - x_m).norm() * (x_p - x_b).norm())
+        return p_1 * (1.0 + r_max * std::tanh(rho * acceleration * d.dot(normal) / p_1 / r_max));
+      acceleration = normal_acceleration(normal, wall_acceleration, relative - relative.dot(normal) * normal, x_m, x_b,
+                                         x_p, velocity(n.i - di, n.j - dj), velocity(n.i + di, n.j + dj));
+      const Eigen::Vector2d tangent = (x_p - x_m).normalized();
+      const double run = (at(n.i1 + di, n.j1 + dj) - at(n.i1 - di, n.j1 - dj)).dot(tangent);
+      if (run > 0.0)
+        tangential_gradient =
+            (flux.pressure(q(n.i1 + di, n.j1 + dj)) - flux.pressure(q(n.i1 - di, n.j1 - dj))) / run * d.dot(tangent);
+    }
+    // p₁ = p_b + d·∇p, ∂p/∂n = −ρ n·a
+    const double r = (rho * acceleration * d.dot(normal) - tangential_gradient) / p_1;
+    return p_1 * (1.0 + r_max * std::tanh(r / r_max));
+  }
+
   std::vector<patch> patches_;
   wall_closure closure_;
 };

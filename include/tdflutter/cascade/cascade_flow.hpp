@@ -38,6 +38,7 @@ class cascade_flow {
       : case_(c), gas_(gas), passage_(std::move(passage)),
         inflow_(to_conserved(inlet_state(c.inlet_mach, c.inlet_angle_deg * std::numbers::pi / 180.0, gas), gas)) {
     gas_.validate();
+    passage_.wall = c.wall;
   }
 
   [[nodiscard]] const cascade_case& cascade() const { return case_; }

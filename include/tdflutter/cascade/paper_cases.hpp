@@ -4,6 +4,7 @@
 #include <numbers>
 #include <string>
 
+#include "tdflutter/bc/wall_closure.hpp"
 #include "tdflutter/grid/airfoil.hpp"
 #include "tdflutter/grid/c_grid.hpp"
 
@@ -18,6 +19,7 @@ struct cascade_case {
   double inlet_angle_deg = 28.0;  ///< β, from the axial direction
   int blades = 44;             ///< N of the blade row
   double chord_inches = 0.0;   ///< the paper's dimensional chord (metadata only)
+  bc::wall_closure wall = bc::wall_closure::normal_momentum;  ///< the blades' slip-wall closure (flow.wall)
   [[nodiscard]] double incidence_deg() const { return inlet_angle_deg - grid.stagger_deg; }  ///< α₀ = β − θ
 };
 

@@ -46,7 +46,7 @@ class inlet_lines {
 };
 
 /// The conditions of the paper's passages (model of `passage_conditions`): supersonic outflow on
-/// the exit lines i = 0 and ni−1; a slip wall on the airfoil (or, with solid_blades = false, the
+/// the exit lines i = 0 and ni−1; a slip wall on the airfoil (closed as p.wall says; or, with solid_blades = false, the
 /// inflow state held there, for freestream tests); the wake-cut average; the supersonic inlet,
 /// which also holds the periodic outer nodes of the fan (x ≤ layout.fan_end_x) at the inflow
 /// state. That is exact, not an approximation, while no Mach wave from a leading edge reaches
@@ -64,7 +64,7 @@ struct supersonic_passage {
     const std::vector<bc::patch> blade{{bc::side::j_min, l.trailing_edge_lower, l.trailing_edge_upper}};
     const std::vector<bc::patch> none{};
     return set_type<State>{bc::supersonic_outflow({{bc::side::i_min}, {bc::side::i_max}}),
-                           bc::slip_wall(solid_blades ? blade : none),
+                           bc::slip_wall(solid_blades ? blade : none, p.wall),
                            bc::prescribed_state<State>(inflow, solid_blades ? none : blade), bc::wake_cut(l.wake_points),
                            inlet_lines<State>(inflow, l.fan_first, l.fan_last, p.interface_line())};
   }

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include "tdflutter/bc/wall_closure.hpp"
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/grid/c_grid.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
@@ -24,6 +25,7 @@ struct passage_grid {
   grid::curvilinear_grid grid;   ///< ni × (nj + 2) nodes
   grid::c_grid_layout layout;    ///< of the C-grid itself (nj without ghosts)
   double gap = 0.0;
+  bc::wall_closure wall = bc::wall_closure::normal_momentum;  ///< of the blade surface (cascade_case::wall)
   [[nodiscard]] int interface_line() const { return layout.nj - 1; }
   [[nodiscard]] bool periodic_node(int i) const { return i < layout.fan_first || i > layout.fan_last; }
   [[nodiscard]] bool lower_periodic_node(int i) const { return i < layout.fan_first; }

@@ -39,6 +39,7 @@ inline std::vector<double> response_identity(const cascade_case& c, const aeroel
           static_cast<double>(s.coupling == load_coupling::extrapolated), c.inlet_mach, c.inlet_angle_deg,
           s.plunge_amplitude, static_cast<double>(s.numerics.subiterations)};
   if (s.plunge_amplitude != 0.0) id.push_back(s.plunge_phase_deg);
+  if (c.wall != bc::wall_closure::zeroth_order) id.push_back(10.0 + static_cast<double>(c.wall));
   if (bending) id.insert(id.end(), {bending->static_unbalance, bending->frequency_ratio, bending->plunge_damping});
   return id;
 }

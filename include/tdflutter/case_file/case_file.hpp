@@ -94,10 +94,16 @@ inline void read_coordinates_file(const std::filesystem::path& file, const toml:
 inline void read_flow_and_geometry(const std::filesystem::path& file, const toml::table& root, study::analysis_case& a) {
   auto& k = a.cascade;
   if (const auto* t = sub(file, root, "flow")) {
-    only_keys(file, *t, "flow", {"mach", "inlet_angle_deg", "gamma"});
+    only_keys(file, *t, "flow", {"mach", "inlet_angle_deg", "gamma", "wall"});
     read(file, *t, "flow", "mach", k.inlet_mach);
     read(file, *t, "flow", "inlet_angle_deg", k.inlet_angle_deg);
     read(file, *t, "flow", "gamma", a.gamma);
+    if (t->get("wall") != nullptr) {
+      const auto& names = bc::wall_closure_names;
+      std::string wall;
+      read_choice(file, *t, "flow", "wall", wall, {names[0], names[1], names[2]});
+      k.wall = static_cast<bc::wall_closure>(std::find(std::begin(names), std::end(names), wall) - std::begin(names));
+    }
   }
   const auto* t = sub(file, root, "geometry");
   if (t == nullptr) return;

@@ -38,7 +38,10 @@ inline toml::table cascade_tables(const case_file& c) {
   const auto& a = c.analysis;
   const auto& k = a.cascade;
   toml::table t{
-      {"flow", toml::table{{"mach", k.inlet_mach}, {"inlet_angle_deg", k.inlet_angle_deg}, {"gamma", a.gamma}}},
+      {"flow", toml::table{{"mach", k.inlet_mach},
+                           {"inlet_angle_deg", k.inlet_angle_deg},
+                           {"gamma", a.gamma},
+                           {"wall", std::string(bc::wall_closure_names[static_cast<int>(k.wall)])}}},
       {"geometry", geometry_table(c)},
       {"grid", toml::table{{"ni", k.grid.ni},
                            {"nj", k.grid.nj},

@@ -40,6 +40,12 @@ class curvilinear_grid {
   [[nodiscard]] const Eigen::ArrayXXd& y_velocity() const { return y_dot_; }
   Eigen::ArrayXXd& x_velocity() { return x_dot_; }
   Eigen::ArrayXXd& y_velocity() { return y_dot_; }
+  /// Node accelerations over the last step of a moving grid, for a wall's normal-momentum
+  /// condition (bc::slip_wall); empty, read as zero, until a moving solver sets them.
+  [[nodiscard]] const Eigen::ArrayXXd& x_acceleration() const { return x_ddot_; }
+  [[nodiscard]] const Eigen::ArrayXXd& y_acceleration() const { return y_ddot_; }
+  Eigen::ArrayXXd& x_acceleration() { return x_ddot_; }
+  Eigen::ArrayXXd& y_acceleration() { return y_ddot_; }
 
   [[nodiscard]] const Eigen::ArrayXXd& xi_x() const { return xi_x_; }
   [[nodiscard]] const Eigen::ArrayXXd& xi_y() const { return xi_y_; }
@@ -95,7 +101,7 @@ class curvilinear_grid {
     return std::to_string(a.rows()) + " x " + std::to_string(a.cols());
   }
 
-  Eigen::ArrayXXd x_, y_, x_dot_, y_dot_;
+  Eigen::ArrayXXd x_, y_, x_dot_, y_dot_, x_ddot_, y_ddot_;
   Eigen::ArrayXXd xi_x_, xi_y_, xi_t_, eta_x_, eta_y_, eta_t_, volume_;
 };
 

@@ -90,6 +90,7 @@ class run_checkpoint {
   if (k.section.kind == grid::airfoil_section::shape::coordinates)
     section = " section " + std::to_string(k.section.points->fingerprint);
   if (k.grid.curvature_clustering > 0.0) section += " curvature " + std::to_string(k.grid.curvature_clustering);
+  if (k.wall != bc::wall_closure::zeroth_order) section += " wall " + std::to_string(static_cast<int>(k.wall));
   return std::string(id) + section + " cl";
 }
 
