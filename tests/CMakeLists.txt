@@ -200,6 +200,14 @@ expect_exit_2(samples.bending_torsion.rejects_a_bad_list bending_torsion "${case
 expect_exit_2(samples.bending_torsion.needs_a_plunging_section bending_torsion "${cases}/small_flat_plate.toml"
               "the case's structure.model must be .pitch_plunge.")
 
+# A grid that folds in motion (the flat plate's 797 x 22 at 2 deg, folding at the trailing-edge
+# tip) stops with the node and names the key to change.
+add_test(NAME cli.forced.a_fold_in_motion_names_the_key
+         COMMAND tdflutter_cli forced ${PROJECT_SOURCE_DIR}/cases/flat_plate.toml --sigma 180 --kb 1
+                 --set unsteady.amplitude_deg=2 --set grid.ni=797)
+set_tests_properties(cli.forced.a_fold_in_motion_names_the_key PROPERTIES
+                     PASS_REGULAR_EXPRESSION "moving grid folded: GCL volume .* at node .*lower unsteady.amplitude_deg")
+
 # The linear theory of the flat-plate case (its own numbers are checked in test_theory), and a
 # case it does not describe refused with the reason and the key.
 add_test(NAME cli.theory.runs COMMAND tdflutter_cli theory ${PROJECT_SOURCE_DIR}/cases/flat_plate.toml

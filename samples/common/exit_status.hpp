@@ -27,6 +27,14 @@ int exit_status_of(const char* program, const std::string& case_file, Body&& bod
   } catch (const tdflutter::invalid_input& e) {
     std::fprintf(stderr, "%s: %s: %s\n", program, case_file.c_str(), e.what());
     return 2;
+  } catch (const tdflutter::divergence_error& e) {
+    // A grid that folds in motion is a case-file choice the user can change: name the keys.
+    const bool folded = std::string(e.what()).find("moving grid folded") != std::string::npos;
+    std::fprintf(stderr, "%s: %s%s\n", program, e.what(),
+                 folded ? "; the blade motion is too large for this grid near that node: lower unsteady.amplitude_deg "
+                          "(e.g. --set unsteady.amplitude_deg=1), or change grid.ni / grid.nj"
+                        : "");
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", program, e.what());
     return 1;
