@@ -50,7 +50,6 @@ class slip_wall {
 
   template <class State, class Flux>
   void apply(structured_field<State>& q, const grid::curvilinear_grid& g, const Flux& flux) const {
-    const auto at = [&](int i, int j) { return Eigen::Vector2d(g.x()(i, j), g.y()(i, j)); };
     for (const auto& p : patches_) {
       const bool along_i = p.where == side::i_min || p.where == side::i_max;
       const int last = p.last_node(g.ni(), g.nj());
@@ -64,12 +63,13 @@ class slip_wall {
         const Eigen::Vector2d relative = qi.template segment<2>(1) / rho - wall_velocity;
         if (closure_ == wall_closure::linear) {
           const State& q2 = q(n.i2, n.j2);
-          const double ratio = (at(n.i1, n.j1) - at(n.i, n.j)).norm() / (at(n.i2, n.j2) - at(n.i1, n.j1)).norm();
+          const double ratio = (position(g, n.i1, n.j1) - position(g, n.i, n.j)).norm() /
+                               (position(g, n.i2, n.j2) - position(g, n.i1, n.j1)).norm();
           const double p_b = pressure + ratio * (pressure - flux.pressure(q2));
           if (p_b > 0.0) pressure = p_b;
         } else if (closure_ == wall_closure::normal_momentum) {
           const double p_1 = pressure;
-          pressure = normal_momentum_pressure(q, g, flux, p, n, along_i, along_i ? n.j : n.i, last, relative);
+          pressure = normal_momentum_pressure(q, g, flux, p, n, along_i ? n.j : n.i, last, rho, p_1, normal, relative);
           rho *= std::pow(pressure / p_1, 1.0 / flux.gas.gamma);
         }
         const Eigen::Vector2d u = wall_velocity + relative - relative.dot(normal) * normal;
@@ -82,44 +82,45 @@ class slip_wall {
   }
 
  private:
-  /// p_b of the normal_momentum closure at wall node n, the k-th of its patch (along the side).
+  /// p_b of the normal_momentum closure at wall node n, the k-th of its patch (along the side),
+  /// from node 1's ρ, p₁ and relative velocity and the wall's unit normal (either sense).
   template <class State, class Flux>
   static double normal_momentum_pressure(const structured_field<State>& q, const grid::curvilinear_grid& g,
-                                         const Flux& flux, const patch& p, const patch_node& n, bool along_i, int k,
-                                         int last, const Eigen::Vector2d& relative) {
+                                         const Flux& flux, const patch& p, const patch_node& n, int k, int last,
+                                         double rho, double p_1, Eigen::Vector2d normal, const Eigen::Vector2d& relative) {
     constexpr double r_max = 0.5;
-    const auto at = [&](int i, int j) { return Eigen::Vector2d(g.x()(i, j), g.y()(i, j)); };
-    const auto velocity = [&](int i, int j) { return Eigen::Vector2d(g.x_velocity()(i, j), g.y_velocity()(i, j)); };
-    const State& q1 = q(n.i1, n.j1);
-    const double rho = q1[0], p_1 = flux.pressure(q1);
-    const Eigen::Vector2d x_b = at(n.i, n.j), d = at(n.i1, n.j1) - x_b;
-    const auto f = along_i ? g.xi_face(n.i, n.j) : g.eta_face(n.i, n.j);
-    Eigen::Vector2d normal = f.normal / f.normal.norm();
+    const Eigen::Vector2d x_b = position(g, n.i, n.j), d = position(g, n.i1, n.j1) - x_b;
     if (normal.dot(d) < 0.0) normal = -normal;  // towards the fluid
     Eigen::Vector2d wall_acceleration = Eigen::Vector2d::Zero();
     if (g.x_acceleration().size() != 0)
       wall_acceleration = Eigen::Vector2d(g.x_acceleration()(n.i, n.j), g.y_acceleration()(n.i, n.j));
     double acceleration = normal.dot(wall_acceleration), tangential_gradient = 0.0;
+    const bool along_i = p.where == side::i_min || p.where == side::i_max;
     const int span = along_i ? g.nj() : g.ni();
     if (k > p.first && k < last && k > 0 && k < span - 1) {
       // neighbours along the wall (m: k − 1, p: k + 1), and along line 1 for ∂p/∂t
       const int di = along_i ? 0 : 1, dj = along_i ? 1 : 0;
-      const Eigen::Vector2d x_m = at(n.i - di, n.j - dj), x_p = at(n.i + di, n.j + dj);
+      const Eigen::Vector2d x_m = position(g, n.i - di, n.j - dj), x_p = position(g, n.i + di, n.j + dj);
       // A corner (a sharp edge: the wall turns by more than 45° at the node) has no curvature.
-      if ((x_b - x_m).dot(x_p - x_b) < std::cos(std::numbers::pi / 4.0) * (x_b - x_m).norm() * (x_p - x_b).norm())
-        return p_1 * (1.0 + r_max * std::tanh(rho * acceleration * d.dot(normal) / p_1 / r_max));
-      acceleration = normal_acceleration(normal, wall_acceleration, relative - relative.dot(normal) * normal, x_m, x_b,
-                                         x_p, velocity(n.i - di, n.j - dj), velocity(n.i + di, n.j + dj));
-      const Eigen::Vector2d tangent = (x_p - x_m).normalized();
-      const double run = (at(n.i1 + di, n.j1 + dj) - at(n.i1 - di, n.j1 - dj)).dot(tangent);
-      if (run > 0.0)
-        tangential_gradient =
-            (flux.pressure(q(n.i1 + di, n.j1 + dj)) - flux.pressure(q(n.i1 - di, n.j1 - dj))) / run * d.dot(tangent);
+      const bool corner =
+          (x_b - x_m).dot(x_p - x_b) < std::cos(std::numbers::pi / 4.0) * (x_b - x_m).norm() * (x_p - x_b).norm();
+      if (!corner) {
+        const auto velocity = [&](int i, int j) { return Eigen::Vector2d(g.x_velocity()(i, j), g.y_velocity()(i, j)); };
+        acceleration = normal_acceleration(normal, wall_acceleration, relative - relative.dot(normal) * normal, x_m, x_b,
+                                           x_p, velocity(n.i - di, n.j - dj), velocity(n.i + di, n.j + dj));
+        const Eigen::Vector2d tangent = (x_p - x_m).normalized();
+        const double run = (position(g, n.i1 + di, n.j1 + dj) - position(g, n.i1 - di, n.j1 - dj)).dot(tangent);
+        if (run > 0.0)
+          tangential_gradient =
+              (flux.pressure(q(n.i1 + di, n.j1 + dj)) - flux.pressure(q(n.i1 - di, n.j1 - dj))) / run * d.dot(tangent);
+      }
     }
     // p₁ = p_b + d·∇p, ∂p/∂n = −ρ n·a
     const double r = (rho * acceleration * d.dot(normal) - tangential_gradient) / p_1;
     return p_1 * (1.0 + r_max * std::tanh(r / r_max));
   }
+
+  static Eigen::Vector2d position(const grid::curvilinear_grid& g, int i, int j) { return {g.x()(i, j), g.y()(i, j)}; }
 
   std::vector<patch> patches_;
   wall_closure closure_;
