@@ -64,8 +64,9 @@ endif()
 if(NOT TARGET tdflutter::case_file)
   return()
 endif()
-tdflutter_test(test_case_file case_file/test_case_file.cpp)
+tdflutter_test(test_case_file case_file/test_case_file.cpp case_file/test_exit_status.cpp)
 target_link_libraries(test_case_file PRIVATE tdflutter::case_file)
+target_include_directories(test_case_file PRIVATE ${PROJECT_SOURCE_DIR}/samples)  # common/exit_status.hpp
 target_compile_definitions(test_case_file PRIVATE TDFLUTTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The fuzz target's inputs (seed corpus and every crash found) replayed with the normal compiler.
 add_executable(fuzz_case_file_replay fuzz/replay.cpp fuzz/fuzz_case_file.cpp)
@@ -200,13 +201,16 @@ expect_exit_2(samples.bending_torsion.rejects_a_bad_list bending_torsion "${case
 expect_exit_2(samples.bending_torsion.needs_a_plunging_section bending_torsion "${cases}/small_flat_plate.toml"
               "the case's structure.model must be .pitch_plunge.")
 
-# A grid that folds in motion (the flat plate's 797 x 22 at 2 deg, folding at the trailing-edge
-# tip) stops with the node and names the key to change.
-add_test(NAME cli.forced.a_fold_in_motion_names_the_key
-         COMMAND tdflutter_cli forced ${PROJECT_SOURCE_DIR}/cases/flat_plate.toml --sigma 180 --kb 1
-                 --set unsteady.amplitude_deg=2 --set grid.ni=797)
-set_tests_properties(cli.forced.a_fold_in_motion_names_the_key PROPERTIES
-                     PASS_REGULAR_EXPRESSION "moving grid folded: GCL volume .* at node .*lower unsteady.amplitude_deg")
+# The grid matrix's finest ξ (the flat plate's 797 x 22) pitching at 2 deg through a whole cycle.
+# It folded at its trailing-edge tip (GCL volume -5e-9 at node (132, 1)) while the cells there
+# stayed positive, until the time metrics took each face's mean velocity (curvilinear_grid::
+# update_time_metrics). A fold in motion that is real names the key to change: test_exit_status.
+add_test(NAME cli.forced.flat_plate_797x22_pitches_2deg_without_folding
+         COMMAND tdflutter_cli forced ${PROJECT_SOURCE_DIR}/cases/flat_plate.toml --sigma 0 --kb 1
+                 --set unsteady.amplitude_deg=2 --set grid.ni=797 --set frequency_domain.max_cycles=2
+                 --output ${CMAKE_CURRENT_BINARY_DIR}/forced_797x22)
+set_tests_properties(cli.forced.flat_plate_797x22_pitches_2deg_without_folding PROPERTIES COST 3
+                     PASS_REGULAR_EXPRESSION "c_m per radian about x'/c = 0.30: Re = [-+]0\\.[0-9]+, Im = [-+]0\\.[0-9]+")
 
 # The linear theory of the flat-plate case (its own numbers are checked in test_theory), and a
 # case it does not describe refused with the reason and the key.

@@ -60,27 +60,71 @@ TYPED_TEST(freestream, is_preserved_on_a_moving_deforming_grid) {
   EXPECT_LE(freestream_error<TypeParam>(motion::prescribed{deforming_box{}}, 200), 1e-12);
 }
 
-TEST(freestream, gcl_volumes_stay_close_to_the_geometric_ones) {
-  // V from the discrete GCL differs from the geometric 1/J by truncation error (space and time).
+/// A thin, strongly stretched annular sector (i clockwise, j outward, first spacing 1/40 of the
+/// outer one) whose lines turn by up to 0.2 rad, the inner ones most: node velocities that are
+/// not affine across a cell, as round a pitching blade's edge.
+struct twisting_annulus {
+  Eigen::Vector2d operator()(double x0, double y0, double tau) const {
+    const double r = std::hypot(x0, y0), w = (2.0 - r) / 1.0;
+    const double a = 0.2 * w * std::sin(2.0 * std::numbers::pi * tau);
+    return {std::cos(a) * x0 - std::sin(a) * y0, std::sin(a) * x0 + std::cos(a) * y0};
+  }
+};
+grid::curvilinear_grid annular_sector(int ni, int nj) {
+  Eigen::ArrayXXd x(ni, nj), y(ni, nj);
+  const double q = 1.25, span = (std::pow(q, nj - 1) - 1.0) / (q - 1.0);
+  for (int j = 0; j < nj; ++j)
+    for (int i = 0; i < ni; ++i) {
+      const double r = 1.0 + (std::pow(q, j) - 1.0) / (q - 1.0) / span, theta = 1.2 - 1.0 * i / (ni - 1);
+      x(i, j) = r * std::cos(theta);
+      y(i, j) = r * std::sin(theta);
+    }
+  return {x, y};
+}
+
+/// Over one cycle of motion, the largest |V / control volume − 1| of the solver's GCL volumes
+/// and, for comparison, the largest |V / (1/J) − 1|.
+template <class Motion>
+std::pair<double, double> gcl_drift(const grid::curvilinear_grid& g, Motion motion, double dtau, int steps) {
   const ideal_gas gas{1.4};
   const state inflow = to_conserved(inlet_state(2.0, 0.0, gas), gas);
   bc::bc_set conditions{bc::supersonic_inflow<state>(inflow, {{bc::side::i_min}}),
                         bc::supersonic_outflow({{bc::side::i_max}, {bc::side::j_min}, {bc::side::j_max}})};
-  auto g = grid::rectangle(41, 31, 0.0, 2.0, 0.0, 1.0);
-  using moving = motion::prescribed<deforming_box>;
-  euler_solver<flux::euler<2>, adi::beam_warming<adi::block_tridiagonal, adi::bdf2>, decltype(conditions), moving> solver(
-      g, flux::euler<2>{gas}, conditions, {}, moving{deforming_box{}});
+  euler_solver<flux::euler<2>, adi::beam_warming<adi::block_tridiagonal, adi::bdf2>, decltype(conditions), Motion> solver(
+      g, flux::euler<2>{gas}, conditions, {}, motion);
   solver.initialize(inflow);
-  double worst = 0.0;
-  for (int n = 0; n < 100; ++n) {
-    solver.advance(0.01);
-    for (int j = 1; j < 30; ++j)
-      for (int i = 1; i < 40; ++i)
-        worst = std::max(worst, std::abs(solver.volume()(i, j) / solver.grid().volume()(i, j) - 1.0));
+  double to_control = 0.0, to_jacobian = 0.0;
+  for (int n = 0; n < steps; ++n) {
+    solver.advance(dtau);
+    const Eigen::ArrayXXd control = solver.grid().control_volumes();
+    for (int j = 1; j < g.nj() - 1; ++j)
+      for (int i = 1; i < g.ni() - 1; ++i) {
+        to_control = std::max(to_control, std::abs(solver.volume()(i, j) / control(i, j) - 1.0));
+        to_jacobian = std::max(to_jacobian, std::abs(solver.volume()(i, j) / solver.grid().volume()(i, j) - 1.0));
+      }
   }
-  std::printf("largest |V_gcl / V_geometric - 1| over one cycle: %.3g\n", worst);
-  EXPECT_LE(worst, 1e-3) << "relative drift of the GCL volumes over one cycle";
-  EXPECT_GT(worst, 0.0) << "the grid did move";
+  return {to_control, to_jacobian};
+}
+
+TEST(freestream, gcl_volumes_stay_the_areas_of_the_flux_quadrilaterals) {
+  // The GCL carries each node's control volume (a quarter of its diagonal neighbours'
+  // quadrilateral) with the time-discretization error only: with each face's speed the mean of
+  // its end nodes (curvilinear_grid::update_time_metrics) there is no spatial defect to drift by.
+  const auto [box, box_jacobian] = gcl_drift(grid::rectangle(41, 31, 0.0, 2.0, 0.0, 1.0),
+                                             motion::prescribed<deforming_box>{deforming_box{}}, 0.01, 100);
+  std::printf("deforming box: largest |V_gcl / V_control - 1| over one cycle %.3g (against 1/J %.3g)\n", box, box_jacobian);
+  EXPECT_LE(box, 1e-4);  // measured 5e-5
+  EXPECT_GT(box_jacobian, 0.0) << "the grid did move";
+  const auto [sector, sector_jacobian] =
+      gcl_drift(annular_sector(41, 21), motion::prescribed<twisting_annulus>{twisting_annulus{}}, 0.01, 100);
+  std::printf("twisting stretched sector: %.3g (against 1/J %.3g)\n", sector, sector_jacobian);
+  EXPECT_LE(sector, 2.5e-4);  // measured 1.2e-4; 1/J differs by 1.3 %
+  // Halving the step divides the time error by ~4 (BDF2): the drift left is temporal.
+  const auto [fine, fine_jacobian] =
+      gcl_drift(annular_sector(41, 21), motion::prescribed<twisting_annulus>{twisting_annulus{}}, 0.005, 200);
+  std::printf("  with half the step: %.3g (ratio %.2f)\n", fine, sector / fine);
+  EXPECT_GT(sector / fine, 3.0);
+  (void)fine_jacobian;
 }
 
 // The block sweep assembles its blocks on vectors when the flux offers jacobian_entries, else

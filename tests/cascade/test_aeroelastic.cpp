@@ -23,6 +23,8 @@ using namespace tdflutter;
 /// same scheme in another translation unit (a different contraction of multiply-adds into FMAs)
 /// moved c_m by at most 2.3e-12 relative, so 1e-6 leaves room for other instruction sets while
 /// any change of the numerics (1 % in a dissipation coefficient moves these by ~1e-3) fails.
+/// Recorded again 2026-12-21 when the time metrics took each face's mean velocity (ζ moved by
+/// ≈ 3e-6, V*_F 0.8295 → 0.8280 on this coarse grid).
 void expect_recorded(double value, double recorded, const char* what) {
   EXPECT_NEAR(value, recorded, 1e-6 * std::abs(recorded)) << what;
 }
@@ -149,17 +151,17 @@ TEST(aeroelastic, flat_plate_damping_changes_sign_between_v_0_6_and_1_0) {
   const auto f = analysis::interpolate_flutter(low, high);
   std::printf("101 x 14, 100 steps/cycle: zeta(0.6) = %.12g, zeta(1.0) = %.12g, V*_F = %.12g, omega/omega_a = %.12g, k_b = %.4f\n",
               low.damping_ratio, high.damping_ratio, f.reduced_speed, f.frequency_ratio, f.reduced_frequency);
-  expect_recorded(low.damping_ratio, 5.74115206526e-4, "zeta at V* = 0.6 (converges, paper fig. 7a)");
-  expect_recorded(high.damping_ratio, -4.26597835437e-4, "zeta at V* = 1.0 (diverges)");
-  expect_recorded(f.reduced_speed, 0.829482451992, "V*_F by the paper's linear interpolation");
-  expect_recorded(f.frequency_ratio, 1.00018417077, "omega/omega_alpha at flutter");
+  expect_recorded(low.damping_ratio, 5.70888860588e-4, "zeta at V* = 0.6 (converges, paper fig. 7a)");
+  expect_recorded(high.damping_ratio, -4.30574494328e-4, "zeta at V* = 1.0 (diverges)");
+  expect_recorded(f.reduced_speed, 0.828021867315, "V*_F by the paper's linear interpolation");
+  expect_recorded(f.frequency_ratio, 1.00018333644, "omega/omega_alpha at flutter");
 }
 
 // Paper fig. 8: at V* = 1.0 the flat plate is stable at σ = 0°, 90° and 300° (groups of 1, 4 and
 // 6 grids) and unstable only at 180°, the critical σ of the frequency domain.
 TEST(aeroelastic, at_v_1_only_sigma_180_flutters) {
-  for (const auto& [sigma, recorded] : {std::pair{0.0, 2.46626243569e-3}, {90.0, 1.02788883837e-3}, {300.0, 1.7464542495e-3},
-                                        {180.0, -4.26585027495e-4}}) {
+  for (const auto& [sigma, recorded] : {std::pair{0.0, 2.46350940227e-3}, {90.0, 1.02443383200e-3}, {300.0, 1.74361479376e-3},
+                                        {180.0, -4.30561129202e-4}}) {
     const auto r = damping(1.0, 100, 5, sigma);
     std::printf("101 x 14, V* = 1.0, sigma = %5.1f deg (%d grids): zeta = %+.12g, omega/omega_a = %.4f\n", sigma,
                 cascade::grids_per_group(sigma, 44), r.damping_ratio, r.frequency_ratio);
@@ -235,8 +237,8 @@ TEST(aeroelastic, a_coupled_response_runs_with_bdf2_and_sub_iterations) {
               "omega/omega_alpha %.5f, %.5f\n", euler.fit[0].damping_ratio, bdf2.fit[0].damping_ratio,
               euler.fit[0].frequency / euler.pitch_frequency, bdf2.fit[0].frequency / bdf2.pitch_frequency);
   ASSERT_FALSE(bdf2.diverged);
-  expect_recorded(euler.fit[0].damping_ratio, -4.810548065480e-04, "zeta, Euler implicit");
-  expect_recorded(bdf2.fit[0].damping_ratio, -5.816422234831e-04, "zeta, BDF2 with 3 sub-iterations");
+  expect_recorded(euler.fit[0].damping_ratio, -4.844915139436e-04, "zeta, Euler implicit");
+  expect_recorded(bdf2.fit[0].damping_ratio, -5.852146798076e-04, "zeta, BDF2 with 3 sub-iterations");
 }
 
 // Bending–torsion with the loads off: every blade's (h/b, α) is the 2-DOF section integrated

@@ -83,8 +83,10 @@ TEST(forced_pitching, becomes_periodic_and_every_blade_sees_the_same_coefficient
   EXPECT_EQ(response.cycles, 3);
   // Recorded here (AVX-512, g++ 12 -O3 -march=native), held to 1e-6 relative: another
   // translation unit's FMA contraction moved c_m by ≤ 2.3e-12, a change of the scheme by ~1e-3.
-  EXPECT_NEAR(response.moment[0].real(), -0.184679313992, 1e-6 * 0.1847);
-  EXPECT_NEAR(response.moment[0].imag(), 0.0686755439839, 1e-6 * 0.0687) << "unstable (paper fig. 6: sigma = 180 deg, k_b = 1)";
+  // Recorded again 2026-12-21 with each face's mean velocity in the time metrics (was
+  // −0.184679 + 0.068676i: the 101 × 14 grid's thin, bent edge cells feel it most).
+  EXPECT_NEAR(response.moment[0].real(), -0.185432836659, 1e-6 * 0.1854);
+  EXPECT_NEAR(response.moment[0].imag(), 0.0700097929127, 1e-6 * 0.0700) << "unstable (paper fig. 6: sigma = 180 deg, k_b = 1)";
   EXPECT_LE(std::abs(response.moment[1] - response.moment[0]), 1e-3 * std::abs(response.moment[0]));
 }
 

@@ -536,7 +536,17 @@ euler_solver<Flux, Scheme, Conditions, Motion>::euler_solver(grid::curvilinear_g
                   &volume_n_, &volume_nm1_})
     f->resize(ni, nj, 0.0);
   if constexpr (!on_lanes) pressure_.resize(ni, nj, 0.0);  // for the pressure switch
-  for (std::size_t k = 0; k < volume_.size(); ++k) volume_[k] = grid_.volume().data()[k];
+  // The flux balance's own volumes (curvilinear_grid::control_volumes), which the GCL then carries.
+  const Eigen::ArrayXXd control = grid_.control_volumes();
+  for (int j = 1; j < nj - 1; ++j)
+    for (int i = 1; i < ni - 1; ++i)
+      if (!(control(i, j) > 0.0)) {
+        std::ostringstream m;
+        m << "euler_solver: the control volume of node (" << i << ", " << j << ") is " << control(i, j)
+          << ": the quadrilateral of its four diagonal neighbours folds (x = " << grid_.x()(i, j) << ", y = " << grid_.y()(i, j) << ")";
+        throw invalid_input(m.str());
+      }
+  for (std::size_t k = 0; k < volume_.size(); ++k) volume_[k] = control.data()[k];
   volume_n_ = volume_;
   volume_nm1_ = volume_;
   x_n_ = x_nm1_ = grid_.x();

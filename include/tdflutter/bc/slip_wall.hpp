@@ -17,7 +17,9 @@ namespace tdflutter::bc {
 /// At a wall node with velocity v_w (the grid velocity there) and unit normal n, from the
 /// interior values ρ, p, u carried to the wall:
 ///   w = u − v_w,  u_b = v_w + w − (w·n) n   (no flow through the wall, tangential slip),
-///   ρ_b = ρ, p_b = p.
+///   ρ_b = ρ, p_b = p,
+/// where the normal part of v_w is the face's speed −ξ̂_t/|∇ξ̂| (the mean velocity of the wall
+/// nodes either side, curvilinear_grid::update_time_metrics; the node's own to O(Δs² κ)).
 /// How the interior values are carried to the wall: bc::wall_closure (bc/wall_closure.hpp).
 
 /// The normal component, towards the fluid, of the acceleration of a fluid particle that slides
@@ -72,7 +74,10 @@ class slip_wall {
           pressure = normal_momentum_pressure(q, g, flux, p, n, along_i ? n.j : n.i, last, rho, p_1, normal, relative);
           rho *= std::pow(pressure / p_1, 1.0 / flux.gas.gamma);
         }
-        const Eigen::Vector2d u = wall_velocity + relative - relative.dot(normal) * normal;
+        // The normal velocity is the face's own speed (−ξ̂_t/|∇ξ̂|, the mean of the face's end
+        // nodes, curvilinear_grid::update_time_metrics), so no mass crosses the face the flux sees.
+        const double face_speed_excess = -f.speed / f.normal.norm() - wall_velocity.dot(normal);
+        const Eigen::Vector2d u = wall_velocity + relative - relative.dot(normal) * normal + face_speed_excess * normal;
         State& qb = q(n.i, n.j);
         qb[0] = rho;
         qb.template segment<2>(1) = rho * u;

@@ -17,10 +17,12 @@ namespace tdflutter::grid {
 /// velocities (x_τ, y_τ), and the volume-weighted metrics at every node:
 ///   ξ̂_x = ξ_x/J = y_η,  ξ̂_y = ξ_y/J = −x_η,  η̂_x = −y_ξ,  η̂_y = x_ξ,      (eq. 10)
 ///   1/J = x_ξ y_η − x_η y_ξ,                                                  (eq. 9)
-///   ξ̂_t = −(x_τ ξ̂_x + y_τ ξ̂_y),  η̂_t = −(x_τ η̂_x + y_τ η̂_y).
-/// Derivatives are second-order central differences, second-order one-sided on the edges.
-/// With these, δ_ξ δ_η = δ_η δ_ξ at every interior node, so the metric identities
-/// δ_ξ ξ̂_x + δ_η η̂_x = 0 hold to round-off there: a uniform flow has zero residual on any grid.
+///   ξ̂_t = −(x̄_τ ξ̂_x + ȳ_τ ξ̂_y),  η̂_t = −(x̄_τ η̂_x + ȳ_τ η̂_y),
+/// with x̄_τ the mean velocity of the two nodes a central metric differences (see
+/// update_time_metrics). Derivatives are second-order central differences, second-order
+/// one-sided on the edges. With these, δ_ξ δ_η = δ_η δ_ξ at every interior node, so the metric
+/// identities δ_ξ ξ̂_x + δ_η η̂_x = 0 hold to round-off there: a uniform flow has zero residual
+/// on any grid.
 class curvilinear_grid {
  public:
   curvilinear_grid() = default;
@@ -73,11 +75,35 @@ class curvilinear_grid {
   /// Recomputes ξ̂_x … 1/J from the current positions and ξ̂_t, η̂_t from the current velocities.
   void update_metrics();
 
-  /// ξ̂_t, η̂_t from the node velocities and the current spatial metrics.
+  /// ξ̂_t, η̂_t from the node velocities and the current spatial metrics. The central residual
+  /// ½(F̂ᵢ₊₁ − F̂ᵢ₋₁) + ½(Ĝⱼ₊₁ − Ĝⱼ₋₁) is a finite volume on the quadrilateral of the four
+  /// diagonal neighbours (control_volumes): node (i+1, j)'s ξ̂ metric is half the normal of the
+  /// straight face (i+1, j−1)–(i+1, j+1). That face sweeps area at the mean of its two end
+  /// nodes' velocities, so that mean, not node (i+1, j)'s own velocity, is the speed in ξ̂_t;
+  /// then the discrete GCL keeps the solver's volumes equal to those quadrilaterals' areas
+  /// (to O(Δτ²)). With the node's own velocity they drifted from any area by a spatial
+  /// defect that, in the thin, bent cells round a trailing-edge cap, turned a volume negative
+  /// on a grid that had not folded (flat plate 797 × 22 at 2°). Where a metric is one-sided
+  /// (the first and last lines across it) the node's own velocity is kept.
   void update_time_metrics() {
-    xi_t_ = -(x_dot_ * xi_x_ + y_dot_ * xi_y_);
-    eta_t_ = -(x_dot_ * eta_x_ + y_dot_ * eta_y_);
+    const int n_i = ni(), n_j = nj(), inner_i = n_i - 2, inner_j = n_j - 2;
+    // ξ̂ metrics difference j ± 1, across columns
+    for (int j : {0, n_j - 1}) xi_t_.col(j) = -(x_dot_.col(j) * xi_x_.col(j) + y_dot_.col(j) * xi_y_.col(j));
+    xi_t_.middleCols(1, inner_j) = -(0.5 * (x_dot_.rightCols(inner_j) + x_dot_.leftCols(inner_j)) * xi_x_.middleCols(1, inner_j) +
+                                     0.5 * (y_dot_.rightCols(inner_j) + y_dot_.leftCols(inner_j)) * xi_y_.middleCols(1, inner_j));
+    // η̂ metrics difference i ± 1, across rows
+    for (int i : {0, n_i - 1}) eta_t_.row(i) = -(x_dot_.row(i) * eta_x_.row(i) + y_dot_.row(i) * eta_y_.row(i));
+    eta_t_.middleRows(1, inner_i) =
+        -(0.5 * (x_dot_.bottomRows(inner_i) + x_dot_.topRows(inner_i)) * eta_x_.middleRows(1, inner_i) +
+          0.5 * (y_dot_.bottomRows(inner_i) + y_dot_.topRows(inner_i)) * eta_y_.middleRows(1, inner_i));
   }
+
+  /// The volumes the flux balance belongs to: at an interior node a quarter of the area of the
+  /// quadrilateral (i−1, j−1), (i+1, j−1), (i+1, j+1), (i−1, j+1) whose faces the central
+  /// metrics are (update_time_metrics); on the edges the node Jacobian 1/J. Both are 1/J to
+  /// second order on a smooth grid; in thin, bent cells only the first is the volume the
+  /// discrete geometric conservation law preserves.
+  [[nodiscard]] Eigen::ArrayXXd control_volumes() const;
 
 
   /// Throws invalid_input naming the first node whose 1/J is not positive (folded or
@@ -146,6 +172,18 @@ TDFLUTTER_INLINE void curvilinear_grid::update_metrics() {
     at_node(n_i - 1, j);
   }
   update_time_metrics();
+}
+
+TDFLUTTER_INLINE Eigen::ArrayXXd curvilinear_grid::control_volumes() const {
+  Eigen::ArrayXXd v = volume_;
+  for (int j = 1; j < nj() - 1; ++j)
+    for (int i = 1; i < ni() - 1; ++i) {
+      // half the cross product of the diagonals, over 4
+      const double d1x = x_(i + 1, j + 1) - x_(i - 1, j - 1), d1y = y_(i + 1, j + 1) - y_(i - 1, j - 1);
+      const double d2x = x_(i - 1, j + 1) - x_(i + 1, j - 1), d2y = y_(i - 1, j + 1) - y_(i + 1, j - 1);
+      v(i, j) = 0.125 * (d1x * d2y - d1y * d2x);
+    }
+  return v;
 }
 
 TDFLUTTER_INLINE void curvilinear_grid::check_positive_volume() const {
