@@ -204,7 +204,8 @@ expect_exit_2(samples.bending_torsion.needs_a_plunging_section bending_torsion "
 # The grid matrix's finest ξ (the flat plate's 797 x 22) pitching at 2 deg through a whole cycle.
 # It folded at its trailing-edge tip (GCL volume -5e-9 at node (132, 1)) while the cells there
 # stayed positive, until the time metrics took each face's mean velocity (curvilinear_grid::
-# update_time_metrics). A fold in motion that is real names the key to change: test_exit_status.
+# update_time_metrics). Two cycles are not yet periodic (exit 3, not judged here): the test asks
+# that the run gets through them and prints c_m. A real fold names the keys: test_exit_status.
 add_test(NAME cli.forced.flat_plate_797x22_pitches_2deg_without_folding
          COMMAND tdflutter_cli forced ${PROJECT_SOURCE_DIR}/cases/flat_plate.toml --sigma 0 --kb 1
                  --set unsteady.amplitude_deg=2 --set grid.ni=797 --set frequency_domain.max_cycles=2
