@@ -120,11 +120,10 @@ TEST(freestream, gcl_volumes_stay_the_areas_of_the_flux_quadrilaterals) {
   std::printf("twisting stretched sector: %.3g (against 1/J %.3g)\n", sector, sector_jacobian);
   EXPECT_LE(sector, 2.5e-4);  // measured 1.2e-4; 1/J differs by 1.3 %
   // Halving the step divides the time error by ~4 (BDF2): the drift left is temporal.
-  const auto [fine, fine_jacobian] =
-      gcl_drift(annular_sector(41, 21), motion::prescribed<twisting_annulus>{twisting_annulus{}}, 0.005, 200);
+  const double fine =
+      gcl_drift(annular_sector(41, 21), motion::prescribed<twisting_annulus>{twisting_annulus{}}, 0.005, 200).first;
   std::printf("  with half the step: %.3g (ratio %.2f)\n", fine, sector / fine);
   EXPECT_GT(sector / fine, 3.0);
-  (void)fine_jacobian;
 }
 
 // The block sweep assembles its blocks on vectors when the flux offers jacobian_entries, else

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -213,14 +214,21 @@ class euler_solver {
         const double divergence = 0.5 * (x_t[k + 1] - x_t[k - 1]) + 0.5 * (e_t[k + ni] - e_t[k - ni]);
         volume_[k] = (-a.a1 * volume_n_[k] - a.a2 * volume_nm1_[k] - dtau * divergence) / a.a0;
       }
-    for (int j = 1; j < nj - 1; ++j)  // checked after the loop above, which then vectorizes
-      for (int i = 1; i < ni - 1; ++i)
-        if (!(volume_(i, j) > 0.0)) {
-          std::ostringstream m;
-          m << "euler_solver: the moving grid folded: GCL volume " << volume_(i, j) << " at node (" << i << ", " << j
-            << ") at tau = " << tau_ + dtau;
-          throw divergence_error(m.str());
-        }
+    if (const auto node = first_non_positive_volume()) {  // checked after the loop above, which then vectorizes
+      const auto [i, j] = *node;
+      std::ostringstream m;
+      m << "euler_solver: the moving grid folded: GCL volume " << volume_(i, j) << " at node (" << i << ", " << j
+        << ") at tau = " << tau_ + dtau;
+      throw divergence_error(m.str());
+    }
+  }
+
+  /// The first interior node whose volume V is not positive, if any.
+  [[nodiscard]] std::optional<std::pair<int, int>> first_non_positive_volume() const {
+    for (int j = 1; j < grid_.nj() - 1; ++j)
+      for (int i = 1; i < grid_.ni() - 1; ++i)
+        if (!(volume_(i, j) > 0.0)) return std::pair{i, j};
+    return std::nullopt;
   }
 
   /// R at interior nodes; also leaves the spectral radii and face dissipation coefficients (and
@@ -538,15 +546,14 @@ euler_solver<Flux, Scheme, Conditions, Motion>::euler_solver(grid::curvilinear_g
   if constexpr (!on_lanes) pressure_.resize(ni, nj, 0.0);  // for the pressure switch
   // The flux balance's own volumes (curvilinear_grid::control_volumes), which the GCL then carries.
   const Eigen::ArrayXXd control = grid_.control_volumes();
-  for (int j = 1; j < nj - 1; ++j)
-    for (int i = 1; i < ni - 1; ++i)
-      if (!(control(i, j) > 0.0)) {
-        std::ostringstream m;
-        m << "euler_solver: the control volume of node (" << i << ", " << j << ") is " << control(i, j)
-          << ": the quadrilateral of its four diagonal neighbours folds (x = " << grid_.x()(i, j) << ", y = " << grid_.y()(i, j) << ")";
-        throw invalid_input(m.str());
-      }
   for (std::size_t k = 0; k < volume_.size(); ++k) volume_[k] = control.data()[k];
+  if (const auto node = first_non_positive_volume()) {
+    const auto [i, j] = *node;
+    std::ostringstream m;
+    m << "euler_solver: the control volume of node (" << i << ", " << j << ") is " << volume_(i, j)
+      << ": the quadrilateral of its four diagonal neighbours folds (x = " << grid_.x()(i, j) << ", y = " << grid_.y()(i, j) << ")";
+    throw invalid_input(m.str());
+  }
   volume_n_ = volume_;
   volume_nm1_ = volume_;
   x_n_ = x_nm1_ = grid_.x();

@@ -74,8 +74,7 @@ class slip_wall {
           pressure = normal_momentum_pressure(q, g, flux, p, n, along_i ? n.j : n.i, last, rho, p_1, normal, relative);
           rho *= std::pow(pressure / p_1, 1.0 / flux.gas.gamma);
         }
-        // The normal velocity is the face's own speed (−ξ̂_t/|∇ξ̂|, the mean of the face's end
-        // nodes, curvilinear_grid::update_time_metrics), so no mass crosses the face the flux sees.
+        // normal velocity: the face's speed (see the class comment), so no mass crosses the face
         const double face_speed_excess = -f.speed / f.normal.norm() - wall_velocity.dot(normal);
         const Eigen::Vector2d u = wall_velocity + relative - relative.dot(normal) * normal + face_speed_excess * normal;
         State& qb = q(n.i, n.j);

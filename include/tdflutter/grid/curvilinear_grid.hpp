@@ -105,7 +105,6 @@ class curvilinear_grid {
   /// discrete geometric conservation law preserves.
   [[nodiscard]] Eigen::ArrayXXd control_volumes() const;
 
-
   /// Throws invalid_input naming the first node whose 1/J is not positive (folded or
   /// left-handed grid: ξ, η must form a right-handed system).
   void check_positive_volume() const;
