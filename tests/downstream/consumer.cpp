@@ -1,19 +1,18 @@
-// A downstream program: a uniform supersonic flow on a small rectangle must stay uniform.
+// A downstream program built both ways (the installed package and add_subdirectory): the
+// umbrella header compiles in the user's project and a relation of the library holds. It is kept
+// small on purpose; the header-only solver is compiled and run by flat_plate_analysis.cpp.
+#include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <tdflutter/tdflutter.hpp>
 
 int main() {
   using namespace tdflutter;
-  using state = conserved<2>;
-  const ideal_gas gas{1.4};
-  const state inflow = to_conserved(inlet_state(2.0, 0.0, gas), gas);
-  bc::bc_set conditions{bc::supersonic_inflow<state>(inflow, {{bc::side::i_min}}),
-                        bc::supersonic_outflow({{bc::side::i_max}, {bc::side::j_min}, {bc::side::j_max}})};
-  euler_solver<flux::euler<2>, adi::beam_warming<>, decltype(conditions)> solver(grid::rectangle(11, 6, 0, 1, 0, 0.5),
-                                                                               flux::euler<2>{gas}, conditions);
-  solver.initialize(inflow);
-  for (int n = 0; n < 5; ++n) solver.iterate();
-  const double error = (solver.state()(5, 3) - inflow).cwiseAbs().maxCoeff();
-  std::printf("tdflutter %d.%d.%d consumer: uniform-flow error %.3g\n", version_major, version_minor, version_patch, error);
-  return error < 1e-12 ? 0 : 1;
+  // θ–β–M: a 10° wedge at Mach 2 in air turns the flow through a weak shock at β = 39.3139°.
+  const double beta = analysis::oblique_shock_angle(2.0, 10.0 * std::numbers::pi / 180.0, 1.4) * 180.0 / std::numbers::pi;
+  // An algebraic grid: the unit square, 11 × 6 nodes.
+  const auto square = grid::rectangle(11, 6, 0.0, 1.0, 0.0, 1.0);
+  std::printf("tdflutter %d.%d.%d consumer: shock angle %.4f deg, %d x %d nodes\n", version_major, version_minor, version_patch,
+              beta, square.ni(), square.nj());
+  return std::abs(beta - 39.3139) < 1e-4 && square.ni() == 11 && square.nj() == 6 ? 0 : 1;
 }

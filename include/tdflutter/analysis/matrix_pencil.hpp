@@ -73,13 +73,17 @@ pencil_poles pencil(std::span<const std::span<const Scalar>> channels, double dt
     for (Eigen::Index r = 0; r < n - rows; ++r)
       for (Eigen::Index k = 0; k <= rows; ++k) y(c * (n - rows) + r, k) = at(c, r + k) / scale;
   }
-  const Eigen::BDCSVD<matrix> svd(y, Eigen::ComputeThinV);
+  // Jacobi rather than divide-and-conquer: the Hankel matrix has at most a few hundred columns,
+  // where both take milliseconds, and BDCSVD (real and complex) was 70 s of this project's
+  // compile. The column-pivoting QR that preconditions it also solves the two least-squares
+  // problems below (full column rank: the order is at most the numerical rank).
+  const Eigen::JacobiSVD<matrix> svd(y, Eigen::ComputeThinV);
   const Eigen::Index m = std::min<Eigen::Index>(order, svd.rank());
   // y = U Σ Vᴴ: the rows of y, shifted copies of the exponentials' samples, span the columns of
   // conj(V) (for real channels V itself).
   const matrix v = svd.matrixV().leftCols(m).conjugate();
   const matrix v1 = v.topRows(rows), v2 = v.bottomRows(rows);
-  const matrix shift = v1.completeOrthogonalDecomposition().solve(v2);  // V1⁺ V2 (m × m)
+  const matrix shift = v1.colPivHouseholderQr().solve(v2);  // V1⁺ V2 (m × m)
   const Eigen::MatrixXcd shift_t = shift.transpose().template cast<std::complex<double>>();
   const Eigen::VectorXcd z = Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(shift_t, false).eigenvalues();
   // Amplitudes: least squares of every channel on z_iⁿ.
@@ -88,7 +92,7 @@ pencil_poles pencil(std::span<const std::span<const Scalar>> channels, double dt
     for (Eigen::Index i = 0; i < m; ++i) vandermonde(k, i) = std::pow(z[i], static_cast<double>(k));
   for (Eigen::Index c = 0; c < nc; ++c)
     for (Eigen::Index k = 0; k < n; ++k) data(k, c) = at(c, k);
-  p.amplitude = vandermonde.completeOrthogonalDecomposition().solve(data);  // m × channels
+  p.amplitude = vandermonde.colPivHouseholderQr().solve(data);  // m × channels
   p.s.resize(m);
   for (Eigen::Index i = 0; i < m; ++i) p.s[i] = std::log(z[i]) / step;
   return p;
@@ -117,7 +121,7 @@ inline damped_mode mode_of(const pencil_poles& p, Eigen::Index i) {
 /// The two fits are function templates (over the sample type, double unless named) so that
 /// Eigen's SVD and eigensolvers are compiled only where a pencil is fitted: called from inline
 /// functions they were instantiated in every translation unit that included the library, which
-/// was 60–90 s of each one's compile (BDCSVD alone, real and complex: 55 s at -O0).
+/// was 60–90 s of each one's compile (BDCSVD then, real and complex: 55 s at -O0).
 template <std::floating_point Real = double>
 std::vector<damped_mode> matrix_pencil(std::span<const std::span<const std::type_identity_t<Real>>> channels, double dtau, int order,
                                        std::size_t max_samples = 480) {

@@ -47,6 +47,26 @@ Eigen::Matrix<double, Structure::dofs, 2> load_map(const Structure& s) {
   return d;
 }
 
+/// The eigensystem of a section's 2n × 2n first-order form, and its undamped eigenvalues ω²
+/// (K x = ω² M x): they depend on the number of coordinates only, so there is one instance
+/// per section size, whatever the structure and aerodynamics types (compiled once in this
+/// project's programs: the complex Schur form is most of a p-k unit's compile).
+template <int n>
+Eigen::ComplexEigenSolver<Eigen::Matrix<std::complex<double>, 2 * n, 2 * n>> first_order_eigen(
+    const Eigen::Matrix<std::complex<double>, 2 * n, 2 * n>& a) {
+  return Eigen::ComplexEigenSolver<Eigen::Matrix<std::complex<double>, 2 * n, 2 * n>>(a);
+}
+template <int n>
+Eigen::Matrix<double, n, 1> undamped_eigenvalues(const Eigen::Matrix<double, n, n>& stiffness, const Eigen::Matrix<double, n, n>& mass) {
+  return Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix<double, n, n>>(stiffness, mass).eigenvalues();
+}
+#if defined(TDFLUTTER_SEPARATE_COMPILATION)  // this project's programs: compiled once (samples/common/instances/)
+extern template Eigen::ComplexEigenSolver<Eigen::Matrix2cd> first_order_eigen<1>(const Eigen::Matrix2cd&);
+extern template Eigen::ComplexEigenSolver<Eigen::Matrix4cd> first_order_eigen<2>(const Eigen::Matrix4cd&);
+extern template Eigen::Matrix<double, 1, 1> undamped_eigenvalues<1>(const Eigen::Matrix<double, 1, 1>&, const Eigen::Matrix<double, 1, 1>&);
+extern template Eigen::Vector2d undamped_eigenvalues<2>(const Eigen::Matrix2d&, const Eigen::Matrix2d&);
+#endif
+
 /// The eigenvalues and eigenvectors (their q part) of the first-order form at k_b.
 template <class Structure, class Aero>
 auto state_eigen(const Structure& s, const Aero& aero, double kb) {
@@ -59,17 +79,16 @@ auto state_eigen(const Structure& s, const Aero& aero, double kb) {
   a.template topRightCorner<n, n>().setIdentity();
   a.template bottomLeftCorner<n, n>() = -minv * (s.stiffness().template cast<std::complex<double>>() - q);
   a.template bottomRightCorner<n, n>() = -minv * s.damping().template cast<std::complex<double>>();
-  return Eigen::ComplexEigenSolver<Eigen::Matrix<std::complex<double>, 2 * n, 2 * n>>(a);
+  return first_order_eigen<n>(a);
 }
 }  // namespace detail
 
 /// The structure's undamped natural frequencies in τ units, ascending (the p-k's starting points).
 template <class Structure>
 std::vector<double> natural_frequencies(const Structure& s) {
-  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix<double, Structure::dofs, Structure::dofs>> e(s.stiffness(),
-                                                                                                          s.mass());
+  const Eigen::Matrix<double, Structure::dofs, 1> omega2 = detail::undamped_eigenvalues<Structure::dofs>(s.stiffness(), s.mass());
   std::vector<double> w;
-  for (int j = 0; j < Structure::dofs; ++j) w.push_back(std::sqrt(std::max(0.0, e.eigenvalues()[j])));
+  for (int j = 0; j < Structure::dofs; ++j) w.push_back(std::sqrt(std::max(0.0, omega2[j])));
   return w;
 }
 

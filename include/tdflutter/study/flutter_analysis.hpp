@@ -74,3 +74,5 @@ flutter_result flutter_analysis(const analysis_case& c, Observer&& observer = {}
 }
 
 }  // namespace tdflutter::study
+
+#include "tdflutter/study/instances.hpp"  // the precompiled stages (with TDFLUTTER_SEPARATE_COMPILATION)

@@ -10,11 +10,13 @@
 #include "tdflutter/study/events.hpp"
 #include "tdflutter/study/frequency_domain.hpp"
 #include "tdflutter/study/steady.hpp"
+#include "tdflutter/study/theory.hpp"
 #include "tdflutter/study/time_domain.hpp"
 
 #if defined(TDFLUTTER_SEPARATE_COMPILATION)
 namespace tdflutter::study {
 extern template steady_result steady_flow<observer_base&>(const analysis_case&, observer_base&);
+extern template theory_result linear_theory<observer_base&>(const analysis_case&, observer_base&);
 extern template frequency_domain_result frequency_domain<cascade::bdf2_flow, observer_base&>(const analysis_case&,
                                                                                              const steady_result&, observer_base&);
 extern template frequency_domain_result frequency_domain<cascade::paper_flow, observer_base&>(const analysis_case&,

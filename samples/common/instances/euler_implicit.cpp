@@ -1,6 +1,6 @@
 // samples/common/instances/ (see kernels.cpp): the paper's flow model, Euler implicit — its
 // passage solvers and groups (stationary and moving grids), its forced runs' stage and the
-// time domain; and the steady stage.
+// time domain; and the steady stage and the linear theory beside the frequency domain.
 #include <tdflutter/tdflutter.hpp>
 
 namespace tdflutter {
@@ -14,6 +14,7 @@ template class cascade::passage_group<cascade::paper_flow, cascade::passage_moti
 
 namespace tdflutter::study {
 template steady_result steady_flow<observer_base&>(const analysis_case&, observer_base&);
+template theory_result linear_theory<observer_base&>(const analysis_case&, observer_base&);
 template frequency_domain_result frequency_domain<cascade::paper_flow, observer_base&>(const analysis_case&, const steady_result&,
                                                                                        observer_base&);
 template error_estimate_result error_estimate<cascade::paper_flow, observer_base&>(const analysis_case&, const steady_result&,

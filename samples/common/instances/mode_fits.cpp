@@ -1,5 +1,5 @@
 // samples/common/instances/ (see kernels.cpp): the fits and eigenproblems whose Eigen
-// decompositions (BDCSVD, complex eigensolvers) are slow to compile — the damped-mode fits of
+// decompositions (SVD, complex eigensolvers) are slow to compile — the damped-mode fits of
 // several channels (analysis/matrix_pencil.hpp, traveling_waves.hpp), the reduced-order wheel's
 // eigenproblem and the p-k sweeps — in a unit of their own, so they build beside kernels.cpp.
 #include <tdflutter/tdflutter.hpp>
@@ -13,6 +13,12 @@ template std::vector<row_mode> coupled_modes<double>(const std::vector<std::vect
 template std::vector<row_mode> row_modes<double>(const std::vector<std::vector<double>>&, std::size_t, double, int, double, double,
                                                  double);
 }  // namespace tdflutter::analysis
+namespace tdflutter::analysis::detail {
+template Eigen::ComplexEigenSolver<Eigen::Matrix2cd> first_order_eigen<1>(const Eigen::Matrix2cd&);
+template Eigen::ComplexEigenSolver<Eigen::Matrix4cd> first_order_eigen<2>(const Eigen::Matrix4cd&);
+template Eigen::Matrix<double, 1, 1> undamped_eigenvalues<1>(const Eigen::Matrix<double, 1, 1>&, const Eigen::Matrix<double, 1, 1>&);
+template Eigen::Vector2d undamped_eigenvalues<2>(const Eigen::Matrix2d&, const Eigen::Matrix2d&);
+}  // namespace tdflutter::analysis::detail
 namespace tdflutter::cascade::detail {
 template wheel_eigen solve_wheel(const wheel_structure&, const influence_coefficients&);
 }  // namespace tdflutter::cascade::detail
