@@ -73,8 +73,11 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
   if(TDFLUTTER_HAS_MARCH_NATIVE)
     # GCC 12 reports -W(maybe-)uninitialized inside its own avx512fintrin.h (_mm512_undefined_*)
     # once Eigen's AVX-512 kernels are inlined: a known false positive of that header, so these
-    # two warnings are off only in native builds; debug and sanitizer builds keep them.
-    target_compile_options(tdflutter_build_flags INTERFACE -march=native -Wno-maybe-uninitialized -Wno-uninitialized)
+    # two warnings are off only in native builds; debug and sanitizer builds keep them. On a CPU
+    # without AVX-512, GCC notes (-Wpsabi) that the 8-wide lane type, passed by value, would be
+    # passed differently by code built with AVX-512: every unit here is built with the same
+    # -march, so the note is about an ABI no call of ours crosses.
+    target_compile_options(tdflutter_build_flags INTERFACE -march=native -Wno-maybe-uninitialized -Wno-uninitialized -Wno-psabi)
   endif()
 endif()
 
