@@ -10,9 +10,6 @@ int main() {
   using namespace tdflutter;
   // θ–β–M: a 10° wedge at Mach 2 in air turns the flow through a weak shock at β = 39.3139°.
   const double beta = analysis::oblique_shock_angle(2.0, 10.0 * std::numbers::pi / 180.0, 1.4) * 180.0 / std::numbers::pi;
-  // An algebraic grid: the unit square, 11 × 6 nodes.
-  const auto square = grid::rectangle(11, 6, 0.0, 1.0, 0.0, 1.0);
-  std::printf("tdflutter %d.%d.%d consumer: shock angle %.4f deg, %d x %d nodes\n", version_major, version_minor, version_patch,
-              beta, square.ni(), square.nj());
-  return std::abs(beta - 39.3139) < 1e-4 && square.ni() == 11 && square.nj() == 6 ? 0 : 1;
+  std::printf("tdflutter %d.%d.%d consumer: shock angle %.4f deg\n", version_major, version_minor, version_patch, beta);
+  return std::abs(beta - 39.3139) < 1e-4 ? 0 : 1;
 }

@@ -74,9 +74,10 @@ pencil_poles pencil(std::span<const std::span<const Scalar>> channels, double dt
       for (Eigen::Index k = 0; k <= rows; ++k) y(c * (n - rows) + r, k) = at(c, r + k) / scale;
   }
   // Jacobi rather than divide-and-conquer: the Hankel matrix has at most a few hundred columns,
-  // where both take milliseconds, and BDCSVD (real and complex) was 70 s of this project's
-  // compile. The column-pivoting QR that preconditions it also solves the two least-squares
-  // problems below (full column rank: the order is at most the numerical rank).
+  // where both take milliseconds, and BDCSVD with the complete orthogonal decompositions (real
+  // and complex) was about 110 s of mode_fits.cpp's compile. The column-pivoting QR that
+  // preconditions it also solves the two least-squares problems below: V1 has full column rank
+  // (m is at most the numerical rank), and so has the Vandermonde matrix of distinct poles.
   const Eigen::JacobiSVD<matrix> svd(y, Eigen::ComputeThinV);
   const Eigen::Index m = std::min<Eigen::Index>(order, svd.rank());
   // y = U Σ Vᴴ: the rows of y, shifted copies of the exponentials' samples, span the columns of
