@@ -8,8 +8,9 @@
 set -euo pipefail
 program=$1 case_file=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
+small_grid=(--set grid.ni=101 --set grid.nj=14)
 args=(respond "$case_file" --v-star 0.8 --no-render --threads 1 --checkpoint-every 20
-      --set grid.ni=101 --set grid.nj=14 --set unsteady.steps_per_cycle=60
+      "${small_grid[@]}" --set unsteady.steps_per_cycle=60
       --set unsteady.forced_cycles=1 --set unsteady.free_cycles=5)
 csv=responses/response_v0.8000.csv
 
@@ -36,7 +37,7 @@ done
 # --restart reuses them and the frequency-domain table is byte-identical to an uninterrupted sweep's.
 for method in influence groups; do
   # (40 steps per cycle and one sub-iteration: the restart must be exact whatever the accuracy.)
-  sweep=(sweep "$case_file" --no-render --no-error-estimate --threads 1 --set grid.ni=101 --set grid.nj=14
+  sweep=(sweep "$case_file" --no-render --no-error-estimate --threads 1 "${small_grid[@]}"
          --set frequency_domain.steps_per_cycle=40 --set frequency_domain.subiterations=1 --set frequency_domain.sigma_step_deg=90
          --set "frequency_domain.method=\"$method\"")
   "$program" "${sweep[@]}" -o "$work/sweep_reference_$method" > "$work/sweep_reference_$method.log"

@@ -75,4 +75,7 @@ flutter_result flutter_analysis(const analysis_case& c, Observer&& observer = {}
 
 }  // namespace tdflutter::study
 
-#include "tdflutter/study/instances.hpp"  // the precompiled stages (with TDFLUTTER_SEPARATE_COMPILATION)
+// The precompiled stages (with TDFLUTTER_SEPARATE_COMPILATION), here at the top of the stage
+// stack: at the end of each stage header the declarations would come before stages that include
+// that header are declared.
+#include "tdflutter/study/instances.hpp"
