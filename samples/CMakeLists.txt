@@ -42,8 +42,20 @@ if(CLI11_FOUND)
   set_target_properties(tdflutter_cli PROPERTIES OUTPUT_NAME tdflutter)
   target_link_libraries(tdflutter_cli PRIVATE tdflutter::case_file tdflutter_instances CLI11::CLI11)
   if(TDFLUTTER_HAS_RENDER)
-    target_link_libraries(tdflutter_cli PRIVATE tdflutter::render)
-    target_compile_definitions(tdflutter_cli PRIVATE TDFLUTTER_HAS_RENDER)
+    # The pictures live in a module loaded when the CLI draws (render/include/tdflutter/render/
+    # plugin.hpp): the CLI itself links neither OpenCV nor OSMesa, whose ~250 shared libraries
+    # would cost every start ~0.2 s. The module is built next to the CLI and installed in
+    # <libdir>/tdflutter, which the CLI finds relative to its own directory.
+    add_library(tdflutter_render_plugin MODULE tdflutter/render_plugin.cpp)
+    target_link_libraries(tdflutter_render_plugin PRIVATE tdflutter::render tdflutter_build_flags)
+    set_target_properties(tdflutter_render_plugin PROPERTIES OUTPUT_NAME tdflutter_render PREFIX lib
+                          CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+    add_dependencies(tdflutter_cli tdflutter_render_plugin)
+    file(RELATIVE_PATH plugin_dir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/tdflutter)
+    target_include_directories(tdflutter_cli PRIVATE ${PROJECT_SOURCE_DIR}/render/include)
+    target_link_libraries(tdflutter_cli PRIVATE ${CMAKE_DL_LIBS})
+    target_compile_definitions(tdflutter_cli PRIVATE TDFLUTTER_HAS_RENDER TDFLUTTER_RENDER_PLUGIN_RELATIVE_DIR="${plugin_dir}")
+    install(TARGETS tdflutter_render_plugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/tdflutter)
   endif()
   # `mpirun -np P tdflutter wheel`: the row's passages over P processes (MPI_Init only in `wheel`).
   if(TARGET tdflutter::mpi)

@@ -173,6 +173,27 @@ if(TDFLUTTER_HAS_RENDER)
   string(APPEND flutter_expect ".*animation: [0-9]+ frames")
 endif()
 set_tests_properties(cli.flutter.runs PROPERTIES PASS_REGULAR_EXPRESSION "${flutter_expect}" TIMEOUT 300 COST 8)
+if(TDFLUTTER_HAS_RENDER)
+  # The pictures are a module the CLI loads when it draws (render/plugin.hpp): the CLI itself must
+  # not link OpenCV or OSMesa, whose ~250 libraries the loader would map on every start.
+  add_test(NAME cli.links_no_picture_libraries COMMAND ldd $<TARGET_FILE:tdflutter_cli>)
+  set_tests_properties(cli.links_no_picture_libraries PROPERTIES PASS_REGULAR_EXPRESSION "libtomlplusplus"
+                       FAIL_REGULAR_EXPRESSION "libopencv|libOSMesa|libLLVM")
+  # Without a module, or with one from another build, the CLI still computes and writes its files
+  # and says why it drew nothing.
+  add_library(stale_render_plugin MODULE cli/stale_render_plugin.cpp)
+  set_target_properties(stale_render_plugin PROPERTIES CXX_VISIBILITY_PRESET hidden)
+  set(steady_small steady ${cases}/small_flat_plate.toml --threads 1)
+  add_test(NAME cli.steady.without_a_render_module COMMAND tdflutter_cli ${steady_small} --output ${CMAKE_CURRENT_BINARY_DIR}/no_module)
+  set_tests_properties(cli.steady.without_a_render_module PROPERTIES
+                       ENVIRONMENT "TDFLUTTER_RENDER_PLUGIN=${CMAKE_CURRENT_BINARY_DIR}/no_such_module.so"
+                       PASS_REGULAR_EXPRESSION "plots and animation skipped: TDFLUTTER_RENDER_PLUGIN=[^ ]*no_such_module.so does not exist.*wrote")
+  add_test(NAME cli.steady.refuses_a_render_module_from_another_build
+           COMMAND tdflutter_cli ${steady_small} --output ${CMAKE_CURRENT_BINARY_DIR}/stale_module)
+  set_tests_properties(cli.steady.refuses_a_render_module_from_another_build PROPERTIES
+                       ENVIRONMENT "TDFLUTTER_RENDER_PLUGIN=$<TARGET_FILE:stale_render_plugin>"
+                       PASS_REGULAR_EXPRESSION "skipped: [^ ]*stale_render_plugin.so comes from another build \\(its stamp v0/1/2/3/4/5/6, this program's v1/.*wrote")
+endif()
 foreach(bad IN ITEMS bad_sigma bad_coupling bad_speeds bad_time_scheme bad_method bad_window bad_unbalance bad_structure_model
                     bad_plunge_start bad_wall)
   set(case "flutter;${cases}/${bad}.toml")

@@ -22,7 +22,7 @@
 #include <tdflutter/study/run_folder.hpp>
 
 #ifdef TDFLUTTER_HAS_RENDER
-#include <tdflutter/render/study_pictures.hpp>
+#include <tdflutter/render/plugin.hpp>
 #endif
 
 namespace cli {
@@ -99,6 +99,17 @@ inline command_set add_commands(CLI::App& app, options& o) {
   return c;
 }
 
+#ifdef TDFLUTTER_HAS_RENDER
+/// The pictures' module (loaded on first use; render/plugin.hpp), or nullptr after saying on
+/// `say` why there is none: the computed files are written either way.
+template <class Say>
+const render::plugin* pictures_module(Say&& say) {
+  const auto& m = render::load_plugin(TDFLUTTER_RENDER_PLUGIN_RELATIVE_DIR);
+  if (m.table == nullptr) say("      (plots and animation skipped: " + m.error + ")");
+  return m.table;
+}
+#endif
+
 /// The run folder of study::run_folder with the report on the console and, with the render
 /// target, the frames of the animated response.
 class console_run : public study::run_folder {
@@ -174,10 +185,11 @@ inline void finish_run(console_run& run, const case_file::case_file& cf, const s
   study::write_analysis_files(run.folder(), a, r);
   if (r.frequency || r.time) run.print("[4/4] flutter summary:\n" + study::summary_table(a, r));
 #ifdef TDFLUTTER_HAS_RENDER
-  if (cf.render.enabled) {
-    render::write_analysis_plots(run.folder(), a, r, given);
-    if (run.frames) run.print(render::write_animation(run.folder(), a, cf.render, *run.frames));
-  }
+  if (cf.render.enabled)
+    if (const auto* pictures = pictures_module([&](const std::string& s) { run.print(s); })) {
+      pictures->analysis_plots(run.folder(), a, r, given);
+      if (run.frames) run.print(pictures->animation(run.folder(), a, cf.render, run.frames->frames(), run.frames->v_star(), {}));
+    }
 #else
   (void)given;
   if (cf.render.enabled) run.print("      (plots and animation need the render target: libopencv-dev, libosmesa6-dev)");

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -51,16 +52,12 @@ inline int render_command(const options& o) {
   const fs::path run_dir = o.run_dir;
   const std::string field_name = o.field == "cp" ? "Cp" : o.field == "mach" ? "Mach" : o.field;
   const auto frames = read_series(run_dir / "vtk", grid::make_c_grid(c.section, c.grid), field_name);
-  const auto [lo, hi] = render::robust_range(frames);
-  auto ss = render::scene_settings_for(cf.render, c.grid.gap, o.field, lo, hi);
-  ss.title = c.name + " (re-rendered from " + run_dir.filename().string() + ")";
-  render::cascade_renderer r(ss);
+  const auto& pictures = render::load_plugin(TDFLUTTER_RENDER_PLUGIN_RELATIVE_DIR);
+  if (pictures.table == nullptr) throw std::runtime_error("render: " + pictures.error);
   const fs::path out = o.output.empty() ? run_dir / ("render_" + o.field) : fs::path(o.output);
-  render::frame_sink sink(out, "flutter_" + o.field, 12.0);
-  for (const auto& fr : frames) sink.write(r.render(fr));
-  sink.close();
-  std::printf("%d frames of %s into %s%s%s\n", sink.frames(), field_name.c_str(), out.string().c_str(),
-              sink.video().empty() ? "" : ", video ", sink.video().string().c_str());
+  const auto report = pictures.table->frames(out, "flutter_" + o.field, frames, cf.render, c.grid.gap, o.field,
+                                             c.name + " (re-rendered from " + run_dir.filename().string() + ")");
+  std::printf("%s: %s\n", field_name.c_str(), report.c_str());
   return 0;
 }
 #else

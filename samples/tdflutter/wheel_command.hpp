@@ -21,7 +21,7 @@
 #include <tdflutter/mpi/wheel.hpp>
 #endif
 #ifdef TDFLUTTER_HAS_RENDER
-#include <tdflutter/render/wheel_pictures.hpp>
+#include <tdflutter/render/plugin.hpp>
 #endif
 
 #include "commands.hpp"
@@ -127,13 +127,14 @@ int wheel_run(const options& o, const case_file::case_file& cf, [[maybe_unused]]
     study::write_wheel_waves(folder / ("waves_" + tag + ".csv"), r);
     study::write_wheel_mode_map(folder / ("mode_map_" + tag + ".csv"), r);
 #ifdef TDFLUTTER_HAS_RENDER
-    if (cf.render.enabled) render::write_wheel_plots(folder, a.cascade.name, r);
-    if (animated) {
-      say(render::write_animation(folder, a, pictures, *run.frames,
-                                  a.cascade.name + ", wheel of " + std::to_string(w.blades) + " blades, V* = " +
-                                      std::to_string(v).substr(0, 5) + " (free response)"));
-      run.frames.reset();
+    if (const auto* module = cf.render.enabled ? pictures_module(say) : nullptr) {
+      module->wheel_plots(folder, a.cascade.name, r);
+      if (animated)
+        say(module->animation(folder, a, pictures, run.frames->frames(), v,
+                              a.cascade.name + ", wheel of " + std::to_string(w.blades) + " blades, V* = " +
+                                  std::to_string(v).substr(0, 5) + " (free response)"));
     }
+    run.frames.reset();
 #endif
     print_wheel_cost(say, r, a, w.blades);
 #ifdef TDFLUTTER_HAS_MPI

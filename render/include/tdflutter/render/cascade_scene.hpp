@@ -14,23 +14,10 @@
 #include <opencv2/imgproc.hpp>
 
 #include "tdflutter/render/colormap.hpp"
+#include "tdflutter/render/frames.hpp"
 #include "tdflutter/render/offscreen_context.hpp"
 
 namespace tdflutter::render {
-
-/// One passage of the computed group at one instant: its C-grid nodes (ghost lines left out)
-/// and the nodal value to contour; the airfoil is j = 0 between the trailing-edge nodes.
-struct passage_snapshot {
-  Eigen::ArrayXXd x, y, value;
-  int trailing_edge_lower = 0, trailing_edge_upper = 0;
-  double alpha_deg = 0.0;
-};
-
-struct cascade_frame {
-  double tau = 0.0;
-  int cycle = 0;                           ///< < 0: not known (left out of the label)
-  std::vector<passage_snapshot> passages;  ///< the computed group (NGG passages)
-};
 
 struct scene_settings {
   int width = 1280, height = 720;

@@ -17,64 +17,12 @@
 
 #include "tdflutter/render/cascade_scene.hpp"
 #include "tdflutter/render/frame_sink.hpp"
+#include "tdflutter/render/frames.hpp"
 #include "tdflutter/render/plot.hpp"
 #include "tdflutter/study/files.hpp"
 #include "tdflutter/study/picture_settings.hpp"
 
 namespace tdflutter::render {
-
-/// Collects the frames of one response (the last settings.cycles free cycles of the response at
-/// V* = v_star, settings.frames_per_cycle a cycle) from study::response_frame events.
-class frame_recorder {
- public:
-  frame_recorder(const study::picture_settings& s, double v_star, double gamma, double mach)
-      : settings_(s), v_star_(v_star), fields_{gamma, mach} {}
-
-  void on(const study::response_frame& e) {
-    if (e.v_star != v_star_) return;
-    const long frame_every = std::max(1, e.steps_per_cycle / settings_.frames_per_cycle);
-    const long first_frame = e.total - static_cast<long>(settings_.cycles) * e.steps_per_cycle;
-    if (e.step < first_frame || (e.step - first_frame) % frame_every != 0) return;
-    const auto& l = e.layout;
-    cascade_frame f;
-    f.tau = e.tau;
-    f.cycle = static_cast<int>((e.tau - e.release_tau) / (e.dtau * e.steps_per_cycle)) + 1;
-    for (const auto& p : e.passages) {
-      passage_snapshot snap;
-      snap.x = p.x.leftCols(l.nj);
-      snap.y = p.y.leftCols(l.nj);
-      snap.value.resize(l.ni, l.nj);
-      for (int j = 0; j < l.nj; ++j)
-        for (int i = 0; i < l.ni; ++i) snap.value(i, j) = fields_.value(settings_.field, p.state(i, j));
-      snap.trailing_edge_lower = l.trailing_edge_lower;
-      snap.trailing_edge_upper = l.trailing_edge_upper;
-      snap.alpha_deg = p.pose.pitch * 180.0 / std::numbers::pi;
-      f.passages.push_back(std::move(snap));
-    }
-    std::lock_guard lock(mutex_);
-    frames_.push_back(std::move(f));
-  }
-  [[nodiscard]] const std::vector<cascade_frame>& frames() const { return frames_; }
-  [[nodiscard]] double v_star() const { return v_star_; }
-
- private:
-  study::picture_settings settings_;
-  double v_star_;
-  analysis::flow_fields fields_;
-  std::mutex mutex_;
-  std::vector<cascade_frame> frames_;
-};
-
-/// The 1st and 99th percentiles of a field over all frames: the colour range, so that a few
-/// extreme nodes (the stagnation point, a shock's overshoot) do not wash out the rest.
-[[nodiscard]] inline std::pair<double, double> robust_range(const std::vector<cascade_frame>& frames) {
-  std::vector<double> all;
-  for (const auto& f : frames)
-    for (const auto& q : f.passages) all.insert(all.end(), q.value.data(), q.value.data() + q.value.size());
-  if (all.empty()) return {0.0, 1.0};
-  std::sort(all.begin(), all.end());
-  return {all[all.size() / 100], all[all.size() - 1 - all.size() / 100]};
-}
 
 /// The scene for a field whose values span [lo, hi]; a Cp colour bar is centred on zero so the
 /// sign of the load reads at a glance.
@@ -214,26 +162,47 @@ inline void write_analysis_plots(const std::filesystem::path& dir, const study::
   detail::steady_cp_plot(dir, c, r.steady);
 }
 
-/// Renders the recorded frames as PNGs and a video into dir/animation; returns a report line.
-/// The frames as PNGs and a video in dir/animation; `title` replaces the default (case, V*, σ).
+/// The frames as PNGs and a video in dir/animation; returns a report line. `title` replaces the
+/// default (case, V*, σ).
 inline std::string write_animation(const std::filesystem::path& dir, const study::analysis_case& c,
-                                   const study::picture_settings& p, const frame_recorder& frames, const std::string& title = {}) {
-  if (frames.frames().empty()) return {};
-  const auto [lo, hi] = robust_range(frames.frames());
+                                   const study::picture_settings& p, const std::vector<cascade_frame>& frames, double v_star,
+                                   const std::string& title = {}) {
+  if (frames.empty()) return {};
+  const auto [lo, hi] = robust_range(frames);
   auto ss = scene_settings_for(p, c.cascade.grid.gap, p.field, lo, hi);
-  ss.title = c.cascade.name + ", V* = " + detail::cell(frames.v_star(), "%.3f") + ", sigma = " +
+  ss.title = c.cascade.name + ", V* = " + detail::cell(v_star, "%.3f") + ", sigma = " +
              detail::cell(c.unsteady.sigma_deg, "%.0f") + " deg (free response)";
   if (!title.empty()) ss.title = title;
   cascade_renderer renderer(ss);
   const int frame_every = std::max(1, c.unsteady.steps_per_cycle / p.frames_per_cycle);
   frame_sink sink(dir / "animation", "flutter", static_cast<double>(c.unsteady.steps_per_cycle) / frame_every);
-  for (const auto& f : frames.frames()) sink.write(renderer.render(f));
+  for (const auto& f : frames) sink.write(renderer.render(f));
   sink.close();
   char line[512];
   std::snprintf(line, sizeof line, "      animation: %d frames (%d x %d) in %s%s%s", sink.frames(), ss.width, ss.height,
                 (dir / "animation").string().c_str(), sink.video().empty() ? "" : ", video ",
                 sink.video().empty() ? "" : (sink.video().string() + " [" + sink.codec() + "]").c_str());
   return line;
+}
+
+inline std::string write_animation(const std::filesystem::path& dir, const study::analysis_case& c,
+                                   const study::picture_settings& p, const frame_recorder& frames, const std::string& title = {}) {
+  return write_animation(dir, c, p, frames.frames(), frames.v_star(), title);
+}
+
+/// Any frames (e.g. a saved ParaView series read back) as `out`/frame_NNNN.png and a video
+/// `stem`.mp4 at 12 frames a second, coloured by `field` over its robust range; returns a report line.
+inline std::string write_frames(const std::filesystem::path& out, const std::string& stem, const std::vector<cascade_frame>& frames,
+                                const study::picture_settings& p, double gap, const std::string& field, const std::string& title) {
+  const auto [lo, hi] = robust_range(frames);
+  auto ss = scene_settings_for(p, gap, field, lo, hi);
+  ss.title = title;
+  cascade_renderer renderer(ss);
+  frame_sink sink(out, stem, 12.0);
+  for (const auto& f : frames) sink.write(renderer.render(f));
+  sink.close();
+  return std::to_string(sink.frames()) + " frames into " + out.string() +
+         (sink.video().empty() ? std::string() : ", video " + sink.video().string());
 }
 
 }  // namespace tdflutter::render
