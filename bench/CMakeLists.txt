@@ -2,6 +2,11 @@
 add_executable(bench_memory bench_memory.cpp)
 target_link_libraries(bench_memory PRIVATE tdflutter_instances)
 
+# The deforming channel of bench_step for a given number of steps: counted under valgrind by
+# bench/roofline.sh (flops and bytes per point per step).
+add_executable(count_step count_step.cpp)
+target_link_libraries(count_step PRIVATE tdflutter_instances)
+
 # Steps per forced cycle (implicit vs an explicit scheme's Courant limit) for bench/peers.
 add_executable(peer_cascade_steps peer_cascade_steps.cpp)
 target_link_libraries(peer_cascade_steps PRIVATE tdflutter_instances)
@@ -13,3 +18,7 @@ if(NOT benchmark_FOUND)
 endif()
 add_executable(bench_step bench_step.cpp)
 target_link_libraries(bench_step PRIVATE tdflutter_instances benchmark::benchmark)
+
+# The roofs: this core's FMA peak and each memory level's bandwidth (STREAM copy and triad).
+add_executable(bench_roofline bench_roofline.cpp)
+target_link_libraries(bench_roofline PRIVATE tdflutter_build_flags benchmark::benchmark)

@@ -10,38 +10,18 @@
 #include <tdflutter/tdflutter.hpp>
 #include <tdflutter/cascade/passage_motion.hpp>
 
+#include "channel.hpp"
+
 namespace {
 
 using namespace tdflutter;
 using state = conserved<2>;
 constexpr double cray_seconds_per_point_step = 2.11e-5;
 
-/// A cascade-passage-like channel, 1 chord long and 0.311 high, whose interior deforms as a
-/// pitching blade's grid would: the full unsteady step (grid motion, metrics, GCL, residual with
-/// dissipation, both sweeps, boundary conditions).
-struct deforming_channel {
-  Eigen::Vector2d operator()(double x0, double y0, double tau) const {
-    const double b = std::sin(std::numbers::pi * x0) * std::sin(std::numbers::pi * y0 / 0.311);
-    return {x0 - 0.003 * b * std::sin(tau), y0 + 0.01 * b * std::sin(tau)};
-  }
-};
-
-auto channel_conditions(const state& inflow) {
-  return bc::bc_set{bc::supersonic_inflow<state>(inflow, {{bc::side::i_min}}), bc::supersonic_outflow({{bc::side::i_max}}),
-                    bc::slip_wall({{bc::side::j_min}, {bc::side::j_max}})};
-}
-
 template <class Sweep>
 void unsteady_step(benchmark::State& st) {
   const int ni = static_cast<int>(st.range(0)), nj = static_cast<int>(st.range(1));
-  const ideal_gas gas{1.4};
-  const state inflow = to_conserved(inlet_state(2.61, 0.0, gas), gas);
-  using moving = motion::prescribed<deforming_channel>;
-  using conditions = decltype(channel_conditions(inflow));
-  euler_solver<flux::euler<2>, adi::beam_warming<Sweep>, conditions, moving> solver(
-      grid::rectangle(ni, nj, 0.0, 1.0, 0.0, 0.311), flux::euler<2>{gas}, channel_conditions(inflow), {},
-      moving{deforming_channel{}});
-  solver.initialize(inflow);
+  auto solver = bench::make_channel_solver<Sweep>(ni, nj);
   for (auto _ : st) benchmark::DoNotOptimize(solver.advance(0.01));
   const double points = static_cast<double>(ni) * nj;
   st.SetItemsProcessed(st.iterations() * static_cast<int64_t>(points));
@@ -52,7 +32,7 @@ void unsteady_step(benchmark::State& st) {
 }
 
 void grid_sizes(benchmark::internal::Benchmark* b) {
-  for (const auto& [ni, nj] : {std::pair{100, 11}, {199, 22}, {400, 44}, {800, 88}}) b->Args({ni, nj});
+  for (const auto& [ni, nj] : {std::pair{100, 11}, {199, 22}, {400, 44}, {800, 88}, {1000, 100}}) b->Args({ni, nj});
   b->Unit(benchmark::kMillisecond);
 }
 
