@@ -234,6 +234,18 @@ add_test(NAME cli.forced.flat_plate_797x22_pitches_2deg_without_folding
 set_tests_properties(cli.forced.flat_plate_797x22_pitches_2deg_without_folding PROPERTIES COST 3
                      PASS_REGULAR_EXPRESSION "c_m per radian about x'/c = 0.30: Re = [-+]0\\.[0-9]+, Im = [-+]0\\.[0-9]+")
 
+# The cambered section from a coordinate file pitching at 2 deg: with the default
+# grid.fan_free_fraction (0.3) its moving grid folded next to the drooped nose already at 1 deg
+# (node (93, 7)); the case solves 45 % of the fan's layers (cases/cambered_rotor.toml).
+add_test(NAME cli.forced.cambered_rotor_pitches_2deg_without_folding
+         COMMAND tdflutter_cli forced ${PROJECT_SOURCE_DIR}/cases/cambered_rotor.toml --sigma 180 --kb 0.5
+                 --set unsteady.amplitude_deg=2 --set frequency_domain.max_cycles=2)
+set_tests_properties(cli.forced.cambered_rotor_pitches_2deg_without_folding PROPERTIES
+                     PASS_REGULAR_EXPRESSION "c_m per radian about x'/c = 0.50: Re = [-+]0\\.[0-9]+, Im = [-+]0\\.[0-9]+")
+expect_exit_2(cli.forced.rejects_a_fan_free_fraction_of_1 tdflutter_cli
+              "forced;${PROJECT_SOURCE_DIR}/cases/cambered_rotor.toml;--sigma;180;--kb;0.5;--set;grid.fan_free_fraction=1.0"
+              "grid.fan_free_fraction = 1.000000 must be in \\[0, 1\\)")
+
 # The linear theory of the flat-plate case (its own numbers are checked in test_theory), and a
 # case it does not describe refused with the reason and the key.
 add_test(NAME cli.theory.runs COMMAND tdflutter_cli theory ${PROJECT_SOURCE_DIR}/cases/flat_plate.toml

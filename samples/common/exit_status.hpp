@@ -32,7 +32,8 @@ int exit_status_of(const char* program, const std::string& case_file, Body&& bod
     const bool folded = std::string(e.what()).find("moving grid folded") != std::string::npos;
     std::fprintf(stderr, "%s: %s%s\n", program, e.what(),
                  folded ? "; the blade motion is too large for this grid near that node: lower unsteady.amplitude_deg "
-                          "(e.g. --set unsteady.amplitude_deg=1), or change grid.ni / grid.nj"
+                          "(e.g. --set unsteady.amplitude_deg=1), or change grid.ni / grid.nj; in a leading-edge fan, solve more of "
+                          "its layers (grid.fan_free_fraction, default 0.3, e.g. 0.45)"
                         : "");
     return 1;
   } catch (const std::exception& e) {

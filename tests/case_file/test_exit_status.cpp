@@ -26,6 +26,7 @@ TEST(exit_status, a_fold_in_motion_names_the_keys_to_change) {
   EXPECT_TRUE(contains(message, "GCL volume -2e-07 at node (286, 63)")) << message;
   EXPECT_TRUE(contains(message, "lower unsteady.amplitude_deg")) << message;
   EXPECT_TRUE(contains(message, "grid.ni / grid.nj")) << message;
+  EXPECT_TRUE(contains(message, "grid.fan_free_fraction")) << message;
 }
 
 TEST(exit_status, other_divergence_gets_no_grid_advice) {

@@ -130,7 +130,8 @@ inline void read_grid_and_steady(const std::filesystem::path& file, const toml::
   auto& g = c.analysis.cascade.grid;
   if (const auto* t = sub(file, root, "grid")) {
     only_keys(file, *t, "grid", {"ni", "nj", "inlet_distance", "exit_distance", "wake_points", "wall_spacing",
-                                 "surface_clustering", "curvature_clustering", "fan_fraction", "smoothing"});
+                                 "surface_clustering", "curvature_clustering", "fan_fraction", "fan_free_fraction",
+                                 "smoothing"});
     read(file, *t, "grid", "ni", g.ni);
     read(file, *t, "grid", "nj", g.nj);
     read(file, *t, "grid", "inlet_distance", g.inlet_distance);
@@ -140,6 +141,14 @@ inline void read_grid_and_steady(const std::filesystem::path& file, const toml::
     read(file, *t, "grid", "surface_clustering", g.surface_clustering);
     read(file, *t, "grid", "curvature_clustering", g.curvature_clustering);
     read(file, *t, "grid", "fan_fraction", g.fan_fraction);
+    // The share of the leading-edge fan's layers (next to the wall) the elliptic smoother
+    // solves; the rest keep the algebraic rays (grid/elliptic_smoothing.hpp). A drooped
+    // (cambered) nose needs more of them solved: cases/cambered_rotor.toml.
+    read(file, *t, "grid", "fan_free_fraction", g.elliptic_settings.fan_free_fraction);
+    if (const auto* f = t->get("fan_free_fraction"); f != nullptr && !(g.elliptic_settings.fan_free_fraction >= 0.0 &&
+                                                                        g.elliptic_settings.fan_free_fraction < 1.0))
+      throw case_file_error(where(file, *f) + ": grid.fan_free_fraction = " + std::to_string(g.elliptic_settings.fan_free_fraction) +
+                            " must be in [0, 1)");
     std::string smoothing = g.elliptic ? "elliptic" : "algebraic";
     if (t->get("smoothing") != nullptr) read_choice(file, *t, "grid", "smoothing", smoothing, {"algebraic", "elliptic"});
     g.elliptic = smoothing == "elliptic";

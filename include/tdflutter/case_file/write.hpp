@@ -59,6 +59,8 @@ inline toml::table cascade_tables(const case_file& c) {
   };
   // Written only when set, so the case.toml of a run without it stays as it was.
   if (k.grid.curvature_clustering > 0.0) t["grid"].as_table()->insert("curvature_clustering", k.grid.curvature_clustering);
+  if (k.grid.elliptic_settings.fan_free_fraction != grid::elliptic_options{}.fan_free_fraction)
+    t["grid"].as_table()->insert("fan_free_fraction", k.grid.elliptic_settings.fan_free_fraction);
   return t;
 }
 
