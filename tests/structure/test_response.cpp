@@ -64,3 +64,60 @@ TEST(Flutter, InterpolationAndSearchFindTheNeutralSpeed) {
   EXPECT_LE(history.size(), 8u) << "Illinois regula falsi converges superlinearly";
   EXPECT_THROW((void)analysis::search_flutter(respond, respond(0.2), respond(0.4), 1e-6, 1e-6, 5), invalid_input);
 }
+
+// The whole search (analysis::flutter_search) on ζ(V*) = 0.002 (1 − V*/V_F)·(1 + V*): a row like
+// the representative rotor, whose given V* (2.8, 3.0) both diverge, with V_F = 0.98.
+namespace {
+constexpr double v_flutter = 0.98;
+analysis::response_point rotor_like(double v) { return {v, 0.002 * (1.0 - v / v_flutter) * (1.0 + v), 1.0 - 0.001 * v}; }
+}  // namespace
+
+TEST(FlutterSearch, BracketsFromThePredictionWhenTheGivenSpeedsDoNot) {
+  int calls = 0;
+  const auto respond = [&](double v) { return ++calls, rotor_like(v); };
+  const auto s = analysis::flutter_search(respond, {rotor_like(2.8), rotor_like(3.0)}, 1.0, 1e-7, 1e-4, 10);
+  ASSERT_TRUE(s.point);
+  EXPECT_NEAR(s.point->reduced_speed, v_flutter, 1e-4 * v_flutter);
+  EXPECT_NE(s.ending, analysis::search_ending::no_bracket);
+  EXPECT_NE(s.ending, analysis::search_ending::responses_used_up);
+  EXPECT_EQ(s.responses, calls);
+  // The prediction (1.0) diverges, 1.0/1.05 converges: bracketed after 2 responses, not after
+  // the 6 steps of 25 % down from 2.8 that the given speeds alone would need.
+  EXPECT_LE(calls, 6) << "the prediction saves the long march down from the given V*";
+  const auto without = analysis::flutter_search(respond, {rotor_like(2.8), rotor_like(3.0)}, NAN, 1e-7, 1e-4, 10);
+  ASSERT_TRUE(without.point);
+  EXPECT_NEAR(without.point->reduced_speed, v_flutter, 1e-4 * v_flutter);
+  EXPECT_GT(without.responses, s.responses);
+}
+
+TEST(FlutterSearch, ANeutralPredictionIsTheFlutterPoint) {
+  int calls = 0;
+  const auto respond = [&](double v) { return ++calls, rotor_like(v); };
+  const auto s = analysis::flutter_search(respond, {rotor_like(0.6), rotor_like(1.5)}, 0.9801, 1e-6, 1e-4, 6);
+  ASSERT_TRUE(s.point);
+  EXPECT_EQ(s.ending, analysis::search_ending::neutral_response);
+  EXPECT_EQ(calls, 1);
+  EXPECT_DOUBLE_EQ(s.point->reduced_speed, 0.9801);
+  EXPECT_EQ(s.point->responses, 3);
+}
+
+TEST(FlutterSearch, ResponsesUsedUpInsideABracketGiveTheInterpolatedSpeed) {
+  const auto s = analysis::flutter_search(rotor_like, {rotor_like(2.8), rotor_like(3.0)}, NAN, 1e-9, 1e-9, 6);
+  // 2.8 / 1.25^5 = 0.9175 converges after five steps; the sixth response is regula falsi's first.
+  ASSERT_TRUE(s.point);
+  EXPECT_EQ(s.ending, analysis::search_ending::responses_used_up);
+  EXPECT_EQ(s.responses, 6);
+  EXPECT_LT(s.low.reduced_speed, v_flutter);
+  EXPECT_GT(s.high.reduced_speed, v_flutter);
+  EXPECT_GT(s.point->reduced_speed, s.low.reduced_speed);
+  EXPECT_LT(s.point->reduced_speed, s.high.reduced_speed);
+  EXPECT_NEAR(s.point->reduced_speed, v_flutter, 0.01);
+}
+
+TEST(FlutterSearch, NoSignChangeWithinTheResponsesIsSaid) {
+  const auto s = analysis::flutter_search(rotor_like, {rotor_like(2.8), rotor_like(3.0)}, NAN, 1e-9, 1e-9, 3);
+  EXPECT_FALSE(s.point);
+  EXPECT_EQ(s.ending, analysis::search_ending::no_bracket);
+  EXPECT_EQ(s.responses, 3);
+  EXPECT_THROW((void)analysis::flutter_search(rotor_like, {}, NAN, 1e-9, 1e-9, 3), invalid_input);
+}

@@ -141,12 +141,12 @@ std::size_t paper_interpolation(Observer& observer, time_domain_result& r) {
 }  // namespace detail
 
 /// Responses at `speeds` (default: flutter.reduced_speeds) in parallel, then, with
-/// flutter.search, more responses: V* stepped by 1.25× until the damping changes sign, then
-/// Illinois regula falsi on ζ(V*) (analysis::search_flutter). A finite `predicted_v_star` (the
-/// frequency domain's k_b,F at the case's σ as V* = 1/(k_b,F ω/ω_α)) inside the bracket is the
-/// search's first response, and the search goes on from the half-bracket that still changes
-/// sign. Each response runs on max(1, threads / number of speeds) threads across its passages
-/// (the search's on all).
+/// flutter.search, at most flutter.max_responses more by analysis::flutter_search, which takes
+/// `predicted_v_star` (the frequency domain's k_b,F at the case's σ as V* = 1/(k_b,F ω/ω_α)) as
+/// its first response where it helps: bracketing from it, regula falsi, a response with
+/// |ζ| ≤ flutter.damping_tolerance as the flutter point. Each given
+/// response runs on max(1, threads / number of speeds) threads across its passages (the
+/// search's on all).
 template <class Model, class Observer = null_observer>
 time_domain_result time_domain(const analysis_case& c, const steady_result& steady, Observer&& observer = {},
                                std::vector<double> speeds = {}, double predicted_v_star = NAN) {
@@ -173,12 +173,11 @@ time_domain_result time_domain(const analysis_case& c, const steady_result& stea
     detail::report_response(observer, c, r.responses[k], r.seconds[k]);
     r.points.push_back(r.responses[k].point());
   }
-  const std::size_t bracket = detail::paper_interpolation(observer, r);
+  detail::paper_interpolation(observer, r);
   auto& points = r.points;
   if (c.flutter.search && points.size() >= 2) {
-    int added = 0;
     const auto respond = [&](double v) {
-      ++added;
+      if (v == predicted_v_star) report(observer, "      search starts from the frequency domain's prediction V* = %.4f", v);
       const stopwatch run;
       r.responses.push_back(response<Model>(c, steady, v, threads, observer));  // one run: threads across its passages
       r.seconds.push_back(run.seconds());
@@ -187,33 +186,24 @@ time_domain_result time_domain(const analysis_case& c, const steady_result& stea
       points.push_back(r.responses.back().point());
       return points.back();
     };
-    // Bracket first when the V* do not: step V* away by 25 % until the damping changes sign.
-    analysis::response_point lo = r.linear ? points[bracket - 1] : points.front(), hi = r.linear ? points[bracket] : points.back();
-    const int most = c.flutter.max_responses;
-    while ((lo.damping_ratio > 0.0) == (hi.damping_ratio > 0.0) && added < most) {
-      if (hi.damping_ratio > 0.0) {
-        lo = hi;
-        hi = respond(hi.reduced_speed * 1.25);
-      } else {
-        hi = lo;
-        lo = respond(lo.reduced_speed / 1.25);
-      }
-    }
-    const auto inside = [&](double v) {
-      return std::isfinite(v) && v > std::min(lo.reduced_speed, hi.reduced_speed) && v < std::max(lo.reduced_speed, hi.reduced_speed);
-    };
-    if ((lo.damping_ratio > 0.0) != (hi.damping_ratio > 0.0) && added < most && inside(predicted_v_star)) {
-      report(observer, "      search starts from the frequency domain's prediction V* = %.4f", predicted_v_star);
-      const auto p = respond(predicted_v_star);
-      ((p.damping_ratio > 0.0) == (lo.damping_ratio > 0.0) ? lo : hi) = p;
-    }
-    if ((lo.damping_ratio > 0.0) != (hi.damping_ratio > 0.0) && added < most) {
-      r.searched = analysis::search_flutter(respond, lo, hi, c.flutter.damping_tolerance, c.flutter.speed_tolerance, most - added);
-      report(observer, "      automatic search (%d responses in all): V*_F = %.4f, omega/omega_alpha = %.4f, k_b = %.4f",
-             static_cast<int>(points.size()), r.searched->reduced_speed, r.searched->frequency_ratio,
-             r.searched->reduced_frequency);
+    const std::vector<analysis::response_point> given(points.begin(), points.end());
+    const auto s = analysis::flutter_search(respond, given, predicted_v_star, c.flutter.damping_tolerance, c.flutter.speed_tolerance,
+                                            c.flutter.max_responses);
+    r.searched = s.point;
+    const int all = static_cast<int>(points.size());
+    using analysis::search_ending;
+    if (s.ending == search_ending::no_bracket) {
+      report(observer, "      automatic search: no bracket within %d responses (all %s, V* = %.4f to %.4f)", c.flutter.max_responses,
+             s.low.damping_ratio > 0.0 ? "converge" : "diverge", std::min(s.low.reduced_speed, given.front().reduced_speed),
+             std::max(s.high.reduced_speed, given.back().reduced_speed));
+    } else if (s.ending == search_ending::responses_used_up) {
+      report(observer, "      automatic search: its %d responses used up (flutter.max_responses), zeta = 0 between V* = %.4f and %.4f: "
+             "V*_F = %.4f interpolated there, omega/omega_alpha = %.4f, k_b = %.4f", c.flutter.max_responses, s.low.reduced_speed,
+             s.high.reduced_speed, s.point->reduced_speed, s.point->frequency_ratio, s.point->reduced_frequency);
     } else {
-      report(observer, "      automatic search: no bracket within %d responses", most);
+      report(observer, "      automatic search (%d responses in all)%s: V*_F = %.4f, omega/omega_alpha = %.4f, k_b = %.4f", all,
+             s.ending == search_ending::neutral_response ? ", a neutral response (|zeta| <= flutter.damping_tolerance)" : "",
+             s.point->reduced_speed, s.point->frequency_ratio, s.point->reduced_frequency);
     }
   }
   r.total_seconds = clock.seconds();
