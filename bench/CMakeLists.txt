@@ -11,6 +11,12 @@ target_link_libraries(count_step PRIVATE tdflutter_instances)
 add_executable(peer_cascade_steps peer_cascade_steps.cpp)
 target_link_libraries(peer_cascade_steps PRIVATE tdflutter_instances)
 
+# The flat-plate passage grid as an OpenFOAM polyMesh, for bench/peers/openfoam_passage.sh.
+if(TARGET tdflutter::case_file)
+  add_executable(passage_foam_mesh peers/passage_foam_mesh.cpp)
+  target_link_libraries(passage_foam_mesh PRIVATE tdflutter::case_file tdflutter_instances)
+endif()
+
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
   message(STATUS "tdflutter: benchmarks disabled (needs Google Benchmark: apt-get install libbenchmark-dev)")
