@@ -99,6 +99,10 @@ TEST(FlutterSearch, ANeutralPredictionIsTheFlutterPoint) {
   EXPECT_EQ(calls, 1);
   EXPECT_DOUBLE_EQ(s.point->reduced_speed, 0.9801);
   EXPECT_EQ(s.point->responses, 3);
+  // A given V* that is already neutral ends the search before any response.
+  const auto given = analysis::flutter_search(respond, {rotor_like(0.6), rotor_like(0.98)}, 0.9, 1e-6, 1e-4, 6);
+  EXPECT_EQ(given.responses, 0);
+  EXPECT_DOUBLE_EQ(given.point->reduced_speed, 0.98);
 }
 
 TEST(FlutterSearch, ResponsesUsedUpInsideABracketGiveTheInterpolatedSpeed) {

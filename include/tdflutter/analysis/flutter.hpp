@@ -120,6 +120,8 @@ inline search_result flutter_search(const std::function<response_point(double)>&
     r.low = r.high = p;
     return r;
   };
+  for (const auto& p : given)
+    if (neutral(p)) return finish_neutral(p);
   // The paper's bracket: the first two neighbouring given V* whose ζ change sign.
   response_point lo = given.front(), hi = given.back();
   for (std::size_t k = 1; k < given.size(); ++k)

@@ -177,6 +177,7 @@ time_domain_result time_domain(const analysis_case& c, const steady_result& stea
   auto& points = r.points;
   if (c.flutter.search && points.size() >= 2) {
     const auto respond = [&](double v) {
+      // flutter_search asks for the prediction itself first, so the log can say where it starts.
       if (v == predicted_v_star) report(observer, "      search starts from the frequency domain's prediction V* = %.4f", v);
       const stopwatch run;
       r.responses.push_back(response<Model>(c, steady, v, threads, observer));  // one run: threads across its passages
