@@ -56,34 +56,11 @@ flat="$root/cases/flat_plate.toml"
 incidence=(--set flow.inlet_angle_deg=29.0)
 "$mesher" "$flat" "$case_dir" "${incidence[@]}"
 
-# Gas as in the rhoCentralFoam tutorials: R = 1/γ, Cp = 2.5, so p = T = 1 gives ρ = γ, c = 1, |U| = M.
+# Gas, schemes and solvers of the rhoCentralFoam tutorials (foam_common.sh).
+# shellcheck source=foam_common.sh
+source "$here/foam_common.sh"
 mach=2.61
-header() { printf 'FoamFile { version 2.0; format ascii; class %s; object %s; }\n' "$1" "$2"; }
-{
-  header dictionary thermophysicalProperties
-  cat <<'THERMO'
-thermoType { type hePsiThermo; mixture pureMixture; transport const; thermo hConst;
-             equationOfState perfectGas; specie specie; energy sensibleInternalEnergy; }
-mixture { specie { molWeight 11640.3; } thermodynamics { Cp 2.5; Hf 0; } transport { mu 0; Pr 1; } }
-THERMO
-} >"$case_dir/constant/thermophysicalProperties"
-{ header dictionary turbulenceProperties; echo "simulationType laminar;"; } >"$case_dir/constant/turbulenceProperties"
-{
-  header dictionary fvSchemes
-  cat <<'SCHEMES'
-fluxScheme Kurganov;
-ddtSchemes { default Euler; }
-gradSchemes { default Gauss linear; }
-divSchemes { default none; div(tauMC) Gauss linear; }
-laplacianSchemes { default Gauss linear corrected; }
-interpolationSchemes { default linear; reconstruct(rho) vanLeer; reconstruct(U) vanLeerV; reconstruct(T) vanLeer; }
-snGradSchemes { default corrected; }
-SCHEMES
-} >"$case_dir/system/fvSchemes"
-{
-  header dictionary fvSolution
-  echo 'solvers { "(rho|rhoU|rhoE)" { solver diagonal; } U { solver smoothSolver; smoother GaussSeidel; nSweeps 2; tolerance 1e-09; relTol 0.01; } e { $U; tolerance 1e-10; relTol 0; } }'
-} >"$case_dir/system/fvSolution"
+foam_gas_and_schemes "$case_dir"
 ux=$(awk -v m="$mach" 'BEGIN { b = 29 * atan2(0, -1) / 180; printf "%.12f", m * cos(b) }')
 uy=$(awk -v m="$mach" 'BEGIN { b = 29 * atan2(0, -1) / 180; printf "%.12f", m * sin(b) }')
 field() {  # name class dimensions value wall-condition
@@ -202,9 +179,13 @@ for n in $(seq 10 10 "$td_iterations"); do
     td_reach_seconds=$(awk -F'"steady_seconds": ' '{ split($2, a, ","); print a[1] }' "$work/td_$n/timings.json")
   fi
 done
-# Per iteration: the converged run against the 10-iteration one (the grid and set-up cancel).
+# Per iteration: 1010 iterations against 10 (the grid and set-up, 0.25–0.37 s here, cancel; the
+# converged run's 263 iterations are too few for that difference to be steady).
+"$cli" steady "$flat" "${incidence[@]}" --threads 1 --no-render --set steady.max_iterations=1010 --set steady.orders=99 \
+  -o "$work/td_1010" >/dev/null 2>&1
 t10=$(awk -F'"steady_seconds": ' '{ split($2, a, ","); print a[1] }' "$work/td_10/timings.json")
-per_iteration=$(awk -v a="$td_total" -v b="$t10" -v n="$td_iterations" 'BEGIN { printf "%.6e", (a - b) / (n - 10) }')
+t1010=$(awk -F'"steady_seconds": ' '{ split($2, a, ","); print a[1] }' "$work/td_1010/timings.json")
+per_iteration=$(awk -v a="$t1010" -v b="$t10" 'BEGIN { printf "%.6e", (a - b) / 1000 }')
 td_us=$(awk -v t="$per_iteration" 'BEGIN { printf "%.4f", 1e6 * t / (199 * 22) }')
 td_setup=$(awk -v b="$t10" -v t="$per_iteration" 'BEGIN { printf "%.3f", b - 10 * t }')
 td_reach_iterations_seconds=$(awk -v n="${td_reach:-0}" -v t="$per_iteration" 'BEGIN { printf "%.3f", n * t }')

@@ -58,10 +58,11 @@ rm -rf "$case_dir"
 mkdir -p "$case_dir"/{0,constant,system}
 
 # --- the OpenFOAM case --------------------------------------------------------------------
-# Gas as in OpenFOAM's rhoCentralFoam tutorials: R = 1/γ (molWeight 11640.3), Cp = 2.5, so
-# p = T = 1 gives ρ = γ = 1.4, c = 1 and U = M.
+# Gas, schemes and solvers of OpenFOAM's rhoCentralFoam tutorials (foam_common.sh): p = T = 1
+# gives ρ = γ = 1.4, c = 1 and U = M.
 mach=2.61
-header() { printf 'FoamFile { version 2.0; format ascii; class %s; object %s; }\n' "$1" "$2"; }
+# shellcheck source=foam_common.sh
+source "$here/foam_common.sh"  # header, foam_gas_and_schemes
 ramp_y=$(awk 'BEGIN { a = 10 * atan2(0, -1) / 180; printf "%.12f", sin(a) / cos(a) }')
 {
   header dictionary blockMeshDict
@@ -81,31 +82,7 @@ boundary (
 );
 BLOCK
 } >"$case_dir/system/blockMeshDict"
-{
-  header dictionary thermophysicalProperties
-  cat <<'THERMO'
-thermoType { type hePsiThermo; mixture pureMixture; transport const; thermo hConst;
-             equationOfState perfectGas; specie specie; energy sensibleInternalEnergy; }
-mixture { specie { molWeight 11640.3; } thermodynamics { Cp 2.5; Hf 0; } transport { mu 0; Pr 1; } }
-THERMO
-} >"$case_dir/constant/thermophysicalProperties"
-{ header dictionary turbulenceProperties; echo "simulationType laminar;"; } >"$case_dir/constant/turbulenceProperties"
-{
-  header dictionary fvSchemes
-  cat <<'SCHEMES'
-fluxScheme Kurganov;
-ddtSchemes { default Euler; }
-gradSchemes { default Gauss linear; }
-divSchemes { default none; div(tauMC) Gauss linear; }
-laplacianSchemes { default Gauss linear corrected; }
-interpolationSchemes { default linear; reconstruct(rho) vanLeer; reconstruct(U) vanLeerV; reconstruct(T) vanLeer; }
-snGradSchemes { default corrected; }
-SCHEMES
-} >"$case_dir/system/fvSchemes"
-{
-  header dictionary fvSolution
-  echo 'solvers { "(rho|rhoU|rhoE)" { solver diagonal; } U { solver smoothSolver; smoother GaussSeidel; nSweeps 2; tolerance 1e-09; relTol 0.01; } e { $U; tolerance 1e-10; relTol 0; } }'
-} >"$case_dir/system/fvSolution"
+foam_gas_and_schemes "$case_dir"
 field() {  # name class dimensions internal inlet-value wall-condition
   {
     header "$2" "$1"
