@@ -26,20 +26,9 @@ while (($#)); do
   esac
 done
 
-if ! command -v rhoCentralFoam >/dev/null || ! command -v checkMesh >/dev/null; then
-  if [[ $(id -u) -ne 0 ]]; then
-    echo "openfoam_passage.sh: OpenFOAM is missing; run as root or: sudo apt-get install openfoam" >&2
-    exit 1
-  fi
-  echo "openfoam_passage.sh: installing Debian's openfoam"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y -qq --no-install-recommends openfoam
-fi
-set +u
-# shellcheck disable=SC1091
-source /usr/share/openfoam/etc/bashrc >/dev/null 2>&1 || true
-set -u
+# shellcheck source=foam_common.sh
+source "$here/foam_common.sh"  # foam_require, header, foam_gas_and_schemes
+foam_require openfoam_passage.sh
 mesher="$root/build/release/bench/passage_foam_mesh"
 cli="$root/build/release/samples/tdflutter"
 if [[ ! -x "$mesher" || ! -x "$cli" ]]; then
@@ -57,8 +46,6 @@ incidence=(--set flow.inlet_angle_deg=29.0)
 "$mesher" "$flat" "$case_dir" "${incidence[@]}"
 
 # Gas, schemes and solvers of the rhoCentralFoam tutorials (foam_common.sh).
-# shellcheck source=foam_common.sh
-source "$here/foam_common.sh"
 mach=2.61
 foam_gas_and_schemes "$case_dir"
 ux=$(awk -v m="$mach" 'BEGIN { b = 29 * atan2(0, -1) / 180; printf "%.12f", m * cos(b) }')

@@ -29,21 +29,9 @@ while (($#)); do
 done
 
 # --- dependencies -------------------------------------------------------------------------
-if ! command -v rhoCentralFoam >/dev/null || ! command -v blockMesh >/dev/null; then
-  if [[ $(id -u) -ne 0 ]]; then
-    echo "openfoam_wedge.sh: OpenFOAM is missing; run as root or: sudo apt-get install openfoam" >&2
-    exit 1
-  fi
-  echo "openfoam_wedge.sh: installing Debian's openfoam"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y -qq --no-install-recommends openfoam
-fi
-# Debian's OpenFOAM needs its environment (WM_PROJECT_DIR etc.) for the etc/ controlDict.
-set +u
-# shellcheck disable=SC1091
-source /usr/share/openfoam/etc/bashrc >/dev/null 2>&1 || true
-set -u
+# shellcheck source=foam_common.sh
+source "$here/foam_common.sh"  # foam_require, header, foam_gas_and_schemes
+foam_require openfoam_wedge.sh
 wedge="$root/build/release/samples/wedge"
 cascade_steps="$root/build/release/bench/peer_cascade_steps"
 if [[ ! -x "$wedge" || ! -x "$cascade_steps" ]]; then
@@ -61,8 +49,6 @@ mkdir -p "$case_dir"/{0,constant,system}
 # Gas, schemes and solvers of OpenFOAM's rhoCentralFoam tutorials (foam_common.sh): p = T = 1
 # gives ρ = γ = 1.4, c = 1 and U = M.
 mach=2.61
-# shellcheck source=foam_common.sh
-source "$here/foam_common.sh"  # header, foam_gas_and_schemes
 ramp_y=$(awk 'BEGIN { a = 10 * atan2(0, -1) / 180; printf "%.12f", sin(a) / cos(a) }')
 {
   header dictionary blockMeshDict
