@@ -15,6 +15,14 @@ target_link_libraries(peer_cascade_steps PRIVATE tdflutter_instances)
 if(TARGET tdflutter::case_file)
   add_executable(passage_foam_mesh peers/passage_foam_mesh.cpp)
   target_link_libraries(passage_foam_mesh PRIVATE tdflutter::case_file tdflutter_instances)
+  # The writer checks its own mesh (6 faces a cell, periodic partners a gap apart) and prints its
+  # counts only if they hold: 101 x 14 nodes, 100 x 13 cells, the wake's 16 face pairs merged.
+  if(TDFLUTTER_BUILD_TESTS)
+    add_test(NAME bench.passage_foam_mesh.writes_a_closed_periodic_mesh
+             COMMAND passage_foam_mesh ${PROJECT_SOURCE_DIR}/tests/cases/small_flat_plate.toml ${CMAKE_CURRENT_BINARY_DIR}/foam_small)
+    set_tests_properties(bench.passage_foam_mesh.writes_a_closed_periodic_mesh PROPERTIES
+                         PASS_REGULAR_EXPRESSION "1300 cells, 5297 faces .2503 interior. blade 68, inlet 4, outlet 26, periodic 48 . 48.")
+  endif()
 endif()
 
 find_package(benchmark QUIET)

@@ -155,6 +155,31 @@ int main(int argc, char** argv) {
         sides.push_back(f);
       }
     }
+  // Checks of what OpenFOAM will assume: every hexahedron has 6 faces, and each upper periodic
+  // face is its lower partner moved by the gap, point for point in the reversed order.
+  std::vector<int> faces_of(static_cast<std::size_t>((ni - 1) * (nj - 1)), 0);
+  for (const auto* v : {&internal, &blade, &inlet, &outlet, &lower, &upper, &sides})
+    for (const auto& q : *v) {
+      ++faces_of[static_cast<std::size_t>(q.owner)];
+      if (q.neighbour >= 0) ++faces_of[static_cast<std::size_t>(q.neighbour)];
+    }
+  for (std::size_t k = 0; k < faces_of.size(); ++k)
+    if (faces_of[k] != 6) {
+      std::fprintf(stderr, "passage_foam_mesh: cell %zu has %d faces\n", k, faces_of[k]);
+      return 1;
+    }
+  if (lower.size() != upper.size()) {
+    std::fprintf(stderr, "passage_foam_mesh: %zu lower and %zu upper periodic faces\n", lower.size(), upper.size());
+    return 1;
+  }
+  for (std::size_t k = 0; k < lower.size(); ++k)
+    for (int m = 0; m < 4; ++m) {
+      const Eigen::Vector3d moved = point(lower[k].points[static_cast<std::size_t>(m)]) + Eigen::Vector3d(0.0, c.grid.gap, 0.0);
+      if ((moved - point(upper[k].points[static_cast<std::size_t>((4 - m) % 4)])).norm() > 1e-12) {
+        std::fprintf(stderr, "passage_foam_mesh: periodic face %zu, point %d is not its partner moved by the gap\n", k, m);
+        return 1;
+      }
+    }
   std::sort(internal.begin(), internal.end(),
             [](const foam_face& a, const foam_face& b) { return std::tie(a.owner, a.neighbour) < std::tie(b.owner, b.neighbour); });
 
