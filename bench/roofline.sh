@@ -7,7 +7,7 @@
 # once with the last level as this core's L2 and once as the L3. The bytes moved are the line
 # fills × 64 (write-backs of dirty lines come on top, at most the written share).
 #
-#   bash bench/roofline.sh [build/release] [block|diagonal]
+#   bash bench/roofline.sh [build/release] [block|diagonal]     (installs valgrind when missing, as root)
 # Cache geometry (Zen 3 EPYC: L1d 32 KiB 8-way, L2 512 KiB 8-way, L3 32 MiB 16-way) can be
 # changed with D1=, L2=, L3= in the environment, in cachegrind's size,ways,line form.
 set -euo pipefail
@@ -15,7 +15,16 @@ build=${1:-build/release}
 scheme=${2:-block}
 program="$build/bench/count_step"
 [[ -x "$program" ]] || { echo "roofline.sh: no $program (build the count_step target first)" >&2; exit 2; }
-command -v valgrind >/dev/null || { echo "roofline.sh: needs valgrind (apt-get install valgrind)" >&2; exit 2; }
+if ! command -v valgrind >/dev/null; then
+  if [[ $(id -u) -ne 0 ]]; then
+    echo "roofline.sh: needs valgrind; run as root or: sudo apt-get install valgrind" >&2
+    exit 1
+  fi
+  echo "roofline.sh: installing Debian's valgrind"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends valgrind
+fi
 D1=${D1:-32768,8,64}
 L2=${L2:-524288,8,64}
 L3=${L3:-33554432,16,64}
