@@ -15,16 +15,7 @@ build=${1:-build/release}
 scheme=${2:-block}
 program="$build/bench/count_step"
 [[ -x "$program" ]] || { echo "roofline.sh: no $program (build the count_step target first)" >&2; exit 2; }
-if ! command -v valgrind >/dev/null; then
-  if [[ $(id -u) -ne 0 ]]; then
-    echo "roofline.sh: needs valgrind; run as root or: sudo apt-get install valgrind" >&2
-    exit 1
-  fi
-  echo "roofline.sh: installing Debian's valgrind"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y -qq --no-install-recommends valgrind
-fi
+command -v valgrind >/dev/null || bash "$(dirname "$0")/../scripts/setup.sh" valgrind
 D1=${D1:-32768,8,64}
 L2=${L2:-524288,8,64}
 L3=${L3:-33554432,16,64}

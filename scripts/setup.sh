@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages tdflutter needs, only those that are missing: `apt-get update`
 # runs once, and not at all when everything is present (repeat runs stay fast).
+#   bash scripts/setup.sh               the project's packages (below)
+#   bash scripts/setup.sh PACKAGE ...   just these (the benchmarks' tools: valgrind, openfoam)
 set -euo pipefail
 
 # Core: compiler, CMake (with Ninja, which keeps both cores busy through the build), Eigen. Tests and benchmarks: GoogleTest, Google Benchmark. Case files:
@@ -9,6 +11,7 @@ set -euo pipefail
 # and its tests: OpenMPI.
 packages=(g++ make ninja-build cmake pkg-config libeigen3-dev libgtest-dev libbenchmark-dev libtomlplusplus-dev
           libcli11-dev libopencv-dev libosmesa6-dev libopenmpi-dev openmpi-bin)
+(($# == 0)) || packages=("$@")
 
 missing=()
 for p in "${packages[@]}"; do

@@ -3,20 +3,12 @@
 # tutorials: R = 1/γ (molWeight 11640.3), Cp = 2.5, so p = T = 1 gives ρ = γ = 1.4, c = 1 and
 # |U| = M; Kurganov–Tadmor flux with van Leer reconstruction, Euler time stepping.
 
-# foam_require PROGRAM: installs Debian's openfoam when rhoCentralFoam, blockMesh or checkMesh is
-# missing (apt, as root; otherwise says how and exits 1), then loads its environment (Debian's
-# OpenFOAM needs WM_PROJECT_DIR etc. for its etc/ controlDict).
+# foam_require: Debian's openfoam installed when missing (scripts/setup.sh: apt as root, else
+# it says how), then its environment loaded (Debian's OpenFOAM needs WM_PROJECT_DIR etc. for
+# its etc/ controlDict). Needs $root, the repository.
 foam_require() {
-  if ! command -v rhoCentralFoam >/dev/null || ! command -v blockMesh >/dev/null || ! command -v checkMesh >/dev/null; then
-    if [[ $(id -u) -ne 0 ]]; then
-      echo "$1: OpenFOAM is missing; run as root or: sudo apt-get install openfoam" >&2
-      exit 1
-    fi
-    echo "$1: installing Debian's openfoam"
-    export DEBIAN_FRONTEND=noninteractive
-    apt-get update -qq
-    apt-get install -y -qq --no-install-recommends openfoam
-  fi
+  command -v rhoCentralFoam >/dev/null && command -v blockMesh >/dev/null && command -v checkMesh >/dev/null ||
+    bash "$root/scripts/setup.sh" openfoam
   set +u
   # shellcheck disable=SC1091
   source /usr/share/openfoam/etc/bashrc >/dev/null 2>&1 || true

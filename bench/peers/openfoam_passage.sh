@@ -28,7 +28,7 @@ done
 
 # shellcheck source=foam_common.sh
 source "$here/foam_common.sh"  # foam_require, header, foam_gas_and_schemes
-foam_require openfoam_passage.sh
+foam_require
 mesher="$root/build/release/bench/passage_foam_mesh"
 cli="$root/build/release/samples/tdflutter"
 if [[ ! -x "$mesher" || ! -x "$cli" ]]; then
@@ -99,16 +99,19 @@ of_us=$(awk -v cells="$cells" '/^ExecutionTime/ { n++; t[n] = $3 }
 awk '/^Time = / { time = $3 } /^ExecutionTime/ { print time, $3 }' log.rhoCentralFoam >"$work/of_clock.txt"
 
 # --- tdflutter on the same grid: converged, and the time to each iteration count ----------
+steady_seconds() { awk -F'"steady_seconds": ' '{ split($2, a, ","); print a[1] }' "$1/timings.json"; }
+# A run folder's surface Cp (x, y, cp, surface) as "s cp side" (side 0 lower, 1 upper), by s per side.
+td_surface() {
+  awk -F, 'NR > 2 { t = 28 * atan2(0, -1) / 180; printf "%.9f %.9f %d\n", $1 * cos(t) + $2 * sin(t), $3, ($4 == "upper") }' \
+    "$1/steady_cp.csv" | sort -k3,3n -k1,1g
+}
 "$cli" steady "$flat" "${incidence[@]}" --threads 1 --no-render -o "$work/td" >"$work/td.log"
 td_line=$(grep "steady flow" "$work/td.log")
-td_total=$(awk -F'"steady_seconds": ' '{ split($2, a, ","); print a[1] }' "$work/td/timings.json")
+td_total=$(steady_seconds "$work/td")
 td_iterations=$(sed -E 's/.* in ([0-9]+) iterations.*/\1/' <<<"$td_line")
 
 # Cp = (p − p1)/(½ ρ1 |U1|²), ρ1 = γ p1/T1 = 1.4 in the tutorial gas.
 q1=$(awk -v m="$mach" 'BEGIN { printf "%.12f", 0.5 * 1.4 * m * m }')
-chord_s() {  # x y -> distance along the chord from the leading edge (stagger 28°)
-  awk -v x="$1" -v y="$2" 'BEGIN { t = 28 * atan2(0, -1) / 180; printf "%.9f", x * cos(t) + y * sin(t) }'
-}
 # Largest |Cp_a − Cp_b| over 0.05 ≤ s ≤ 0.95 on each surface, b interpolated to a's points.
 # Files: s cp side(0 lower, 1 upper) per line.
 compare() {
@@ -125,8 +128,7 @@ compare() {
        END { printf "%.5f", worst }' "$2" "$1"
 }
 # tdflutter's surface: its CSV (x, y, cp, surface) -> s cp side, sorted by s per side.
-awk -F, 'NR > 2 { t = 28 * atan2(0, -1) / 180; printf "%.9f %.9f %d\n", $1 * cos(t) + $2 * sin(t), $3, ($4 == "upper") }' \
-  "$work/td/steady_cp.csv" | sort -k3,3n -k1,1g >"$work/td_cp.txt"
+td_surface "$work/td" >"$work/td_cp.txt"
 # OpenFOAM's: face centres of the blade patch; the side from the sign of the normal offset.
 of_cp() {  # raw file -> s cp side
   awk -v q1="$q1" '!/^#/ && NF >= 4 { t = 28 * atan2(0, -1) / 180
@@ -158,20 +160,19 @@ for n in $(seq 10 10 "$td_iterations"); do
   "$cli" steady "$flat" "${incidence[@]}" --threads 1 --no-render --set steady.max_iterations="$n" --set steady.orders=99 \
     -o "$work/td_$n" >/dev/null 2>&1 || true
   [[ -f "$work/td_$n/steady_cp.csv" ]] || continue
-  awk -F, 'NR > 2 { t = 28 * atan2(0, -1) / 180; printf "%.9f %.9f %d\n", $1 * cos(t) + $2 * sin(t), $3, ($4 == "upper") }' \
-    "$work/td_$n/steady_cp.csv" | sort -k3,3n -k1,1g >"$work/td_cp_now.txt"
+  td_surface "$work/td_$n" >"$work/td_cp_now.txt"
   worst=$(compare "$work/td_cp_now.txt" "$work/td_cp.txt")
   if awk -v w="$worst" -v r="$td_range" 'BEGIN { exit !(w <= 0.005 * r) }'; then
     td_reach=$n
-    td_reach_seconds=$(awk -F'"steady_seconds": ' '{ split($2, a, ","); print a[1] }' "$work/td_$n/timings.json")
+    td_reach_seconds=$(steady_seconds "$work/td_$n")
   fi
 done
 # Per iteration: 1010 iterations against 10 (the grid and set-up, 0.25–0.37 s here, cancel; the
 # converged run's 263 iterations are too few for that difference to be steady).
 "$cli" steady "$flat" "${incidence[@]}" --threads 1 --no-render --set steady.max_iterations=1010 --set steady.orders=99 \
   -o "$work/td_1010" >/dev/null 2>&1
-t10=$(awk -F'"steady_seconds": ' '{ split($2, a, ","); print a[1] }' "$work/td_10/timings.json")
-t1010=$(awk -F'"steady_seconds": ' '{ split($2, a, ","); print a[1] }' "$work/td_1010/timings.json")
+t10=$(steady_seconds "$work/td_10")
+t1010=$(steady_seconds "$work/td_1010")
 per_iteration=$(awk -v a="$t1010" -v b="$t10" 'BEGIN { printf "%.6e", (a - b) / 1000 }')
 td_us=$(awk -v t="$per_iteration" 'BEGIN { printf "%.4f", 1e6 * t / (199 * 22) }')
 td_setup=$(awk -v b="$t10" -v t="$per_iteration" 'BEGIN { printf "%.3f", b - 10 * t }')

@@ -31,7 +31,7 @@ done
 # --- dependencies -------------------------------------------------------------------------
 # shellcheck source=foam_common.sh
 source "$here/foam_common.sh"  # foam_require, header, foam_gas_and_schemes
-foam_require openfoam_wedge.sh
+foam_require
 wedge="$root/build/release/samples/wedge"
 cascade_steps="$root/build/release/bench/peer_cascade_steps"
 if [[ ! -x "$wedge" || ! -x "$cascade_steps" ]]; then

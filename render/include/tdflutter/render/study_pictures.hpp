@@ -162,26 +162,46 @@ inline void write_analysis_plots(const std::filesystem::path& dir, const study::
   detail::steady_cp_plot(dir, c, r.steady);
 }
 
+namespace detail {
+/// What render_frames wrote.
+struct written_frames {
+  int frames = 0, width = 0, height = 0;
+  std::filesystem::path video;
+  std::string codec;
+};
+
+/// The frames, coloured by `field` over their robust range, as `out`/frame_NNNN.png and a video
+/// `stem`.mp4 (or .avi) at `fps`.
+inline written_frames render_frames(const std::filesystem::path& out, const std::string& stem, double fps,
+                                    const std::vector<cascade_frame>& frames, const study::picture_settings& p, double gap,
+                                    const std::string& field, const std::string& title) {
+  const auto [lo, hi] = robust_range(frames);
+  auto ss = scene_settings_for(p, gap, field, lo, hi);
+  ss.title = title;
+  cascade_renderer renderer(ss);
+  frame_sink sink(out, stem, fps);
+  for (const auto& f : frames) sink.write(renderer.render(f));
+  sink.close();
+  return {sink.frames(), ss.width, ss.height, sink.video(), sink.codec()};
+}
+}  // namespace detail
+
 /// The frames as PNGs and a video in dir/animation; returns a report line. `title` replaces the
 /// default (case, V*, σ).
 inline std::string write_animation(const std::filesystem::path& dir, const study::analysis_case& c,
                                    const study::picture_settings& p, const std::vector<cascade_frame>& frames, double v_star,
                                    const std::string& title = {}) {
   if (frames.empty()) return {};
-  const auto [lo, hi] = robust_range(frames);
-  auto ss = scene_settings_for(p, c.cascade.grid.gap, p.field, lo, hi);
-  ss.title = c.cascade.name + ", V* = " + detail::cell(v_star, "%.3f") + ", sigma = " +
-             detail::cell(c.unsteady.sigma_deg, "%.0f") + " deg (free response)";
-  if (!title.empty()) ss.title = title;
-  cascade_renderer renderer(ss);
+  const std::string name = title.empty() ? c.cascade.name + ", V* = " + detail::cell(v_star, "%.3f") + ", sigma = " +
+                                               detail::cell(c.unsteady.sigma_deg, "%.0f") + " deg (free response)"
+                                         : title;
   const int frame_every = std::max(1, c.unsteady.steps_per_cycle / p.frames_per_cycle);
-  frame_sink sink(dir / "animation", "flutter", static_cast<double>(c.unsteady.steps_per_cycle) / frame_every);
-  for (const auto& f : frames) sink.write(renderer.render(f));
-  sink.close();
+  const auto w = detail::render_frames(dir / "animation", "flutter", static_cast<double>(c.unsteady.steps_per_cycle) / frame_every,
+                                       frames, p, c.cascade.grid.gap, p.field, name);
   char line[512];
-  std::snprintf(line, sizeof line, "      animation: %d frames (%d x %d) in %s%s%s", sink.frames(), ss.width, ss.height,
-                (dir / "animation").string().c_str(), sink.video().empty() ? "" : ", video ",
-                sink.video().empty() ? "" : (sink.video().string() + " [" + sink.codec() + "]").c_str());
+  std::snprintf(line, sizeof line, "      animation: %d frames (%d x %d) in %s%s%s", w.frames, w.width, w.height,
+                (dir / "animation").string().c_str(), w.video.empty() ? "" : ", video ",
+                w.video.empty() ? "" : (w.video.string() + " [" + w.codec + "]").c_str());
   return line;
 }
 
@@ -194,15 +214,8 @@ inline std::string write_animation(const std::filesystem::path& dir, const study
 /// `stem`.mp4 at 12 frames a second, coloured by `field` over its robust range; returns a report line.
 inline std::string write_frames(const std::filesystem::path& out, const std::string& stem, const std::vector<cascade_frame>& frames,
                                 const study::picture_settings& p, double gap, const std::string& field, const std::string& title) {
-  const auto [lo, hi] = robust_range(frames);
-  auto ss = scene_settings_for(p, gap, field, lo, hi);
-  ss.title = title;
-  cascade_renderer renderer(ss);
-  frame_sink sink(out, stem, 12.0);
-  for (const auto& f : frames) sink.write(renderer.render(f));
-  sink.close();
-  return std::to_string(sink.frames()) + " frames into " + out.string() +
-         (sink.video().empty() ? std::string() : ", video " + sink.video().string());
+  const auto w = detail::render_frames(out, stem, 12.0, frames, p, gap, field, title);
+  return std::to_string(w.frames) + " frames into " + out.string() + (w.video.empty() ? std::string() : ", video " + w.video.string());
 }
 
 }  // namespace tdflutter::render
