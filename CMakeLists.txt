@@ -67,8 +67,8 @@ install(FILES ${PROJECT_BINARY_DIR}/tdflutterConfig.cmake ${PROJECT_BINARY_DIR}/
 # ---- flags for this project's own programs (never put on the library target) -----------------
 add_library(tdflutter_build_flags INTERFACE)
 target_compile_options(tdflutter_build_flags INTERFACE -Wall -Wextra -Wpedantic)
+include(CheckCXXCompilerFlag)
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
-  include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-march=native TDFLUTTER_HAS_MARCH_NATIVE)
   if(TDFLUTTER_HAS_MARCH_NATIVE)
     # GCC 12 reports -W(maybe-)uninitialized inside its own avx512fintrin.h (_mm512_undefined_*)
@@ -79,6 +79,15 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
     # -march, so the note is about an ABI no call of ours crosses.
     target_compile_options(tdflutter_build_flags INTERFACE -march=native -Wno-maybe-uninitialized -Wno-uninitialized -Wno-psabi)
   endif()
+endif()
+# No FMA contraction: GCC fuses a*b + c where inlining happens to put them together, so the same
+# header compiled in two units (the CLI's precompiled instances, a user's header-only program)
+# rounded differently — on AVX-512 the flat plate's neutral damping ratio differed in its 8th
+# digit. Without contraction the round-off is the source's, in every unit; the step costs
+# 0–5 % more (bench_step, 199 × 22).
+check_cxx_compiler_flag(-ffp-contract=off TDFLUTTER_HAS_FP_CONTRACT)
+if(TDFLUTTER_HAS_FP_CONTRACT)
+  target_compile_options(tdflutter_build_flags INTERFACE -ffp-contract=off)
 endif()
 
 # What the programs of this project share, compiled once (samples/common/instances/): with

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <span>
 #include <vector>
@@ -176,6 +177,11 @@ TEST(pk_flutter, an_undamped_two_dof_section_conserves_energy_over_1000_periods)
     st.step(state, Eigen::Vector2d::Zero());
     worst = std::max(worst, std::abs(st.energy(state) - e0) / e0);
   }
-  std::printf("2-DOF section, %ld steps (1000 periods of the slower mode): relative energy drift %.3g\n", steps, worst);
-  EXPECT_LT(worst, 1e-12);
+  // The scheme conserves energy exactly, so the drift is round-off: at most one rounding per
+  // step, N·ε = 1.9e-11 (measured 1.3e-12 without FMA contraction, below 1e-12 with it). Any
+  // numerical damping (Newmark with γ > 1/2, HHT-α) drifts by orders of magnitude more.
+  const double round_off = static_cast<double>(steps) * std::numeric_limits<double>::epsilon();
+  std::printf("2-DOF section, %ld steps (1000 periods of the slower mode): relative energy drift %.3g (N eps = %.2g)\n", steps,
+              worst, round_off);
+  EXPECT_LT(worst, round_off);
 }
