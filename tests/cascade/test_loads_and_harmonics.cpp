@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <tdflutter/analysis/fourier.hpp>
 #include <tdflutter/cascade/blade_loads.hpp>
@@ -30,7 +31,7 @@ TEST(first_harmonic, is_exact_for_a_band_limited_signal_and_gives_the_energy_met
   EXPECT_NEAR(h.first.real(), re, 1e-14);
   EXPECT_NEAR(h.first.imag(), im, 1e-14);
   EXPECT_NEAR(work, pi * h.first.imag(), 1e-13);  // work per cycle = π α1² Im{c_m}
-  EXPECT_THROW((void)analysis::first_harmonic({1.0, 2.0}, 0.0, 1.0, 0.0), invalid_input);
+  EXPECT_THROW((void)analysis::first_harmonic(std::vector<double>{1.0, 2.0}, 0.0, 1.0, 0.0), invalid_input);
 }
 
 TEST(blade_loads, vanish_for_uniform_pressure_and_follow_a_pressure_jump) {

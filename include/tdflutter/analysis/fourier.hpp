@@ -4,8 +4,8 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <span>
 #include <string>
-#include <vector>
 
 #include "tdflutter/core/error.hpp"
 
@@ -24,7 +24,7 @@ struct harmonic {
 /// From N ≥ 3 samples f_n = f(τ₀ + nΔτ), n = 0 … N−1, covering exactly one period (NΔτ = 2π/ω).
 /// The trapezoidal rule on a full period is exact for every harmonic below N/2, so h is exact to
 /// round-off for band-limited signals.
-[[nodiscard]] inline harmonic first_harmonic(const std::vector<double>& f, double tau0, double omega, double phase) {
+[[nodiscard]] inline harmonic first_harmonic(std::span<const double> f, double tau0, double omega, double phase) {
   const auto n = f.size();
   if (n < 3) throw invalid_input("first_harmonic: need at least 3 samples per cycle, got " + std::to_string(n));
   const double dtau = 2.0 * std::numbers::pi / omega / static_cast<double>(n);

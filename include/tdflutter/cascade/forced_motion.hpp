@@ -8,6 +8,7 @@
 #include <complex>
 #include <memory>
 #include <numbers>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -116,8 +117,16 @@ enum class periodicity_scale {
 };
 
 /// Runs whole cycles of `steps_per_cycle` steps until the first harmonic of every blade's c_m
-/// changes by less than `tolerance` (relative, on `scale`) between two consecutive cycles, or
-/// `max_cycles`. The observer (core/observer.hpp) receives forced_step after every step.
+/// over the last cycle differs by less than `tolerance`/2 (relative, on `scale`) from the first
+/// harmonic over the cycle-long window half a cycle earlier, or `max_cycles`. The observer
+/// (core/observer.hpp) receives forced_step after every step.
+///
+/// Why half a cycle: the start-up transient of a supersonic passage leaves through the exit in
+/// about one period, so cycle 2 is periodic to ~1e-5 (flat plate, 199 × 22), but a test against
+/// cycle 1 — which holds the transient — can only pass at cycle 3. The window [0.5, 1.5] holds
+/// the transient's tail only, so the test passes at cycle 2 when the tail is gone. Half the shift,
+/// half the tolerance: for a slowly drifting harmonic the test means what the cycle-to-cycle test
+/// with `tolerance` meant. Any window one period long gives the same harmonic of a periodic signal.
 template <class Group, class Observer = null_observer>
 periodic_response run_to_periodic(const forced_motion& f, Group& g, int steps_per_cycle, int max_cycles, double tolerance,
                                   Observer&& observer = {}) {
@@ -132,32 +141,36 @@ periodic_response run_to_periodic(const forced_motion& f, Group& g, int steps_pe
   if (steps_per_cycle < 8 || max_cycles < 2)
     throw invalid_input("run_to_periodic: need >= 8 steps per cycle and >= 2 cycles");
   const int n = g.size();
-  const auto blades = static_cast<std::size_t>(n), steps = static_cast<std::size_t>(steps_per_cycle);
+  const auto blades = static_cast<std::size_t>(n), steps = static_cast<std::size_t>(steps_per_cycle), half = steps / 2;
   const double dtau = 2.0 * std::numbers::pi / f.omega() / steps_per_cycle;
-  std::vector<std::vector<double>> moment(blades, std::vector<double>(steps)), lift(blades, std::vector<double>(steps));
+  // The loads of the cycle before and of this one: the half-shifted window spans both.
+  std::vector<std::vector<double>> moment(blades, std::vector<double>(2 * steps)), lift(blades, std::vector<double>(steps));
   periodic_response r;
   r.moment.assign(blades, {0.0, 0.0});
   r.lift.assign(blades, {0.0, 0.0});
   r.mean_moment.assign(blades, 0.0);
   std::vector<double> change(blades);
   for (r.cycles = 0; r.cycles < max_cycles && !r.periodic;) {
+    for (auto& m : moment) std::copy(m.begin() + static_cast<long>(steps), m.end(), m.begin());
     for (int step = 0; step < steps_per_cycle; ++step) {
       g.advance(dtau);
       for (int k = 0; k < n; ++k) {
         const auto loads = f.loads(g, k);
-        moment[static_cast<std::size_t>(k)][static_cast<std::size_t>(step)] = loads.cm;
+        moment[static_cast<std::size_t>(k)][steps + static_cast<std::size_t>(step)] = loads.cm;
         lift[static_cast<std::size_t>(k)][static_cast<std::size_t>(step)] = loads.cn;
       }
       notify(observer, forced_step<Group>{g, step, r.cycles});
     }
     ++r.cycles;
-    const double tau0 = g.passage(0).tau() - (steps_per_cycle - 1) * dtau;
+    const double tau0 = g.passage(0).tau() - (steps_per_cycle - 1) * dtau, earlier = tau0 - static_cast<double>(half) * dtau;
     double largest = 1e-300;
     for (std::size_t k = 0; k < blades; ++k) {
       const double phase = f.pose(static_cast<int>(k)).phase;
-      const auto h = analysis::first_harmonic(moment[k], tau0, f.omega(), phase);
+      const std::span<const double> loads(moment[k]);
+      const auto h = analysis::first_harmonic(loads.subspan(steps), tau0, f.omega(), phase);
       const std::complex<double> c = h.first / f.amplitude();
-      change[k] = std::abs(c - r.moment[k]);
+      const auto before = analysis::first_harmonic(loads.subspan(steps - half, steps), earlier, f.omega(), phase);
+      change[k] = std::abs(c - before.first / f.amplitude());
       r.moment[k] = c;
       r.mean_moment[k] = h.mean;
       r.lift[k] = analysis::first_harmonic(lift[k], tau0, f.omega(), phase).first / f.amplitude();
@@ -166,7 +179,7 @@ periodic_response run_to_periodic(const forced_motion& f, Group& g, int steps_pe
     double worst = 0.0;
     for (std::size_t k = 0; k < blades; ++k)
       worst = std::max(worst, change[k] / (scale == periodicity_scale::largest ? largest : std::max(std::abs(r.moment[k]), 1e-300)));
-    r.periodic = r.cycles > 1 && worst < tolerance;
+    r.periodic = r.cycles > 1 && worst < 0.5 * tolerance;
   }
   return r;
 }
