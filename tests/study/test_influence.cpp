@@ -195,4 +195,30 @@ TEST(influence, one_more_passage_each_side_changes_no_coefficient) {
   }
 }
 
+// The sweep's root runs drop the window's check blades (their C_k vanished in the sweep's runs)
+// and start from the flow of the nearest run (continuation in k_b). Neither may change a C_k:
+// the last root run against a run of the whole Mach-wave window from the steady flow, at the
+// same k_b, to the window-invariance bar (1e-4 per radian).
+TEST(influence, root_runs_from_a_neighbours_flow_in_the_narrowed_window_change_no_coefficient) {
+  auto& r = reduced();
+  const auto& s = *r.both.influence;
+  const auto w = cascade::mach_wave_window(r.c.cascade);
+  ASSERT_EQ(s.root_window.passages(), w.passages() - 2) << "the check blades carried load: no narrowing";
+  ASSERT_GT(s.runs.size(), 2u);
+  const auto& root = s.runs.back();
+  EXPECT_EQ(root.passages, s.root_window.passages());
+  EXPECT_TRUE(root.periodic);
+  const auto fresh = cascade::influence_run<cascade::bdf2_flow>(r.steady.flow, r.c.forced(), root.reduced_frequency,
+                                                                r.steady.steady.state, w, 2);
+  double worst = 0.0;
+  for (const auto& t : fresh.terms) {
+    const auto narrow = root.of(t.k);  // zero outside the narrowed window
+    worst = std::max({worst, std::abs(t.cm - narrow.cm), std::abs(t.cl - narrow.cl)});
+  }
+  std::printf("root run at k_b = %.4f: %d passages, %d cycles from the neighbour's flow; from the steady flow %d passages, "
+              "%d cycles; max |Delta C_k| = %.2e\n", root.reduced_frequency, root.passages, root.cycles, fresh.passages,
+              fresh.cycles, worst);
+  EXPECT_LT(worst, 1e-4);
+}
+
 }  // namespace

@@ -111,17 +111,17 @@ template <class KbOf>
 }
 
 /// C_k at `kb` from runs at other k_b: the Lagrange polynomial through the (at most) three runs
-/// nearest in k_b, term by term. The runs must share one window. With one run, that run.
+/// nearest in k_b, term by term. Runs of narrower windows count as zero beyond their window (the
+/// sweep's root runs leave out blades whose C_k the wider runs showed to vanish); the result has
+/// the widest window's terms. With one run, that run.
 [[nodiscard]] inline influence_coefficients interpolate_in_frequency(const std::vector<influence_coefficients>& runs, double kb) {
   const auto w = nearest_weights(runs, kb);
-  for (const auto& r : runs)
-    if (r.terms.size() != runs.front().terms.size())
-      throw invalid_input("interpolate_in_frequency: the runs have different windows");
-  influence_coefficients r = runs[w.run[0]];
+  const auto widest = std::max_element(runs.begin(), runs.end(), [](auto& a, auto& b) { return a.terms.size() < b.terms.size(); });
+  influence_coefficients r = *widest;
   r.reduced_frequency = kb;
-  for (std::size_t n = 0; n < r.terms.size(); ++n) {
-    r.terms[n].cm = w.apply([&](std::size_t a) { return runs[a].terms[n].cm; });
-    r.terms[n].cl = w.apply([&](std::size_t a) { return runs[a].terms[n].cl; });
+  for (auto& t : r.terms) {
+    t.cm = w.apply([&](std::size_t a) { return runs[a].of(t.k).cm; });
+    t.cl = w.apply([&](std::size_t a) { return runs[a].of(t.k).cl; });
   }
   return r;
 }
@@ -131,6 +131,8 @@ struct influence_window {
   int below = 0;
   int above = 0;
   [[nodiscard]] int passages() const { return below + above + 1; }
+  /// One passage fewer on each side (the blades the Mach wedge reaches, without the check blades).
+  [[nodiscard]] influence_window narrowed() const { return {below - 1, above - 1}; }
   /// The neighbour offset d (−below … above) of passage j of the periodic window (j = 0 is the
   /// reference blade; passages beyond `above` wrap to the blades below).
   [[nodiscard]] int offset(int j) const { return j <= above ? j : j - passages(); }

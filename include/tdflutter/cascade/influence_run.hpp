@@ -19,6 +19,7 @@
 #include <complex>
 #include <memory>
 #include <numbers>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -66,16 +67,34 @@ struct mach_wedge {
   return {reached(-w.below_at_trailing_edge) + 1, reached(w.above_at_trailing_edge) + 1};
 }
 
-/// One influence run: the window's passages start from the steady flow `steady`, the reference
-/// blade (passage 0) pitches by α₁ sin(ωτ) about the elastic axis (or plunges, or both: as
-/// forced_coefficient), every other blade and its
-/// grid stay put (only the ghost lines next to the moving blade follow it), until the first
-/// harmonics of every blade repeat within s.tolerance of the largest (periodicity_scale::largest)
-/// or s.max_cycles. `threads` advance the window's passages in parallel (bit-identical).
-template <class Model = flow_model<>, class Observer = null_observer>
+/// The flow of a window's passages at the end of an influence run: after whole cycles, so the
+/// reference blade is back at its rest pose and its grid undeformed. A run at a nearby k_b can
+/// start from it (continued_influence_run): its start-up transient is then that of the change of
+/// frequency only, not of the impulsive start from the steady flow.
+struct influence_state {
+  influence_window window;
+  std::vector<structured_field<conserved<2>>> passages;  ///< in the window's passage order
+
+  /// The fields of window `w`'s passages, matched by neighbour offset (w inside this window).
+  [[nodiscard]] std::vector<structured_field<conserved<2>>> for_window(const influence_window& w) const {
+    if (w.below > window.below || w.above > window.above)
+      throw invalid_input("influence_state: window [" + std::to_string(w.below) + ", " + std::to_string(w.above) +
+                          "] is wider than the run's [" + std::to_string(window.below) + ", " + std::to_string(window.above) + "]");
+    std::vector<structured_field<conserved<2>>> q;
+    for (int j = 0; j < w.passages(); ++j) {
+      const int d = w.offset(j);
+      q.push_back(passages[static_cast<std::size_t>(d >= 0 ? d : window.passages() + d)]);
+    }
+    return q;
+  }
+};
+
+namespace detail {
+
+template <class Model, class Start, class Observer>
 influence_coefficients influence_run(const cascade_flow& flow, const forced_settings& s, double reduced_frequency,
-                                     const structured_field<conserved<2>>& steady, const influence_window& window,
-                                     int threads = 1, Observer&& observer = {}) {
+                                     Start&& start, const influence_window& window, int threads, influence_state* end,
+                                     Observer&& observer) {
   if (window.below < 1 || window.above < 1)
     throw invalid_input("influence window: need at least one passage below and above the reference blade, got " +
                         std::to_string(window.below) + " and " + std::to_string(window.above));
@@ -85,13 +104,46 @@ influence_coefficients influence_run(const cascade_flow& flow, const forced_sett
   laws.front() = f.pose(0);
   auto g = flow.moving_group<Model>(std::make_shared<pose_schedule>(std::move(laws)), f.blade(), f.numerics());
   g.set_threads(threads);
-  g.initialize(steady);
+  start(g);
   const auto r = run_to_periodic(f, g, s.steps_per_cycle, s.max_cycles, s.tolerance, periodicity_scale::largest,
                                  std::forward<Observer>(observer));
   auto c = from_window_loads(reduced_frequency, window, r.moment, r.lift);
   c.cycles = r.cycles;
   c.periodic = r.periodic;
+  if (end) {
+    end->window = window;
+    end->passages.clear();
+    for (int k = 0; k < g.size(); ++k) end->passages.push_back(g.passage(k).state());
+  }
   return c;
+}
+
+}  // namespace detail
+
+/// One influence run: the window's passages start from the steady flow `steady`, the reference
+/// blade (passage 0) pitches by α₁ sin(ωτ) about the elastic axis (or plunges, or both: as
+/// forced_coefficient), every other blade and its
+/// grid stay put (only the ghost lines next to the moving blade follow it), until the first
+/// harmonics of every blade repeat within s.tolerance of the largest (periodicity_scale::largest)
+/// or s.max_cycles. `threads` advance the window's passages in parallel (bit-identical).
+/// `end`, if given, keeps the passages' final flow.
+template <class Model = flow_model<>, class Observer = null_observer>
+influence_coefficients influence_run(const cascade_flow& flow, const forced_settings& s, double reduced_frequency,
+                                     const structured_field<conserved<2>>& steady, const influence_window& window,
+                                     int threads = 1, Observer&& observer = {}, influence_state* end = nullptr) {
+  return detail::influence_run<Model>(flow, s, reduced_frequency, [&](auto& g) { g.initialize(steady); }, window, threads, end,
+                                      std::forward<Observer>(observer));
+}
+
+/// The same run started from an earlier run's final flow `from` (continuation in k_b): the
+/// passages of `window` (inside from.window) take their fields by neighbour offset.
+template <class Model = flow_model<>, class Observer = null_observer>
+influence_coefficients continued_influence_run(const cascade_flow& flow, const forced_settings& s, double reduced_frequency,
+                                               const influence_state& from, const influence_window& window, int threads = 1,
+                                               Observer&& observer = {}, influence_state* end = nullptr) {
+  const auto fields = from.for_window(window);
+  return detail::influence_run<Model>(flow, s, reduced_frequency, [&](auto& g) { g.initialize(std::span(fields)); }, window,
+                                      threads, end, std::forward<Observer>(observer));
 }
 
 }  // namespace tdflutter::cascade

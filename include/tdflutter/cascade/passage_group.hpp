@@ -107,6 +107,8 @@ class passage_group {
   void initialize(const state_type& uniform);
   /// Every passage from one passage's field (a steady solution, the same in every passage).
   void initialize(const structured_field<state_type>& q);
+  /// Each passage from its own field (an earlier run's passages, in passage order).
+  void initialize(std::span<const structured_field<state_type>> per_passage);
 
   /// One steady iteration of every passage (local time steps), then the interface exchange.
   /// Returns the L2 density residual R_ρ/V over the group's own nodes (ghost lines and the
@@ -219,6 +221,15 @@ void passage_group<Model, Motion>::initialize(const state_type& uniform) {
 template <class Model, class Motion>
 void passage_group<Model, Motion>::initialize(const structured_field<state_type>& q) {
   for (auto& s : passages_) s.initialize(q);
+  exchange();
+}
+
+template <class Model, class Motion>
+void passage_group<Model, Motion>::initialize(std::span<const structured_field<state_type>> per_passage) {
+  if (per_passage.size() != passages_.size())
+    throw invalid_input("passage_group::initialize: " + std::to_string(per_passage.size()) + " fields for " +
+                        std::to_string(passages_.size()) + " passages");
+  for (std::size_t k = 0; k < passages_.size(); ++k) passages_[k].initialize(per_passage[k]);
   exchange();
 }
 

@@ -114,7 +114,10 @@ inline void write_influence_csv(const std::filesystem::path& directory, const an
     io::atomic_ofstream csv(directory / "influence_coefficients.csv");
     csv << "# C_k: blade 0's c_m (about x'/c = " << c.structure.elastic_axis
         << ", nose-up +) and c_l (normal to the mean chord) per radian of blade k's pitch, relative to that pitch; "
-           "c(sigma) = sum_k C_k exp(i k sigma); window of " << s.window.passages() << " passages\n"
+           "c(sigma) = sum_k C_k exp(i k sigma); window of " << s.window.passages() << " passages"
+        << (s.root_window.passages() < s.window.passages() ? " (root runs: " + std::to_string(s.root_window.passages()) +
+                                                              ", the outermost blades left out)" : std::string())
+        << "\n"
         << "kb,k,re_cm,im_cm,re_cl,im_cl,passages,cycles,periodic\n";
     write_influence_rows(csv, s.runs);
     csv.commit();
@@ -258,7 +261,8 @@ inline std::string json_influence(const flutter_result& r) {
       << json_number(f.group_crossing_at_case_sigma->bracketed ? f.group_crossing_at_case_sigma->refined : NAN);
   if (!f.influence) return j.str();
   const auto& s = *f.influence;
-  j << ", \"window\": [" << s.window.below << ", " << s.window.above << "], \"worst_sigma_deg\": " << json_number(s.worst_sigma_deg)
+  j << ", \"window\": [" << s.window.below << ", " << s.window.above << "], \"root_window\": [" << s.root_window.below << ", "
+    << s.root_window.above << "], \"worst_sigma_deg\": " << json_number(s.worst_sigma_deg)
     << ", \"kb_at_worst_sigma\": " << json_number(s.worst_kb) << ", \"interpolation_error\": {\"cm\": "
     << json_number(s.interpolation_error_cm) << ", \"kb\": " << json_number(s.interpolation_error_kb)
     << "}, \"influence_coefficients\": [";
@@ -345,10 +349,10 @@ inline std::string influence_table(const analysis_case& c, const frequency_domai
   std::ostringstream t;
   char line[640];
   std::snprintf(line, sizeof line,
-                "\nInfluence coefficients (%d runs of %d passages, window [%d below, %d above]): critical sigma = %.2f deg "
+                "\nInfluence coefficients (%s, window [%d below, %d above]): critical sigma = %.2f deg "
                 "(largest Im{c_m} at k_b = %g), k_b,F = %.4f there; k_b,F = %.4f at sigma = %.0f deg; the row's worst sigma "
                 "= %.2f deg, k_b,F = %.4f. Interpolation in k_b (one run left out): C_k within %.1e, k_b,F(sigma) within %.1e.\n\n",
-                static_cast<int>(s.runs.size()), s.window.passages(), s.window.below, s.window.above, f.critical_sigma_deg, kb0,
+                s.runs_description().c_str(), s.window.below, s.window.above, f.critical_sigma_deg, kb0,
                 f.crossing.refined, f.compared().refined, c.unsteady.sigma_deg, s.worst_sigma_deg, s.worst_kb,
                 s.interpolation_error_cm, s.interpolation_error_kb);
   t << line << "| k | C_k (c_m), k_b = " << kb0 << " | C_k (c_m), k_b = " << kb1 << " | C_k (c_l), k_b = " << kb0

@@ -189,9 +189,9 @@ void influence_answers(const analysis_case& c, const steady_result& steady, freq
   r.crossing = influence_crossing(c, s, r.critical_sigma_deg);
   const double case_sigma = c.unsteady.sigma_deg;
   if (std::abs(r.critical_sigma_deg - case_sigma) > 1e-9) r.crossing_at_case_sigma = influence_crossing(c, s, case_sigma);
-  report(observer, "[2/4] frequency domain by influence coefficients (%d steps per cycle, %zu runs of %d passages): critical "
-         "sigma = %.2f deg, Im{c_m} = %+.4f at k_b = %.3f, %+.4f at k_b = %.3f", r.steps_per_cycle, s.runs.size(),
-         s.window.passages(), r.critical_sigma_deg, s.run_at(kb0)->moment(r.critical_sigma_deg).imag(), kb0,
+  report(observer, "[2/4] frequency domain by influence coefficients (%d steps per cycle, %s): critical "
+         "sigma = %.2f deg, Im{c_m} = %+.4f at k_b = %.3f, %+.4f at k_b = %.3f", r.steps_per_cycle,
+         s.runs_description().c_str(), r.critical_sigma_deg, s.run_at(kb0)->moment(r.critical_sigma_deg).imag(), kb0,
          s.run_at(kb1)->moment(r.critical_sigma_deg).imag(), kb1);
   const auto paper = paper_reference_for(c.base);
   for (const double sigma : {r.critical_sigma_deg, case_sigma}) {

@@ -8,14 +8,20 @@
 /// max_σ Im{c_m}(σ) changes sign — is then found by runs: each new run is placed at the root of
 /// the C_k interpolated in k_b through the runs so far (cascade::interpolate_in_frequency), until
 /// a run itself has |max_σ Im{c_m}| below the tolerance or the interpolated root moves by less
-/// than 0.1 % when the last run joins. Every other k_b,F (at the critical σ,
+/// than 0.1 % when the last run joins. The root runs leave out the check blades — the window's
+/// outermost passage on each side — when the sweep's runs showed their C_k to vanish (below
+/// `negligible_coefficient`): over the chord the wedge reaches only the blades inside, and from
+/// behind the trailing-edge plane nothing returns upstream (cascade/influence_run.hpp); on the
+/// flat plate the narrow window's C_k agree with the wide one's to 1e-9. Every other k_b,F (at the critical σ,
 /// at the case's σ, the whole curve on the σ grid) is the root of the interpolated C_k; its
 /// error is measured by leaving each interior run out and predicting it from the others.
 
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -73,8 +79,13 @@ struct sigma_maximum {
   return NAN;
 }
 
+/// |C_k| (per radian, c_m and c_l) below which the window's outermost blades count as unreached:
+/// a tenth of the window-invariance bar of issue 17 (1e-4).
+inline constexpr double negligible_coefficient = 1e-5;
+
 struct influence_sweep_result {
   cascade::influence_window window;
+  cascade::influence_window root_window;              ///< of the root-finding runs (window, or narrowed)
   std::vector<cascade::influence_coefficients> runs;  ///< the sweep's k_b (k_b ascending after a widening), then the root-finding's
   double critical_sigma_deg = 0.0;                    ///< largest Im{c_m} at the first k_b
   double worst_sigma_deg = NAN;                       ///< the row's: where Im{c_m} = 0 at the highest k_b
@@ -85,6 +96,15 @@ struct influence_sweep_result {
   double interpolation_error_kb = NAN;                ///< max |Δk_b,F| over σ leaving one interior run out
   double seconds = 0.0;
 
+  /// "4 runs of 5 passages", or "2 runs of 5 passages and 2 of 3" when the root runs were narrowed.
+  [[nodiscard]] std::string runs_description() const {
+    int wide = 0;
+    for (const auto& r : runs) wide += r.passages == window.passages();
+    const int narrow = static_cast<int>(runs.size()) - wide;
+    std::string d = std::to_string(wide) + (wide == 1 ? " run" : " runs") + " of " + std::to_string(window.passages()) + " passages";
+    if (narrow > 0) d += " and " + std::to_string(narrow) + " of " + std::to_string(root_window.passages());
+    return d;
+  }
   /// C_k at any k_b of the runs' span.
   [[nodiscard]] cascade::influence_coefficients at(double kb) const { return cascade::interpolate_in_frequency(runs, kb); }
   /// The run at exactly `kb`, nullptr if none.
@@ -130,20 +150,38 @@ influence_sweep_result influence_sweep(const analysis_case& c, const steady_resu
   const auto settings = c.forced();
   const auto [kb0, kb1] = c.frequency_domain.reduced_frequencies;
   const int threads = c.thread_count();
-  const auto run = [&](double kb, int group_threads) {
+  r.root_window = r.window;
+  // Each run's final flow, by k_b: a later run starts from the nearest one (continuation in k_b),
+  // which leaves it only the transient of the change of frequency. The first two start from the
+  // steady flow (they run at once); runs recalled from a run folder leave no flow.
+  std::map<double, cascade::influence_state> finals;
+  finals[kb0], finals[kb1];  // made before the first two runs fill them from two threads
+  const auto run = [&](double kb, int group_threads, const cascade::influence_window& window, bool continued) {
     if (auto known = recall_influence(observer, kb)) return *known;
     if (observer.stop_requested()) throw run_interrupted("stopped during the influence runs; finished runs kept");
-    auto ic = cascade::influence_run<Model>(steady.flow, settings, kb, steady.steady.state, r.window, group_threads);
+    const std::pair<const double, cascade::influence_state>* from = nullptr;
+    for (const auto& entry : finals)
+      if (continued && !entry.second.passages.empty() && (!from || std::abs(entry.first - kb) < std::abs(from->first - kb)))
+        from = &entry;
+    cascade::influence_state end;
+    auto ic = from ? cascade::continued_influence_run<Model>(steady.flow, settings, kb, from->second, window, group_threads, {}, &end)
+                   : cascade::influence_run<Model>(steady.flow, settings, kb, steady.steady.state, window, group_threads, {}, &end);
+    if (const auto kept = finals.find(kb); kept != finals.end()) kept->second = std::move(end);  // no insertion: two threads
+    else finals.emplace(kb, std::move(end));
     notify(observer, influence_run_done{ic});
-    report(observer, "      influence run at k_b = %.5f: %d passages, %d cycles%s; max|C_k| (c_m) = %.4f, |C_k| of the "
-                     "outermost blades %.1e, %.1e", kb, ic.passages, ic.cycles, ic.periodic ? "" : " (not periodic)",
+    char start[64] = "";
+    if (from) std::snprintf(start, sizeof start, " from the flow at k_b = %.5f", from->first);
+    report(observer, "      influence run at k_b = %.5f%s: %d passages, %d cycles%s; max|C_k| (c_m) = %.4f, |C_k| of the "
+                     "outermost blades %.1e, %.1e", kb, start, ic.passages, ic.cycles, ic.periodic ? "" : " (not periodic)",
            ic.largest_moment(), std::abs(ic.terms.front().cm), std::abs(ic.terms.back().cm));
     return ic;
   };
   report(observer, "      influence window: %d passages (%d below, %d above the moving blade)%s", r.window.passages(),
          r.window.below, r.window.above, c.frequency_domain.window[0] > 0 ? " as set" : " from the Mach-wave geometry");
   r.runs.resize(2);
-  parallel_for(2, threads, [&](int k) { r.runs[static_cast<std::size_t>(k)] = run(k == 0 ? kb0 : kb1, std::max(1, threads / 2)); });
+  parallel_for(2, threads, [&](int k) {
+    r.runs[static_cast<std::size_t>(k)] = run(k == 0 ? kb0 : kb1, std::max(1, threads / 2), r.window, false);
+  });
   r.critical_sigma_deg = largest_im_cm(r.runs[0]).sigma_deg;
 
   // The row's boundary by runs: a bracket that does not change sign is widened like the group
@@ -151,9 +189,23 @@ influence_sweep_result influence_sweep(const analysis_case& c, const steady_resu
   const auto worst = [](const cascade::influence_coefficients& ic) { return largest_im_cm(ic).im_cm; };
   for (int widen = 0; widen < 4 && !(worst(r.runs[0]) > 0.0 && worst(r.runs[1]) < 0.0); ++widen) {
     const bool up = worst(r.runs[1]) > 0.0;
-    r.runs.push_back(run((up ? r.highest_kb() : r.lowest_kb()) * (up ? 1.5 : 1.0 / 1.5), threads));
+    const double kb = (up ? r.highest_kb() : r.lowest_kb()) * (up ? 1.5 : 1.0 / 1.5);
+    r.runs.push_back(run(kb, threads, r.window, true));
     std::sort(r.runs.begin(), r.runs.end(), [](auto& a, auto& b) { return a.reduced_frequency < b.reduced_frequency; });
     report(observer, "      k_b widened to [%.4f, %.4f]", r.lowest_kb(), r.highest_kb());
+  }
+  // A window set by hand is used as set; the Mach-wave window drops its check blades if they
+  // carried nothing in any run so far.
+  const auto outer_vanish = [](const cascade::influence_coefficients& ic) {
+    for (const auto& t : {ic.terms.front(), ic.terms.back()})
+      if (!(std::abs(t.cm) < negligible_coefficient && std::abs(t.cl) < negligible_coefficient)) return false;
+    return true;
+  };
+  const bool automatic = !(c.frequency_domain.window[0] > 0 || c.frequency_domain.window[1] > 0);
+  if (automatic && r.window.below > 1 && r.window.above > 1 && std::all_of(r.runs.begin(), r.runs.end(), outer_vanish)) {
+    r.root_window = r.window.narrowed();
+    report(observer, "      the outermost blades' |C_k| < %.0e in every run: the root runs use %d passages (%d below, %d above)",
+           negligible_coefficient, r.root_window.passages(), r.root_window.below, r.root_window.above);
   }
   // Runs at the interpolated root until a run has |Im{c_m}| < 1e-4 (the group sweep's regula
   // falsi tolerance) or the root moves by less than 0.1 % when the last run joins the
@@ -169,7 +221,7 @@ influence_sweep_result influence_sweep(const analysis_case& c, const steady_resu
     }
     r.worst_kb = downward_root(row, r.lowest_kb(), r.highest_kb());  // the interpolated root if the runs end here
     if (!std::isfinite(r.worst_kb) || n == 6 || std::abs(r.worst_kb - previous) < settled * r.worst_kb) break;
-    r.runs.push_back(run(r.worst_kb, threads));
+    r.runs.push_back(run(r.worst_kb, threads, r.root_window, true));
     previous = r.worst_kb;
   }
   if (std::isfinite(r.worst_kb)) r.worst_sigma_deg = largest_im_cm(r.at(r.worst_kb)).sigma_deg;
@@ -185,8 +237,7 @@ influence_sweep_result influence_sweep(const analysis_case& c, const steady_resu
     auto others = r.runs;
     others.erase(others.begin() + static_cast<long>(m));
     const auto predicted = cascade::interpolate_in_frequency(others, kb);
-    for (std::size_t t = 0; t < predicted.terms.size(); ++t)
-      error_cm = std::max(error_cm, std::abs(predicted.terms[t].cm - r.runs[m].terms[t].cm));
+    for (const auto& t : predicted.terms) error_cm = std::max(error_cm, std::abs(t.cm - r.runs[m].of(t.k).cm));
     for (int n = 0; n < count; n += 5) {
       const double a = r.boundary_kb[static_cast<std::size_t>(n)], b = r.boundary_at(n * r.sigma_step_deg, &others);
       if (std::isfinite(a) && std::isfinite(b)) error_kb = std::max(error_kb, std::abs(a - b));
