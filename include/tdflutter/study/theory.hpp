@@ -8,12 +8,18 @@
 /// is the flat plate and whose inflow is along its chord (|β − θ| ≤ 0.01°); the plate's 0.5 %
 /// thickness and round edges are what the Euler solution has and the theory has not.
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <functional>
+#include <map>
+#include <mutex>
 #include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "tdflutter/study/parallel.hpp"
 #include "tdflutter/study/report.hpp"
 #include "tdflutter/study/settings.hpp"
 #include "tdflutter/theory/cascade_stability.hpp"
@@ -52,7 +58,36 @@ struct theory_result {
   return {};
 }
 
-/// The theory of case c; throws invalid_input when theory_not_applicable(c) says why not.
+namespace detail {
+
+/// The pitching solutions of one theory by k_b, each solved once, from any thread: the three
+/// root finders of linear_theory scan the same k_b (theory::scan_points).
+class cached_pitch_solves {
+ public:
+  cached_pitch_solves(const theory::supersonic_cascade& plates, double pivot) : plates_(plates), pivot_(pivot) {}
+  theory::influence operator()(double k) {
+    {
+      std::lock_guard lock(m_);
+      if (const auto known = solved_.find(k); known != solved_.end()) return known->second;
+    }
+    auto solved = plates_.solve(k, {1.0, 0.0, pivot_});
+    std::lock_guard lock(m_);
+    return solved_.emplace(k, std::move(solved)).first->second;
+  }
+
+ private:
+  const theory::supersonic_cascade& plates_;
+  double pivot_;
+  std::mutex m_;
+  std::map<double, theory::influence> solved_;
+};
+
+}  // namespace detail
+
+/// The theory of case c; throws invalid_input when theory_not_applicable(c) says why not. Its
+/// solves run on c.thread_count() threads: the sweep's k_b together, then the root finders'
+/// common scan ahead in rounds of one k_b per thread until each of the three has changed sign,
+/// then the three refinements side by side. The answers are those of one thread, bit for bit.
 template <class Observer = null_observer>
 theory_result linear_theory(const analysis_case& c, Observer&& observer = {}) {
   if (const auto why = theory_not_applicable(c); !why.empty()) throw invalid_input("theory: " + why);
@@ -61,12 +96,38 @@ theory_result linear_theory(const analysis_case& c, Observer&& observer = {}) {
   r.cascade = {c.cascade.inlet_mach, c.cascade.grid.stagger_deg, c.cascade.grid.gap};
   r.pivot = c.structure.elastic_axis;
   const theory::supersonic_cascade plates(r.cascade);
-  for (const double kb : c.frequency_domain.reduced_frequencies) r.influence.push_back(plates.solve(kb, {1.0, 0.0, r.pivot}));
+  const int threads = c.thread_count();
+  const auto& kbs = c.frequency_domain.reduced_frequencies;
+  r.influence.resize(kbs.size());
+  parallel_for(static_cast<int>(kbs.size()), threads, [&](int n) {
+    r.influence[static_cast<std::size_t>(n)] = plates.solve(kbs[static_cast<std::size_t>(n)], {1.0, 0.0, r.pivot});
+  });
   const auto worst = theory::least_stable(r.influence.front());
   r.least_stable_sigma_deg = worst.sigma_rad * 180.0 / std::numbers::pi;
-  r.kb_at_least_stable = theory::crossing_reduced_frequency(plates, worst.sigma_rad, r.pivot);
-  r.kb_at_case_sigma = theory::crossing_reduced_frequency(plates, c.unsteady.sigma_deg * std::numbers::pi / 180.0, r.pivot);
-  r.row = theory::worst_crossing(plates, r.pivot);
+  const double case_sigma = c.unsteady.sigma_deg * std::numbers::pi / 180.0;
+
+  detail::cached_pitch_solves solve(plates, r.pivot);
+  const std::array<std::function<double(const theory::influence&)>, 3> functions = {
+      [&](const theory::influence& i) { return i.at(worst.sigma_rad).moment.imag(); },
+      [&](const theory::influence& i) { return i.at(case_sigma).moment.imag(); },
+      [](const theory::influence& i) { return theory::least_stable(i).im_moment; }};
+  const auto scan = theory::scan_points();
+  std::vector<theory::influence> scanned;
+  const auto changed_sign = [&](const auto& f) {
+    for (std::size_t m = 0; m + 1 < scanned.size(); ++m)
+      if (f(scanned[m]) > 0.0 && f(scanned[m + 1]) <= 0.0) return true;
+    return false;
+  };
+  while (scanned.size() < scan.size() && !std::all_of(functions.begin(), functions.end(), changed_sign)) {
+    const std::size_t first = scanned.size(), count = std::min(scan.size() - first, static_cast<std::size_t>(threads));
+    scanned.resize(first + count);
+    parallel_for(static_cast<int>(count), threads, [&](int m) { scanned[first + m] = solve(scan[first + m]); });
+  }
+  parallel_for(3, threads, [&](int task) {
+    if (task == 0) r.kb_at_least_stable = theory::crossing_reduced_frequency(std::ref(solve), worst.sigma_rad);
+    if (task == 1) r.kb_at_case_sigma = theory::crossing_reduced_frequency(std::ref(solve), case_sigma);
+    if (task == 2) r.row = theory::worst_crossing(std::ref(solve));
+  });
   r.seconds = clock.seconds();
   report(observer, "      linear theory (flat plates, supersonic leading-edge locus): least stable sigma = %.2f deg at "
                    "k_b = %g; Im{c_m} = 0 at k_b = %.4f there, %.4f at sigma = %.0f deg; the row's boundary k_b,F = "

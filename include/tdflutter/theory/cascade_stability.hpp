@@ -13,6 +13,7 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <vector>
 
 #include "tdflutter/theory/supersonic_cascade.hpp"
 
@@ -62,10 +63,25 @@ struct least_stable_phase {
   return k;
 }
 
-/// k_b,F at one σ: the k_b where Im{c_m}(σ) of pitch about `pivot` changes from + (unstable, low
-/// k_b) to − (stable); NaN if it does not in [0.05, 8].
+/// The k_b at which first_downward_root evaluates its scan (the same doubles, in order): what a
+/// caller can solve ahead, in parallel, for the root finders below.
+[[nodiscard]] inline std::vector<double> scan_points(double k_lo = 0.05, double k_hi = 8.0, double ratio = 1.25) {
+  std::vector<double> k{k_lo};
+  while (k.back() < k_hi) k.push_back(std::min(k.back() * ratio, k_hi));
+  return k;
+}
+
+/// The pitching solution at a k_b: a supersonic_cascade's solve, or a cache of them.
+using pitch_solver = std::function<influence(double)>;
+
+/// k_b,F at one σ: the k_b where Im{c_m}(σ) of pitch changes from + (unstable, low k_b) to −
+/// (stable); NaN if it does not in [0.05, 8].
+[[nodiscard]] inline double crossing_reduced_frequency(const pitch_solver& solve, double sigma_rad) {
+  return first_downward_root([&](double k) { return solve(k).at(sigma_rad).moment.imag(); });
+}
+/// The same about `pivot`, solved by `theory`.
 [[nodiscard]] inline double crossing_reduced_frequency(const supersonic_cascade& theory, double sigma_rad, double pivot) {
-  return first_downward_root([&](double k) { return theory.solve(k, {1.0, 0.0, pivot}).at(sigma_rad).moment.imag(); });
+  return crossing_reduced_frequency([&](double k) { return theory.solve(k, {1.0, 0.0, pivot}); }, sigma_rad);
 }
 
 /// The row's flutter boundary over all σ: the k_b where max_σ Im{c_m} changes sign, and the σ
@@ -75,12 +91,14 @@ struct flutter_boundary {
   double sigma_rad = NAN;
 };
 
-[[nodiscard]] inline flutter_boundary worst_crossing(const supersonic_cascade& theory, double pivot) {
-  const auto worst = [&](double k) { return least_stable(theory.solve(k, {1.0, 0.0, pivot})).im_moment; };
+[[nodiscard]] inline flutter_boundary worst_crossing(const pitch_solver& solve) {
   flutter_boundary b;
-  b.reduced_frequency = first_downward_root(worst);
-  if (std::isfinite(b.reduced_frequency)) b.sigma_rad = least_stable(theory.solve(b.reduced_frequency, {1.0, 0.0, pivot})).sigma_rad;
+  b.reduced_frequency = first_downward_root([&](double k) { return least_stable(solve(k)).im_moment; });
+  if (std::isfinite(b.reduced_frequency)) b.sigma_rad = least_stable(solve(b.reduced_frequency)).sigma_rad;
   return b;
+}
+[[nodiscard]] inline flutter_boundary worst_crossing(const supersonic_cascade& theory, double pivot) {
+  return worst_crossing([&](double k) { return theory.solve(k, {1.0, 0.0, pivot}); });
 }
 
 }  // namespace tdflutter::theory
