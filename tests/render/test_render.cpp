@@ -4,10 +4,13 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include <tdflutter/render/cascade_scene.hpp>
 #include <tdflutter/render/frame_sink.hpp>
 #include <tdflutter/render/plot.hpp>
+#include <tdflutter/render/study_pictures.hpp>
 
 #include <opencv2/videoio.hpp>
 
@@ -184,4 +187,49 @@ TEST(Render, BothCodecsOfTheFallbackWorkOnThisSystem) {
     for (cv::Mat f; r.read(f);) ++frames;
     EXPECT_EQ(frames, 5) << fourcc;
   }
+}
+
+// The animation's frames are rendered on several threads, each with its own OSMesa context: every
+// PNG must be the frame one renderer draws for that frame, and the video must hold the frames in
+// their order (each video frame nearest its own PNG).
+TEST(Render, FramesRenderedOnSeveralThreadsAreTheOneThreadFramesInOrder) {
+  const fs::path dir = fs::temp_directory_path() / "tdflutter_render_frames_test";
+  fs::remove_all(dir);
+  std::vector<render::cascade_frame> frames(9);
+  for (std::size_t k = 0; k < frames.size(); ++k) frames[k].passages = {lens(0.01 * static_cast<double>(k))};
+  study::picture_settings p;
+  p.width = 320;
+  p.height = 180;
+  p.blades_shown = 1;
+  const auto written = render::detail::render_frames(dir, "movie", 10.0, frames, p, 0.4, "cp", "test");
+  ASSERT_EQ(written.frames, 9);
+  const auto [lo, hi] = render::robust_range(frames);
+  auto ss = render::scene_settings_for(p, 0.4, "cp", lo, hi);
+  ss.title = "test";
+  render::cascade_renderer one(ss);
+  std::vector<cv::Mat> png;
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04zu.png", k);
+    png.push_back(cv::imread((dir / name).string()));
+    ASSERT_FALSE(png.back().empty()) << name;
+    cv::Mat diff;
+    cv::absdiff(png.back(), one.render(frames[k]), diff);
+    EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0) << "frame " << k << " differs from the one-thread rendering";
+  }
+  ASSERT_FALSE(written.video.empty());
+  cv::VideoCapture video(written.video.string());
+  ASSERT_TRUE(video.isOpened());
+  int k = 0;
+  for (cv::Mat f; video.read(f); ++k) {
+    ASSERT_LT(k, 9);
+    double best = 1e300;
+    int nearest = -1;
+    for (int m = 0; m < 9; ++m) {
+      const double d = cv::norm(f, png[static_cast<std::size_t>(m)], cv::NORM_L1);
+      if (d < best) best = d, nearest = m;
+    }
+    EXPECT_EQ(nearest, k) << "video frame " << k;
+  }
+  EXPECT_EQ(k, 9);
 }

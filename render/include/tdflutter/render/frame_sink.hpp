@@ -24,18 +24,27 @@ class frame_sink {
     std::filesystem::create_directories(directory_);
   }
 
+  /// The next frame: its PNG and the video's next frame.
   void write(const cv::Mat& frame) {
-    if (png_) {
-      char name[32];
-      std::snprintf(name, sizeof name, "frame_%04d.png", count_);
-      const auto target = directory_ / name, tmp = io::temporary_for(target);
-      if (!cv::imwrite(tmp.string(), frame)) throw invalid_input("frame_sink: could not write " + target.string());
-      io::publish(tmp, target);
-    }
+    if (png_) write_png(frame, count_);
+    write_video(frame);
+  }
+  /// Frame `index` as frame_NNNN.png only: from any thread (render_frames renders and writes
+  /// frames on several); the video gets its frames from write_video, in order.
+  void write_png(const cv::Mat& frame, int index) const {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.png", index);
+    const auto target = directory_ / name, tmp = io::temporary_for(target);
+    if (!cv::imwrite(tmp.string(), frame)) throw invalid_input("frame_sink: could not write " + target.string());
+    io::publish(tmp, target);
+  }
+  /// The video's next frame (one thread, in order).
+  void write_video(const cv::Mat& frame) {
     if (count_ == 0) open_video(frame.size());
     if (video_.isOpened()) video_.write(frame);
     ++count_;
   }
+  [[nodiscard]] bool writes_png() const { return png_; }
 
   /// The video file written ("" if no codec could be opened).
   [[nodiscard]] std::filesystem::path video() const { return video_path_; }

@@ -6,12 +6,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <numbers>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -171,16 +175,80 @@ struct written_frames {
 };
 
 /// The frames, coloured by `field` over their robust range, as `out`/frame_NNNN.png and a video
-/// `stem`.mp4 (or .avi) at `fps`.
+/// `stem`.mp4 (or .avi) at `fps`. Rendering is one OSMesa context per worker thread (a frame
+/// costs ~20 ms to render and ~9 ms to write as PNG, 1280 × 720, and neither depends on another
+/// frame), each worker rendering and writing every `workers`-th frame; the calling thread hands
+/// them to the video in order, at most two frames per worker ahead of it. The frames are those
+/// of one thread, pixel for pixel.
 inline written_frames render_frames(const std::filesystem::path& out, const std::string& stem, double fps,
                                     const std::vector<cascade_frame>& frames, const study::picture_settings& p, double gap,
                                     const std::string& field, const std::string& title) {
   const auto [lo, hi] = robust_range(frames);
   auto ss = scene_settings_for(p, gap, field, lo, hi);
   ss.title = title;
-  cascade_renderer renderer(ss);
   frame_sink sink(out, stem, fps);
-  for (const auto& f : frames) sink.write(renderer.render(f));
+  const int n = static_cast<int>(frames.size());
+  const int workers = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, std::min(4, std::max(n, 1)));
+  const int ahead = 2 * workers;
+  std::vector<cv::Mat> slot(static_cast<std::size_t>(ahead));
+  std::vector<int> holds(static_cast<std::size_t>(ahead), -1);  // the frame in each slot
+  int next_video = 0;
+  bool failed = false;
+  std::exception_ptr failure;
+  std::mutex m;
+  std::condition_variable changed;
+  const auto work = [&](int first) {
+    try {
+      std::unique_ptr<cascade_renderer> renderer;
+      {
+        std::lock_guard lock(m);  // Mesa's context creation, one at a time
+        renderer = std::make_unique<cascade_renderer>(ss);
+      }
+      for (int k = first; k < n; k += workers) {
+        {
+          std::unique_lock lock(m);
+          changed.wait(lock, [&] { return failed || k < next_video + ahead; });
+          if (failed) return;
+        }
+        cv::Mat frame = renderer->render(frames[static_cast<std::size_t>(k)]);
+        if (sink.writes_png()) sink.write_png(frame, k);
+        std::lock_guard lock(m);
+        slot[static_cast<std::size_t>(k % ahead)] = std::move(frame);
+        holds[static_cast<std::size_t>(k % ahead)] = k;
+        changed.notify_all();
+      }
+    } catch (...) {
+      std::lock_guard lock(m);
+      if (!failure) failure = std::current_exception();
+      failed = true;
+      changed.notify_all();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < workers; ++t) pool.emplace_back(work, t);
+  for (int k = 0; k < n; ++k) {
+    cv::Mat frame;
+    {
+      std::unique_lock lock(m);
+      changed.wait(lock, [&] { return failed || holds[static_cast<std::size_t>(k % ahead)] == k; });
+      if (failed) break;
+      frame = std::move(slot[static_cast<std::size_t>(k % ahead)]);
+      holds[static_cast<std::size_t>(k % ahead)] = -1;
+    }
+    try {
+      sink.write_video(frame);
+    } catch (...) {
+      std::lock_guard lock(m);
+      if (!failure) failure = std::current_exception();
+      failed = true;
+    }
+    std::lock_guard lock(m);
+    ++next_video;
+    changed.notify_all();
+    if (failed) break;
+  }
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
   sink.close();
   return {sink.frames(), ss.width, ss.height, sink.video(), sink.codec()};
 }
