@@ -290,3 +290,33 @@ TEST(aeroelastic, pitch_plunge_with_the_loads_off_is_the_two_dof_structure_alone
   EXPECT_NEAR(g.x()(i, 0), moved[0], 1e-13);
   EXPECT_NEAR(g.y()(i, 0), moved[1], 1e-13);
 }
+
+namespace {
+
+// Two blades free at σ = 180° beside a small σ = 0 motion of almost the same frequency and
+// another damping (what a loaded row's steady moment starts at release): each blade's own fit
+// mixes the two and is biased, with opposite signs on the two blades; the tuned wave
+// (1/N) Σ_k cos(kσ) α_k holds the σ = 180° mode alone and gives its damping exactly.
+TEST(time_response, the_tuned_wave_separates_the_mode_from_a_beating_sigma_0_motion) {
+  const double dtau = 0.01, w180 = 1.0, w0 = 0.9995, z180 = 2e-5, z0 = 4e-4;
+  std::vector<std::vector<double>> alpha(2);
+  for (int n = 0; n < 20000; ++n) {
+    const double t = n * dtau;
+    const double mode = 1.0 * std::exp(-z180 * w180 * t) * std::sin(w180 * t);
+    const double common = 0.03 + 0.03 * std::exp(-z0 * w0 * t) * std::sin(w0 * t + 0.4);
+    alpha[0].push_back(mode + common);   // blade 0
+    alpha[1].push_back(-mode + common);  // blade 1 lags by 180°
+  }
+  const auto wave = cascade::detail::tuned_wave(alpha, 0, 180.0);
+  const auto fit = analysis::fit_damped_sinusoid(wave, dtau);
+  const auto blade0 = analysis::fit_damped_sinusoid(alpha[0], dtau), blade1 = analysis::fit_damped_sinusoid(alpha[1], dtau);
+  std::printf("zeta: tuned wave %.4e, blade 0 %.4e, blade 1 %.4e (exact %.1e)\n", fit.damping_ratio, blade0.damping_ratio,
+              blade1.damping_ratio, z180);
+  EXPECT_NEAR(fit.damping_ratio, z180, 1e-8);
+  EXPECT_NEAR(fit.frequency, w180 * std::sqrt(1.0 - z180 * z180), 1e-7);
+  EXPECT_GT(std::abs(blade0.damping_ratio - z180), 1e-6) << "a blade's own fit is biased by the beating";
+  const auto at_zero = cascade::detail::tuned_wave(alpha, 0, 0.0);  // σ = 0: the common motion and its mean
+  EXPECT_NEAR(analysis::fit_damped_sinusoid(at_zero, dtau).mean, 0.03, 1e-3);
+}
+
+}  // namespace

@@ -66,6 +66,14 @@ struct time_response {
   std::vector<std::vector<double>> plunge; ///< per blade, h/b (positive down); empty for dofs = 1
   std::vector<std::vector<double>> lift;   ///< per blade, c_l normal to the mean chord; empty for dofs = 1
   std::vector<analysis::damped_oscillation> log_decrement, fit;  ///< per blade, free window of α
+  /// The tuned wave the forced cycles excite, q = (1/N) Σ_k cos(kσ) α_k over the group's N blades
+  /// (blade k leading blade 0 by kσ), over the same window. A blade's own α also holds the group's
+  /// other waves, which a loaded row starts at release: its steady moment shifts the blades'
+  /// equilibrium alike, a σ = 0 motion (stator: 0.03° beside 1°) at nearly the same frequency,
+  /// whose beating biased each blade's fitted ζ by ±1.4e-5, with opposite signs on the two blades.
+  /// At σ = 0° or 180° q is exactly the tuned mode; at other σ it also holds the backward wave
+  /// (−σ) if that was excited (the forced cycles excite the forward one).
+  analysis::damped_oscillation wave_log_decrement, wave_fit;
   long first_free_step = 0;                ///< index of the first step after release
   long window_start = 0;                   ///< first step of the analysed window
   long restarted_at = -1;                  ///< the step a restart continued from (−1: none)
@@ -74,12 +82,12 @@ struct time_response {
   long last_good_step = -1;                ///< the level `last_good` holds (diverged runs)
   std::vector<passage_snapshot> last_good; ///< every passage at the last completed level (diverged runs)
 
-  /// Blade 0's damping ratio (fit) and ω/ω_α: what the flutter interpolation uses.
-  /// dofs > 1: blade 0's coupled modes from its (α, h/b) together (analysis::matrix_pencil),
+  /// dofs > 1: the tuned wave's coupled modes from its (α, h/b) together (analysis::matrix_pencil),
   /// heaviest first; the lightest ones (below 1 % of the heaviest's weight) are left out.
   std::vector<analysis::damped_mode> modes;
 
-  /// Blade 0's (V*, ζ, ω/ω_α): of the pitch fit, or with plunge of the least damped coupled mode.
+  /// (V*, ζ, ω/ω_α) of the tuned wave: of its pitch fit, or with plunge of its least damped
+  /// coupled mode.
   [[nodiscard]] analysis::response_point point() const {
     if (dofs > 1 && !modes.empty()) {
       const auto* m = &modes.front();
@@ -87,7 +95,7 @@ struct time_response {
         if (x.damping_ratio < m->damping_ratio) m = &x;
       return {reduced_speed, m->damping_ratio, m->frequency / pitch_frequency};
     }
-    return {reduced_speed, fit[0].damping_ratio, fit[0].frequency / pitch_frequency};
+    return {reduced_speed, wave_fit.damping_ratio, wave_fit.frequency / pitch_frequency};
   }
 };
 

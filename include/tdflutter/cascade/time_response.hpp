@@ -3,8 +3,10 @@
 ///                          release, free cycles; histories of every blade and their damping;
 ///                          periodic checkpoints, restart, and a clean stop on request.
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <numbers>
 #include <span>
 #include <string>
 #include <vector>
@@ -28,6 +30,20 @@ struct response_step {
 };
 
 namespace detail {
+/// The tuned wave's coordinate (time_response::wave_fit) from step `from` on: q = (1/N)
+/// Σ_k cos(kσ) x_k of the group's N per-blade histories x_k, with blade_phase's kσ.
+[[nodiscard]] inline std::vector<double> tuned_wave(const std::vector<std::vector<double>>& per_blade, std::size_t from,
+                                                    double sigma_deg) {
+  const std::size_t n = per_blade.front().size() - from;
+  std::vector<double> q(n, 0.0);
+  for (std::size_t k = 0; k < per_blade.size(); ++k) {
+    const double weight =
+        std::cos(blade_phase(static_cast<int>(k), sigma_deg * std::numbers::pi / 180.0)) / static_cast<double>(per_blade.size());
+    for (std::size_t m = 0; m < n; ++m) q[m] += weight * per_blade[k][from + m];
+  }
+  return q;
+}
+
 /// What identifies a response run in its checkpoint (a checkpoint of another run is refused).
 inline std::vector<double> response_identity(const cascade_case& c, const aeroelastic_settings& s, int free_cycles, int grids,
                                              const structure::pitch_plunge_section* bending = nullptr) {
@@ -179,10 +195,16 @@ time_response run_time_response(Cascade& a, int free_cycles, Observer&& observer
     r.log_decrement.push_back(analysis::log_decrement(window, r.dtau));
     r.fit.push_back(analysis::fit_damped_sinusoid(window, r.dtau));
   }
+  const auto from = static_cast<std::size_t>(r.window_start);
+  const auto wave = [&](const std::vector<std::vector<double>>& per_blade) {
+    return detail::tuned_wave(per_blade, from, settings.sigma_deg);
+  };
+  const auto alpha_wave = wave(r.alpha);
+  r.wave_log_decrement = analysis::log_decrement(alpha_wave, r.dtau);
+  r.wave_fit = analysis::fit_damped_sinusoid(alpha_wave, r.dtau);
   if (r.dofs > 1) {  // two coupled modes and the means of α and h: order 5
-    const auto from = static_cast<std::size_t>(r.window_start);
-    const std::vector<std::span<const double>> channels{std::span<const double>(r.alpha[0]).subspan(from),
-                                                        std::span<const double>(r.plunge[0]).subspan(from)};
+    const auto plunge_wave = wave(r.plunge);
+    const std::vector<std::span<const double>> channels{alpha_wave, plunge_wave};
     auto modes = analysis::matrix_pencil(channels, r.dtau, 5);
     for (const auto& m : modes)
       if (m.weight >= 0.01 * modes.front().weight) r.modes.push_back(m);

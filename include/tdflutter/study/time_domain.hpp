@@ -114,10 +114,13 @@ void report_response(Observer& o, const analysis_case& c, const cascade::time_re
            m.amplitude.size() > 1 && std::abs(m.amplitude[0]) > 0.0 ? std::abs(m.amplitude[1]) / std::abs(m.amplitude[0]) : 0.0,
            m.damping_ratio > 0 ? "  converging" : "  diverging");
   for (std::size_t k = 0; k < r.fit.size(); ++k)
-    report(o, "      V* = %.4f blade %zu: zeta = %+.4e (fit), %+.4e (log decrement); omega/omega_alpha = %.4f; mean %+.4f deg%s "
-           "(%.1f s)", r.reduced_speed, k + 1, r.fit[k].damping_ratio, r.log_decrement[k].damping_ratio,
-           r.fit[k].frequency / r.pitch_frequency, r.fit[k].mean / degree,
-           k == 0 ? (r.fit[k].damping_ratio > 0 ? "  converging" : "  diverging") : "", seconds);
+    report(o, "      V* = %.4f blade %zu: zeta = %+.4e (fit), %+.4e (log decrement); omega/omega_alpha = %.4f; mean %+.4f deg",
+           r.reduced_speed, k + 1, r.fit[k].damping_ratio, r.log_decrement[k].damping_ratio,
+           r.fit[k].frequency / r.pitch_frequency, r.fit[k].mean / degree);
+  if (!r.fit.empty())
+    report(o, "      V* = %.4f tuned wave (sigma = %g deg): zeta = %+.4e (fit), %+.4e (log decrement); omega/omega_alpha = "
+           "%.4f%s (%.1f s)", r.reduced_speed, c.unsteady.sigma_deg, r.wave_fit.damping_ratio, r.wave_log_decrement.damping_ratio,
+           r.wave_fit.frequency / r.pitch_frequency, r.wave_fit.damping_ratio > 0 ? "  converging" : "  diverging", seconds);
 }
 
 /// The paper's method: linear interpolation of ζ between the first two speeds of r.points that
