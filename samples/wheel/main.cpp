@@ -207,7 +207,7 @@ class wheel_study {
         const auto t = std::chrono::steady_clock::now();
         const auto x = study::response<Model>(cm, steady, v, 1, log);
         tuned_seconds[static_cast<std::size_t>(m)] = seconds_since(t);
-        if (!x.fit.empty()) tuned[static_cast<std::size_t>(m)] = x.fit[0].damping_ratio;
+        if (!x.fit.empty()) tuned[static_cast<std::size_t>(m)] = x.wave_fit.damping_ratio;
       });
       tuned_wall = seconds_since(t1);
     }

@@ -87,10 +87,10 @@ TEST(wheel, every_traveling_wave_from_one_random_start_is_the_tuned_group_respon
       c.unsteady.sigma_deg = x.sigma_deg;
       c.unsteady.free_cycles = w.free_cycles;
       const auto tuned = study::response<cascade::bdf2_flow>(c, r.steady, v, 2, r.quiet);
-      const double zt = tuned.fit[0].damping_ratio, zw = x.mode.damping_ratio;
+      const double zt = tuned.wave_fit.damping_ratio, zw = x.mode.damping_ratio;
       std::printf("V* = %.1f, sigma = %5.1f: zeta wheel %+.5e, tuned group %+.5e (%+.2f %%); omega/omega_alpha %.5f vs %.5f\n", v,
                   x.sigma_deg, zw, zt, 100.0 * (zw - zt) / std::abs(zt), x.mode.frequency / wheel.response.pitch_frequency,
-                  tuned.fit[0].frequency / tuned.pitch_frequency);
+                  tuned.wave_fit.frequency / tuned.pitch_frequency);
       ASSERT_TRUE(x.found);
       EXPECT_LE(std::abs(zw - zt), std::max(0.05 * std::abs(zt), 2e-5)) << "V* = " << v << ", sigma = " << x.sigma_deg;
       if (zw < least_wheel) least_wheel = zw, least_wheel_n = x.index;
