@@ -34,7 +34,8 @@ for signal in KILL TERM; do
   echo "SIG$signal: restarted run identical to the uninterrupted one"
 done
 # The sweep, by influence runs and by groups: SIGTERM after three runs keeps the finished ones;
-# --restart reuses them and the frequency-domain table is byte-identical to an uninterrupted sweep's.
+# --restart reuses them and the frequency-domain table, the summary and every C_k are byte-identical
+# to an uninterrupted sweep's.
 for method in influence groups; do
   # (40 steps per cycle and one sub-iteration: the restart must be exact whatever the accuracy.)
   sweep=(sweep "$case_file" --no-render --no-error-estimate --threads 1 "${small_grid[@]}"
@@ -49,6 +50,9 @@ for method in influence groups; do
   "$program" "${sweep[@]}" -o "$run" --restart > "$run.restart.log"
   grep -h "taken from the interrupted run" "$run.restart.log"
   cmp "$work/sweep_reference_$method/frequency_domain.csv" "$run/frequency_domain.csv"
+  # The root runs too (they start from earlier runs' flows, which a restart must run again).
+  cmp "$work/sweep_reference_$method/summary.json" "$run/summary.json"
+  [[ $method != influence ]] || cmp "$work/sweep_reference_$method/influence_coefficients.csv" "$run/influence_coefficients.csv"
   echo "sweep ($method) SIGTERM: restarted sweep identical to the uninterrupted one"
 done
 

@@ -12,16 +12,17 @@
 /// outermost passage on each side — when the sweep's runs showed their C_k to vanish (below
 /// `negligible_coefficient`): over the chord the wedge reaches only the blades inside, and from
 /// behind the trailing-edge plane nothing returns upstream (cascade/influence_run.hpp); on the
-/// flat plate the narrow window's C_k agree with the wide one's to 1e-9. Every other k_b,F (at the critical σ,
-/// at the case's σ, the whole curve on the σ grid) is the root of the interpolated C_k; its
-/// error is measured by leaving each interior run out and predicting it from the others.
+/// flat plate the narrow window's C_k agree with the wide one's to 1e-9. Every other k_b,F (at
+/// the critical σ, at the case's σ, the whole curve on the σ grid) is the root of the
+/// interpolated C_k; its error is measured by leaving each interior run out and predicting it
+/// from the others.
 
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
 #include <functional>
-#include <map>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -101,7 +102,8 @@ struct influence_sweep_result {
     int wide = 0;
     for (const auto& r : runs) wide += r.passages == window.passages();
     const int narrow = static_cast<int>(runs.size()) - wide;
-    std::string d = std::to_string(wide) + (wide == 1 ? " run" : " runs") + " of " + std::to_string(window.passages()) + " passages";
+    std::string d = std::to_string(wide) + (wide == 1 ? " run" : " runs") + " of " + std::to_string(window.passages());
+    d += " passages";
     if (narrow > 0) d += " and " + std::to_string(narrow) + " of " + std::to_string(root_window.passages());
     return d;
   }
@@ -151,36 +153,62 @@ influence_sweep_result influence_sweep(const analysis_case& c, const steady_resu
   const auto [kb0, kb1] = c.frequency_domain.reduced_frequencies;
   const int threads = c.thread_count();
   r.root_window = r.window;
-  // Each run's final flow, by k_b: a later run starts from the nearest one (continuation in k_b),
-  // which leaves it only the transient of the change of frequency. The first two start from the
-  // steady flow (they run at once); runs recalled from a run folder leave no flow.
-  std::map<double, cascade::influence_state> finals;
-  finals[kb0], finals[kb1];  // made before the first two runs fill them from two threads
-  const auto run = [&](double kb, int group_threads, const cascade::influence_window& window, bool continued) {
-    if (auto known = recall_influence(observer, kb)) return *known;
+  // Every run in the order it was started, where it started from and the flow it ended with: a
+  // later run starts from the nearest one in k_b (continuation: only the change of frequency is
+  // then a transient). The first two start from the steady flow (they run at once). A run recalled
+  // from a run folder has no flow; when a later run needs it, it is run again from its own start
+  // — the runs are deterministic — so a restarted sweep gives the uninterrupted one's answers.
+  struct started {
+    double kb;
+    cascade::influence_window window;
+    int from;  ///< index of the run it continued (−1: the steady flow)
+    cascade::influence_state flow;
+  };
+  std::deque<started> history;  // a deque: references to entries stay valid as runs are added
+  // Runs entry h on `group_threads` and keeps its final flow; `flow_of` gives the flow it starts from.
+  const auto execute = [&](const auto& flow_of, started& h, int group_threads) {
+    if (h.from < 0)
+      return cascade::influence_run<Model>(steady.flow, settings, h.kb, steady.steady.state, h.window, group_threads, {}, &h.flow);
+    return cascade::continued_influence_run<Model>(steady.flow, settings, h.kb, flow_of(flow_of, h.from), h.window, group_threads,
+                                                   {}, &h.flow);
+  };
+  const auto flow_of = [&](const auto& self, int j) -> const cascade::influence_state& {
+    auto& h = history[static_cast<std::size_t>(j)];
+    if (h.flow.passages.empty()) {
+      (void)execute(self, h, threads);
+      report(observer, "      influence run at k_b = %.5f run again for its final flow (it was taken from the run folder)", h.kb);
+    }
+    return h.flow;
+  };
+  const auto run = [&](std::size_t slot, int group_threads) {
+    auto& h = history[slot];
+    if (auto known = recall_influence(observer, h.kb)) return *known;
     if (observer.stop_requested()) throw run_interrupted("stopped during the influence runs; finished runs kept");
-    const std::pair<const double, cascade::influence_state>* from = nullptr;
-    for (const auto& entry : finals)
-      if (continued && !entry.second.passages.empty() && (!from || std::abs(entry.first - kb) < std::abs(from->first - kb)))
-        from = &entry;
-    cascade::influence_state end;
-    auto ic = from ? cascade::continued_influence_run<Model>(steady.flow, settings, kb, from->second, window, group_threads, {}, &end)
-                   : cascade::influence_run<Model>(steady.flow, settings, kb, steady.steady.state, window, group_threads, {}, &end);
-    if (const auto kept = finals.find(kb); kept != finals.end()) kept->second = std::move(end);  // no insertion: two threads
-    else finals.emplace(kb, std::move(end));
+    auto ic = execute(flow_of, h, group_threads);
     notify(observer, influence_run_done{ic});
     char start[64] = "";
-    if (from) std::snprintf(start, sizeof start, " from the flow at k_b = %.5f", from->first);
+    if (h.from >= 0)
+      std::snprintf(start, sizeof start, " from the flow at k_b = %.5f", history[static_cast<std::size_t>(h.from)].kb);
     report(observer, "      influence run at k_b = %.5f%s: %d passages, %d cycles%s; max|C_k| (c_m) = %.4f, |C_k| of the "
-                     "outermost blades %.1e, %.1e", kb, start, ic.passages, ic.cycles, ic.periodic ? "" : " (not periodic)",
+                     "outermost blades %.1e, %.1e", h.kb, start, ic.passages, ic.cycles, ic.periodic ? "" : " (not periodic)",
            ic.largest_moment(), std::abs(ic.terms.front().cm), std::abs(ic.terms.back().cm));
     return ic;
+  };
+  // A later run, continued from the nearest run so far.
+  const auto continued_run = [&](double kb, const cascade::influence_window& window) {
+    int from = 0;
+    for (std::size_t j = 1; j < history.size(); ++j)
+      if (std::abs(history[j].kb - kb) < std::abs(history[static_cast<std::size_t>(from)].kb - kb)) from = static_cast<int>(j);
+    history.push_back({kb, window, from, {}});
+    return run(history.size() - 1, threads);
   };
   report(observer, "      influence window: %d passages (%d below, %d above the moving blade)%s", r.window.passages(),
          r.window.below, r.window.above, c.frequency_domain.window[0] > 0 ? " as set" : " from the Mach-wave geometry");
   r.runs.resize(2);
+  history.push_back({kb0, r.window, -1, {}});
+  history.push_back({kb1, r.window, -1, {}});
   parallel_for(2, threads, [&](int k) {
-    r.runs[static_cast<std::size_t>(k)] = run(k == 0 ? kb0 : kb1, std::max(1, threads / 2), r.window, false);
+    r.runs[static_cast<std::size_t>(k)] = run(static_cast<std::size_t>(k), std::max(1, threads / 2));
   });
   r.critical_sigma_deg = largest_im_cm(r.runs[0]).sigma_deg;
 
@@ -189,8 +217,7 @@ influence_sweep_result influence_sweep(const analysis_case& c, const steady_resu
   const auto worst = [](const cascade::influence_coefficients& ic) { return largest_im_cm(ic).im_cm; };
   for (int widen = 0; widen < 4 && !(worst(r.runs[0]) > 0.0 && worst(r.runs[1]) < 0.0); ++widen) {
     const bool up = worst(r.runs[1]) > 0.0;
-    const double kb = (up ? r.highest_kb() : r.lowest_kb()) * (up ? 1.5 : 1.0 / 1.5);
-    r.runs.push_back(run(kb, threads, r.window, true));
+    r.runs.push_back(continued_run((up ? r.highest_kb() : r.lowest_kb()) * (up ? 1.5 : 1.0 / 1.5), r.window));
     std::sort(r.runs.begin(), r.runs.end(), [](auto& a, auto& b) { return a.reduced_frequency < b.reduced_frequency; });
     report(observer, "      k_b widened to [%.4f, %.4f]", r.lowest_kb(), r.highest_kb());
   }
@@ -221,7 +248,7 @@ influence_sweep_result influence_sweep(const analysis_case& c, const steady_resu
     }
     r.worst_kb = downward_root(row, r.lowest_kb(), r.highest_kb());  // the interpolated root if the runs end here
     if (!std::isfinite(r.worst_kb) || n == 6 || std::abs(r.worst_kb - previous) < settled * r.worst_kb) break;
-    r.runs.push_back(run(r.worst_kb, threads, r.root_window, true));
+    r.runs.push_back(continued_run(r.worst_kb, r.root_window));
     previous = r.worst_kb;
   }
   if (std::isfinite(r.worst_kb)) r.worst_sigma_deg = largest_im_cm(r.at(r.worst_kb)).sigma_deg;
