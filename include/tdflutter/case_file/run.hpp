@@ -43,8 +43,7 @@ inline study::flutter_result run_flutter_analysis(const study::analysis_case& c,
   const study::stopwatch clock;
   study::flutter_result r{study::steady_flow(c, o), std::nullopt, std::nullopt, std::nullopt, std::nullopt,
                           study::paper_reference_for(c.base), 0.0};
-  if (which.frequency_domain && c.frequency_domain.enabled)
-    study::frequency_domain_beside_theory(c, which, r, o, [&] { return run_frequency_domain(c, r.steady, o); });
+  if (which.frequency_domain && c.frequency_domain.enabled) r.frequency = run_frequency_domain(c, r.steady, o);
   if (c.frequency_domain.time_scheme == adi::time_scheme_kind::bdf2)  // the error bars with the sweep's scheme
     study::add_theory_and_error_bars<cascade::bdf2_flow>(c, which, r, o);
   else

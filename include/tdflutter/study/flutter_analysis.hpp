@@ -7,7 +7,6 @@
 ///
 /// Writers (io/study_files.hpp, render/study_pictures.hpp) turn the result into files.
 
-#include <future>
 #include <optional>
 
 #include "tdflutter/study/error_estimate.hpp"
@@ -42,30 +41,12 @@ struct flutter_result {
 template <class FrequencyModel, class Observer>
 void add_theory_and_error_bars(const analysis_case& c, const stages& which, flutter_result& r, Observer& observer) {
   if (!r.frequency) return;
-  if (!r.theory && which.theory && theory_not_applicable(c).empty()) r.theory = linear_theory(c, observer);
+  if (which.theory && theory_not_applicable(c).empty()) r.theory = linear_theory(c, observer);
   if (c.frequency_domain.error_estimate && r.frequency->compared().bracketed) try {
       r.errors = error_estimate<FrequencyModel>(c, r.steady, *r.frequency, observer);
     } catch (const invalid_input& e) {
       report(observer, "      no error bars: %s", e.what());
     }
-}
-
-/// Stage 2 by `stage_two()` into r.frequency, with the linear theory (where it applies and
-/// `which` asks) on one thread beside it into r.theory: the theory needs nothing from the Euler
-/// runs and uses what they leave idle (the first influence round's shorter run ends a cycle
-/// early). Its answers do not depend on the thread count.
-template <class Observer, class StageTwo>
-void frequency_domain_beside_theory(const analysis_case& c, const stages& which, flutter_result& r, Observer& observer,
-                                    StageTwo&& stage_two) {
-  std::future<theory_result> theory;
-  if (which.theory && theory_not_applicable(c).empty() && c.thread_count() > 1)
-    theory = std::async(std::launch::async, [&] {
-      auto alone = c;
-      alone.threads = 1;
-      return linear_theory(alone, observer);
-    });
-  r.frequency = stage_two();
-  if (theory.valid()) r.theory = theory.get();
 }
 
 /// Where the time domain's flutter search starts: V* = 1/k_b,F of the frequency domain at the
@@ -84,7 +65,7 @@ flutter_result flutter_analysis(const analysis_case& c, Observer&& observer = {}
   const stopwatch clock;
   flutter_result r{steady_flow(c, observer), std::nullopt, std::nullopt, std::nullopt, std::nullopt, paper_reference_for(c.base), 0.0};
   if (which.frequency_domain && c.frequency_domain.enabled)
-    frequency_domain_beside_theory(c, which, r, observer, [&] { return frequency_domain<FrequencyModel>(c, r.steady, observer); });
+    r.frequency = frequency_domain<FrequencyModel>(c, r.steady, observer);
   add_theory_and_error_bars<FrequencyModel>(c, which, r, observer);
   if (which.time_domain)
     r.time = time_domain<TimeModel>(c, r.steady, observer, which.reduced_speeds, predicted_flutter_speed(r));
