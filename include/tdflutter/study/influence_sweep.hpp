@@ -24,6 +24,7 @@
 #include <functional>
 #include <deque>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "tdflutter/cascade/influence_run.hpp"
@@ -143,119 +144,104 @@ struct influence_sweep_result {
   return cascade::mach_wave_window(c.cascade);
 }
 
-/// Stage 2 by influence runs of the flow model `Model`, from the steady flow `steady` of case c.
-template <class Model, class Observer = null_observer>
-influence_sweep_result influence_sweep(const analysis_case& c, const steady_result& steady, Observer&& observer = {}) {
-  const stopwatch clock;
-  influence_sweep_result r;
-  r.window = influence_window_of(c);
-  const auto settings = c.forced();
-  const auto [kb0, kb1] = c.frequency_domain.reduced_frequencies;
-  const int threads = c.thread_count();
-  r.root_window = r.window;
-  // Every run in the order it was started, where it started from and the flow it ended with: a
-  // later run starts from the nearest one in k_b (continuation: only the change of frequency is
-  // then a transient). The first two start from the steady flow (they run at once). A run recalled
-  // from a run folder has no flow; when a later run needs it, it is run again from its own start
-  // — the runs are deterministic — so a restarted sweep gives the uninterrupted one's answers.
+namespace detail {
+
+/// The sweep's influence runs in the order they were started, where each started from and the
+/// flow it ended with. A later run starts from the nearest one in k_b (continuation: only the
+/// change of frequency is then a transient); the first two start from the steady flow (they run
+/// at once). A run recalled from a run folder has no flow; when a later run needs it, it is run
+/// again from its own start — the runs are deterministic — so a restarted sweep gives the
+/// uninterrupted one's answers.
+template <class Model, class Observer>
+class influence_runs {
+ public:
+  influence_runs(const analysis_case& c, const steady_result& steady, Observer& observer)
+      : steady_(steady), settings_(c.forced()), threads_(c.thread_count()), observer_(observer) {}
+
+  /// The case's two k_b from the steady flow, side by side on half the threads each.
+  std::vector<cascade::influence_coefficients> first(double kb0, double kb1, const cascade::influence_window& window) {
+    history_.push_back({kb0, window, -1, {}});
+    history_.push_back({kb1, window, -1, {}});
+    std::vector<cascade::influence_coefficients> runs(2);
+    parallel_for(2, threads_, [&](int k) {
+      runs[static_cast<std::size_t>(k)] = run(static_cast<std::size_t>(k), std::max(1, threads_ / 2));
+    });
+    return runs;
+  }
+
+  /// A run at `kb`, continued from the nearest run so far, on every thread.
+  cascade::influence_coefficients continued(double kb, const cascade::influence_window& window) {
+    int from = 0;
+    for (std::size_t j = 1; j < history_.size(); ++j)
+      if (std::abs(history_[j].kb - kb) < std::abs(history_[static_cast<std::size_t>(from)].kb - kb)) from = static_cast<int>(j);
+    history_.push_back({kb, window, from, {}});
+    return run(history_.size() - 1, threads_);
+  }
+
+ private:
   struct started {
     double kb;
     cascade::influence_window window;
     int from;  ///< index of the run it continued (−1: the steady flow)
     cascade::influence_state flow;
   };
-  std::deque<started> history;  // a deque: references to entries stay valid as runs are added
-  // Runs entry h on `group_threads` and keeps its final flow; `flow_of` gives the flow it starts from.
-  const auto execute = [&](const auto& flow_of, started& h, int group_threads) {
+
+  /// Runs entry h on `group_threads` and keeps its final flow.
+  cascade::influence_coefficients execute(started& h, int group_threads) {
     if (h.from < 0)
-      return cascade::influence_run<Model>(steady.flow, settings, h.kb, steady.steady.state, h.window, group_threads, {}, &h.flow);
-    return cascade::continued_influence_run<Model>(steady.flow, settings, h.kb, flow_of(flow_of, h.from), h.window, group_threads,
-                                                   {}, &h.flow);
-  };
-  const auto flow_of = [&](const auto& self, int j) -> const cascade::influence_state& {
-    auto& h = history[static_cast<std::size_t>(j)];
+      return cascade::influence_run<Model>(steady_.flow, settings_, h.kb, steady_.steady.state, h.window, group_threads, {},
+                                           &h.flow);
+    return cascade::continued_influence_run<Model>(steady_.flow, settings_, h.kb, flow_of(h.from), h.window, group_threads, {},
+                                                   &h.flow);
+  }
+  const cascade::influence_state& flow_of(int j) {
+    auto& h = history_[static_cast<std::size_t>(j)];
     if (h.flow.passages.empty()) {
-      (void)execute(self, h, threads);
-      report(observer, "      influence run at k_b = %.5f run again for its final flow (it was taken from the run folder)", h.kb);
+      (void)execute(h, threads_);
+      report(observer_, "      influence run at k_b = %.5f run again for its final flow (it was taken from the run folder)", h.kb);
     }
     return h.flow;
-  };
-  const auto run = [&](std::size_t slot, int group_threads) {
-    auto& h = history[slot];
-    if (auto known = recall_influence(observer, h.kb)) return *known;
-    if (observer.stop_requested()) throw run_interrupted("stopped during the influence runs; finished runs kept");
-    auto ic = execute(flow_of, h, group_threads);
-    notify(observer, influence_run_done{ic});
+  }
+  cascade::influence_coefficients run(std::size_t slot, int group_threads) {
+    auto& h = history_[slot];
+    if (auto known = recall_influence(observer_, h.kb)) return *known;
+    if (observer_.stop_requested()) throw run_interrupted("stopped during the influence runs; finished runs kept");
+    auto ic = execute(h, group_threads);
+    notify(observer_, influence_run_done{ic});
     char start[64] = "";
     if (h.from >= 0)
-      std::snprintf(start, sizeof start, " from the flow at k_b = %.5f", history[static_cast<std::size_t>(h.from)].kb);
-    report(observer, "      influence run at k_b = %.5f%s: %d passages, %d cycles%s; max|C_k| (c_m) = %.4f, |C_k| of the "
-                     "outermost blades %.1e, %.1e", h.kb, start, ic.passages, ic.cycles, ic.periodic ? "" : " (not periodic)",
+      std::snprintf(start, sizeof start, " from the flow at k_b = %.5f", history_[static_cast<std::size_t>(h.from)].kb);
+    report(observer_, "      influence run at k_b = %.5f%s: %d passages, %d cycles%s; max|C_k| (c_m) = %.4f, |C_k| of the "
+                      "outermost blades %.1e, %.1e", h.kb, start, ic.passages, ic.cycles, ic.periodic ? "" : " (not periodic)",
            ic.largest_moment(), std::abs(ic.terms.front().cm), std::abs(ic.terms.back().cm));
     return ic;
-  };
-  // A later run, continued from the nearest run so far.
-  const auto continued_run = [&](double kb, const cascade::influence_window& window) {
-    int from = 0;
-    for (std::size_t j = 1; j < history.size(); ++j)
-      if (std::abs(history[j].kb - kb) < std::abs(history[static_cast<std::size_t>(from)].kb - kb)) from = static_cast<int>(j);
-    history.push_back({kb, window, from, {}});
-    return run(history.size() - 1, threads);
-  };
-  report(observer, "      influence window: %d passages (%d below, %d above the moving blade)%s", r.window.passages(),
-         r.window.below, r.window.above, c.frequency_domain.window[0] > 0 ? " as set" : " from the Mach-wave geometry");
-  r.runs.resize(2);
-  history.push_back({kb0, r.window, -1, {}});
-  history.push_back({kb1, r.window, -1, {}});
-  parallel_for(2, threads, [&](int k) {
-    r.runs[static_cast<std::size_t>(k)] = run(static_cast<std::size_t>(k), std::max(1, threads / 2));
-  });
-  r.critical_sigma_deg = largest_im_cm(r.runs[0]).sigma_deg;
-
-  // The row's boundary by runs: a bracket that does not change sign is widened like the group
-  // sweep's (1.5×, at most four times); then each run at the interpolated root.
-  const auto worst = [](const cascade::influence_coefficients& ic) { return largest_im_cm(ic).im_cm; };
-  for (int widen = 0; widen < 4 && !(worst(r.runs[0]) > 0.0 && worst(r.runs[1]) < 0.0); ++widen) {
-    const bool up = worst(r.runs[1]) > 0.0;
-    r.runs.push_back(continued_run((up ? r.highest_kb() : r.lowest_kb()) * (up ? 1.5 : 1.0 / 1.5), r.window));
-    std::sort(r.runs.begin(), r.runs.end(), [](auto& a, auto& b) { return a.reduced_frequency < b.reduced_frequency; });
-    report(observer, "      k_b widened to [%.4f, %.4f]", r.lowest_kb(), r.highest_kb());
   }
-  // A window set by hand is used as set; the Mach-wave window drops its check blades if they
-  // carried nothing in any run so far.
+
+  const steady_result& steady_;
+  cascade::forced_settings settings_;
+  int threads_;
+  Observer& observer_;
+  std::deque<started> history_;  // a deque: references to entries stay valid as runs are added
+};
+
+/// The root runs' window: a window set by hand as set; the Mach-wave window without its check
+/// blades if they carried nothing (|C_k| < negligible_coefficient) in every run so far.
+[[nodiscard]] inline cascade::influence_window root_window_of(const analysis_case& c, const influence_sweep_result& r) {
   const auto outer_vanish = [](const cascade::influence_coefficients& ic) {
     for (const auto& t : {ic.terms.front(), ic.terms.back()})
       if (!(std::abs(t.cm) < negligible_coefficient && std::abs(t.cl) < negligible_coefficient)) return false;
     return true;
   };
   const bool automatic = !(c.frequency_domain.window[0] > 0 || c.frequency_domain.window[1] > 0);
-  if (automatic && r.window.below > 1 && r.window.above > 1 && std::all_of(r.runs.begin(), r.runs.end(), outer_vanish)) {
-    r.root_window = r.window.narrowed();
-    report(observer, "      the outermost blades' |C_k| < %.0e in every run: the root runs use %d passages (%d below, %d above)",
-           negligible_coefficient, r.root_window.passages(), r.root_window.below, r.root_window.above);
-  }
-  // Runs at the interpolated root until a run has |Im{c_m}| < 1e-4 (the group sweep's regula
-  // falsi tolerance) or the root moves by less than 0.1 % when the last run joins the
-  // interpolation (it converges superlinearly: on the flat plate 1.8 %, then 0.06 %).
-  const double tolerance = 1e-4, settled = 1e-3;
-  const auto row = [&](double kb) { return worst(r.at(kb)); };
-  double previous = NAN;
-  for (int n = 0; n <= 6; ++n) {
-    const auto done = std::find_if(r.runs.begin(), r.runs.end(), [&](auto& x) { return std::abs(worst(x)) < tolerance; });
-    if (done != r.runs.end()) {
-      r.worst_kb = done->reduced_frequency;
-      break;
-    }
-    r.worst_kb = downward_root(row, r.lowest_kb(), r.highest_kb());  // the interpolated root if the runs end here
-    if (!std::isfinite(r.worst_kb) || n == 6 || std::abs(r.worst_kb - previous) < settled * r.worst_kb) break;
-    r.runs.push_back(continued_run(r.worst_kb, r.root_window));
-    previous = r.worst_kb;
-  }
-  if (std::isfinite(r.worst_kb)) r.worst_sigma_deg = largest_im_cm(r.at(r.worst_kb)).sigma_deg;
+  if (automatic && r.window.below > 1 && r.window.above > 1 && std::all_of(r.runs.begin(), r.runs.end(), outer_vanish))
+    return r.window.narrowed();
+  return r.window;
+}
 
-  // The whole boundary from the interpolated C_k, and its error leaving each interior run out.
-  const int count = static_cast<int>(std::lround(360.0 / r.sigma_step_deg));
-  for (int n = 0; n < count; ++n) r.boundary_kb.push_back(r.boundary_at(n * r.sigma_step_deg));
+/// The interpolation errors of r (C_k of c_m, k_b,F over σ): each interior run left out and
+/// predicted from the others.
+inline void measure_interpolation_error(influence_sweep_result& r) {
+  const int count = static_cast<int>(r.boundary_kb.size());
   double error_cm = 0.0, error_kb = 0.0;
   bool measured = false;
   for (std::size_t m = 0; m < r.runs.size(); ++m) {
@@ -272,6 +258,59 @@ influence_sweep_result influence_sweep(const analysis_case& c, const steady_resu
     measured = true;
   }
   if (measured) r.interpolation_error_cm = error_cm, r.interpolation_error_kb = error_kb;
+}
+
+}  // namespace detail
+
+/// Stage 2 by influence runs of the flow model `Model`, from the steady flow `steady` of case c.
+template <class Model, class Observer = null_observer>
+influence_sweep_result influence_sweep(const analysis_case& c, const steady_result& steady, Observer&& observer = {}) {
+  const stopwatch clock;
+  influence_sweep_result r;
+  r.window = influence_window_of(c);
+  const auto [kb0, kb1] = c.frequency_domain.reduced_frequencies;
+  detail::influence_runs<Model, std::remove_reference_t<Observer>> runs(c, steady, observer);
+  report(observer, "      influence window: %d passages (%d below, %d above the moving blade)%s", r.window.passages(),
+         r.window.below, r.window.above, c.frequency_domain.window[0] > 0 ? " as set" : " from the Mach-wave geometry");
+  r.runs = runs.first(kb0, kb1, r.window);
+  r.critical_sigma_deg = largest_im_cm(r.runs[0]).sigma_deg;
+
+  // The row's boundary by runs: a bracket that does not change sign is widened like the group
+  // sweep's (1.5×, at most four times); then each run at the interpolated root.
+  const auto worst = [](const cascade::influence_coefficients& ic) { return largest_im_cm(ic).im_cm; };
+  for (int widen = 0; widen < 4 && !(worst(r.runs[0]) > 0.0 && worst(r.runs[1]) < 0.0); ++widen) {
+    const bool up = worst(r.runs[1]) > 0.0;
+    r.runs.push_back(runs.continued((up ? r.highest_kb() : r.lowest_kb()) * (up ? 1.5 : 1.0 / 1.5), r.window));
+    std::sort(r.runs.begin(), r.runs.end(), [](auto& a, auto& b) { return a.reduced_frequency < b.reduced_frequency; });
+    report(observer, "      k_b widened to [%.4f, %.4f]", r.lowest_kb(), r.highest_kb());
+  }
+  r.root_window = detail::root_window_of(c, r);
+  if (r.root_window.passages() < r.window.passages())
+    report(observer, "      the outermost blades' |C_k| < %.0e in every run: the root runs use %d passages (%d below, %d above)",
+           negligible_coefficient, r.root_window.passages(), r.root_window.below, r.root_window.above);
+  // Runs at the interpolated root until a run has |Im{c_m}| < 1e-4 (the group sweep's regula
+  // falsi tolerance) or the root moves by less than 0.1 % when the last run joins the
+  // interpolation (it converges superlinearly: on the flat plate 1.8 %, then 0.06 %).
+  const double tolerance = 1e-4, settled = 1e-3;
+  const auto row = [&](double kb) { return worst(r.at(kb)); };
+  double previous = NAN;
+  for (int n = 0; n <= 6; ++n) {
+    const auto done = std::find_if(r.runs.begin(), r.runs.end(), [&](auto& x) { return std::abs(worst(x)) < tolerance; });
+    if (done != r.runs.end()) {
+      r.worst_kb = done->reduced_frequency;
+      break;
+    }
+    r.worst_kb = downward_root(row, r.lowest_kb(), r.highest_kb());  // the interpolated root if the runs end here
+    if (!std::isfinite(r.worst_kb) || n == 6 || std::abs(r.worst_kb - previous) < settled * r.worst_kb) break;
+    r.runs.push_back(runs.continued(r.worst_kb, r.root_window));
+    previous = r.worst_kb;
+  }
+  if (std::isfinite(r.worst_kb)) r.worst_sigma_deg = largest_im_cm(r.at(r.worst_kb)).sigma_deg;
+
+  // The whole boundary from the interpolated C_k, and its error leaving each interior run out.
+  const int count = static_cast<int>(std::lround(360.0 / r.sigma_step_deg));
+  for (int n = 0; n < count; ++n) r.boundary_kb.push_back(r.boundary_at(n * r.sigma_step_deg));
+  detail::measure_interpolation_error(r);
   r.seconds = clock.seconds();
   return r;
 }

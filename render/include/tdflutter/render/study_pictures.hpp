@@ -197,6 +197,12 @@ inline written_frames render_frames(const std::filesystem::path& out, const std:
   std::exception_ptr failure;
   std::mutex m;
   std::condition_variable changed;
+  const auto fail = [&] {  // from a catch block: keep the first exception, wake everybody
+    std::lock_guard lock(m);
+    if (!failure) failure = std::current_exception();
+    failed = true;
+    changed.notify_all();
+  };
   const auto work = [&](int first) {
     try {
       std::unique_ptr<cascade_renderer> renderer;
@@ -218,10 +224,7 @@ inline written_frames render_frames(const std::filesystem::path& out, const std:
         changed.notify_all();
       }
     } catch (...) {
-      std::lock_guard lock(m);
-      if (!failure) failure = std::current_exception();
-      failed = true;
-      changed.notify_all();
+      fail();
     }
   };
   std::vector<std::thread> pool;
@@ -238,14 +241,12 @@ inline written_frames render_frames(const std::filesystem::path& out, const std:
     try {
       sink.write_video(frame);
     } catch (...) {
-      std::lock_guard lock(m);
-      if (!failure) failure = std::current_exception();
-      failed = true;
+      fail();
+      break;
     }
     std::lock_guard lock(m);
     ++next_video;
     changed.notify_all();
-    if (failed) break;
   }
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
