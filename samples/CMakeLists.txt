@@ -18,7 +18,7 @@ if(NOT TARGET tdflutter::case_file)
 endif()
 
 # Samples that read case files.
-foreach(sample IN ITEMS steady_cascade forced_pitching frequency_domain convergence_study flutter)
+foreach(sample IN ITEMS steady_cascade forced_pitching frequency_domain convergence_study convergence_to_theory flutter)
   add_executable(${sample} ${sample}/main.cpp)
   target_link_libraries(${sample} PRIVATE tdflutter::case_file tdflutter_instances)
 endforeach()

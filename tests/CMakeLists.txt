@@ -122,6 +122,15 @@ add_test(NAME samples.frequency_domain.groups
                  --output ${CMAKE_CURRENT_BINARY_DIR}/frequency_domain_groups)
 set_tests_properties(samples.frequency_domain.groups PROPERTIES
                      PASS_REGULAR_EXPRESSION "critical sigma = 180.0 deg.*sigma = 180.0 deg: Im\\{c_m\\} = 0 at k_b = 1\\.[0-9]+ \\(linear")
+# The distance to the linear theory over σ, on two small grids and thicknesses (the study of
+# README "Over σ against the theory" runs 199 × 22 to 793 × 85): every row of its table, the
+# Richardson and the zero-thickness rows included, must be printed with numbers.
+add_test(NAME samples.convergence_to_theory.runs
+         COMMAND convergence_to_theory ${cases}/small_flat_plate.toml --grids 51x8,101x14 --thickness 0.01,0.005
+                 --output ${CMAKE_CURRENT_BINARY_DIR}/convergence_to_theory)
+set(expect "crossing k_b = 1\\.15453 at sigma = 180.*\\| 1\\.00 % \\| 51x8 \\| 1\\.[0-9]+ \\([-+][0-9.]+ %\\) \\|")
+string(APPEND expect ".*\\| -> 0 \\| Richardson, order 2 \\| 1\\.[0-9]+ \\([-+][0-9.]+ %\\) \\| +[0-9.]+ % \\( *[0-9]+ deg\\) \\|")
+set_tests_properties(samples.convergence_to_theory.runs PROPERTIES PASS_REGULAR_EXPRESSION "${expect}")
 
 if(NOT TARGET tdflutter_cli)
   return()
