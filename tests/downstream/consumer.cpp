@@ -1,10 +1,14 @@
 // A downstream program built both ways (the installed package and add_subdirectory): the
-// umbrella header compiles in the user's project and a relation of the library holds. It is kept
-// small on purpose; the header-only solver is compiled and run by flat_plate_analysis.cpp.
+// target's include paths and compile features reach the user's project and a relation of the
+// library holds. It includes one small header on purpose: the umbrella header, the header-only
+// solver and the study API are compiled from the installed package by flat_plate_analysis.cpp
+// (and from the source tree by the main build's header-only check), so compiling them here
+// again would only cost time (about 17 s per build).
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <tdflutter/tdflutter.hpp>
+#include <tdflutter/analysis/gas_dynamics.hpp>
+#include <tdflutter/version.hpp>
 
 int main() {
   using namespace tdflutter;

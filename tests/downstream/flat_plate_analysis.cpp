@@ -1,8 +1,9 @@
 // A downstream program: the paper's flat-plate flutter analysis on a reduced grid through the
 // installed library's study API, its summary.json into argv[1]. The suite compares that file
 // byte for byte with the command line's for the same case (tests/cases/small_flat_plate.toml).
+// It includes the umbrella header, as a user would: so the whole installed library compiles.
 #include <cstdio>
-#include <tdflutter/study/files.hpp>
+#include <tdflutter/tdflutter.hpp>
 
 int main(int argc, char** argv) {
   using namespace tdflutter;
