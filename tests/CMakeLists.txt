@@ -172,8 +172,10 @@ endforeach()
 # to 0.1 chord before the neighbour's wave (measured 0.86 %; 2.5 % on 199 × 22).
 add_test(NAME samples.sharp_sections.within_one_percent_of_shock_expansion
          COMMAND sharp_sections --quick --ni 399 --nj 43 --output ${CMAKE_CURRENT_BINARY_DIR}/sharp_sections)
-set_tests_properties(samples.sharp_sections.within_one_percent_of_shock_expansion PROPERTIES
-                     PASS_REGULAR_EXPRESSION "2\\.61   0\\.03    0\\.0   \\| [^|]+\\| 0\\.00[0-9]+ \\(")
+# The row: p within 1 % (0.00…), and the lower nose shock's own line (the last column) within 0.3°
+# of θ–β–M's 2.929° (2.629–3.229; measured 3.207 here, the line forced through the nose 4.502).
+set(expect "2\\.61   0\\.03    0\\.0   \\| [^|]+\\| 0\\.00[0-9]+ \\([^\n]*\\| +(2\\.(6[3-9]|[7-9][0-9])|3\\.([01][0-9]|2[0-2]))[0-9]* / +[0-9.]+\n")
+set_tests_properties(samples.sharp_sections.within_one_percent_of_shock_expansion PROPERTIES PASS_REGULAR_EXPRESSION "${expect}")
 
 add_test(NAME cli.flutter.runs COMMAND tdflutter_cli flutter ${small_flutter} --output ${CMAKE_CURRENT_BINARY_DIR}/flutter_small)
 set(flutter_expect "paper's method \\(linear between V\\* = 0.600 and 1.000\\): V\\*_F = 0\\.[0-9]+.*automatic search")

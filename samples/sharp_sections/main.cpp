@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
 #include <tdflutter/analysis/shock_expansion.hpp>
 #include <tdflutter/io/atomic_file.hpp>
 #include <tdflutter/study/files.hpp>
@@ -47,6 +48,7 @@ struct comparison {
   double worst_error = 0.0, worst_s = 0.0;  ///< max |p/p_exact − 1| and where (s ≥ s_from)
   double nose_error = 0.0;                  ///< the same over the first nodes (s < s_from)
   double shock_lower_deg = 0.0, shock_upper_deg = 0.0, exact_lower_deg = 0.0, exact_upper_deg = 0.0;
+  double free_lower_deg = 0.0, free_upper_deg = 0.0;  ///< the shock traces' own lines (see shock_angles)
   int nodes = 0;
   std::vector<double> s[2], euler[2], exact[2];  ///< lower, upper: for the plot
 };
@@ -62,33 +64,49 @@ double first_neighbour_wave(double gap, double stagger, double angle, double sid
 
 /// The nose shock's direction from the Euler field: on every ξ-line j = 2 … nj/2, walking from
 /// the leading edge's η-line along each side, the first crossing of the level halfway from p₁
-/// to the exact p₂, taken between 0.03 and 0.3 chord from the nose; the angle of the least-
-/// squares line through the nose.
-double measured_shock_deg(const study::steady_result& r, double p_mid_ratio, int side) {
+/// to the exact p₂, taken between 0.03 and 0.3 chord from the nose. Two least-squares
+/// (principal-direction) lines through those points:
+///   through_nose: the line forced through the nose;
+///   free: the points' own line (through their centroid).
+/// A captured shock sits a roughly constant distance δ (its smeared half-width at the half-jump
+/// level) off the exact one, so the line forced through the nose turns by about δ/d towards the
+/// flow — on 797 × 85 the points' angle seen from the nose falls from 6.7° at d < 0.03 to 3.5° at
+/// d ≈ 0.2 on a lower shock whose exact angle is 2.9°. The free line's slope does not see δ.
+struct shock_fit {
+  double through_nose_deg = 0.0, free_deg = 0.0;
+};
+shock_fit shock_angles(const study::steady_result& r, double p_mid_ratio, int side) {
   const auto& flow = r.flow;
   const auto& l = flow.passage().layout;
   const auto& g = flow.passage().grid;
   const analysis::flow_fields ff{flow.gas().gamma, flow.cascade().inlet_mach};  // p₁ = 1/γ
   const double x0 = g.x()(l.leading_edge, 0), y0 = g.y()(l.leading_edge, 0);
   const double p1 = 1.0 / flow.gas().gamma;
-  double sxx = 0.0, sxy = 0.0, syy = 0.0;
+  std::vector<Eigen::Vector2d> points;
   for (int j = 2; j <= l.nj / 2; ++j) {
     for (int i = l.leading_edge; i + side >= 0 && i + side < l.ni; i += side) {
       const double pa = ff.pressure(r.steady.state(i, j)) / p1, pb = ff.pressure(r.steady.state(i + side, j)) / p1;
       if ((pa - p_mid_ratio) * (pb - p_mid_ratio) > 0.0) continue;
       const double w = (p_mid_ratio - pa) / (pb - pa);
-      const double x = g.x()(i, j) + w * (g.x()(i + side, j) - g.x()(i, j)) - x0;
-      const double y = g.y()(i, j) + w * (g.y()(i + side, j) - g.y()(i, j)) - y0;
-      const double d = std::hypot(x, y);
-      if (d >= 0.03 && d <= 0.3) {
-        sxx += x * x;
-        sxy += x * y;
-        syy += y * y;
-      }
+      const Eigen::Vector2d p(g.x()(i, j) + w * (g.x()(i + side, j) - g.x()(i, j)) - x0,
+                              g.y()(i, j) + w * (g.y()(i + side, j) - g.y()(i, j)) - y0);
+      if (const double d = p.norm(); d >= 0.03 && d <= 0.3) points.push_back(p);
       break;
     }
   }
-  return 0.5 * std::atan2(2.0 * sxy, sxx - syy) / degree;  // principal direction of the points
+  const auto direction_deg = [&](const Eigen::Vector2d& centre) {
+    double sxx = 0.0, sxy = 0.0, syy = 0.0;
+    for (const auto& p : points) {
+      const Eigen::Vector2d q = p - centre;
+      sxx += q.x() * q.x();
+      sxy += q.x() * q.y();
+      syy += q.y() * q.y();
+    }
+    return 0.5 * std::atan2(2.0 * sxy, sxx - syy) / degree;  // principal direction
+  };
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (const auto& p : points) centroid += p / static_cast<double>(points.size());
+  return {direction_deg(Eigen::Vector2d::Zero()), points.size() > 1 ? direction_deg(centroid) : NAN};
 }
 
 comparison compare(const study::steady_result& r, const sharp_case& k, double s_from, double margin, const fs::path& csv_file) {
@@ -137,8 +155,12 @@ comparison compare(const study::steady_result& r, const sharp_case& k, double s_
     out.exact[side].push_back(exact);
   }
   csv.commit();
-  out.shock_lower_deg = measured_shock_deg(r, 0.5 * (1.0 + lower.nose_pressure_ratio()), -1);
-  out.shock_upper_deg = measured_shock_deg(r, 0.5 * (1.0 + upper.nose_pressure_ratio()), 1);
+  const auto lower_fit = shock_angles(r, 0.5 * (1.0 + lower.nose_pressure_ratio()), -1);
+  const auto upper_fit = shock_angles(r, 0.5 * (1.0 + upper.nose_pressure_ratio()), 1);
+  out.shock_lower_deg = lower_fit.through_nose_deg;
+  out.shock_upper_deg = upper_fit.through_nose_deg;
+  out.free_lower_deg = lower_fit.free_deg;
+  out.free_upper_deg = upper_fit.free_deg;
   return out;
 }
 
@@ -163,10 +185,11 @@ int run(int ni, int nj, double curvature, double s_from, double margin, bool qui
   fs::create_directories(out);
   io::atomic_ofstream summary(out / "summary.csv");
   summary << "mach,thickness,incidence_deg,ni,nj,lower_end,upper_end,s_from,worst_error,worst_s,nose_error,shock_lower_deg,"
-             "exact_lower_deg,shock_upper_deg,exact_upper_deg,orders,margin\n";
+             "exact_lower_deg,shock_upper_deg,exact_upper_deg,orders,margin,free_lower_deg,free_upper_deg\n";
   std::printf("sharp biconvex, stagger 28 deg, g/c 0.311, grid %d x %d (curvature clustering %.2f); |p/p_exact - 1| for s >= %.3f "
               "ahead of the neighbours' waves\n"
-              "   M     t/c   alpha0 | compared s (lower, upper) | worst error (at s) | s < %.3f | shock lower: Euler/exact | upper\n",
+              "   M     t/c   alpha0 | compared s (lower, upper) | worst error (at s) | s < %.3f | shock lower: Euler/exact | upper"
+              " | shock traces' own lines, lower / upper\n",
               ni, nj, curvature, s_from, s_from);
   std::vector<sharp_case> matrix;
   for (const double mach : {2.61, 2.0})
@@ -191,13 +214,15 @@ int run(int ni, int nj, double curvature, double s_from, double margin, bool qui
     std::snprintf(title, sizeof title, "sharp biconvex t/c %.2f, M1 %.2f, incidence %.0f deg, %d x %d", k.thickness, k.mach,
                   k.incidence_deg, ni, nj);
     plot_surfaces(c, title, (out / name).replace_extension(".png"), margin);
-    std::printf("%6.2f %6.2f %6.1f   | [0, %.3f), [0, %.3f)        | %.4f (%.3f)     | %.4f    | %7.3f / %7.3f         | %7.3f / %7.3f\n",
+    std::printf("%6.2f %6.2f %6.1f   | [0, %.3f), [0, %.3f)        | %.4f (%.3f)     | %.4f    | %7.3f / %7.3f         | %7.3f / %7.3f"
+                " | %7.3f / %7.3f\n",
                 k.mach, k.thickness, k.incidence_deg, c.lower_end - margin, c.upper_end - margin, c.worst_error, c.worst_s,
-                c.nose_error, c.shock_lower_deg, c.exact_lower_deg, c.shock_upper_deg, c.exact_upper_deg);
+                c.nose_error, c.shock_lower_deg, c.exact_lower_deg, c.shock_upper_deg, c.exact_upper_deg, c.free_lower_deg,
+                c.free_upper_deg);
     summary << k.mach << ',' << k.thickness << ',' << k.incidence_deg << ',' << ni << ',' << nj << ',' << c.lower_end << ','
             << c.upper_end << ',' << s_from << ',' << c.worst_error << ',' << c.worst_s << ',' << c.nose_error << ','
             << c.shock_lower_deg << ',' << c.exact_lower_deg << ',' << c.shock_upper_deg << ',' << c.exact_upper_deg << ','
-            << r.steady.convergence.orders_dropped() << ',' << margin << '\n';
+            << r.steady.convergence.orders_dropped() << ',' << margin << ',' << c.free_lower_deg << ',' << c.free_upper_deg << '\n';
   }
   summary.commit();
   std::printf("wrote %s\n", (out / "summary.csv").string().c_str());
