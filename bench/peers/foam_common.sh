@@ -47,3 +47,20 @@ SCHEMES
     echo 'solvers { "(rho|rhoU|rhoE)" { solver diagonal; } U { solver smoothSolver; smoother GaussSeidel; nSweeps 2; tolerance 1e-09; relTol 0.01; } e { $U; tolerance 1e-10; relTol 0; } }'
   } >"$case_dir/system/fvSolution"
 }
+
+# foam_passage_tools: $mesher and $cli (bench/passage_foam_mesh, the tdflutter command line),
+# built when missing. Needs $root.
+foam_passage_tools() {
+  mesher="$root/build/release/bench/passage_foam_mesh"
+  cli="$root/build/release/samples/tdflutter"
+  if [[ ! -x "$mesher" || ! -x "$cli" ]]; then
+    bash "$root/scripts/build.sh" --target passage_foam_mesh tdflutter_cli >/dev/null
+  fi
+}
+
+# foam_work_dir KEEP: $work is KEEP, or (KEEP empty) a temporary folder removed at exit.
+foam_work_dir() {
+  work=${1:-$(mktemp -d)}
+  [[ -n "$1" ]] || trap 'rm -rf "$work"' EXIT
+  mkdir -p "$work"
+}

@@ -30,19 +30,13 @@ while (($#)); do
     *) echo "openfoam_forced.sh: unknown option '$1' (usage: openfoam_forced.sh [--keep DIR] [--cycles N])" >&2; exit 2 ;;
   esac
 done
+[[ "$cycles" =~ ^[1-9][0-9]*$ ]] || { echo "openfoam_forced.sh: --cycles must be a whole number >= 1, got '$cycles'" >&2; exit 2; }
 
 # shellcheck source=foam_common.sh
-source "$here/foam_common.sh"  # foam_require, header, foam_gas_and_schemes
+source "$here/foam_common.sh"  # foam_require, header, foam_gas_and_schemes, foam_passage_tools, foam_work_dir
 foam_require
-mesher="$root/build/release/bench/passage_foam_mesh"
-cli="$root/build/release/samples/tdflutter"
-if [[ ! -x "$mesher" || ! -x "$cli" ]]; then
-  bash "$root/scripts/build.sh" --target passage_foam_mesh tdflutter_cli >/dev/null
-fi
-
-work=${keep:-$(mktemp -d)}
-[[ -n "$keep" ]] || trap 'rm -rf "$work"' EXIT
-mkdir -p "$work"
+foam_passage_tools  # $mesher, $cli
+foam_work_dir "$keep"
 flat="$root/cases/flat_plate.toml"
 mach=2.61
 beta=28                  # α₀ = β − θ = 0

@@ -27,17 +27,10 @@ while (($#)); do
 done
 
 # shellcheck source=foam_common.sh
-source "$here/foam_common.sh"  # foam_require, header, foam_gas_and_schemes
+source "$here/foam_common.sh"  # foam_require, header, foam_gas_and_schemes, foam_passage_tools, foam_work_dir
 foam_require
-mesher="$root/build/release/bench/passage_foam_mesh"
-cli="$root/build/release/samples/tdflutter"
-if [[ ! -x "$mesher" || ! -x "$cli" ]]; then
-  bash "$root/scripts/build.sh" --target passage_foam_mesh tdflutter_cli >/dev/null
-fi
-
-work=${keep:-$(mktemp -d)}
-[[ -n "$keep" ]] || trap 'rm -rf "$work"' EXIT
-mkdir -p "$work"
+foam_passage_tools  # $mesher, $cli
+foam_work_dir "$keep"
 case_dir="$work/passage"
 rm -rf "$case_dir"
 mkdir -p "$case_dir"/{0,constant,system}

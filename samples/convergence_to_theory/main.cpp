@@ -73,6 +73,12 @@ std::vector<grid_size> parse_grids(const std::string& text) {
     g.push_back(s);
   }
   if (g.size() < 2) usage("--grids needs at least two grids (the Richardson value needs a pair)");
+  // The Richardson value takes its refinement ratio from ni: the two finest must be refined.
+  const auto& fine = g[g.size() - 1];
+  const auto& coarse = g[g.size() - 2];
+  if (fine.ni <= coarse.ni || fine.nj <= coarse.nj)
+    usage("--grids: the last grid must be finer than the one before it in both ni and nj (got " + coarse.name() + ", " +
+          fine.name() + ")");
   return g;
 }
 
