@@ -169,13 +169,18 @@ endforeach()
 
 # A sharp biconvex row against shock–expansion theory (M 2.61, t/c 0.03, α₀ 0; README, "Any
 # blade section"): on 399 × 43 the surface pressure is within 1 % of the theory from s = 0.05
-# to 0.1 chord before the neighbour's wave (measured 0.86 %; 2.5 % on 199 × 22).
+# to 0.1 chord before the neighbour's wave (measured 0.51 %; 0.88 % on 199 × 22).
 add_test(NAME samples.sharp_sections.within_one_percent_of_shock_expansion
          COMMAND sharp_sections --quick --ni 399 --nj 43 --output ${CMAKE_CURRENT_BINARY_DIR}/sharp_sections)
-# The row: p within 1 % (0.00…), and the lower nose shock's own line (the last column) within 0.3°
-# of θ–β–M's 2.929° (2.629–3.229; measured 3.207 here, the line forced through the nose 4.502).
-set(expect "2\\.61   0\\.03    0\\.0   \\| [^|]+\\| 0\\.00[0-9]+ \\([^\n]*\\| +(2\\.(6[3-9]|[7-9][0-9])|3\\.([01][0-9]|2[0-2]))[0-9]* / +[0-9.]+\n")
-set_tests_properties(samples.sharp_sections.within_one_percent_of_shock_expansion PROPERTIES PASS_REGULAR_EXPRESSION "${expect}")
+set_tests_properties(samples.sharp_sections.within_one_percent_of_shock_expansion PROPERTIES
+                     PASS_REGULAR_EXPRESSION "2\\.61   0\\.03    0\\.0   \\| [^|]+\\| 0\\.00[0-9]+ \\(")
+# The nose shocks' own lines (the row's last column) within 0.3° of θ–β–M on 797 × 85 (the
+# first case, ≈ 13 s): lower 2.929° (2.629–3.229; measured 3.100), upper 53.071° (52.771–53.371;
+# measured 52.987). The lines forced through the nose (3.614 and 52.487) would fail.
+add_test(NAME samples.sharp_sections.nose_shocks_within_0.3_deg_of_theta_beta_M
+         COMMAND sharp_sections --quick --ni 797 --nj 85 --output ${CMAKE_CURRENT_BINARY_DIR}/sharp_sections_fine)
+set(expect "2\\.61   0\\.03    0\\.0   \\|[^\n]*\\| +(2\\.(6[3-9]|[7-9][0-9])|3\\.([01][0-9]|2[0-2]))[0-9]* / +(52\\.(7[7-9]|[89][0-9])|53\\.([0-2][0-9]|3[0-6]))[0-9]*\n")
+set_tests_properties(samples.sharp_sections.nose_shocks_within_0.3_deg_of_theta_beta_M PROPERTIES PASS_REGULAR_EXPRESSION "${expect}" COST 15)
 
 add_test(NAME cli.flutter.runs COMMAND tdflutter_cli flutter ${small_flutter} --output ${CMAKE_CURRENT_BINARY_DIR}/flutter_small)
 set(flutter_expect "paper's method \\(linear between V\\* = 0.600 and 1.000\\): V\\*_F = 0\\.[0-9]+.*automatic search")

@@ -1,6 +1,6 @@
 // samples/sharp_sections — sharp biconvex cascades against shock–expansion theory.
 //
-//   sharp_sections [--ni N] [--nj N] [--curvature C] [--from S] [--margin S] [--output DIR] [--quick]
+//   sharp_sections [--ni N] [--nj N] [--curvature C] [--fan-free F] [--from S] [--margin S] [--output DIR] [--quick]
 //
 // For each Mach number, thickness and incidence of the matrix (M 2.61 and 2.0, t/c 0.03 and
 // 0.05, α₀ 0° and 1°; --quick runs only the first) on the flat plate's row (stagger 28°, g/c
@@ -181,16 +181,29 @@ void plot_surfaces([[maybe_unused]] const comparison& c, [[maybe_unused]] const 
 #endif
 }
 
-int run(int ni, int nj, double curvature, double s_from, double margin, bool quick, const fs::path& out) {
+struct grid_choice {
+  int ni = 199, nj = 22;
+  double curvature = 0.0;  ///< grid.curvature_clustering
+  /// grid.fan_free_fraction, the share of the leading-edge fan's layers (from the wall) that the
+  /// elliptic smoothing solves; the rest keep their straight starting rays. The shocks are
+  /// measured on the ξ-lines j ≤ nj/2, so more than half must be solved, or the measured traces
+  /// cross the seam between solved and held layers: with the cascades' 0.3 the upper shock's
+  /// trace on 797 × 85 turns by 1.2° at j ≈ 33–36 and its angle is 1.0–1.2° off; with 0.6, 0.1–0.2°.
+  double fan_free = 0.6;
+};
+
+int run(const grid_choice& grid, double s_from, double margin, bool quick, const fs::path& out) {
+  const int ni = grid.ni, nj = grid.nj;
   fs::create_directories(out);
   io::atomic_ofstream summary(out / "summary.csv");
   summary << "mach,thickness,incidence_deg,ni,nj,lower_end,upper_end,s_from,worst_error,worst_s,nose_error,shock_lower_deg,"
              "exact_lower_deg,shock_upper_deg,exact_upper_deg,orders,margin,free_lower_deg,free_upper_deg\n";
-  std::printf("sharp biconvex, stagger 28 deg, g/c 0.311, grid %d x %d (curvature clustering %.2f); |p/p_exact - 1| for s >= %.3f "
+  std::printf("sharp biconvex, stagger 28 deg, g/c 0.311, grid %d x %d (curvature clustering %.2f, fan layers solved %.2f); "
+              "|p/p_exact - 1| for s >= %.3f "
               "ahead of the neighbours' waves\n"
               "   M     t/c   alpha0 | compared s (lower, upper) | worst error (at s) | s < %.3f | shock lower: Euler/exact | upper"
               " | shock traces' own lines, lower / upper\n",
-              ni, nj, curvature, s_from, s_from);
+              ni, nj, grid.curvature, grid.fan_free, s_from, s_from);
   std::vector<sharp_case> matrix;
   for (const double mach : {2.61, 2.0})
     for (const double t : {0.03, 0.05})
@@ -204,7 +217,8 @@ int run(int ni, int nj, double curvature, double s_from, double margin, bool qui
     a.cascade.inlet_angle_deg = a.cascade.grid.stagger_deg + k.incidence_deg;
     a.cascade.grid.ni = ni;
     a.cascade.grid.nj = nj;
-    a.cascade.grid.curvature_clustering = curvature;
+    a.cascade.grid.curvature_clustering = grid.curvature;
+    a.cascade.grid.elliptic_settings.fan_free_fraction = grid.fan_free;
     a.steady.orders = 10.0;
     const auto r = study::steady_flow(a);
     char name[64];
@@ -233,19 +247,22 @@ int run(int ni, int nj, double curvature, double s_from, double margin, bool qui
 
 int main(int argc, char** argv) {
   CLI::App app{"sharp_sections: sharp biconvex cascades against shock-expansion theory"};
-  int ni = 199, nj = 22;
-  double s_from = 0.05, margin = 0.1, curvature = 0.0;
+  grid_choice grid;
+  double s_from = 0.05, margin = 0.1;
   bool quick = false;
   std::string output = "out/sharp_sections";
-  app.add_option("--ni", ni, "grid nodes along the blade and wakes")->check(CLI::Range(31, 4001));
-  app.add_option("--nj", nj, "grid nodes from the wall out")->check(CLI::Range(5, 1001));
+  app.add_option("--ni", grid.ni, "grid nodes along the blade and wakes")->check(CLI::Range(31, 4001));
+  app.add_option("--nj", grid.nj, "grid nodes from the wall out")->check(CLI::Range(5, 1001));
   app.add_option("--from", s_from, "compare from this fraction of chord (the nose's first nodes apart)")->check(CLI::Range(0.0, 0.5));
-  app.add_option("--curvature", curvature, "grid.curvature_clustering: share of the surface nodes placed by turning")
+  app.add_option("--curvature", grid.curvature, "grid.curvature_clustering: share of the surface nodes placed by turning")
+      ->check(CLI::Range(0.0, 0.95));
+  app.add_option("--fan-free", grid.fan_free, "grid.fan_free_fraction: share of the fan's layers next to the wall that the smoothing solves "
+                 "(default 0.6: every measured line inside the solved layers)")
       ->check(CLI::Range(0.0, 0.95));
   app.add_option("--margin", margin, "stop this fraction of chord before the neighbours' first wave (its captured width)")
       ->check(CLI::Range(0.0, 0.5));
   app.add_flag("--quick", quick, "only the first case of the matrix");
   app.add_option("--output", output, "output folder");
   CLI11_PARSE(app, argc, argv);
-  return samples::exit_status_of("sharp_sections", "", [&] { return run(ni, nj, curvature, s_from, margin, quick, output); });
+  return samples::exit_status_of("sharp_sections", "", [&] { return run(grid, s_from, margin, quick, output); });
 }
