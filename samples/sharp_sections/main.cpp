@@ -70,8 +70,9 @@ double first_neighbour_wave(double gap, double stagger, double angle, double sid
 ///   free: the points' own line (through their centroid).
 /// A captured shock sits a roughly constant distance δ (its smeared half-width at the half-jump
 /// level) off the exact one, so the line forced through the nose turns by about δ/d towards the
-/// flow — on 797 × 85 the points' angle seen from the nose falls from 6.7° at d < 0.03 to 3.5° at
-/// d ≈ 0.2 on a lower shock whose exact angle is 2.9°. The free line's slope does not see δ.
+/// flow — on 797 × 85 (fan setting 0.3) the points' angle seen from the nose falls from 6.7° at
+/// d < 0.03 to 3.5° at d ≈ 0.2 on a lower shock whose exact angle is 2.9°. The free line's slope
+/// does not see δ.
 struct shock_fit {
   double through_nose_deg = 0.0, free_deg = 0.0;
 };
@@ -188,7 +189,8 @@ struct grid_choice {
   /// elliptic smoothing solves; the rest keep their straight starting rays. The shocks are
   /// measured on the ξ-lines j ≤ nj/2, so more than half must be solved, or the measured traces
   /// cross the seam between solved and held layers: with the cascades' 0.3 the upper shock's
-  /// trace on 797 × 85 turns by 1.2° at j ≈ 33–36 and its angle is 1.0–1.2° off; with 0.6, 0.1–0.2°.
+  /// trace on 797 × 85 turns by 1.2° at j ≈ 33–36 and its angle is 1.0–1.2° off (M 2.61); with 0.6,
+/// 0.08–0.21°.
   double fan_free = 0.6;
 };
 
