@@ -3,7 +3,7 @@
 // against the zero-thickness theory of the same cascade (issue 16).
 //
 //   convergence_to_theory CASE.toml [--grids 199x22,397x43,793x85] [--thickness 0.005,0.0025]
-//                         [--amplitude DEG] [--output DIR]
+//                         [--amplitude DEG] [--set table.key=value …] [--output DIR]
 //
 // For each thickness and grid: the steady flow and the frequency domain by influence
 // coefficients (the case's settings, α₁ = --amplitude, default 0.5°); c_m at σ = 0°, 30°, …, 330°
@@ -15,7 +15,9 @@
 //   - for t → 0: 2·X(t/2) − X(t) of the Richardson values (c_m is linear in t at these t),
 //     when the thicknesses are t and t/2.
 // Writes DIR/convergence_to_theory.csv (every run's c_m at the 12 σ) and prints the table
-// (default DIR: <steady.output_directory>/convergence_to_theory). On the paper's flat plate the
+// (default DIR: <steady.output_directory>/convergence_to_theory). --set changes a case key in
+// every run (e.g. grid.fan_free_fraction=0.6), before the study's own grid, thickness and
+// amplitude. On the paper's flat plate the
 // whole study (6 sweeps, up to 793 × 85) takes about 5 minutes on 2 cores.
 
 #include <algorithm>
@@ -45,7 +47,7 @@ using complex = std::complex<double>;
 
 [[noreturn]] void usage(const std::string& why) {
   std::fprintf(stderr, "convergence_to_theory: %s\nusage: convergence_to_theory CASE.toml [--grids 199x22,397x43,793x85] "
-               "[--thickness 0.005,0.0025] [--amplitude DEG] [--output DIR]\n", why.c_str());
+               "[--thickness 0.005,0.0025] [--amplitude DEG] [--set table.key=value ...] [--output DIR]\n", why.c_str());
   std::exit(2);
 }
 
@@ -58,6 +60,7 @@ struct options {
   std::vector<grid_size> grids{{199, 22}, {397, 43}, {793, 85}};
   std::vector<double> thickness{0.005, 0.0025};
   double amplitude_deg = 0.5;
+  std::vector<std::string> overrides;  ///< --set, applied to every run
   std::string output;
 };
 
@@ -90,6 +93,7 @@ options parse(int argc, char** argv) {
     if (key == "--grids") o.grids = parse_grids(args.value());
     else if (key == "--thickness") o.thickness = samples::parse_list(key, args.value(), usage);
     else if (key == "--amplitude") o.amplitude_deg = args.number();
+    else if (key == "--set") o.overrides.emplace_back(args.value());
     else if (key == "--output") o.output = args.value();
     else args.unknown();
   }
@@ -114,10 +118,10 @@ struct euler_run {
 };
 
 euler_run run_one(const char* file, const options& o, double t, grid_size g) {
-  const std::vector<std::string> set{"grid.ni=" + std::to_string(g.ni), "grid.nj=" + std::to_string(g.nj),
-                                     "geometry.thickness=" + std::to_string(t),
-                                     "unsteady.amplitude_deg=" + std::to_string(o.amplitude_deg),
-                                     "frequency_domain.method=\"influence\""};
+  std::vector<std::string> set = o.overrides;
+  for (auto key : {"grid.ni=" + std::to_string(g.ni), "grid.nj=" + std::to_string(g.nj), "geometry.thickness=" + std::to_string(t),
+                   "unsteady.amplitude_deg=" + std::to_string(o.amplitude_deg), std::string("frequency_domain.method=\"influence\"")})
+    set.push_back(std::move(key));
   auto cf = case_file::read(file, set);
   study::observer_base quiet;
   const auto steady = study::steady_flow(cf.analysis, quiet);
@@ -228,7 +232,7 @@ int main(int argc, char** argv) {
   if (argc < 2) usage("missing case file");
   return samples::exit_status_of("convergence_to_theory", argv[1], [&] {
     const auto o = parse(argc, argv);
-    const auto cf = case_file::read(argv[1]);
+    const auto cf = case_file::read(argv[1], o.overrides);
     if (const auto why = study::theory_not_applicable(cf.analysis); !why.empty()) throw invalid_input(why);
     const auto th = study::linear_theory(cf.analysis);
     const auto& kb = cf.analysis.frequency_domain.reduced_frequencies;
