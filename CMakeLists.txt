@@ -68,8 +68,12 @@ install(FILES ${PROJECT_BINARY_DIR}/tdflutterConfig.cmake ${PROJECT_BINARY_DIR}/
 add_library(tdflutter_build_flags INTERFACE)
 target_compile_options(tdflutter_build_flags INTERFACE -Wall -Wextra -Wpedantic)
 include(CheckCXXCompilerFlag)
+# The instruction set of this project's programs: this CPU's by default. Another value (e.g.
+# x86-64-v3, AVX2 + FMA) builds programs for other machines, or for tools that cannot run this
+# CPU's instructions (valgrind 3.19 stops at AVX-512; bench/roofline.sh).
+set(TDFLUTTER_MARCH "native" CACHE STRING "-march= of the project's own programs (native, x86-64-v3, ...)")
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
-  check_cxx_compiler_flag(-march=native TDFLUTTER_HAS_MARCH_NATIVE)
+  check_cxx_compiler_flag(-march=${TDFLUTTER_MARCH} TDFLUTTER_HAS_MARCH_NATIVE)
   if(TDFLUTTER_HAS_MARCH_NATIVE)
     # GCC 12 reports -W(maybe-)uninitialized inside its own avx512fintrin.h (_mm512_undefined_*)
     # once Eigen's AVX-512 kernels are inlined: a known false positive of that header, so these
@@ -77,7 +81,10 @@ if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
     # without AVX-512, GCC notes (-Wpsabi) that the 8-wide lane type, passed by value, would be
     # passed differently by code built with AVX-512: every unit here is built with the same
     # -march, so the note is about an ABI no call of ours crosses.
-    target_compile_options(tdflutter_build_flags INTERFACE -march=native -Wno-maybe-uninitialized -Wno-uninitialized -Wno-psabi)
+    target_compile_options(tdflutter_build_flags INTERFACE -march=${TDFLUTTER_MARCH} -Wno-maybe-uninitialized -Wno-uninitialized
+                           -Wno-psabi)
+  elseif(NOT TDFLUTTER_MARCH STREQUAL "native")
+    message(FATAL_ERROR "tdflutter: the compiler does not accept -march=${TDFLUTTER_MARCH} (TDFLUTTER_MARCH)")
   endif()
 endif()
 # No FMA contraction: GCC fuses a*b + c where inlining happens to put them together, so the same

@@ -33,6 +33,21 @@ count() {
   echo "$i $d $m1 $ml"
 }
 
+# valgrind 3.19 does not decode AVX-512: a native build on such a CPU stops at its first vector
+# instruction. Count a build for AVX2 + FMA then (its counts are of that code, not of what the
+# native build runs).
+if ! probe=$(valgrind --tool=none "$program" "$scheme" 31 5 1 2>&1); then
+  if grep -q "Unrecognised instruction" <<<"$probe"; then
+    echo "roofline.sh: valgrind cannot run $program (an instruction it does not know: AVX-512 in a native build on" \
+         "this CPU). Count an AVX2 build: cmake -S . -B build/x86-64-v3 -G Ninja -DCMAKE_BUILD_TYPE=Release" \
+         "-DTDFLUTTER_MARCH=x86-64-v3 && cmake --build build/x86-64-v3 --target count_step && bash bench/roofline.sh build/x86-64-v3" >&2
+  else
+    echo "roofline.sh: $program failed under valgrind:" >&2
+    tail -5 <<<"$probe" >&2
+  fi
+  exit 1
+fi
+
 printf "%s scheme, per grid point per step (cachegrind: D1 %s, L2 %s, L3 %s)\n" "$scheme" "$D1" "$L2" "$L3"
 printf "%-10s %13s %10s %14s %14s %14s\n" grid instructions "data refs" "B from L2" "B from L3" "B from memory"
 for size in "100 11 20" "199 22 10" "400 44 4" "800 88 2" "1000 100 2"; do

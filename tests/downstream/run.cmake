@@ -20,7 +20,7 @@ run_step(${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${lib_build}" -G "${GENERATOR}"
 run_step(${CMAKE_COMMAND} --install "${lib_build}")
 run_step(${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/downstream" -B "${consumer_build}" -G "${GENERATOR}"
          -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release
-         "-DCMAKE_CXX_FLAGS=-march=native -ffp-contract=off -Wno-maybe-uninitialized")  # the CLI's instruction set and contraction: the same round-off
+         "-DCMAKE_CXX_FLAGS=-march=${MARCH} -ffp-contract=off -Wno-maybe-uninitialized")  # the CLI's instruction set and contraction: the same round-off
 run_step(${CMAKE_COMMAND} --build "${consumer_build}")
 run_step("${consumer_build}/consumer")
 # The flat-plate analysis from the installed headers, and the command line on the same case:
