@@ -27,7 +27,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -101,13 +100,15 @@ options parse(int argc, char** argv) {
   return o;
 }
 
-/// C_k (c_m) per sweep k_b: what each Euler run and the theory are reduced to here.
-using coefficients = std::vector<std::map<int, complex>>;
+/// C_k per sweep k_b: what each Euler run and the theory are reduced to here (c_m(σ) by moment()).
+using coefficients = std::vector<cascade::influence_coefficients>;
 
-[[nodiscard]] complex moment(const std::map<int, complex>& c, double sigma_deg) {
-  complex m = 0.0;
-  for (const auto& [k, ck] : c) m += ck * std::polar(1.0, k * sigma_deg * std::numbers::pi / 180.0);
-  return m;
+/// The theory's C₋₁, C₀, C₊₁ in the Euler runs' form.
+[[nodiscard]] cascade::influence_coefficients as_coefficients(const theory::influence& i) {
+  cascade::influence_coefficients c;
+  c.reduced_frequency = i.reduced_frequency;
+  for (int k = -1; k <= 1; ++k) c.terms.push_back({k, i.of(k).moment, i.of(k).lift});
+  return c;
 }
 
 struct euler_run {
@@ -130,12 +131,11 @@ euler_run run_one(const char* file, const options& o, double t, grid_size g) {
   for (const double kb : cf.analysis.frequency_domain.reduced_frequencies) {
     const auto* run = f.influence->run_at(kb);
     if (!run) throw std::runtime_error("no influence run at the sweep's k_b = " + std::to_string(kb));
-    auto& m = r.c.emplace_back();
-    for (const auto& term : run->terms) m[term.k] = term.cm;
+    r.c.push_back(*run);
   }
   std::printf("  t/c = %.4f, %s: c_m(%g deg, k_b = %g) = %+.4f %+.4fi, crossing k_b = %.5f (%.1f s)\n", t, g.name().c_str(),
               cf.analysis.unsteady.sigma_deg, cf.analysis.frequency_domain.reduced_frequencies[0],
-              moment(r.c[0], cf.analysis.unsteady.sigma_deg).real(), moment(r.c[0], cf.analysis.unsteady.sigma_deg).imag(),
+              r.c[0].moment(cf.analysis.unsteady.sigma_deg).real(), r.c[0].moment(cf.analysis.unsteady.sigma_deg).imag(),
               r.crossing_kb, steady.seconds + f.seconds);
   std::fflush(stdout);
   return r;
@@ -145,16 +145,19 @@ euler_run run_one(const char* file, const options& o, double t, grid_size g) {
 [[nodiscard]] coefficients extrapolate(const coefficients& a, const coefficients& b, double w) {
   coefficients r = a;
   for (std::size_t i = 0; i < r.size(); ++i)
-    for (auto& [k, c] : r[i]) c += w * (c - b[i].at(k));
+    for (auto& t : r[i].terms) {
+      t.cm += w * (t.cm - b[i].of(t.k).cm);
+      t.cl += w * (t.cl - b[i].of(t.k).cl);
+    }
   return r;
 }
 
 /// The largest |c_m − c_m,theory| over the 12 σ per the theory's max|c_m|, at k_b number i.
 [[nodiscard]] std::string gap(const coefficients& euler, const coefficients& theory, std::size_t i) {
   double largest = 0.0, worst = 0.0, worst_sigma = 0.0;
-  for (int s = 0; s < 360; s += 30) largest = std::max(largest, std::abs(moment(theory[i], s)));
+  for (int s = 0; s < 360; s += 30) largest = std::max(largest, std::abs(theory[i].moment(s)));
   for (int s = 0; s < 360; s += 30) {
-    const double d = std::abs(moment(euler[i], s) - moment(theory[i], s));
+    const double d = std::abs(euler[i].moment(s) - theory[i].moment(s));
     if (d > worst) worst = d, worst_sigma = s;
   }
   char text[64];
@@ -219,8 +222,8 @@ void write_csv(const std::filesystem::path& file, const std::vector<euler_run>& 
   out.precision(10);
   auto rows = [&](double t, const std::string& g, const coefficients& c) {
     for (std::size_t i = 0; i < kb.size(); ++i)
-      for (int s = 0; s < 360; s += 30) out << t << ',' << g << ',' << kb[i] << ',' << s << ',' << moment(c[i], s).real() << ','
-                                            << moment(c[i], s).imag() << '\n';
+      for (int s = 0; s < 360; s += 30) out << t << ',' << g << ',' << kb[i] << ',' << s << ',' << c[i].moment(s).real() << ','
+                                            << c[i].moment(s).imag() << '\n';
   };
   rows(0.0, "theory", theory);
   for (const auto& r : runs) rows(r.thickness, r.grid.name(), r.c);
@@ -237,10 +240,7 @@ int main(int argc, char** argv) {
     const auto th = study::linear_theory(cf.analysis);
     const auto& kb = cf.analysis.frequency_domain.reduced_frequencies;
     coefficients theory;
-    for (const auto& i : th.influence) {
-      auto& m = theory.emplace_back();
-      for (int k = -1; k <= 1; ++k) m[k] = i.of(k).moment;
-    }
+    for (const auto& i : th.influence) theory.push_back(as_coefficients(i));
     std::printf("%s: linear theory, crossing k_b = %.5f at sigma = %g deg\n", argv[1], th.kb_at_case_sigma,
                 cf.analysis.unsteady.sigma_deg);
     std::vector<euler_run> runs;
