@@ -97,6 +97,16 @@ if(TDFLUTTER_HAS_FP_CONTRACT)
   target_compile_options(tdflutter_build_flags INTERFACE -ffp-contract=off)
 endif()
 
+# The programs' own units (samples, tests) orchestrate: the kernels they run come -O3 from
+# tdflutter_instances below. At -O1 they compile in about three quarters of the time, and the
+# outputs are the same (the flat plate's summary.json and CSVs byte-identical, the tests' run
+# time unchanged; 2026-12-22). The command line and its render module stay at the build type's
+# level: the CLI's frequency-domain stage runs code of its own unit (0.2-0.3 s slower at -O1).
+set(TDFLUTTER_PROGRAM_OPTIONS "")
+if(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
+  set(TDFLUTTER_PROGRAM_OPTIONS -O1)
+endif()
+
 # What the programs of this project share, compiled once (samples/common/instances/): with
 # TDFLUTTER_SEPARATE_COMPILATION the headers only declare the heavy functions and the shared
 # template instances (core/config.hpp). Internal: not installed; users of the headers are

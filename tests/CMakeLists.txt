@@ -1,4 +1,6 @@
 find_package(GTest REQUIRED)
+# Every unit here at the programs' level (TDFLUTTER_PROGRAM_OPTIONS, top-level CMakeLists.txt).
+add_compile_options(${TDFLUTTER_PROGRAM_OPTIONS})
 include(GoogleTest)
 
 # One executable per module keeps the build short on two cores; each test is a ctest test. The

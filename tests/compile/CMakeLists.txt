@@ -34,10 +34,15 @@ target_precompile_headers(tdflutter_headers_alone PRIVATE <Eigen/Dense> <algorit
                           <complex> <concepts> <cstdint> <cstdio> <cstring> <filesystem> <fstream> <functional>
                           <memory> <mutex> <numbers> <numeric> <optional> <span> <sstream> <string> <string_view>
                           <thread> <utility> <vector>)
-file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/header_only.cpp CONTENT "#include <tdflutter/tdflutter.hpp>\n")
-add_library(tdflutter_header_only OBJECT ${CMAKE_CURRENT_BINARY_DIR}/header_only.cpp)
-target_link_libraries(tdflutter_header_only PRIVATE tdflutter::tdflutter)
-target_compile_options(tdflutter_header_only PRIVATE -O0 -g0 -Wall -Wextra -Wpedantic)
+# The umbrella header-only, with its definitions, warnings on: the downstream test does that
+# (-Wall -Wextra -Wpedantic -Werror, tests/downstream/run.cmake) where the command line is built;
+# without it, this unit.
+if(NOT TARGET tdflutter_cli)
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/header_only.cpp CONTENT "#include <tdflutter/tdflutter.hpp>\n")
+  add_library(tdflutter_header_only OBJECT ${CMAKE_CURRENT_BINARY_DIR}/header_only.cpp)
+  target_link_libraries(tdflutter_header_only PRIVATE tdflutter::tdflutter)
+  target_compile_options(tdflutter_header_only PRIVATE -O0 -g0 -Wall -Wextra -Wpedantic)
+endif()
 
 # Concept checks are static_asserts: this test passes by compiling, and runs to show it did.
 add_executable(test_concepts test_concepts.cpp)

@@ -20,7 +20,10 @@ run_step(${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${lib_build}" -G "${GENERATOR}"
 run_step(${CMAKE_COMMAND} --install "${lib_build}")
 run_step(${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/downstream" -B "${consumer_build}" -G "${GENERATOR}"
          -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release
-         "-DCMAKE_CXX_FLAGS=-march=${MARCH} -ffp-contract=off -Wno-maybe-uninitialized")  # the CLI's instruction set and contraction: the same round-off
+         # The CLI's instruction set and contraction (the same round-off), and a user's strictest
+         # warnings as errors: the installed headers compile clean under them. The three warnings
+         # off are those the project's own native builds turn off (top-level CMakeLists.txt).
+         "-DCMAKE_CXX_FLAGS=-march=${MARCH} -ffp-contract=off -Wall -Wextra -Wpedantic -Werror -Wno-maybe-uninitialized -Wno-uninitialized -Wno-psabi")
 run_step(${CMAKE_COMMAND} --build "${consumer_build}")
 run_step("${consumer_build}/consumer")
 # The flat-plate analysis from the installed headers, and the command line on the same case:

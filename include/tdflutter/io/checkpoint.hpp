@@ -68,9 +68,13 @@ class checkpoint_writer {
   }
 
  private:
+  // resize + memcpy rather than insert: GCC 12 at -O1/-O2 reports a false -Wstringop-overflow
+  // for a range insert into the empty vector of the constructor.
   void raw(const void* p, std::size_t n) {
-    const auto* c = static_cast<const char*>(p);
-    bytes_.insert(bytes_.end(), c, c + n);
+    if (n == 0) return;
+    const std::size_t at = bytes_.size();
+    bytes_.resize(at + n);
+    std::memcpy(bytes_.data() + at, p, n);
   }
   std::vector<char> bytes_;
 };
