@@ -30,7 +30,7 @@ tdflutter_test(test_adi adi/test_line_solvers.cpp adi/test_freestream.cpp core/t
 tdflutter_test(test_structure structure/test_newmark.cpp structure/test_response.cpp structure/test_pk_flutter.cpp
                structure/test_wheel_modes.cpp)
 tdflutter_test(test_theory theory/test_supersonic_cascade.cpp)
-tdflutter_test(test_study study/test_error_estimate.cpp study/test_influence.cpp study/test_bending_torsion.cpp
+tdflutter_test(test_study study/test_error_estimate.cpp study/test_theory_ahead.cpp study/test_influence.cpp study/test_bending_torsion.cpp
                study/test_wheel.cpp)
 tdflutter_test(test_allocation adi/test_no_allocation.cpp)
 tdflutter_test(test_verification verification/test_gas_dynamics.cpp verification/test_corner_flows.cpp verification/test_moving_wall.cpp

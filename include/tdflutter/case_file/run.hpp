@@ -41,13 +41,14 @@ inline study::time_domain_result run_time_domain(const study::analysis_case& c, 
 inline study::flutter_result run_flutter_analysis(const study::analysis_case& c, study::observer_base& o,
                                                   const study::stages& which = {}) {
   const study::stopwatch clock;
+  auto theory = study::theory_ahead_of(c, which);
   study::flutter_result r{study::steady_flow(c, o), std::nullopt, std::nullopt, std::nullopt, std::nullopt,
                           study::paper_reference_for(c.base), 0.0};
   if (which.frequency_domain && c.frequency_domain.enabled) r.frequency = run_frequency_domain(c, r.steady, o);
   if (c.frequency_domain.time_scheme == adi::time_scheme_kind::bdf2)  // the error bars with the sweep's scheme
-    study::add_theory_and_error_bars<cascade::bdf2_flow>(c, which, r, o);
+    study::add_theory_and_error_bars<cascade::bdf2_flow>(c, which, r, o, std::move(theory));
   else
-    study::add_theory_and_error_bars<cascade::paper_flow>(c, which, r, o);
+    study::add_theory_and_error_bars<cascade::paper_flow>(c, which, r, o, std::move(theory));
   // The frequency domain's prediction is the pitch section's (m_α alone): it seeds a pitch search
   // only. Bending–torsion has its p-k prediction in study/bending_torsion.hpp (samples/bending_torsion).
   const bool pitch = c.structure.model == study::structure_model::pitch;

@@ -36,12 +36,21 @@ struct flutter_result {
   double seconds = 0.0;
 };
 
-/// What goes beside stage 2's result: the linear theory (flat plates) and the error bars; an
-/// estimate that cannot be made is reported, and the answers stand without it.
+/// The linear theory solved ahead of stage 1 when stage 2 and the theory are to run (theory_ahead:
+/// on the core time the Euler stages leave idle).
+[[nodiscard]] inline theory_ahead theory_ahead_of(const analysis_case& c, const stages& which) {
+  if (which.theory && which.frequency_domain && c.frequency_domain.enabled) return theory_ahead(c);
+  return {};
+}
+
+/// What goes beside stage 2's result: the linear theory (flat plates; the one solved `ahead` when
+/// it was started) and the error bars; an estimate that cannot be made is reported, and the
+/// answers stand without it.
 template <class FrequencyModel, class Observer>
-void add_theory_and_error_bars(const analysis_case& c, const stages& which, flutter_result& r, Observer& observer) {
+void add_theory_and_error_bars(const analysis_case& c, const stages& which, flutter_result& r, Observer& observer,
+                               theory_ahead&& ahead = {}) {
   if (!r.frequency) return;
-  if (which.theory && theory_not_applicable(c).empty()) r.theory = linear_theory(c, observer);
+  if (which.theory && theory_not_applicable(c).empty()) r.theory = ahead.started() ? ahead.take(c, observer) : linear_theory(c, observer);
   if (c.frequency_domain.error_estimate && r.frequency->compared().bracketed) try {
       r.errors = error_estimate<FrequencyModel>(c, r.steady, *r.frequency, observer);
     } catch (const invalid_input& e) {
@@ -63,10 +72,11 @@ void add_theory_and_error_bars(const analysis_case& c, const stages& which, flut
 template <class FrequencyModel, class TimeModel = FrequencyModel, class Observer = null_observer>
 flutter_result flutter_analysis(const analysis_case& c, Observer&& observer = {}, const stages& which = {}) {
   const stopwatch clock;
+  auto theory = theory_ahead_of(c, which);
   flutter_result r{steady_flow(c, observer), std::nullopt, std::nullopt, std::nullopt, std::nullopt, paper_reference_for(c.base), 0.0};
   if (which.frequency_domain && c.frequency_domain.enabled)
     r.frequency = frequency_domain<FrequencyModel>(c, r.steady, observer);
-  add_theory_and_error_bars<FrequencyModel>(c, which, r, observer);
+  add_theory_and_error_bars<FrequencyModel>(c, which, r, observer, std::move(theory));
   if (which.time_domain)
     r.time = time_domain<TimeModel>(c, r.steady, observer, which.reduced_speeds, predicted_flutter_speed(r));
   r.seconds = clock.seconds();

@@ -7,6 +7,10 @@
 #include <mutex>
 #include <thread>
 #include <vector>
+#if defined(__linux__)
+#include <sched.h>
+#include <unistd.h>
+#endif
 
 namespace tdflutter::study {
 
@@ -31,6 +35,16 @@ void parallel_for(int n, int threads, Task&& task) {
   worker();
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
+}
+
+/// Gives the calling thread the lowest scheduling priority (Linux: SCHED_IDLE for this thread
+/// alone, which any thread runnable at normal priority preempts at once), so that work on it runs
+/// on core time the others leave idle. Elsewhere a no-op.
+inline void lower_this_threads_priority() {
+#if defined(__linux__)
+  const sched_param none{};
+  (void)sched_setscheduler(gettid(), SCHED_IDLE, &none);  // failure: it runs at normal priority
+#endif
 }
 
 }  // namespace tdflutter::study

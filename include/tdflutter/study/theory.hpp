@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <future>
 #include <map>
 #include <mutex>
 #include <numbers>
@@ -84,19 +85,15 @@ class cached_pitch_solves {
 
 }  // namespace detail
 
-/// The theory of case c; throws invalid_input when theory_not_applicable(c) says why not. Its
-/// solves run on c.thread_count() threads: the sweep's k_b together, then the root finders'
-/// common scan ahead in rounds of one k_b per thread until each of the three has changed sign,
-/// then the three refinements side by side. The answers are those of one thread, bit for bit.
-template <class Observer = null_observer>
-theory_result linear_theory(const analysis_case& c, Observer&& observer = {}) {
-  if (const auto why = theory_not_applicable(c); !why.empty()) throw invalid_input("theory: " + why);
+namespace detail {
+
+/// The theory of case c on `threads` threads (linear_theory below), without a report.
+inline theory_result solve_linear_theory(const analysis_case& c, int threads) {
   const stopwatch clock;
   theory_result r;
   r.cascade = {c.cascade.inlet_mach, c.cascade.grid.stagger_deg, c.cascade.grid.gap};
   r.pivot = c.structure.elastic_axis;
   const theory::supersonic_cascade plates(r.cascade);
-  const int threads = c.thread_count();
   const auto& kbs = c.frequency_domain.reduced_frequencies;
   r.influence.resize(kbs.size());
   parallel_for(static_cast<int>(kbs.size()), threads, [&](int n) {
@@ -106,7 +103,7 @@ theory_result linear_theory(const analysis_case& c, Observer&& observer = {}) {
   r.least_stable_sigma_deg = worst.sigma_rad * 180.0 / std::numbers::pi;
   const double case_sigma = c.unsteady.sigma_deg * std::numbers::pi / 180.0;
 
-  detail::cached_pitch_solves solve(plates, r.pivot);
+  cached_pitch_solves solve(plates, r.pivot);
   const std::array<std::function<double(const theory::influence&)>, 3> functions = {
       [&](const theory::influence& i) { return i.at(worst.sigma_rad).moment.imag(); },
       [&](const theory::influence& i) { return i.at(case_sigma).moment.imag(); },
@@ -129,12 +126,58 @@ theory_result linear_theory(const analysis_case& c, Observer&& observer = {}) {
     if (task == 2) r.row = theory::worst_crossing(std::ref(solve));
   });
   r.seconds = clock.seconds();
+  return r;
+}
+
+template <class Observer>
+void report_linear_theory(Observer& observer, const analysis_case& c, const theory_result& r) {
   report(observer, "      linear theory (flat plates, supersonic leading-edge locus): least stable sigma = %.2f deg at "
                    "k_b = %g; Im{c_m} = 0 at k_b = %.4f there, %.4f at sigma = %.0f deg; the row's boundary k_b,F = "
                    "%.4f at sigma = %.2f deg",
          r.least_stable_sigma_deg, c.frequency_domain.reduced_frequencies[0], r.kb_at_least_stable, r.kb_at_case_sigma,
          c.unsteady.sigma_deg, r.row.reduced_frequency, r.row.sigma_rad * 180.0 / std::numbers::pi);
+}
+
+}  // namespace detail
+
+/// The theory of case c; throws invalid_input when theory_not_applicable(c) says why not. Its
+/// solves run on c.thread_count() threads: the sweep's k_b together, then the root finders'
+/// common scan ahead in rounds of one k_b per thread until each of the three has changed sign,
+/// then the three refinements side by side. The answers are those of one thread, bit for bit.
+template <class Observer = null_observer>
+theory_result linear_theory(const analysis_case& c, Observer&& observer = {}) {
+  if (const auto why = theory_not_applicable(c); !why.empty()) throw invalid_input("theory: " + why);
+  auto r = detail::solve_linear_theory(c, c.thread_count());
+  detail::report_linear_theory(observer, c, r);
   return r;
 }
+
+/// The linear theory of a case solved ahead, while the Euler stages run: on one thread of the
+/// lowest priority, so that it takes only the core time they leave idle (the single-threaded
+/// steady flow, the influence run that ends first, a group of three passages on two threads) and
+/// does not slow them. take() waits for what is left and reports it where linear_theory would.
+/// The answers are those of linear_theory, bit for bit (one thread or many).
+class theory_ahead {
+ public:
+  theory_ahead() = default;
+  /// Starts when the theory applies to c; c must outlive this object.
+  explicit theory_ahead(const analysis_case& c) {
+    if (theory_not_applicable(c).empty())
+      solving_ = std::async(std::launch::async, [&c] {
+        lower_this_threads_priority();
+        return detail::solve_linear_theory(c, 1);
+      });
+  }
+  [[nodiscard]] bool started() const { return solving_.valid(); }
+  template <class Observer>
+  theory_result take(const analysis_case& c, Observer& observer) {
+    auto r = solving_.get();
+    detail::report_linear_theory(observer, c, r);
+    return r;
+  }
+
+ private:
+  std::future<theory_result> solving_;
+};
 
 }  // namespace tdflutter::study
