@@ -123,6 +123,15 @@ void report_response(Observer& o, const analysis_case& c, const cascade::time_re
            r.wave_fit.frequency / r.pitch_frequency, r.wave_fit.damping_ratio > 0 ? "  converging" : "  diverging", seconds);
 }
 
+/// Whether analysis::flutter_search's first response is the prediction whatever the given
+/// responses show: two given V* with the prediction strictly between them (inside their bracket,
+/// or the first try when they do not bracket). Only a neutral given response, which ends the
+/// search at once, leaves it unused.
+inline bool prediction_runs_first(const analysis_case& c, const std::vector<double>& sorted_speeds, double predicted_v_star) {
+  return c.flutter.search && c.flutter.max_responses > 0 && sorted_speeds.size() == 2 && std::isfinite(predicted_v_star) &&
+         predicted_v_star > sorted_speeds[0] && predicted_v_star < sorted_speeds[1];
+}
+
 /// The paper's method: linear interpolation of ζ between the first two speeds of r.points that
 /// bracket ζ = 0, into r.linear; the upper one's index (0: none bracket).
 template <class Observer>
@@ -148,8 +157,10 @@ std::size_t paper_interpolation(Observer& observer, time_domain_result& r) {
 /// `predicted_v_star` (the frequency domain's k_b,F at the case's σ as V* = 1/(k_b,F ω/ω_α)) as
 /// its first response where it helps: bracketing from it, regula falsi, a response with
 /// |ζ| ≤ flutter.damping_tolerance as the flutter point. Each given
-/// response runs on max(1, threads / number of speeds) threads across its passages (the
-/// search's on all).
+/// response runs on max(1, threads / number of runs) threads across its passages, the search's
+/// on all; where the search is sure to start from the prediction (detail::prediction_runs_first)
+/// and threads ≥ 2, that response runs beside the given ones, one more run at once. The results
+/// are those of one run after the other, bit for bit.
 template <class Model, class Observer = null_observer>
 time_domain_result time_domain(const analysis_case& c, const steady_result& steady, Observer&& observer = {},
                                std::vector<double> speeds = {}, double predicted_v_star = NAN) {
@@ -163,10 +174,23 @@ time_domain_result time_domain(const analysis_case& c, const steady_result& stea
   const auto n = speeds.size();
   r.responses.resize(n);
   r.seconds.resize(n);
-  parallel_for(static_cast<int>(n), threads, [&](int k) {
+  // The search's first response beside the given ones where it is sure to be asked for
+  // (detail::prediction_runs_first): on two cores three one-thread runs take less wall time than
+  // two, then one on both cores, whose two passages wait for each other at every step.
+  std::optional<cascade::time_response> predicted;
+  double predicted_seconds = 0.0;
+  const bool ahead = threads >= 2 && detail::prediction_runs_first(c, speeds, predicted_v_star);
+  const int runs = static_cast<int>(n) + (ahead ? 1 : 0);
+  parallel_for(runs, ahead ? runs : threads, [&](int k) {
     const stopwatch run;
+    const int group_threads = std::max(1, threads / runs);
+    if (k == static_cast<int>(n)) {
+      predicted = response<Model>(c, steady, predicted_v_star, group_threads, observer);
+      predicted_seconds = run.seconds();
+      return;
+    }
     const auto b = static_cast<std::size_t>(k);
-    r.responses[b] = response<Model>(c, steady, speeds[b], std::max(1, threads / static_cast<int>(n)), observer);
+    r.responses[b] = response<Model>(c, steady, speeds[b], group_threads, observer);
     r.seconds[b] = run.seconds();
     notify(observer, response_done{r.responses[b], r.seconds[b]});
   });
@@ -182,9 +206,15 @@ time_domain_result time_domain(const analysis_case& c, const steady_result& stea
     const auto respond = [&](double v) {
       // flutter_search asks for the prediction itself first, so the log can say where it starts.
       if (v == predicted_v_star) report(observer, "      search starts from the frequency domain's prediction V* = %.4f", v);
-      const stopwatch run;
-      r.responses.push_back(response<Model>(c, steady, v, threads, observer));  // one run: threads across its passages
-      r.seconds.push_back(run.seconds());
+      if (predicted && v == predicted_v_star) {  // run beside the given ones
+        r.responses.push_back(std::move(*predicted));
+        r.seconds.push_back(predicted_seconds);
+        predicted.reset();
+      } else {
+        const stopwatch run;
+        r.responses.push_back(response<Model>(c, steady, v, threads, observer));  // one run: threads across its passages
+        r.seconds.push_back(run.seconds());
+      }
       notify(observer, response_done{r.responses.back(), r.seconds.back()});
       detail::report_response(observer, c, r.responses.back(), r.seconds.back());
       points.push_back(r.responses.back().point());
