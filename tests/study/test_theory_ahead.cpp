@@ -43,3 +43,17 @@ TEST(theory_ahead, does_not_start_where_the_theory_does_not_apply) {
 }
 
 }  // namespace
+
+namespace {
+
+// A theory whose result nobody will take stops at its next solve, so that a stopped analysis does
+// not wait for the whole of it; an untaken theory_ahead is destroyed without taking it.
+TEST(theory_ahead, an_abandoned_theory_ends_at_its_next_solve) {
+  const auto c = study::paper_case("flat_plate");
+  const std::atomic<bool> abandoned{true};
+  EXPECT_THROW((void)study::detail::solve_linear_theory(c, 1, &abandoned), study::detail::theory_abandoned);
+  { const study::theory_ahead untaken(c); }
+  SUCCEED();
+}
+
+}  // namespace

@@ -10,10 +10,12 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <future>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <numbers>
 #include <optional>
@@ -61,12 +63,18 @@ struct theory_result {
 
 namespace detail {
 
+/// Thrown by a theory whose result nobody will take (theory_ahead's owner went away).
+struct theory_abandoned {};
+
 /// The pitching solutions of one theory by k_b, each solved once, from any thread: the three
 /// root finders of linear_theory scan the same k_b (theory::scan_points).
 class cached_pitch_solves {
  public:
-  cached_pitch_solves(const theory::supersonic_cascade& plates, double pivot) : plates_(plates), pivot_(pivot) {}
+  /// `abandoned`, when given and set, ends the theory at its next solve (theory_abandoned).
+  cached_pitch_solves(const theory::supersonic_cascade& plates, double pivot, const std::atomic<bool>* abandoned = nullptr)
+      : plates_(plates), pivot_(pivot), abandoned_(abandoned) {}
   theory::influence operator()(double k) {
+    if (abandoned_ != nullptr && abandoned_->load(std::memory_order_relaxed)) throw theory_abandoned{};
     {
       std::lock_guard lock(m_);
       if (const auto known = solved_.find(k); known != solved_.end()) return known->second;
@@ -79,6 +87,7 @@ class cached_pitch_solves {
  private:
   const theory::supersonic_cascade& plates_;
   double pivot_;
+  const std::atomic<bool>* abandoned_;
   std::mutex m_;
   std::map<double, theory::influence> solved_;
 };
@@ -87,8 +96,9 @@ class cached_pitch_solves {
 
 namespace detail {
 
-/// The theory of case c on `threads` threads (linear_theory below), without a report.
-inline theory_result solve_linear_theory(const analysis_case& c, int threads) {
+/// The theory of case c on `threads` threads (linear_theory below), without a report; ends
+/// with theory_abandoned once `abandoned` (if given) is set.
+inline theory_result solve_linear_theory(const analysis_case& c, int threads, const std::atomic<bool>* abandoned = nullptr) {
   const stopwatch clock;
   theory_result r;
   r.cascade = {c.cascade.inlet_mach, c.cascade.grid.stagger_deg, c.cascade.grid.gap};
@@ -103,7 +113,7 @@ inline theory_result solve_linear_theory(const analysis_case& c, int threads) {
   r.least_stable_sigma_deg = worst.sigma_rad * 180.0 / std::numbers::pi;
   const double case_sigma = c.unsteady.sigma_deg * std::numbers::pi / 180.0;
 
-  cached_pitch_solves solve(plates, r.pivot);
+  cached_pitch_solves solve(plates, r.pivot, abandoned);
   const std::array<std::function<double(const theory::influence&)>, 3> functions = {
       [&](const theory::influence& i) { return i.at(worst.sigma_rad).moment.imag(); },
       [&](const theory::influence& i) { return i.at(case_sigma).moment.imag(); },
@@ -156,17 +166,24 @@ theory_result linear_theory(const analysis_case& c, Observer&& observer = {}) {
 /// lowest priority, so that it takes only the core time they leave idle (the single-threaded
 /// steady flow, the influence run that ends first, a group of three passages on two threads) and
 /// does not slow them. take() waits for what is left and reports it where linear_theory would.
-/// The answers are those of linear_theory, bit for bit (one thread or many).
+/// The answers are those of linear_theory, bit for bit (one thread or many). Destroyed untaken
+/// (a stop, an error in a stage), it abandons the theory at its next solve and waits for that.
 class theory_ahead {
  public:
   theory_ahead() = default;
   /// Starts when the theory applies to c; c must outlive this object.
   explicit theory_ahead(const analysis_case& c) {
-    if (theory_not_applicable(c).empty())
-      solving_ = std::async(std::launch::async, [&c] {
-        lower_this_threads_priority();
-        return detail::solve_linear_theory(c, 1);
-      });
+    if (!theory_not_applicable(c).empty()) return;
+    abandoned_ = std::make_shared<std::atomic<bool>>(false);
+    solving_ = std::async(std::launch::async, [&c, abandoned = abandoned_] {
+      lower_this_threads_priority();
+      return detail::solve_linear_theory(c, 1, abandoned.get());
+    });
+  }
+  theory_ahead(theory_ahead&&) noexcept = default;
+  theory_ahead& operator=(theory_ahead&&) = delete;  // would drop a running theory unabandoned
+  ~theory_ahead() {
+    if (abandoned_) abandoned_->store(true);  // then solving_'s destructor waits for the thread
   }
   [[nodiscard]] bool started() const { return solving_.valid(); }
   template <class Observer>
@@ -177,6 +194,7 @@ class theory_ahead {
   }
 
  private:
+  std::shared_ptr<std::atomic<bool>> abandoned_;
   std::future<theory_result> solving_;
 };
 
