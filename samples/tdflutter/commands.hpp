@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <optional>
 #include <string>
 #include <vector>
@@ -204,6 +205,13 @@ inline void finish_run(console_run& run, const case_file::case_file& cf, const s
 inline int analysis_command(const options& o, const command_set& c) {
   const auto cf = configured_case(o);
   const auto& a = cf.analysis;
+#ifdef TDFLUTTER_HAS_RENDER
+  // The pictures' module loads while the analysis runs: its ~250 libraries take ~0.25 s of one
+  // core, and the one-thread steady flow leaves the other idle. finish_run waits for it.
+  const auto module_loading = cf.render.enabled ? std::async(std::launch::async, [] {
+    (void)render::load_plugin(TDFLUTTER_RENDER_PLUGIN_RELATIVE_DIR);
+  }) : std::future<void>{};
+#endif
   study::stages which;
   which.frequency_domain = (c.flutter->parsed() || c.sweep->parsed()) && a.frequency_domain.enabled;
   which.time_domain = c.flutter->parsed() || c.respond->parsed();

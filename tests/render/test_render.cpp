@@ -17,7 +17,7 @@
 using namespace tdflutter;
 namespace fs = std::filesystem;
 
-TEST(Render, OffscreenContextDrawsAndReadsBackTopRowFirst) {
+TEST(Render, OffscreenContextDrawsAndShowsItsPixelsTopRowFirst) {
   render::offscreen_context gl(64, 32);
   glViewport(0, 0, 64, 32);
   glClearColor(1, 1, 1, 1);
@@ -32,11 +32,11 @@ TEST(Render, OffscreenContextDrawsAndReadsBackTopRowFirst) {
   glVertex2d(1, 1);
   glVertex2d(0, 1);
   glEnd();
-  const cv::Mat image = gl.read();
+  const cv::Mat image = gl.pixels();
   ASSERT_EQ(image.rows, 32);
   ASSERT_EQ(image.cols, 64);
-  EXPECT_EQ(image.at<cv::Vec3b>(4, 30), cv::Vec3b(0, 0, 255)) << "BGR red at the top";
-  EXPECT_EQ(image.at<cv::Vec3b>(28, 30), cv::Vec3b(255, 255, 255)) << "white at the bottom";
+  EXPECT_EQ(image.at<cv::Vec4b>(4, 30), cv::Vec4b(255, 0, 0, 255)) << "RGBA red at the top";
+  EXPECT_EQ(image.at<cv::Vec4b>(28, 30), cv::Vec4b(255, 255, 255, 255)) << "white at the bottom";
   EXPECT_FALSE(render::offscreen_context::renderer().empty());
 }
 
@@ -232,4 +232,19 @@ TEST(Render, FramesRenderedOnSeveralThreadsAreTheOneThreadFramesInOrder) {
     EXPECT_EQ(nearest, k) << "video frame " << k;
   }
   EXPECT_EQ(k, 9);
+}
+
+// The colour range is the 1st and 99th percentile of every value of every frame, whatever their order.
+TEST(Render, RobustRangeIsTheFirstAndNinetyNinthPercentile) {
+  std::vector<double> values(1000);
+  for (std::size_t k = 0; k < values.size(); ++k) values[k] = static_cast<double>((k * 617) % 1000);  // 0..999 shuffled
+  std::vector<render::cascade_frame> frames(2);
+  for (std::size_t f = 0; f < 2; ++f) {
+    render::passage_snapshot q;
+    q.value = Eigen::Map<const Eigen::ArrayXXd>(values.data() + 500 * f, 25, 20);
+    frames[f].passages = {q};
+  }
+  const auto [lo, hi] = render::robust_range(frames);
+  EXPECT_EQ(lo, 10.0);
+  EXPECT_EQ(hi, 989.0);
 }

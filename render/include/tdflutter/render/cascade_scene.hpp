@@ -67,8 +67,11 @@ class cascade_renderer {
 
     for (int p = 0; p < s_.blades_shown; ++p) draw_passage(f.passages[static_cast<std::size_t>(p % ngg)], p * s_.gap);
 
-    cv::Mat big = context_.read(), frame;
-    cv::resize(big, frame, cv::Size(s_.width, s_.height), 0, 0, cv::INTER_AREA);
+    // Filtered down in RGBA, then reordered to BGR: the same pixels as reordering first (the
+    // filter averages each channel alone), a quarter of the reordering, and no full-size copy.
+    cv::resize(context_.pixels(), filtered_, cv::Size(s_.width, s_.height), 0, 0, cv::INTER_AREA);
+    cv::Mat frame;
+    cv::cvtColor(filtered_, frame, cv::COLOR_RGBA2BGR);
     annotate(frame, f);
     return frame;
   }
@@ -155,6 +158,7 @@ class cascade_renderer {
 
   scene_settings s_;
   offscreen_context context_;
+  cv::Mat filtered_;  // the filtered-down RGBA frame, its buffer reused
 };
 
 }  // namespace tdflutter::render

@@ -80,8 +80,13 @@ class frame_recorder {
   for (const auto& f : frames)
     for (const auto& q : f.passages) all.insert(all.end(), q.value.data(), q.value.data() + q.value.size());
   if (all.empty()) return {0.0, 1.0};
-  std::sort(all.begin(), all.end());
-  return {all[all.size() / 100], all[all.size() - 1 - all.size() / 100]};
+  // The two percentiles by selection, not a sort of the ~10^6 values: the same two values.
+  const auto low = all.begin() + static_cast<std::ptrdiff_t>(all.size() / 100);
+  const auto high = all.end() - 1 - static_cast<std::ptrdiff_t>(all.size() / 100);
+  std::nth_element(all.begin(), low, all.end());
+  const double lowest = *low;  // before the second selection reorders [low, end)
+  std::nth_element(low, high, all.end());
+  return {lowest, *high};
 }
 
 }  // namespace tdflutter::render

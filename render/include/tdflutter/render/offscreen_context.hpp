@@ -1,6 +1,6 @@
 #pragma once
 /// \file offscreen_context.hpp  An off-screen OpenGL context through OSMesa (software rendering,
-///                              no display, no GPU) whose pixels are read back into a cv::Mat.
+///                              no display, no GPU) whose pixels a cv::Mat views in place.
 
 #include <GL/osmesa.h>
 // osmesa.h includes GL/gl.h.
@@ -41,13 +41,10 @@ class offscreen_context {
     OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 at the top, as cv::Mat
   }
 
-  /// The finished frame as 8-bit BGR.
-  [[nodiscard]] cv::Mat read() const {
+  /// The finished frame's 8-bit RGBA pixels in place (no copy): valid until the next drawing.
+  [[nodiscard]] cv::Mat pixels() {
     glFinish();
-    const cv::Mat rgba(height_, width_, CV_8UC4, const_cast<unsigned char*>(buffer_.data()));
-    cv::Mat bgr;
-    cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
-    return bgr;
+    return {height_, width_, CV_8UC4, buffer_.data()};
   }
 
   [[nodiscard]] int width() const { return width_; }
