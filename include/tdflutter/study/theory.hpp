@@ -92,10 +92,6 @@ class cached_pitch_solves {
   std::map<double, theory::influence> solved_;
 };
 
-}  // namespace detail
-
-namespace detail {
-
 /// The theory of case c on `threads` threads (linear_theory below), without a report; ends
 /// with theory_abandoned once `abandoned` (if given) is set.
 inline theory_result solve_linear_theory(const analysis_case& c, int threads, const std::atomic<bool>* abandoned = nullptr) {
