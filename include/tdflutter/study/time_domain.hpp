@@ -132,26 +132,32 @@ inline bool prediction_runs_first(const analysis_case& c, const std::vector<doub
          predicted_v_star > sorted_speeds[0] && predicted_v_star < sorted_speeds[1];
 }
 
-/// The responses at the given `speeds` side by side into r, and the search's first one (into
-/// `predicted`) beside them where it is sure to be asked for (prediction_runs_first): on two
-/// cores three one-thread runs take less wall time than two, then one on both cores, whose two
-/// passages wait for each other at every step.
+/// A response run ahead of the search that will ask for it, and its wall time.
+struct timed_response {
+  cascade::time_response response;
+  double seconds = 0.0;
+};
+
+/// The responses at the given `speeds` side by side into r; returns the search's first one, run
+/// beside them where it is sure to be asked for (prediction_runs_first): on two cores three
+/// one-thread runs take less wall time than two, then one on both cores, whose two passages wait
+/// for each other at every step.
 template <class Model, class Observer>
-void given_responses(const analysis_case& c, const steady_result& steady, Observer& observer, const std::vector<double>& speeds,
-                     double predicted_v_star, time_domain_result& r, std::optional<cascade::time_response>& predicted,
-                     double& predicted_seconds) {
+std::optional<timed_response> given_responses(const analysis_case& c, const steady_result& steady, Observer& observer,
+                                              const std::vector<double>& speeds, double predicted_v_star, time_domain_result& r) {
   const int threads = c.thread_count();
   const auto n = speeds.size();
   r.responses.resize(n);
   r.seconds.resize(n);
   const bool ahead = threads >= 2 && prediction_runs_first(c, speeds, predicted_v_star);
   const int runs = static_cast<int>(n) + (ahead ? 1 : 0);
+  std::optional<timed_response> predicted;
   parallel_for(runs, ahead ? runs : threads, [&](int k) {
     const stopwatch run;
     const int group_threads = std::max(1, threads / runs);
     if (k == static_cast<int>(n)) {
-      predicted = response<Model>(c, steady, predicted_v_star, group_threads, observer);
-      predicted_seconds = run.seconds();
+      auto response_at_prediction = response<Model>(c, steady, predicted_v_star, group_threads, observer);
+      predicted = timed_response{std::move(response_at_prediction), run.seconds()};
       return;
     }
     const auto b = static_cast<std::size_t>(k);
@@ -159,6 +165,7 @@ void given_responses(const analysis_case& c, const steady_result& steady, Observ
     r.seconds[b] = run.seconds();
     notify(observer, response_done{r.responses[b], r.seconds[b]});
   });
+  return predicted;
 }
 
 /// The paper's method: linear interpolation of ζ between the first two speeds of r.points that
@@ -201,9 +208,7 @@ time_domain_result time_domain(const analysis_case& c, const steady_result& stea
   const int threads = c.thread_count();
   time_domain_result r;
   const auto n = speeds.size();
-  std::optional<cascade::time_response> predicted;
-  double predicted_seconds = 0.0;
-  detail::given_responses<Model>(c, steady, observer, speeds, predicted_v_star, r, predicted, predicted_seconds);
+  auto predicted = detail::given_responses<Model>(c, steady, observer, speeds, predicted_v_star, r);
   report(observer, "[3/4] time domain (%d forced + %d free cycles, %d steps per cycle, Delta tau = %.5f):",
          c.unsteady.forced_cycles, c.unsteady.free_cycles, c.unsteady.steps_per_cycle, r.responses[0].dtau);
   for (std::size_t k = 0; k < n; ++k) {
@@ -217,8 +222,8 @@ time_domain_result time_domain(const analysis_case& c, const steady_result& stea
       // flutter_search asks for the prediction itself first, so the log can say where it starts.
       if (v == predicted_v_star) report(observer, "      search starts from the frequency domain's prediction V* = %.4f", v);
       if (predicted && v == predicted_v_star) {  // run beside the given ones
-        r.responses.push_back(std::move(*predicted));
-        r.seconds.push_back(predicted_seconds);
+        r.responses.push_back(std::move(predicted->response));
+        r.seconds.push_back(predicted->seconds);
         predicted.reset();
       } else {
         const stopwatch run;
