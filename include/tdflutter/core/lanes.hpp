@@ -61,8 +61,8 @@ using permutation = long __attribute__((vector_size(64)));
 inline constexpr permutation interleave_low = {0, 4, 8, 12, 1, 5, 9, 13}, interleave_high = {2, 6, 10, 14, 3, 7, 11, 15};
 inline constexpr permutation halves_low = {0, 1, 2, 3, 8, 9, 10, 11}, halves_high = {4, 5, 6, 7, 12, 13, 14, 15};
 /// y = the second-stage permutes (s2) of the first-stage permutes (s1) of (x0, x1) and (x2, x3).
-inline void permute_twice(const lanes_t<8> (&x)[4], permutation s1a, permutation s1b, permutation s2a, permutation s2b,
-                          lanes_t<8> (&y)[4]) {
+[[gnu::always_inline]] inline void permute_twice(const lanes_t<8> (&x)[4], permutation s1a, permutation s1b,
+                                                 permutation s2a, permutation s2b, lanes_t<8> (&y)[4]) {
   const lanes_t<8> a0 = __builtin_shuffle(x[0], x[1], s1a), a1 = __builtin_shuffle(x[2], x[3], s1a);
   const lanes_t<8> b0 = __builtin_shuffle(x[0], x[1], s1b), b1 = __builtin_shuffle(x[2], x[3], s1b);
   y[0] = __builtin_shuffle(a0, a1, s2a), y[1] = __builtin_shuffle(a0, a1, s2b);
@@ -72,7 +72,7 @@ inline void permute_twice(const lanes_t<8> (&x)[4], permutation s1a, permutation
 /// Eight records of four doubles, two per register (r[m] = records 2m and 2m + 1), transposed
 /// into four packs of eight (out[a][w] = component a of record w) by eight two-register
 /// permutes; and back. g++ does not find this itself once the copy is inlined into a kernel.
-inline void transpose_4x8(const lanes_t<8> (&r)[4], lanes_t<8> (&out)[4]) {
+[[gnu::always_inline]] inline void transpose_4x8(const lanes_t<8> (&r)[4], lanes_t<8> (&out)[4]) {
 #if defined(__GNUC__) && !defined(__clang__)
   permute_twice(r, interleave_low, interleave_high, halves_low, halves_high, out);
 #else
@@ -80,7 +80,7 @@ inline void transpose_4x8(const lanes_t<8> (&r)[4], lanes_t<8> (&out)[4]) {
     for (int a = 0; a < 4; ++a) out[a][w] = r[w / 2][4 * (w % 2) + a];
 #endif
 }
-inline void transpose_8x4(const lanes_t<8> (&in)[4], lanes_t<8> (&r)[4]) {
+[[gnu::always_inline]] inline void transpose_8x4(const lanes_t<8> (&in)[4], lanes_t<8> (&r)[4]) {
 #if defined(__GNUC__) && !defined(__clang__)
   permute_twice(in, halves_low, halves_high, interleave_low, interleave_high, r);
 #else
@@ -88,12 +88,37 @@ inline void transpose_8x4(const lanes_t<8> (&in)[4], lanes_t<8> (&r)[4]) {
     for (int a = 0; a < 4; ++a) r[w / 2][4 * (w % 2) + a] = in[a][w];
 #endif
 }
+/// Two four-lane packs as one eight-lane register, and back: in registers, where a copy through
+/// memory (two 32-byte stores read as one 64-byte load) stalls store forwarding. Templates, so
+/// that a unit built without AVX never defines a function passing such packs (-Wpsabi).
+template <int W>
+[[nodiscard]] inline lanes_t<2 * W> join(lanes_t<W> low, lanes_t<W> high) {
+  static_assert(W == 4, "join: four-lane halves");
+#if defined(__clang__) || __GNUC__ >= 12
+  return __builtin_shufflevector(low, high, 0, 1, 2, 3, 4, 5, 6, 7);
+#else
+  lanes_t<2 * W> v;
+  for (int w = 0; w < W; ++w) v[w] = low[w], v[w + W] = high[w];
+  return v;
+#endif
+}
+template <int W>
+[[nodiscard]] inline lanes_t<W / 2> half(lanes_t<W> v, int which) {
+  static_assert(W == 8, "half: of eight lanes");
+#if defined(__clang__) || __GNUC__ >= 12
+  return which == 0 ? __builtin_shufflevector(v, v, 0, 1, 2, 3) : __builtin_shufflevector(v, v, 4, 5, 6, 7);
+#else
+  lanes_t<W / 2> h;
+  for (int w = 0; w < W / 2; ++w) h[w] = v[W / 2 * which + w];
+  return h;
+#endif
+}
 }  // namespace detail
 
 /// W consecutive records of N doubles (an array of states) from p into N packs, lane w holding
 /// record w: out[a][w] = p[N w + a].
 template <int W, int N>
-inline void load_records(const double* p, lanes_t<W> (&out)[N]) {
+[[gnu::always_inline]] inline void load_records(const double* p, lanes_t<W> (&out)[N]) {
   if constexpr (W == 8 && N == 4) {
     lanes_t<8> r[4];
     for (int m = 0; m < 4; ++m) r[m] = load<8>(p + 8 * m);
@@ -107,7 +132,7 @@ inline void load_records(const double* p, lanes_t<W> (&out)[N]) {
 }
 /// The same for records first … first + W − 1 of 0 … n − 1, clamped as load_clamped.
 template <int W, int N>
-inline void load_records_clamped(const double* p, int first, int n, lanes_t<W> (&out)[N]) {
+[[gnu::always_inline]] inline void load_records_clamped(const double* p, int first, int n, lanes_t<W> (&out)[N]) {
   if (first >= 0 && first + W <= n) return load_records<W, N>(p + static_cast<std::ptrdiff_t>(N) * first, out);
   for (int w = 0; w < W; ++w) {
     const int k = first + w < 0 ? 0 : (first + w >= n ? n - 1 : first + w);
@@ -116,7 +141,7 @@ inline void load_records_clamped(const double* p, int first, int n, lanes_t<W> (
 }
 /// The first `count` lanes of N packs into records: p[N w + a] = in[a][w], w < count.
 template <int W, int N>
-inline void store_records(double* p, const lanes_t<W> (&in)[N], int count = W) {
+[[gnu::always_inline]] inline void store_records(double* p, const lanes_t<W> (&in)[N], int count = W) {
   if constexpr (W == 8 && N == 4) {
     if (count >= W) {
       lanes_t<8> r[4];
@@ -135,15 +160,12 @@ inline void store_records(double* p, const lanes_t<W> (&in)[N], int count = W) {
 /// the last record. With s = 1 and a full group this is load_records; otherwise each record is
 /// copied whole and the copy transposed the same way.
 template <int W, int N>
-inline void load_records_strided(const double* p, std::ptrdiff_t s, int count, lanes_t<W> (&out)[N]) {
+[[gnu::always_inline]] inline void load_records_strided(const double* p, std::ptrdiff_t s, int count, lanes_t<W> (&out)[N]) {
   if (s == 1 && count == W) return load_records<W, N>(p, out);
   const auto at = [&](int w) { return p + N * s * (w < count ? w : count - 1); };
   if constexpr (W == 8 && N == 4) {
     lanes_t<8> r[4];  // two records per register, then the same permutes
-    for (int m = 0; m < 4; ++m) {
-      std::memcpy(&r[m], at(2 * m), sizeof(double) * 4);
-      std::memcpy(reinterpret_cast<double*>(&r[m]) + 4, at(2 * m + 1), sizeof(double) * 4);
-    }
+    for (int m = 0; m < 4; ++m) r[m] = detail::join<4>(load<4>(at(2 * m)), load<4>(at(2 * m + 1)));
     detail::transpose_4x8(r, out);
   } else {
     double t[W * N];
@@ -162,12 +184,12 @@ template <int W>
 }
 /// The first `count` lanes of N packs into the records p + N·s·w.
 template <int W, int N>
-inline void store_records_strided(double* p, std::ptrdiff_t s, const lanes_t<W> (&in)[N], int count) {
+[[gnu::always_inline]] inline void store_records_strided(double* p, std::ptrdiff_t s, const lanes_t<W> (&in)[N], int count) {
   if (s == 1) return store_records<W, N>(p, in, count);
   if constexpr (W == 8 && N == 4) {
     lanes_t<8> r[4];
     detail::transpose_8x4(in, r);
-    for (int w = 0; w < count; ++w) std::memcpy(p + N * s * w, reinterpret_cast<const double*>(&r[w / 2]) + 4 * (w % 2), sizeof(double) * 4);
+    for (int w = 0; w < count; ++w) store<4>(p + N * s * w, detail::half<8>(r[w / 2], w % 2));
     return;
   }
   double t[W * N];
