@@ -221,6 +221,37 @@ struct euler : finite_difference_jacobian<euler<Dim>> {
     T u[Dim];
     T frame[Dim][Dim];  ///< frame[m]: n (m = 0), then the tangents t₁ … t_{Dim−1}
 
+    /// The same node's frame for another face (normal k, speed k_t): the state's part (ρ, u, c
+    /// and the reciprocals: two divisions and a square root) is kept, the face's part formed
+    /// anew, as characteristics_of would.
+    [[nodiscard]] characteristic_frame_of facing(const T* normal, T speed) const {
+      characteristic_frame_of r = *this;
+      r.orient(normal, speed);
+      return r;
+    }
+    /// The face's part: n = k/|k|, the tangents, u_n, U and c|k|.
+    void orient(const T* normal, T speed) {
+      T k2 = normal[0] * normal[0];
+      for (int d = 1; d < Dim; ++d) k2 += normal[d] * normal[d];
+      const T k = lanes::sqrt(k2), inv_k = k / k2;
+      T n[Dim];
+      for (int d = 0; d < Dim; ++d) n[d] = normal[d] * inv_k;
+      if constexpr (Dim == 1) {
+        frame[0][0] = n[0];
+      } else if constexpr (Dim == 2) {
+        frame[0][0] = n[0], frame[0][1] = n[1], frame[1][0] = -n[1], frame[1][1] = n[0];
+      } else {
+        static_assert(std::is_floating_point_v<T>, "euler<3>::characteristics_of: the Householder frame is scalar only");
+        const auto m = unit_normal_frame(vector_type(n[0], n[1], n[2]));
+        for (int c = 0; c < Dim; ++c)
+          for (int d = 0; d < Dim; ++d) frame[c][d] = m(d, c);
+      }
+      un = u[0] * n[0];
+      for (int d = 1; d < Dim; ++d) un += u[d] * n[d];
+      big_u = speed + k * un;
+      ck = c * k;
+    }
+
     /// |λ| in the order of R's columns: |U|, …, |U|, |U + c|k||, |U − c|k||.
     void abs_eigenvalues(T (&lambda)[nvars]) const {
       const T convective = lanes::abs(big_u);
@@ -230,7 +261,7 @@ struct euler : finite_difference_jacobian<euler<Dim>> {
     }
     /// w = L δq: entropy δρ − δp/c², shear δu·t_m, acoustic ±δu_n + δp/(ρc), with the
     /// linearized δp = (γ−1)(|u|²/2 δρ − u·δm + δe) and δu = (δm − u δρ)/ρ.
-    void to_characteristic(const T* dq, T* w) const {
+    [[gnu::always_inline]] void to_characteristic(const T* dq, T* w) const {
       T du[Dim], u_dm = u[0] * dq[1];
       for (int d = 1; d < Dim; ++d) u_dm += u[d] * dq[1 + d];
       for (int d = 0; d < Dim; ++d) du[d] = (dq[1 + d] - u[d] * dq[0]) * inv_rho;
@@ -248,7 +279,7 @@ struct euler : finite_difference_jacobian<euler<Dim>> {
       w[Dim + 1] = -dun + acoustic;
     }
     /// δq = R w with R's columns (1, u, |u|²/2), ρ(0, t_m, u·t_m), ρ/(2c)(1, u ± c n, H ± c u_n).
-    void from_characteristic(const T* w, T* dq) const {
+    [[gnu::always_inline]] void from_characteristic(const T* w, T* dq) const {
       const T a = 0.5 * rho * c * inv_c2;
       const T sum = a * (w[Dim] + w[Dim + 1]), difference = a * c * (w[Dim] - w[Dim + 1]);
       const T mass = w[0] + sum;
@@ -301,11 +332,10 @@ struct euler : finite_difference_jacobian<euler<Dim>> {
     r.g1 = gas.gamma - 1.0;
     r.rho = q[0];
     r.inv_rho = 1.0 / r.rho;
-    T u2{}, k2{};
+    T u2{};
     for (int d = 0; d < Dim; ++d) {
       r.u[d] = q[1 + d] * r.inv_rho;
       u2 += r.u[d] * r.u[d];
-      k2 += normal[d] * normal[d];
     }
     r.half_u2 = 0.5 * u2;
     const T p = r.g1 * (q[Dim + 1] - r.rho * r.half_u2);
@@ -314,23 +344,7 @@ struct euler : finite_difference_jacobian<euler<Dim>> {
     r.inv_c2 = 1.0 / c2;
     r.inv_rho_c = r.inv_rho * r.c * r.inv_c2;
     r.enthalpy = (q[Dim + 1] + p) * r.inv_rho;
-    const T k = lanes::sqrt(k2), inv_k = k / k2;
-    T n[Dim];
-    for (int d = 0; d < Dim; ++d) n[d] = normal[d] * inv_k;
-    if constexpr (Dim == 1) {
-      r.frame[0][0] = n[0];
-    } else if constexpr (Dim == 2) {
-      r.frame[0][0] = n[0], r.frame[0][1] = n[1], r.frame[1][0] = -n[1], r.frame[1][1] = n[0];
-    } else {
-      static_assert(std::is_floating_point_v<T>, "euler<3>::characteristics_of: the Householder frame is scalar only");
-      const auto m = unit_normal_frame(vector_type(n[0], n[1], n[2]));
-      for (int c = 0; c < Dim; ++c)
-        for (int d = 0; d < Dim; ++d) r.frame[c][d] = m(d, c);
-    }
-    r.un = r.u[0] * n[0];
-    for (int d = 1; d < Dim; ++d) r.un += r.u[d] * n[d];
-    r.big_u = speed + k * r.un;
-    r.ck = r.c * k;
+    r.orient(normal, speed);
     return r;
   }
 
