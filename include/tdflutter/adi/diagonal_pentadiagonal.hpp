@@ -114,9 +114,6 @@ struct diagonal_pentadiagonal {
 
     // ---- The lane path: 8 lines side by side, the frames of 8 nodes at once ----
     using pack = lanes_t<lanes>;
-    /// n systems × `lanes` lines, element a·lanes + w = component a of line w: the unit of
-    /// solve_pentadiagonal on the lane path (Eigen vectorizes its element-wise arithmetic).
-    using lane_block = Eigen::Array<double, n * lanes, 1>;
     static constexpr bool on_lanes =
         flux::has_lane_characteristics<Flux> && Flux::dim == 2 &&
         requires(const pack* v, pack t, pack* out) { std::declval<const Flux&>().characteristics_of(v, v, t).to_characteristic(v, out); };
@@ -136,47 +133,63 @@ struct diagonal_pentadiagonal {
       return sys.flux.characteristics_of(q, normal, lanes::load_strided<lanes>((xi ? g.xi_t() : g.eta_t()).data() + first, s, count));
     }
 
+    /// The flux's frame of `lanes` nodes (an empty stand-in off the lane path).
+    template <bool OnLanes, class = void>
+    struct lane_frame_of {
+      struct type {};
+    };
+    template <class Unused>
+    struct lane_frame_of<true, Unused> {
+      using type = decltype(std::declval<const Flux&>().characteristics_of(
+          std::declval<const pack*>(), std::declval<const pack*>(), std::declval<pack>()));
+    };
+    using lane_frame = typename lane_frame_of<on_lanes>::type;
+
+    /// The node transforms ride on the sweeps, where the frames are computed anyway: the ξ sweep
+    /// loads T_ξ⁻¹ rhs; the η sweep loads T_η⁻¹ T_ξ (its result, T_ξ turned from the η frame)
+    /// and stores T_η (its solution) with the η frame it kept from the load. Two frames per node
+    /// and two passes over rhs, against six frames and five passes when the transforms were node
+    /// passes of their own (the same transforms, bit for bit).
     void solve_on_lanes(const implicit_system<Flux>& sys, structured_field<state_type>& rhs) {
       const int ni = sys.grid.ni(), nj = sys.grid.nj();
-      // rhs ← T_ξ⁻¹ rhs, ξ-lines, then rhs ← T_η⁻¹ T_ξ rhs, η-lines, then rhs ← T_η rhs; the node
-      // transforms run along the rows, lanes consecutive nodes at a time.
-      const auto along_rows = [&](auto&& op) {
-        for (int j = 1; j < nj - 1; ++j)
-          for (int i = 1; i < ni - 1; i += lanes) {
-            const int count = std::min(lanes, ni - 1 - i), flat = j * ni + i;
-            pack v[n], w[n];
-            lanes::load_records_strided<lanes, n>(record(rhs, flat), 1, count, v);
-            op(flat, count, v, w);
-            lanes::store_records<lanes, n>(record(rhs, flat), w, count);
-          }
-      };
-      along_rows([&](int flat, int count, const pack (&v)[n], pack (&w)[n]) {
-        frame_at(sys, direction::xi, flat, 1, count).to_characteristic(v, w);
-      });
-      sweep_on_lanes(sys, rhs, nj - 2, [&](int m) { return line::xi_line(sys.grid, m + 1); });
-      along_rows([&](int flat, int count, const pack (&v)[n], pack (&w)[n]) {
-        pack u[n];
-        frame_at(sys, direction::xi, flat, 1, count).from_characteristic(v, u);
-        frame_at(sys, direction::eta, flat, 1, count).to_characteristic(u, w);
-      });
-      sweep_on_lanes(sys, rhs, ni - 2, [&](int m) { return line::eta_line(sys.grid, m + 1); });
-      along_rows([&](int flat, int count, const pack (&v)[n], pack (&w)[n]) {
-        frame_at(sys, direction::eta, flat, 1, count).from_characteristic(v, w);
-      });
+      sweep_on_lanes(
+          sys, rhs, nj - 2, [&](int m) { return line::xi_line(sys.grid, m + 1); },
+          [](int, int, std::ptrdiff_t, int, const lane_frame& xi, const pack (&v)[n], pack (&w)[n]) {
+            xi.to_characteristic(v, w);
+          },
+          [](int, const pack (&v)[n], pack (&w)[n]) { std::memcpy(w, v, sizeof w); });
+      sweep_on_lanes(
+          sys, rhs, ni - 2, [&](int m) { return line::eta_line(sys.grid, m + 1); },
+          [&](int k, int flat, std::ptrdiff_t s, int real, const lane_frame& eta, const pack (&v)[n], pack (&w)[n]) {
+            pack u[n];
+            xi_frame_like(sys, eta, flat, s, real).from_characteristic(v, u);
+            eta.to_characteristic(u, w);
+            kept_frames_[k] = eta;
+          },
+          [&](int k, const pack (&v)[n], pack (&w)[n]) { kept_frames_[k].from_characteristic(v, w); });
     }
 
-    /// The `count` lines line_of(0 … count − 1), `lanes` at a time: eigenvalues from the frames,
-    /// rows from row_of, one solve_pentadiagonal on lane_blocks.
-    template <class LineOf>
-    void sweep_on_lanes(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, int count, LineOf&& line_of) {
-      const auto blocks_of = [](const pack (&v)[n], lane_block& out) {
-        for (int a = 0; a < n; ++a) std::memcpy(out.data() + a * lanes, &v[a], sizeof(pack));
-      };
-      const auto block_of = [&](pack v) {
-        lane_block out;
-        for (int a = 0; a < n; ++a) std::memcpy(out.data() + a * lanes, &v, sizeof(pack));
-        return out;
-      };
+    /// The ξ frame of the nodes whose η frame is `eta`: turned from it where the flux's frame can
+    /// be (the state's part, with its square root and divisions, is the same), else formed anew.
+    static lane_frame xi_frame_like(const implicit_system<Flux>& sys, const lane_frame& eta, int first, std::ptrdiff_t s,
+                                    int count) {
+      if constexpr (requires(const pack* p, pack t) { eta.facing(p, t); }) {
+        const auto& g = sys.grid;
+        const pack normal[2] = {lanes::load_strided<lanes>(g.xi_x().data() + first, s, count),
+                                lanes::load_strided<lanes>(g.xi_y().data() + first, s, count)};
+        return eta.facing(normal, lanes::load_strided<lanes>(g.xi_t().data() + first, s, count));
+      } else {
+        return frame_at(sys, direction::xi, first, s, count);
+      }
+    }
+
+    /// The `count` lines line_of(0 … count − 1), `lanes` at a time: at each node the frame of the
+    /// line's direction gives the eigenvalues, and load(k, node, stride, lanes in use, frame, rhs,
+    /// out) the systems' right-hand sides; rows from row_of; store(k, solution, out) what goes
+    /// back into rhs.
+    template <class LineOf, class Load, class Store>
+    void sweep_on_lanes(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, int count, LineOf&& line_of,
+                        Load&& load, Store&& store) {
       for (int m = 0; m < count; m += lanes) {
         const int real = std::min(lanes, count - m);
         const line lead = line_of(m);
@@ -186,39 +199,90 @@ struct diagonal_pentadiagonal {
         const auto lanes_of = [&](const structured_field<double>& f, int k) {
           return lanes::load_strided<lanes>(f.data() + lead.at(k), s, real);
         };
+        const int unknowns = lead.length - 2;
         for (int k = 0; k < lead.length; ++k) {
           const auto frame = frame_at(sys, lead.along, lead.at(k), s, real);
-          const pack eigenvalues[n] = {frame.big_u, frame.big_u, frame.big_u + frame.ck, frame.big_u - frame.ck};
-          blocks_of(eigenvalues, lane_lambda_[k]);
-        }
-        const int unknowns = lead.length - 2;
-        for (int r = 0; r < unknowns; ++r) {
-          const int k = r + 1;
-          const pack s_k = lanes_of(sys.scale, k);
-          const auto row = row_of<pack>(r, unknowns, s_k, lanes_of(second, k - 1), lanes_of(second, k),
-                                        lanes_of(fourth, k - 1), lanes_of(fourth, k));
-          const lane_block half = block_of(0.5 * s_k);
-          lane_a_[r] = block_of(row.a);
-          lane_b_[r] = -half * lane_lambda_[k - 1] - block_of(row.b);
-          lane_c_[r] = block_of(row.c);
-          lane_d_[r] = half * lane_lambda_[k + 1] - block_of(row.d);
-          lane_e_[r] = block_of(row.e);
+          lane_u_[k] = frame.big_u, lane_ck_[k] = frame.ck;
+          if (k == 0 || k > unknowns) continue;
           pack v[n];
           lanes::load_records_strided<lanes, n>(record(rhs, lead.at(k)), s, real, v);
-          blocks_of(v, lane_r_[r]);
+          load(k, lead.at(k), s, real, frame, v, lane_rows_[k - 1].r);
         }
-        solve_pentadiagonal(unknowns, lane_a_.data(), lane_b_.data(), lane_c_.data(), lane_d_.data(), lane_e_.data(),
-                            lane_r_.data());
+        // The face coefficients behind node k are those ahead of node k − 1: one gather each per row.
+        pack second_behind = lanes_of(second, 0), fourth_behind = lanes_of(fourth, 0);
         for (int r = 0; r < unknowns; ++r) {
-          pack v[n];
-          for (int a = 0; a < n; ++a) std::memcpy(&v[a], lane_r_[r].data() + a * lanes, sizeof(pack));
-          lanes::store_records_strided<lanes, n>(record(rhs, lead.at(r + 1)), s, v, real);
+          const int k = r + 1;
+          const pack s_k = lanes_of(sys.scale, k), second_ahead = lanes_of(second, k), fourth_ahead = lanes_of(fourth, k);
+          const auto row = row_of<pack>(r, unknowns, s_k, second_behind, second_ahead, fourth_behind, fourth_ahead);
+          second_behind = second_ahead, fourth_behind = fourth_ahead;
+          const pack half = 0.5 * s_k;
+          const pack before[systems] = {lane_u_[k - 1], lane_u_[k - 1] + lane_ck_[k - 1], lane_u_[k - 1] - lane_ck_[k - 1]};
+          const pack after[systems] = {lane_u_[k + 1], lane_u_[k + 1] + lane_ck_[k + 1], lane_u_[k + 1] - lane_ck_[k + 1]};
+          auto& out = lane_rows_[r];
+          out.a = row.a, out.e = row.e;
+          for (int y = 0; y < systems; ++y) {
+            out.b[y] = -half * before[y] - row.b;
+            out.c[y] = row.c;
+            out.d[y] = half * after[y] - row.d;
+          }
+        }
+        solve_lane_rows(unknowns);
+        for (int r = 0; r < unknowns; ++r) {
+          pack w[n];
+          store(r + 1, lane_rows_[r].r, w);
+          lanes::store_records_strided<lanes, n>(record(rhs, lead.at(r + 1)), s, w, real);
         }
       }
     }
 
+    /// A lane pack's systems share a and e (the dissipation's), and b, c, d differ only through
+    /// the eigenvalue: U for the Dim convective components, U ± c|k| for the acoustic ones. So
+    /// three eliminations (solve_pentadiagonal's, without pivoting) serve the n right-hand sides.
+    /// Each reduced pivot's reciprocal is formed once and multiplies: the recursion along the
+    /// line then waits on one division per row, not two, and the back-substitution on none.
+    static constexpr int systems = 3;
+    static constexpr int system_of(int component) { return component < n - 2 ? 0 : component - (n - 3); }
+    struct lane_row {
+      pack a, e, b[systems], c[systems], d[systems], r[n];
+      pack inverse_pivot[systems];  ///< 1 / c once the row is reduced
+    };
+    void solve_lane_rows(int count) {
+      lane_row* row = lane_rows_.data();
+      for (int k = 0; k < count; ++k) {
+        for (int y = 0; y < systems; ++y) {
+          if (k >= 2) {
+            const pack m = row[k].a * row[k - 2].inverse_pivot[y];
+            row[k].b[y] -= m * row[k - 2].d[y];
+            row[k].c[y] -= m * row[k - 2].e;
+            for (int a = 0; a < n; ++a)
+              if (system_of(a) == y) row[k].r[a] -= m * row[k - 2].r[a];
+          }
+          if (k >= 1) {
+            const pack m = row[k].b[y] * row[k - 1].inverse_pivot[y];
+            row[k].c[y] -= m * row[k - 1].d[y];
+            if (k + 1 < count) row[k].d[y] -= m * row[k - 1].e;
+            for (int a = 0; a < n; ++a)
+              if (system_of(a) == y) row[k].r[a] -= m * row[k - 1].r[a];
+          }
+          row[k].inverse_pivot[y] = 1.0 / row[k].c[y];
+        }
+      }
+      for (int a = 0; a < n; ++a) {
+        const int y = system_of(a);
+        row[count - 1].r[a] *= row[count - 1].inverse_pivot[y];
+        if (count >= 2) {
+          lane_row& next_to_last = row[count - 2];
+          next_to_last.r[a] = (next_to_last.r[a] - next_to_last.d[y] * row[count - 1].r[a]) * next_to_last.inverse_pivot[y];
+        }
+        for (int k = count - 3; k >= 0; --k)
+          row[k].r[a] = (row[k].r[a] - row[k].d[y] * row[k + 1].r[a] - row[k].e * row[k + 2].r[a]) * row[k].inverse_pivot[y];
+      }
+    }
+
     std::vector<array_type> lambda_, a_, b_, c_, d_, e_, r_;
-    std::vector<lane_block> lane_lambda_, lane_a_, lane_b_, lane_c_, lane_d_, lane_e_, lane_r_;
+    std::vector<pack> lane_u_, lane_ck_;  ///< U and c|k| along a lane pack's lines
+    std::vector<lane_row> lane_rows_;
+    std::vector<lane_frame> kept_frames_;  ///< the η sweep's frames along its lines, from load to store
   };
 };
 
@@ -227,9 +291,10 @@ struct diagonal_pentadiagonal {
 template <class Flux>
 void diagonal_pentadiagonal::solver<Flux>::resize(int ni, int nj) {
   const auto m = static_cast<std::size_t>(std::max(ni, nj));
-  if constexpr (on_lanes)  // only the path in use gets work arrays
-    for (auto* v : {&lane_lambda_, &lane_a_, &lane_b_, &lane_c_, &lane_d_, &lane_e_, &lane_r_}) v->resize(m);
-  else
+  if constexpr (on_lanes) {  // only the path in use gets work arrays
+    lane_u_.resize(m), lane_ck_.resize(m), lane_rows_.resize(m);
+    kept_frames_.resize(static_cast<std::size_t>(nj));
+  } else
     for (auto* v : {&lambda_, &a_, &b_, &c_, &d_, &e_, &r_}) v->resize(m);
 }
 
