@@ -11,13 +11,50 @@ endif()
 if(NOT TARGET tdflutter::mpi)
   list(FILTER tdflutter_headers EXCLUDE REGEX "^tdflutter/mpi/")
 endif()
+# The standard and Eigen headers every unit has precompiled (below).
+set(precompiled_headers <Eigen/Dense> <algorithm> <array> <atomic> <chrono> <cmath> <complex> <concepts> <cstdint>
+    <cstdio> <cstring> <filesystem> <fstream> <functional> <memory> <mutex> <numbers> <numeric> <optional> <span>
+    <sstream> <string> <string_view> <thread> <utility> <vector>)
+# A header B whose text opens another header H's unit is checked alone there: when B is H's first
+# include and H has nothing before it but comments, `#pragma once` and precompiled includes (no-ops
+# after the precompiled header), H's unit compiles B's text first, after the same precompiled
+# header, exactly as B's own unit would. Such a B needs no unit of its own (a third of the header
+# units' compile time). The include-guard check of every header is then the layer check's lint.
+set(opens_another_unit)
+foreach(header IN LISTS tdflutter_headers)
+  # The lines that are not blank and not // comments (comments can hold brackets and semicolons,
+  # which a CMake list would misread).
+  file(STRINGS ${PROJECT_SOURCE_DIR}/include/${header} lines ENCODING UTF-8 REGEX "^[ \t]*[^/ \t]")
+  foreach(line IN LISTS lines)
+    string(STRIP "${line}" line)
+    if(line STREQUAL "#pragma once")
+      continue()
+    endif()
+    if(line MATCHES "^#include [<\"]([^>\"]+)[>\"]")
+      set(included ${CMAKE_MATCH_1})
+      if("<${included}>" IN_LIST precompiled_headers OR included STREQUAL "Eigen/Core")
+        continue()
+      endif()
+      if(included MATCHES "^tdflutter/" AND included IN_LIST tdflutter_headers)
+        list(APPEND opens_another_unit ${included})
+      endif()
+    endif()
+    break()  # anything else ends the header's opening
+  endforeach()
+endforeach()
 set(header_units)
 foreach(header IN LISTS tdflutter_headers)
+  if(header IN_LIST opens_another_unit)
+    continue()
+  endif()
   string(MAKE_C_IDENTIFIER ${header} unit)
   set(file ${CMAKE_CURRENT_BINARY_DIR}/alone/${unit}.cpp)
   file(CONFIGURE OUTPUT ${file} CONTENT "#include <${header}>\n#include <${header}>  // and twice: include guards\n")
   list(APPEND header_units ${file})
 endforeach()
+list(LENGTH tdflutter_headers headers_in_all)
+list(LENGTH header_units units_in_all)
+message(STATUS "tdflutter: ${headers_in_all} headers checked alone in ${units_in_all} units")
 add_library(tdflutter_headers_alone OBJECT ${header_units})
 target_link_libraries(tdflutter_headers_alone PRIVATE tdflutter::tdflutter)
 if(TARGET tdflutter::case_file)
@@ -30,10 +67,7 @@ target_compile_options(tdflutter_headers_alone PRIVATE -O0 -g0 -Wall -Wextra -Wp
 target_compile_definitions(tdflutter_headers_alone PRIVATE TDFLUTTER_SEPARATE_COMPILATION)
 # Eigen and the standard library come precompiled: parsing them was half of each unit's time.
 # The check is about tdflutter's own includes; a missing standard or Eigen include would pass it.
-target_precompile_headers(tdflutter_headers_alone PRIVATE <Eigen/Dense> <algorithm> <array> <atomic> <chrono> <cmath>
-                          <complex> <concepts> <cstdint> <cstdio> <cstring> <filesystem> <fstream> <functional>
-                          <memory> <mutex> <numbers> <numeric> <optional> <span> <sstream> <string> <string_view>
-                          <thread> <utility> <vector>)
+target_precompile_headers(tdflutter_headers_alone PRIVATE ${precompiled_headers})
 # The umbrella header-only, with its definitions, warnings on: the downstream test does that
 # (-Wall -Wextra -Wpedantic -Werror, tests/downstream/run.cmake) where the command line is built;
 # without it, this unit.
