@@ -92,6 +92,56 @@ TYPED_TEST(euler_flux, closed_form_characteristics_equal_the_eigenvector_matrice
   EXPECT_LE(worst_lambda, 1e-14) << "| |λ| of the frame - |eigenvalues| |";
 }
 
+// facing() keeps a node's state part and forms the face part anew: the diagonal sweep turns the
+// η frame to ξ with it and relies on getting characteristics_of's frame there bit for bit.
+TYPED_TEST(euler_flux, a_frame_turned_to_another_face_is_the_frame_formed_there) {
+  constexpr int dim = TypeParam::value;
+  using state = typename flux::euler<dim>::state_type;
+  const flux::euler<dim> f{ideal_gas{1.4}};
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int differing = 0;
+  for (int n = 0; n < 200; ++n) {
+    const auto s = random_sample<dim>(rng, f.gas);
+    const auto other = random_sample<dim>(rng, f.gas).face;
+    const auto turned = f.characteristics_of(s.q.data(), s.face.normal.data(), s.face.speed)
+                            .facing(other.normal.data(), other.speed);
+    const auto formed = f.characteristics_of(s.q.data(), other.normal.data(), other.speed);
+    state dq;
+    for (int k = 0; k < dim + 2; ++k) dq[k] = u(rng);
+    state w_turned, w_formed, q_turned, q_formed;
+    turned.to_characteristic(dq.data(), w_turned.data());
+    formed.to_characteristic(dq.data(), w_formed.data());
+    turned.from_characteristic(dq.data(), q_turned.data());
+    formed.from_characteristic(dq.data(), q_formed.data());
+    differing += (w_turned != w_formed) + (q_turned != q_formed) + (turned.big_u != formed.big_u) + (turned.ck != formed.ck);
+  }
+  EXPECT_EQ(differing, 0) << "frames turned with facing() that differ from characteristics_of() in a bit";
+}
+
+TEST(euler_flux_lanes, a_pack_of_frames_turned_to_other_faces_is_formed_there) {
+  using pack = lanes_t<8>;
+  const flux::euler<2> f{ideal_gas{1.4}};
+  std::mt19937 rng(19);
+  pack q[4], normal[2], speed{}, other[2], other_speed{};
+  for (int w = 0; w < 8; ++w) {
+    const auto s = random_sample<2>(rng, f.gas), t = random_sample<2>(rng, f.gas);
+    for (int a = 0; a < 4; ++a) q[a][w] = s.q[a];
+    for (int d = 0; d < 2; ++d) normal[d][w] = s.face.normal[d], other[d][w] = t.face.normal[d];
+    speed[w] = s.face.speed, other_speed[w] = t.face.speed;
+  }
+  const auto turned = f.characteristics_of(q, normal, speed).facing(other, other_speed);
+  const auto formed = f.characteristics_of(q, other, other_speed);
+  pack w_turned[4], w_formed[4];
+  turned.to_characteristic(q, w_turned);
+  formed.to_characteristic(q, w_formed);
+  int differing = 0;
+  for (int a = 0; a < 4; ++a)
+    for (int w = 0; w < 8; ++w) differing += w_turned[a][w] != w_formed[a][w];
+  for (int w = 0; w < 8; ++w) differing += (turned.big_u[w] != formed.big_u[w]) + (turned.ck[w] != formed.ck[w]);
+  EXPECT_EQ(differing, 0);
+}
+
 TYPED_TEST(euler_flux, flux_is_homogeneous_of_degree_one) {
   constexpr int dim = TypeParam::value;
   const flux::euler<dim> f{ideal_gas{1.4}};
