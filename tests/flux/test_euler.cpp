@@ -30,6 +30,15 @@ sample<Dim> random_sample(std::mt19937& rng, const ideal_gas& gas) {
   return s;
 }
 
+/// A random increment δq, components in [−1, 1].
+template <int Dim>
+typename flux::euler<Dim>::state_type random_increment(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  typename flux::euler<Dim>::state_type dq;
+  for (int k = 0; k < Dim + 2; ++k) dq[k] = u(rng);
+  return dq;
+}
+
 template <class T>
 class euler_flux : public ::testing::Test {};
 using dims = ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
@@ -73,12 +82,10 @@ TYPED_TEST(euler_flux, closed_form_characteristics_equal_the_eigenvector_matrice
   using state = typename flux::euler<dim>::state_type;
   const flux::euler<dim> f{ideal_gas{1.4}};
   std::mt19937 rng(13);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
   double worst_l = 0.0, worst_r = 0.0, worst_lambda = 0.0;
   for (int n = 0; n < 200; ++n) {
     const auto s = random_sample<dim>(rng, f.gas);
-    state dq;
-    for (int k = 0; k < dim + 2; ++k) dq[k] = u(rng);
+    const state dq = random_increment<dim>(rng);
     const auto frame = f.characteristics(s.q, s.face);
     const state lw = f.left_eigenvectors(s.q, s.face) * dq;
     const state rw = f.right_eigenvectors(s.q, s.face) * dq;
@@ -99,7 +106,6 @@ TYPED_TEST(euler_flux, a_frame_turned_to_another_face_is_the_frame_formed_there)
   using state = typename flux::euler<dim>::state_type;
   const flux::euler<dim> f{ideal_gas{1.4}};
   std::mt19937 rng(17);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
   int differing = 0;
   for (int n = 0; n < 200; ++n) {
     const auto s = random_sample<dim>(rng, f.gas);
@@ -107,8 +113,7 @@ TYPED_TEST(euler_flux, a_frame_turned_to_another_face_is_the_frame_formed_there)
     const auto turned = f.characteristics_of(s.q.data(), s.face.normal.data(), s.face.speed)
                             .facing(other.normal.data(), other.speed);
     const auto formed = f.characteristics_of(s.q.data(), other.normal.data(), other.speed);
-    state dq;
-    for (int k = 0; k < dim + 2; ++k) dq[k] = u(rng);
+    const state dq = random_increment<dim>(rng);
     state w_turned, w_formed, q_turned, q_formed;
     turned.to_characteristic(dq.data(), w_turned.data());
     formed.to_characteristic(dq.data(), w_formed.data());
