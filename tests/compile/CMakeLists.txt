@@ -20,7 +20,7 @@ set(precompiled_headers <Eigen/Dense> <algorithm> <array> <atomic> <chrono> <cma
 # after the precompiled header), H's unit compiles B's text first, after the same precompiled
 # header, exactly as B's own unit would. Such a B needs no unit of its own (a third of the header
 # units' compile time). The include-guard check of every header is then the layer check's lint.
-set(opens_another_unit)
+set(opened)  # every header that is some header's first include, as above
 foreach(header IN LISTS tdflutter_headers)
   # The lines that are not blank and not // comments (comments can hold brackets and semicolons,
   # which a CMake list would misread).
@@ -36,15 +36,38 @@ foreach(header IN LISTS tdflutter_headers)
         continue()
       endif()
       if(included MATCHES "^tdflutter/" AND included IN_LIST tdflutter_headers)
-        list(APPEND opens_another_unit ${included})
+        string(MAKE_C_IDENTIFIER ${header} id)
+        set(opens_with_${id} ${included})
+        list(APPEND opened ${included})
       endif()
     endif()
     break()  # anything else ends the header's opening
   endforeach()
 endforeach()
+# Units for the headers nobody opens with; then, chain by chain, the headers their units open
+# with are covered. A header left over (a cycle of first includes) gets a unit of its own.
+set(unit_headers)
+foreach(header IN LISTS tdflutter_headers)
+  if(NOT header IN_LIST opened)
+    list(APPEND unit_headers ${header})
+  endif()
+endforeach()
+set(covered)
+set(frontier ${unit_headers})
+while(frontier)
+  set(next)
+  foreach(header IN LISTS frontier)
+    string(MAKE_C_IDENTIFIER ${header} id)
+    if(DEFINED opens_with_${id} AND NOT opens_with_${id} IN_LIST covered)
+      list(APPEND covered ${opens_with_${id}})
+      list(APPEND next ${opens_with_${id}})
+    endif()
+  endforeach()
+  set(frontier ${next})
+endwhile()
 set(header_units)
 foreach(header IN LISTS tdflutter_headers)
-  if(header IN_LIST opens_another_unit)
+  if(header IN_LIST covered)
     continue()
   endif()
   string(MAKE_C_IDENTIFIER ${header} unit)
