@@ -14,6 +14,21 @@ option(TDFLUTTER_BUILD_RENDER  "Build the OSMesa/OpenCV renderer (optional)" ${P
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
+# ---- compiles through ccache when it is installed (scripts/setup.sh installs it) -------------
+# A clone compiles what another clone of the same sources on this machine already compiled from
+# the cache: paths are taken relative to the source tree (base_dir), the precompiled headers are
+# cacheable (pch_defines, time_macros), and a file's mtime from a fresh checkout does not count.
+# The compiler still runs on every unit the cache has not seen (a cold cache: CI's clean machine).
+option(TDFLUTTER_CCACHE "Compile this project's own programs through ccache when it is found" ON)
+if(PROJECT_IS_TOP_LEVEL AND TDFLUTTER_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(TDFLUTTER_CCACHE_PROGRAM ccache)
+  if(TDFLUTTER_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=1
+        CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${TDFLUTTER_CCACHE_PROGRAM})
+    message(STATUS "tdflutter: compiling through ${TDFLUTTER_CCACHE_PROGRAM} (TDFLUTTER_CCACHE=OFF compiles directly)")
+  endif()
+endif()
+
 # ---- the library: header-only INTERFACE target ------------------------------------------------
 add_library(tdflutter INTERFACE)
 add_library(tdflutter::tdflutter ALIAS tdflutter)

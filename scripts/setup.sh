@@ -8,8 +8,9 @@ set -euo pipefail
 # Core: compiler, CMake (with Ninja, which keeps both cores busy through the build), Eigen. Tests and benchmarks: GoogleTest, Google Benchmark. Case files:
 # toml++. The `tdflutter` command line: CLI11. Plots, frames and video: OpenCV; off-screen
 # OpenGL for the animation: OSMesa. A whole row across processes (mpirun -np P tdflutter wheel)
-# and its tests: OpenMPI.
-packages=(g++ make ninja-build cmake pkg-config libeigen3-dev libgtest-dev libbenchmark-dev libtomlplusplus-dev
+# and its tests: OpenMPI. ccache: a second clone or a rebuilt build folder on this machine
+# compiles from the cache.
+packages=(g++ make ninja-build ccache cmake pkg-config libeigen3-dev libgtest-dev libbenchmark-dev libtomlplusplus-dev
           libcli11-dev libopencv-dev libosmesa6-dev libopenmpi-dev openmpi-bin)
 (($# == 0)) || packages=("$@")
 
