@@ -139,12 +139,15 @@ if(NOT TARGET tdflutter_cli)
 endif()
 # A consumer project built against the *installed* package (find_package(tdflutter CONFIG)): a
 # ~30-line flat-plate analysis gives the command line's summary.json.
-# The consumer compiles through the main build's launcher (ccache), as a list joined by '|'.
-string(REPLACE ";" "|" launcher "${CMAKE_CXX_COMPILER_LAUNCHER}")
+# The consumer compiles through ccache when the main build does (run.cmake sets its settings).
+set(ccache "")
+if(CMAKE_CXX_COMPILER_LAUNCHER AND TDFLUTTER_CCACHE_PROGRAM)
+  set(ccache ${TDFLUTTER_CCACHE_PROGRAM})
+endif()
 add_test(NAME downstream_find_package
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
                  -DGENERATOR=${CMAKE_GENERATOR} -DCLI=$<TARGET_FILE:tdflutter_cli> -DMARCH=${TDFLUTTER_MARCH}
-                 "-DLAUNCHER=${launcher}"
+                 -DCCACHE=${ccache}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
 # COST: the longest tests start first, so a clean clone (no timing history) does not end on them.
 set_tests_properties(downstream_find_package PROPERTIES TIMEOUT 400 COST 90)

@@ -18,9 +18,15 @@ endfunction()
 run_step(${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${lib_build}" -G "${GENERATOR}" -DCMAKE_INSTALL_PREFIX=${prefix}
          -DTDFLUTTER_BUILD_TESTS=OFF -DTDFLUTTER_BUILD_SAMPLES=OFF -DTDFLUTTER_BUILD_BENCH=OFF -DTDFLUTTER_BUILD_RENDER=OFF)
 run_step(${CMAKE_COMMAND} --install "${lib_build}")
-string(REPLACE "|" ";" launcher "${LAUNCHER}")
+# Through ccache when the main build is (its settings as the top-level CMakeLists.txt's, passed
+# down to the compiles in the environment).
+if(CCACHE)
+  set(ENV{CCACHE_BASEDIR} "${SOURCE_DIR}")
+  set(ENV{CCACHE_NOHASHDIR} 1)
+  set(ENV{CCACHE_SLOPPINESS} "pch_defines,time_macros,include_file_mtime,include_file_ctime")
+endif()
 run_step(${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/downstream" -B "${consumer_build}" -G "${GENERATOR}"
-         -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_COMPILER_LAUNCHER=${launcher}"
+         -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_COMPILER_LAUNCHER=${CCACHE}"
          # The CLI's instruction set and contraction (the same round-off), and a user's strictest
          # warnings as errors: the installed headers compile clean under them. The three warnings
          # off are those the project's own native builds turn off (top-level CMakeLists.txt).
