@@ -186,7 +186,11 @@ struct diagonal_pentadiagonal {
     /// The `count` lines line_of(0 … count − 1), `lanes` at a time: at each node the frame of the
     /// line's direction gives the eigenvalues, and load(k, node, stride, lanes in use, frame, rhs,
     /// out) the systems' right-hand sides; rows from row_of; store(k, solution, out) what goes
-    /// back into rhs.
+    /// back into rhs. Two passes along a pack of lines: forward, each node's frame and load, and
+    /// the row of the node behind it (whose eigenvalues need this node's) built and reduced at
+    /// once; backward, the solution and its store. Only what the back-substitution reads is kept
+    /// per row (reduced_row: 704 bytes, so a 1000-node line's rows fit the 1 MB L2), where the
+    /// rows were assembled whole and then reduced and solved in four passes more.
     template <class LineOf, class Load, class Store>
     void sweep_on_lanes(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, int count, LineOf&& line_of,
                         Load&& load, Store&& store) {
@@ -200,36 +204,48 @@ struct diagonal_pentadiagonal {
           return lanes::load_strided<lanes>(f.data() + lead.at(k), s, real);
         };
         const int unknowns = lead.length - 2;
-        for (int k = 0; k < lead.length; ++k) {
-          const auto frame = frame_at(sys, lead.along, lead.at(k), s, real);
-          lane_u_[k] = frame.big_u, lane_ck_[k] = frame.ck;
-          if (k == 0 || k > unknowns) continue;
-          pack v[n];
-          lanes::load_records_strided<lanes, n>(record(rhs, lead.at(k)), s, real, v);
-          load(k, lead.at(k), s, real, frame, v, lane_rows_[k - 1].r);
-        }
-        // The face coefficients behind node k are those ahead of node k − 1: one gather each per row.
+        // U and c|k| two nodes and one node behind; the right-hand side one node behind; the face
+        // coefficients behind that node (those ahead of the node before it: one gather each).
+        pack u_two_behind{}, ck_two_behind{}, u_behind{}, ck_behind{};
+        pack rhs_behind[n] = {}, rhs_here[n] = {};
         pack second_behind = lanes_of(second, 0), fourth_behind = lanes_of(fourth, 0);
-        for (int r = 0; r < unknowns; ++r) {
-          const int k = r + 1;
-          const pack s_k = lanes_of(sys.scale, k), second_ahead = lanes_of(second, k), fourth_ahead = lanes_of(fourth, k);
-          const auto row = row_of<pack>(r, unknowns, s_k, second_behind, second_ahead, fourth_behind, fourth_ahead);
-          second_behind = second_ahead, fourth_behind = fourth_ahead;
-          const pack half = 0.5 * s_k;
-          const pack before[systems] = {lane_u_[k - 1], lane_u_[k - 1] + lane_ck_[k - 1], lane_u_[k - 1] - lane_ck_[k - 1]};
-          const pack after[systems] = {lane_u_[k + 1], lane_u_[k + 1] + lane_ck_[k + 1], lane_u_[k + 1] - lane_ck_[k + 1]};
-          auto& out = lane_rows_[r];
-          out.a = row.a, out.e = row.e;
-          for (int y = 0; y < systems; ++y) {
-            out.b[y] = -half * before[y] - row.b;
-            out.c[y] = row.c;
-            out.d[y] = half * after[y] - row.d;
+        const bool xi = lead.along == direction::xi;
+        const auto& g = sys.grid;
+        const double* const fields_read[] = {(xi ? g.xi_x() : g.eta_x()).data(), (xi ? g.xi_y() : g.eta_y()).data(),
+                                             (xi ? g.xi_t() : g.eta_t()).data(), sys.scale.data(), second.data(), fourth.data()};
+        for (int k = 0; k < lead.length; ++k) {
+          if (xi && k + prefetch_distance < lead.length) prefetch_node(sys, rhs, fields_read, lead.at(k + prefetch_distance), s, real);
+          const auto frame = frame_at(sys, lead.along, lead.at(k), s, real);
+          if (k >= 1 && k <= unknowns) {
+            pack v[n];
+            lanes::load_records_strided<lanes, n>(record(rhs, lead.at(k)), s, real, v);
+            load(k, lead.at(k), s, real, frame, v, rhs_here);
           }
+          if (k >= 2) {
+            const int r = k - 2;  // the row of node k − 1
+            const pack s_r = lanes_of(sys.scale, k - 1), second_ahead = lanes_of(second, k - 1),
+                       fourth_ahead = lanes_of(fourth, k - 1);
+            const auto terms = row_of<pack>(r, unknowns, s_r, second_behind, second_ahead, fourth_behind, fourth_ahead);
+            second_behind = second_ahead, fourth_behind = fourth_ahead;
+            const pack half = 0.5 * s_r;
+            const pack before[systems] = {u_two_behind, u_two_behind + ck_two_behind, u_two_behind - ck_two_behind};
+            const pack after[systems] = {frame.big_u, frame.big_u + frame.ck, frame.big_u - frame.ck};
+            pack b[systems], c[systems], d[systems];
+            for (int y = 0; y < systems; ++y) {
+              b[y] = -half * before[y] - terms.b;
+              c[y] = terms.c;
+              d[y] = half * after[y] - terms.d;
+            }
+            reduce_row(r, unknowns, terms.a, terms.e, b, c, d, rhs_behind);
+          }
+          u_two_behind = u_behind, ck_two_behind = ck_behind;
+          u_behind = frame.big_u, ck_behind = frame.ck;
+          std::memcpy(rhs_behind, rhs_here, sizeof rhs_behind);
         }
-        solve_lane_rows(unknowns);
-        for (int r = 0; r < unknowns; ++r) {
+        for (int r = unknowns - 1; r >= 0; --r) {
+          back_substitute(r, unknowns);
           pack w[n];
-          store(r + 1, lane_rows_[r].r, w);
+          store(r + 1, reduced_rows_[r].r, w);
           lanes::store_records_strided<lanes, n>(record(rhs, lead.at(r + 1)), s, w, real);
         }
       }
@@ -241,47 +257,68 @@ struct diagonal_pentadiagonal {
     /// Each reduced pivot's reciprocal is formed once and multiplies: the recursion along the
     /// line then waits on one division per row, not two, and the back-substitution on none.
     static constexpr int systems = 3;
-    static constexpr int system_of(int component) { return component < n - 2 ? 0 : component - (n - 3); }
-    struct lane_row {
-      pack a, e, b[systems], c[systems], d[systems], r[n];
-      pack inverse_pivot[systems];  ///< 1 / c once the row is reduced
-    };
-    void solve_lane_rows(int count) {
-      lane_row* row = lane_rows_.data();
-      for (int k = 0; k < count; ++k) {
-        for (int y = 0; y < systems; ++y) {
-          if (k >= 2) {
-            const pack m = row[k].a * row[k - 2].inverse_pivot[y];
-            row[k].b[y] -= m * row[k - 2].d[y];
-            row[k].c[y] -= m * row[k - 2].e;
-            for (int a = 0; a < n; ++a)
-              if (system_of(a) == y) row[k].r[a] -= m * row[k - 2].r[a];
-          }
-          if (k >= 1) {
-            const pack m = row[k].b[y] * row[k - 1].inverse_pivot[y];
-            row[k].c[y] -= m * row[k - 1].d[y];
-            if (k + 1 < count) row[k].d[y] -= m * row[k - 1].e;
-            for (int a = 0; a < n; ++a)
-              if (system_of(a) == y) row[k].r[a] -= m * row[k - 1].r[a];
-          }
-          row[k].inverse_pivot[y] = 1.0 / row[k].c[y];
-        }
+        /// Along ξ a pack's lines are grid rows ni nodes apart: each field is 8 streams, and the eight
+    /// fields a node reads (q, rhs, the face metrics, the scale, the dissipation coefficients)
+    /// 64, more than the hardware prefetchers follow (at 1000 × 100 the step cost 8 % more). Along η the lines are adjacent nodes, one stream per field,
+    /// and requests of our own made no difference (bench/RESULTS.md).
+    static constexpr int prefetch_distance = 4;  ///< nodes ahead (2 and 8 gained less)
+    template <std::size_t Fields>
+    static void prefetch_node(const implicit_system<Flux>& sys, const structured_field<state_type>& rhs,
+                              const double* const (&fields)[Fields], int first, std::ptrdiff_t s, int real) {
+      for (int w = 0; w < real; ++w) {
+        const std::ptrdiff_t at = first + w * s;
+        __builtin_prefetch(record(sys.q, 0) + n * at);
+        __builtin_prefetch(record(rhs, 0) + n * at);
+        for (const double* f : fields) __builtin_prefetch(f + at);
       }
-      for (int a = 0; a < n; ++a) {
-        const int y = system_of(a);
-        row[count - 1].r[a] *= row[count - 1].inverse_pivot[y];
-        if (count >= 2) {
-          lane_row& next_to_last = row[count - 2];
-          next_to_last.r[a] = (next_to_last.r[a] - next_to_last.d[y] * row[count - 1].r[a]) * next_to_last.inverse_pivot[y];
+    }
+    static constexpr int system_of(int component) { return component < n - 2 ? 0 : component - (n - 3); }
+    /// A row after the forward elimination: what the back-substitution needs (e is not reduced).
+    struct reduced_row {
+      pack e, d[systems], inverse_pivot[systems], r[n];
+    };
+    /// Row r of `count` (a, e and each system's b, c, d; right-hand sides rhs) reduced by the two
+    /// rows before it, into reduced_rows_[r].
+    void reduce_row(int r, int count, pack a, pack e, pack (&b)[systems], pack (&c)[systems], pack (&d)[systems],
+                    const pack (&rhs)[n]) {
+      reduced_row& out = reduced_rows_[r];
+      std::memcpy(out.r, rhs, sizeof out.r);
+      for (int y = 0; y < systems; ++y) {
+        if (r >= 2) {
+          const reduced_row& two_back = reduced_rows_[r - 2];
+          const pack m = a * two_back.inverse_pivot[y];
+          b[y] -= m * two_back.d[y];
+          c[y] -= m * two_back.e;
+          for (int v = 0; v < n; ++v)
+            if (system_of(v) == y) out.r[v] -= m * two_back.r[v];
         }
-        for (int k = count - 3; k >= 0; --k)
-          row[k].r[a] = (row[k].r[a] - row[k].d[y] * row[k + 1].r[a] - row[k].e * row[k + 2].r[a]) * row[k].inverse_pivot[y];
+        if (r >= 1) {
+          const reduced_row& back = reduced_rows_[r - 1];
+          const pack m = b[y] * back.inverse_pivot[y];
+          c[y] -= m * back.d[y];
+          if (r + 1 < count) d[y] -= m * back.e;
+          for (int v = 0; v < n; ++v)
+            if (system_of(v) == y) out.r[v] -= m * back.r[v];
+        }
+        out.inverse_pivot[y] = 1.0 / c[y];
+        out.d[y] = d[y];
+      }
+      out.e = e;
+    }
+    /// Row r's solution, from the solutions of the rows after it (every component at once).
+    void back_substitute(int r, int count) {
+      reduced_row& row = reduced_rows_[r];
+      for (int v = 0; v < n; ++v) {
+        const int y = system_of(v);
+        if (r == count - 1) row.r[v] *= row.inverse_pivot[y];
+        else if (r == count - 2) row.r[v] = (row.r[v] - row.d[y] * reduced_rows_[r + 1].r[v]) * row.inverse_pivot[y];
+        else
+          row.r[v] = (row.r[v] - row.d[y] * reduced_rows_[r + 1].r[v] - row.e * reduced_rows_[r + 2].r[v]) * row.inverse_pivot[y];
       }
     }
 
     std::vector<array_type> lambda_, a_, b_, c_, d_, e_, r_;
-    std::vector<pack> lane_u_, lane_ck_;  ///< U and c|k| along a lane pack's lines
-    std::vector<lane_row> lane_rows_;
+    std::vector<reduced_row> reduced_rows_;  ///< a lane pack's rows, from the forward pass to the backward
     std::vector<lane_frame> kept_frames_;  ///< the η sweep's frames along its lines, from load to store
   };
 };
@@ -292,7 +329,7 @@ template <class Flux>
 void diagonal_pentadiagonal::solver<Flux>::resize(int ni, int nj) {
   const auto m = static_cast<std::size_t>(std::max(ni, nj));
   if constexpr (on_lanes) {  // only the path in use gets work arrays
-    lane_u_.resize(m), lane_ck_.resize(m), lane_rows_.resize(m);
+    reduced_rows_.resize(m);
     kept_frames_.resize(static_cast<std::size_t>(nj));
   } else
     for (auto* v : {&lambda_, &a_, &b_, &c_, &d_, &e_, &r_}) v->resize(m);
