@@ -29,10 +29,22 @@ struct lane_vector {
 
 namespace detail {
 
-/// The elimination of solve_block_tridiagonal_lanes; load(k, d) writes the diagonal block D_k.
-template <int N, int W, class LoadDiagonal>
-[[nodiscard]] bool eliminate_lanes(int n, const lane_matrix<N, W>* lower, LoadDiagonal&& load, lane_matrix<N, W>* upper,
-                                   lane_vector<N, W>* r) {
+/// Row k's stored L_k, U_k and r_k into the elimination's local blocks.
+template <int N, int W>
+void copy_row(const lane_matrix<N, W>& lower, const lane_matrix<N, W>& upper, const lane_vector<N, W>& r, lanes_t<W> (&l)[N][N],
+              lanes_t<W> (&u)[N][N], lanes_t<W> (&x)[N]) {
+  for (int i = 0; i < N; ++i) {
+    for (int j = 0; j < N; ++j) l[i][j] = lower.v[i][j], u[i][j] = upper.v[i][j];
+    x[i] = r.v[i];
+  }
+}
+
+/// The elimination of solve_block_tridiagonal_lanes, the rows supplied by row(k, L, D, U, r):
+/// called once per row, k = 0 … n−1 in order, it writes row k's blocks and right-hand side
+/// (L_0 and U_{n−1} unused). Only what the back-substitution reads is kept, the reduced U'_k and
+/// r'_k in upper and r: a caller that assembles its rows here stores no L or D at all.
+template <int N, int W, class Row>
+[[nodiscard]] bool eliminate_rows(int n, Row&& row, lane_matrix<N, W>* upper, lane_vector<N, W>* r) {
   using pack = lanes_t<W>;
   const auto absolute = [](pack a) { return a < 0.0 ? -a : a; };
   // Tiny pivots are collected lane-wise and tested once per line: a per-pivot test reads the
@@ -41,16 +53,14 @@ template <int N, int W, class LoadDiagonal>
   auto tiny = pack{} != pack{};
   for (int k = 0; k < n; ++k) {
     // Local copies: the compiler keeps them in registers (no aliasing with the arrays).
-    pack d[N][N], x[N];
-    load(k, d);
-    for (int i = 0; i < N; ++i) x[i] = r[k].v[i];
+    pack l[N][N], d[N][N], u[N][N], x[N];
+    row(k, l, d, u, x);
     if (k > 0) {  // D_k −= L_k U'_{k−1}, r_k −= L_k r'_{k−1}
-      const auto& l = lower[k].v;
-      const auto& u = upper[k - 1].v;
+      const auto& previous = upper[k - 1].v;
       const auto& p = r[k - 1].v;
       for (int i = 0; i < N; ++i)
         for (int m = 0; m < N; ++m) {
-          for (int j = 0; j < N; ++j) d[i][j] -= l[i][m] * u[m][j];
+          for (int j = 0; j < N; ++j) d[i][j] -= l[i][m] * previous[m][j];
           x[i] -= l[i][m] * p[m];
         }
     }
@@ -83,7 +93,7 @@ template <int N, int W, class LoadDiagonal>
     if (k + 1 < n)
       for (int c = 0; c < N; ++c) {
         pack column[N];
-        for (int i = 0; i < N; ++i) column[i] = upper[k].v[i][c];
+        for (int i = 0; i < N; ++i) column[i] = u[i][c];
         substitute(column);
         for (int i = 0; i < N; ++i) upper[k].v[i][c] = column[i];
       }
@@ -113,9 +123,10 @@ template <int N, int W, class LoadDiagonal>
 template <int N, int W>
 [[nodiscard]] bool solve_block_tridiagonal_lanes(int n, const lane_matrix<N, W>* lower, const lane_matrix<N, W>* diag,
                                                  lane_matrix<N, W>* upper, lane_vector<N, W>* r) {
-  return detail::eliminate_lanes<N, W>(
-      n, lower,
-      [&](int k, lanes_t<W> (&d)[N][N]) {
+  return detail::eliminate_rows<N, W>(
+      n,
+      [&](int k, lanes_t<W> (&l)[N][N], lanes_t<W> (&d)[N][N], lanes_t<W> (&u)[N][N], lanes_t<W> (&x)[N]) {
+        detail::copy_row(lower[k], upper[k], r[k], l, u, x);
         for (int i = 0; i < N; ++i)
           for (int j = 0; j < N; ++j) d[i][j] = diag[k].v[i][j];
       },
@@ -127,9 +138,10 @@ template <int N, int W>
 template <int N, int W>
 [[nodiscard]] bool solve_block_tridiagonal_lanes(int n, const lane_matrix<N, W>* lower, const lanes_t<W>* diagonal,
                                                  lane_matrix<N, W>* upper, lane_vector<N, W>* r) {
-  return detail::eliminate_lanes<N, W>(
-      n, lower,
-      [&](int k, lanes_t<W> (&d)[N][N]) {
+  return detail::eliminate_rows<N, W>(
+      n,
+      [&](int k, lanes_t<W> (&l)[N][N], lanes_t<W> (&d)[N][N], lanes_t<W> (&u)[N][N], lanes_t<W> (&x)[N]) {
+        detail::copy_row(lower[k], upper[k], r[k], l, u, x);
         for (int i = 0; i < N; ++i)
           for (int j = 0; j < N; ++j) d[i][j] = i == j ? diagonal[k] : lanes_t<W>{};
       },

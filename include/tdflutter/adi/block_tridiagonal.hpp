@@ -54,14 +54,16 @@ struct block_tridiagonal {
         // Node k of lane w is at flat index group[0].at(k) + w·s: the η-lines of a group are
         // adjacent in memory (s = 1), the ξ-lines ni apart.
         const std::ptrdiff_t s = real > 1 ? group[1].first - group[0].first : 0;
+        const int unknowns = group[0].length - 2;
+        bool solved = false;
         if constexpr (has_lane_jacobian<Flux>) {
-          assemble_lanes(sys, rhs, group[0], s, real);
+          solved = assemble_and_eliminate_lanes(sys, rhs, group[0], s, real);
         } else {
           for (int w = 0; w < lanes; ++w) assemble_lane(sys, rhs, group[w], w);
+          solved = solve_block_tridiagonal_lanes<n, lanes>(unknowns, lane_lower_.data(), lane_diagonal_.data(), lane_upper_.data(),
+                                                           lane_rhs_.data());
         }
-        const int unknowns = group[0].length - 2;
-        if (solve_block_tridiagonal_lanes<n, lanes>(unknowns, lane_lower_.data(), lane_diagonal_.data(), lane_upper_.data(),
-                                                    lane_rhs_.data())) {
+        if (solved) {
           for (int r = 0; r < unknowns; ++r)
             lanes::store_records_strided<lanes, n>(record(rhs, group[0].at(r + 1)), s, lane_rhs_[r].v, real);
         } else {
@@ -104,6 +106,7 @@ struct block_tridiagonal {
       }
     }
 
+    static constexpr int prefetch_distance = 4;  ///< nodes ahead of the ξ sweep's loads
     static double* record(structured_field<state_type>& f, int flat) { return f.data()->data() + std::ptrdiff_t{n} * flat; }
     static const double* record(const structured_field<state_type>& f, int flat) {
       return f.data()->data() + std::ptrdiff_t{n} * flat;
@@ -111,9 +114,12 @@ struct block_tridiagonal {
 
     /// The blocks of a group's lines (lane w: the line through lead.at(k) + w·s, the lanes from
     /// `real` on repeating the last line), with the Jacobians evaluated for all lanes at once (the
-    /// flux's jacobian_entries on vectors): the same arithmetic as assemble().
-    void assemble_lanes(const implicit_system<Flux>& sys, const structured_field<state_type>& rhs, const line& lead,
-                        std::ptrdiff_t s, int real) {
+    /// flux's jacobian_entries on vectors): the same arithmetic as assemble(). Each row is
+    /// eliminated as it is assembled, so only U'_k and r'_k are stored (1.3 KB per row, against
+    /// 2.4 KB when L_k, D_k and U_k were stored first and eliminated in a second pass). Returns
+    /// solve_block_tridiagonal_lanes's verdict; the solution is left in lane_rhs_.
+    [[nodiscard]] bool assemble_and_eliminate_lanes(const implicit_system<Flux>& sys, const structured_field<state_type>& rhs,
+                                                    const line& lead, std::ptrdiff_t s, int real) {
       using pack = lanes_t<lanes>;
       const auto& second = second_difference(sys, lead);
       const auto& fourth = fourth_difference(sys, lead);
@@ -140,29 +146,38 @@ struct block_tridiagonal {
       const auto face_e = [&](int k) {
         return lanes_of(second.data(), k) + sys.implicit_second * lanes_of(fourth.data(), k);
       };
+      // Along ξ the lanes are grid rows ni nodes apart, a stream per lane and field: the eight
+      // fields of node k + 1 + prefetch_distance are requested ahead (diagonal_pentadiagonal.hpp).
+      const double* const fields_read[] = {normal_x, normal_y, speed_of, sys.scale.data(), second.data(), fourth.data()};
+      const auto prefetch_node = [&](int k) {
+        lanes::prefetch_strided<n>(record(sys.q, lead.at(k)), s, real);
+        lanes::prefetch_strided<n>(record(rhs, lead.at(k)), s, real);
+        for (const double* f : fields_read) lanes::prefetch_strided<1>(f + lead.at(k), s, real);
+      };
       pack e_minus = face_e(0);
-      for (int r = 0; r < length - 2; ++r) {
+      const auto row = [&](int r, pack (&lo)[n][n], pack (&d)[n][n], pack (&up)[n][n], pack (&x)[n]) {
         const int k = r + 1;
+        if (xi && k + 1 + prefetch_distance < length) prefetch_node(k + 1 + prefetch_distance);
         jacobian_at(k + 1);
         const pack s_k = lanes_of(sys.scale.data(), k);
         const pack e_plus = face_e(k);
-        lane_diagonal_[r] = 1.0 + s_k * (e_minus + e_plus);
+        const pack diagonal = 1.0 + s_k * (e_minus + e_plus);
         const pack half_minus = -0.5 * s_k, half_plus = 0.5 * s_k;
         const auto& below = window[(k - 1) % 3].v;
         const auto& above = window[(k + 1) % 3].v;
-        auto& lo = lane_lower_[r].v;
-        auto& up = lane_upper_[r].v;
         for (int a = 0; a < n; ++a) {
           for (int b = 0; b < n; ++b) {
             lo[a][b] = half_minus * below[a][b];
             up[a][b] = half_plus * above[a][b];
+            d[a][b] = a == b ? diagonal : pack{};
           }
           lo[a][a] -= s_k * e_minus;
           up[a][a] -= s_k * e_plus;
         }
-        lanes::load_records_strided<lanes, n>(record(rhs, lead.at(k)), s, real, lane_rhs_[r].v);
+        lanes::load_records_strided<lanes, n>(record(rhs, lead.at(k)), s, real, x);
         e_minus = e_plus;
-      }
+      };
+      return detail::eliminate_rows<n, lanes>(length - 2, row, lane_upper_.data(), lane_rhs_.data());
     }
 
     /// The same blocks, with the same arithmetic, into lane w of the side-by-side arrays (for a
@@ -206,8 +221,10 @@ void block_tridiagonal::solver<Flux>::resize(int ni, int nj) {
   diag_.resize(m);
   upper_.resize(m);
   rhs_.resize(m);
-  lane_lower_.resize(m);
-  lane_diagonal_.resize(m);
+  if constexpr (!has_lane_jacobian<Flux>) {  // the lane path assembles L and D as it eliminates
+    lane_lower_.resize(m);
+    lane_diagonal_.resize(m);
+  }
   lane_upper_.resize(m);
   lane_rhs_.resize(m);
 }

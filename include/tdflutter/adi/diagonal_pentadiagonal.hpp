@@ -183,6 +183,20 @@ struct diagonal_pentadiagonal {
       }
     }
 
+    /// Along ξ a pack's lines are grid rows ni nodes apart: each field is 8 streams, and the eight
+    /// fields a node reads (q, rhs, the face metrics, the scale, the dissipation coefficients)
+    /// 64, more than the hardware prefetchers follow; so they are requested ahead (at 1000 × 100
+    /// the step cost 8 % more without). Along η the lines are adjacent nodes, one stream per
+    /// field, and requests of our own made no difference (bench/RESULTS.md).
+    static constexpr int prefetch_distance = 4;  ///< nodes ahead (2 and 8 gained less)
+    template <std::size_t Fields>
+    static void prefetch_node(const implicit_system<Flux>& sys, const structured_field<state_type>& rhs,
+                              const double* const (&fields)[Fields], int first, std::ptrdiff_t s, int real) {
+      lanes::prefetch_strided<n>(record(sys.q, first), s, real);
+      lanes::prefetch_strided<n>(record(rhs, first), s, real);
+      for (const double* f : fields) lanes::prefetch_strided<1>(f + first, s, real);
+    }
+
     /// The `count` lines line_of(0 … count − 1), `lanes` at a time: at each node the frame of the
     /// line's direction gives the eigenvalues, and load(k, node, stride, lanes in use, frame, rhs,
     /// out) the systems' right-hand sides; rows from row_of; store(k, solution, out) what goes
@@ -257,21 +271,6 @@ struct diagonal_pentadiagonal {
     /// Each reduced pivot's reciprocal is formed once and multiplies: the recursion along the
     /// line then waits on one division per row, not two, and the back-substitution on none.
     static constexpr int systems = 3;
-        /// Along ξ a pack's lines are grid rows ni nodes apart: each field is 8 streams, and the eight
-    /// fields a node reads (q, rhs, the face metrics, the scale, the dissipation coefficients)
-    /// 64, more than the hardware prefetchers follow (at 1000 × 100 the step cost 8 % more). Along η the lines are adjacent nodes, one stream per field,
-    /// and requests of our own made no difference (bench/RESULTS.md).
-    static constexpr int prefetch_distance = 4;  ///< nodes ahead (2 and 8 gained less)
-    template <std::size_t Fields>
-    static void prefetch_node(const implicit_system<Flux>& sys, const structured_field<state_type>& rhs,
-                              const double* const (&fields)[Fields], int first, std::ptrdiff_t s, int real) {
-      for (int w = 0; w < real; ++w) {
-        const std::ptrdiff_t at = first + w * s;
-        __builtin_prefetch(record(sys.q, 0) + n * at);
-        __builtin_prefetch(record(rhs, 0) + n * at);
-        for (const double* f : fields) __builtin_prefetch(f + at);
-      }
-    }
     static constexpr int system_of(int component) { return component < n - 2 ? 0 : component - (n - 3); }
     /// A row after the forward elimination: what the back-substitution needs (e is not reduced).
     struct reduced_row {

@@ -198,6 +198,14 @@ template <int W, int N>
   for (int w = 0; w < count; ++w) std::memcpy(p + N * s * w, t + N * w, sizeof(double) * N);
 }
 
+/// Requests the cache lines of the records of N doubles p + N·s·w, w = 0 … count − 1, for a
+/// strided load to come: lanes ni nodes apart are a stream per lane, more streams than the
+/// hardware prefetchers follow when a sweep reads several fields.
+template <int N>
+inline void prefetch_strided(const double* p, std::ptrdiff_t s, int count) {
+  for (int w = 0; w < count; ++w) __builtin_prefetch(p + N * s * w);
+}
+
 /// The first `count` lanes of v into p.
 template <int W>
 inline void store_first(double* p, lanes_t<W> v, int count) {
