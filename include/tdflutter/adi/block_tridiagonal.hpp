@@ -106,7 +106,6 @@ struct block_tridiagonal {
       }
     }
 
-    static constexpr int prefetch_distance = 4;  ///< nodes ahead of the ξ sweep's loads
     static double* record(structured_field<state_type>& f, int flat) { return f.data()->data() + std::ptrdiff_t{n} * flat; }
     static const double* record(const structured_field<state_type>& f, int flat) {
       return f.data()->data() + std::ptrdiff_t{n} * flat;
@@ -146,18 +145,11 @@ struct block_tridiagonal {
       const auto face_e = [&](int k) {
         return lanes_of(second.data(), k) + sys.implicit_second * lanes_of(fourth.data(), k);
       };
-      // Along ξ the lanes are grid rows ni nodes apart, a stream per lane and field: the eight
-      // fields of node k + 1 + prefetch_distance are requested ahead (diagonal_pentadiagonal.hpp).
-      const double* const fields_read[] = {normal_x, normal_y, speed_of, sys.scale.data(), second.data(), fourth.data()};
-      const auto prefetch_node = [&](int k) {
-        lanes::prefetch_strided<n>(record(sys.q, lead.at(k)), s, real);
-        lanes::prefetch_strided<n>(record(rhs, lead.at(k)), s, real);
-        for (const double* f : fields_read) lanes::prefetch_strided<1>(f + lead.at(k), s, real);
-      };
+      const node_prefetch<Flux> prefetch(sys, rhs, lead, s, real);
       pack e_minus = face_e(0);
       const auto row = [&](int r, pack (&lo)[n][n], pack (&d)[n][n], pack (&up)[n][n], pack (&x)[n]) {
         const int k = r + 1;
-        if (xi && k + 1 + prefetch_distance < length) prefetch_node(k + 1 + prefetch_distance);
+        if (xi && k + 1 + prefetch_distance < length) prefetch(k + 1 + prefetch_distance);
         jacobian_at(k + 1);
         const pack s_k = lanes_of(sys.scale.data(), k);
         const pack e_plus = face_e(k);

@@ -183,27 +183,13 @@ struct diagonal_pentadiagonal {
       }
     }
 
-    /// Along ξ a pack's lines are grid rows ni nodes apart: each field is 8 streams, and the eight
-    /// fields a node reads (q, rhs, the face metrics, the scale, the dissipation coefficients)
-    /// 64, more than the hardware prefetchers follow; so they are requested ahead (at 1000 × 100
-    /// the step cost 8 % more without). Along η the lines are adjacent nodes, one stream per
-    /// field, and requests of our own made no difference (bench/RESULTS.md).
-    static constexpr int prefetch_distance = 4;  ///< nodes ahead (2 and 8 gained less)
-    template <std::size_t Fields>
-    static void prefetch_node(const implicit_system<Flux>& sys, const structured_field<state_type>& rhs,
-                              const double* const (&fields)[Fields], int first, std::ptrdiff_t s, int real) {
-      lanes::prefetch_strided<n>(record(sys.q, first), s, real);
-      lanes::prefetch_strided<n>(record(rhs, first), s, real);
-      for (const double* f : fields) lanes::prefetch_strided<1>(f + first, s, real);
-    }
-
     /// The `count` lines line_of(0 … count − 1), `lanes` at a time: at each node the frame of the
     /// line's direction gives the eigenvalues, and load(k, node, stride, lanes in use, frame, rhs,
     /// out) the systems' right-hand sides; rows from row_of; store(k, solution, out) what goes
     /// back into rhs. Two passes along a pack of lines: forward, each node's frame and load, and
     /// the row of the node behind it (whose eigenvalues need this node's) built and reduced at
     /// once; backward, the solution and its store. Only what the back-substitution reads is kept
-    /// per row (reduced_row: 704 bytes, so a 1000-node line's rows fit the 1 MB L2), where the
+    /// per row (reduced_row: 704 bytes, so a 1000-node line's rows fit in the 1 MB L2), where the
     /// rows were assembled whole and then reduced and solved in four passes more.
     template <class LineOf, class Load, class Store>
     void sweep_on_lanes(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, int count, LineOf&& line_of,
@@ -224,11 +210,9 @@ struct diagonal_pentadiagonal {
         pack rhs_behind[n] = {}, rhs_here[n] = {};
         pack second_behind = lanes_of(second, 0), fourth_behind = lanes_of(fourth, 0);
         const bool xi = lead.along == direction::xi;
-        const auto& g = sys.grid;
-        const double* const fields_read[] = {(xi ? g.xi_x() : g.eta_x()).data(), (xi ? g.xi_y() : g.eta_y()).data(),
-                                             (xi ? g.xi_t() : g.eta_t()).data(), sys.scale.data(), second.data(), fourth.data()};
+        const node_prefetch<Flux> prefetch(sys, rhs, lead, s, real);
         for (int k = 0; k < lead.length; ++k) {
-          if (xi && k + prefetch_distance < lead.length) prefetch_node(sys, rhs, fields_read, lead.at(k + prefetch_distance), s, real);
+          if (xi && k + prefetch_distance < lead.length) prefetch(k + prefetch_distance);
           const auto frame = frame_at(sys, lead.along, lead.at(k), s, real);
           if (k >= 1 && k <= unknowns) {
             pack v[n];

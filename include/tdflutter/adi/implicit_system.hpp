@@ -1,6 +1,10 @@
 #pragma once
 /// \file implicit_system.hpp  What an ADI sweep needs to know about the current iterate.
 
+#include <algorithm>
+#include <iterator>
+
+#include "tdflutter/core/lanes.hpp"
 #include "tdflutter/core/structured_field.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
 
@@ -52,5 +56,45 @@ template <class Flux>
 [[nodiscard]] const structured_field<double>& fourth_difference(const implicit_system<Flux>& s, const line& l) {
   return l.along == direction::xi ? s.fourth_xi : s.fourth_eta;
 }
+
+/// The nodes a ξ sweep asks for ahead of its loads (2 and 8 gained less; bench/RESULTS.md).
+inline constexpr int prefetch_distance = 4;
+
+/// Requests the cache lines of node k of `count` lines `stride` nodes apart, led by l: the fields
+/// a sweep reads there (q, rhs, the face metrics of l's direction, the scale, the dissipation
+/// coefficients). Along ξ a pack's lines are grid rows ni nodes apart, a stream per line and field,
+/// 64 for eight lines, more than the hardware prefetchers follow; along η the lines are adjacent
+/// and requests of our own changed nothing, so the sweeps use this on ξ only. Its gain at
+/// 1000 × 100 was 6–9 % in one set of interleaved runs and 0–1 % in others; it never cost.
+/// Made once per pack of lines: the field pointers are chosen once, not per node.
+template <class Flux>
+class node_prefetch {
+ public:
+  node_prefetch(const implicit_system<Flux>& s, const structured_field<typename Flux::state_type>& rhs, const line& l,
+                std::ptrdiff_t stride, int count)
+      : l_(l), stride_(stride), count_(count), q_(s.q.data()->data()), rhs_(rhs.data()->data()) {
+    const bool xi = l.along == direction::xi;
+    const auto& g = s.grid;
+    const double* const fields[] = {(xi ? g.xi_x() : g.eta_x()).data(),  (xi ? g.xi_y() : g.eta_y()).data(),
+                                    (xi ? g.xi_t() : g.eta_t()).data(),  s.scale.data(),
+                                    second_difference(s, l).data(),      fourth_difference(s, l).data()};
+    std::copy(std::begin(fields), std::end(fields), fields_);
+  }
+  void operator()(int k) const {
+    constexpr int n = Flux::nvars;
+    const int at = l_.at(k);
+    lanes::prefetch_strided<n>(q_ + std::ptrdiff_t{n} * at, stride_, count_);
+    lanes::prefetch_strided<n>(rhs_ + std::ptrdiff_t{n} * at, stride_, count_);
+    for (const double* f : fields_) lanes::prefetch_strided<1>(f + at, stride_, count_);
+  }
+
+ private:
+  line l_;
+  std::ptrdiff_t stride_;
+  int count_;
+  const double* q_;
+  const double* rhs_;
+  const double* fields_[6];
+};
 
 }  // namespace tdflutter::adi
