@@ -7,7 +7,10 @@
 
 #include <tdflutter/adi/block_thomas.hpp>
 #include <tdflutter/adi/block_thomas_lanes.hpp>
+#include <tdflutter/adi/implicit_system.hpp>
 #include <tdflutter/adi/pentadiagonal.hpp>
+#include <tdflutter/flux/euler.hpp>
+#include <tdflutter/grid/algebraic.hpp>
 
 namespace {
 
@@ -146,6 +149,39 @@ TEST(block_tridiagonal, lanes_side_by_side_match_the_one_line_solve) {
     expect_lanes_match_one_by_one<8>(n, 23u + static_cast<unsigned>(n));
     expect_lanes_match_one_by_one<1>(n, 31u + static_cast<unsigned>(n));
   }
+}
+
+// A sweep's scalar fields along a pack of ξ-lines, gathered chunk by chunk (two alternating buffers,
+// 8 × 8 transposes and a strided tail), are the values the strided loads give, at every node of
+// lines long enough for four chunks; along η (adjacent lines) they are loaded directly.
+TEST(line_fields, gathered_along_xi_equal_the_strided_loads) {
+  constexpr int W = 8;
+  const int ni = 101, nj = 12;
+  const auto g = grid::smoothly_distorted(grid::rectangle(ni, nj, 0.0, 2.0, 0.0, 1.0), 0.04, 9);
+  const flux::euler<2> f{ideal_gas{1.4}};
+  structured_field<flux::euler<2>::state_type> q(ni, nj, flux::euler<2>::state_type::Ones());
+  std::vector<structured_field<double>> scalar(5, structured_field<double>(ni, nj, 0.0));
+  for (std::size_t m = 0; m < scalar.size(); ++m)
+    for (int k = 0; k < g.size(); ++k) scalar[m][k] = static_cast<double>(m) + 1e-3 * k;
+  const adi::implicit_system<flux::euler<2>> sys{f, g, q, scalar[0], scalar[1], scalar[2], scalar[3], scalar[4], 0.5};
+  using fields = adi::line_fields<flux::euler<2>, W>;
+  const double* expected[] = {g.xi_x().data(), g.xi_y().data(), g.xi_t().data(), scalar[0].data(), scalar[1].data(),
+                              scalar[2].data()};
+  fields at;
+  for (const int count : {8, 3, 1}) {
+    const auto lead = adi::line::xi_line(g, 1);
+    at.begin(sys, lead, count > 1 ? ni : 0, count);
+    for (int k = 0; k < ni; ++k)
+      for (int field = 0; field < fields::fields; ++field) {
+        const lanes_t<W> v = at(static_cast<typename fields::field>(field), k);
+        for (int w = 0; w < W; ++w)
+          EXPECT_EQ(v[w], expected[field][lead.at(k) + ni * std::min(w, count - 1)]) << "count " << count << " node " << k;
+      }
+  }
+  const auto eta = adi::line::eta_line(g, 1);
+  at.begin(sys, eta, 1, 5);
+  for (int k = 0; k < nj; ++k)
+    for (int w = 0; w < W; ++w) EXPECT_EQ(at(fields::second, k)[w], scalar[3][eta.at(k) + std::min(w, 4)]);
 }
 
 // A tiny pivot in one lane stops the side-by-side solve, so the caller can re-solve one by one.

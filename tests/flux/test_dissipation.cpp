@@ -177,6 +177,20 @@ TEST(lanes, records_load_and_store_transposed) {
   expect_records_transpose<4, 4>(3, 2);
 }
 
+// Eight columns of eight rows s apart, transposed in registers: column k, lane w is row w's entry
+// k; rows from count on repeat the last row (a pack of fewer lines than lanes).
+TEST(lanes, columns_load_transposed) {
+  constexpr std::ptrdiff_t s = 13;
+  std::vector<double> rows(8 * s);
+  for (std::size_t k = 0; k < rows.size(); ++k) rows[k] = 1.0 + 0.5 * static_cast<double>(k);
+  for (const int count : {8, 5, 1}) {
+    lanes_t<8> out[8];
+    lanes::load_columns<8>(rows.data() + 2, s, count, out);
+    for (int k = 0; k < 8; ++k)
+      for (int w = 0; w < 8; ++w) EXPECT_EQ(out[k][w], rows[2 + s * std::min(w, count - 1) + k]) << "count " << count << " column " << k << " lane " << w;
+  }
+}
+
 TEST(dissipation, pressure_switch_is_small_in_smooth_flow_and_large_at_a_jump) {
   const flux::dissipation_coefficients c;
   const double h = 0.01;

@@ -120,30 +120,26 @@ struct block_tridiagonal {
     [[nodiscard]] bool assemble_and_eliminate_lanes(const implicit_system<Flux>& sys, const structured_field<state_type>& rhs,
                                                     const line& lead, std::ptrdiff_t s, int real) {
       using pack = lanes_t<lanes>;
-      const auto& second = second_difference(sys, lead);
-      const auto& fourth = fourth_difference(sys, lead);
-      const auto& g = sys.grid;
       const bool xi = lead.along == direction::xi;
-      const double* normal_x = xi ? g.xi_x().data() : g.eta_x().data();
-      const double* normal_y = xi ? g.xi_y().data() : g.eta_y().data();
-      const double* speed_of = xi ? g.xi_t().data() : g.eta_t().data();
       static_assert(Flux::dim == 2, "block_tridiagonal: the grid's faces are two-dimensional");
-      const auto lanes_of = [&](const double* field, int k) { return lanes::load_strided<lanes>(field + lead.at(k), s, real); };
+      auto& at = fields_;
+      at.begin(sys, lead, s, real);
+      using field = typename line_fields<Flux, lanes>::field;
       const int length = lead.length;
       // Jacobians of nodes k−1 and k+1 for row r = k − 1: a window of three, filled in order.
       lane_matrix<n, lanes> window[3];
       const auto jacobian_at = [&](int k) {
         pack q[n];
         lanes::load_records_strided<lanes, n>(record(sys.q, lead.at(k)), s, real, q);
-        const pack normal[2] = {lanes_of(normal_x, k), lanes_of(normal_y, k)};
+        const pack normal[2] = {at(field::normal_x, k), at(field::normal_y, k)};
         auto& jac = window[k % 3].v;
-        sys.flux.jacobian_entries(q, normal, lanes_of(speed_of, k), [&](int r, int c, pack v) { jac[r][c] = v; });
+        sys.flux.jacobian_entries(q, normal, at(field::speed, k), [&](int r, int c, pack v) { jac[r][c] = v; });
       };
       jacobian_at(0);
       jacobian_at(1);
       // e of face k + ½ is row k's e₊ and row k + 1's e₋: evaluated once, carried to the next row.
       const auto face_e = [&](int k) {
-        return lanes_of(second.data(), k) + sys.implicit_second * lanes_of(fourth.data(), k);
+        return at(field::second, k) + sys.implicit_second * at(field::fourth, k);
       };
       const node_prefetch<Flux> prefetch(sys, rhs, lead, s, real);
       pack e_minus = face_e(0);
@@ -151,7 +147,7 @@ struct block_tridiagonal {
         const int k = r + 1;
         if (xi && k + 1 + prefetch_distance < length) prefetch(k + 1 + prefetch_distance);
         jacobian_at(k + 1);
-        const pack s_k = lanes_of(sys.scale.data(), k);
+        const pack s_k = at(field::scale, k);
         const pack e_plus = face_e(k);
         const pack diagonal = 1.0 + s_k * (e_minus + e_plus);
         const pack half_minus = -0.5 * s_k, half_plus = 0.5 * s_k;
@@ -200,6 +196,7 @@ struct block_tridiagonal {
     std::vector<lane_matrix<n, lanes>> lane_lower_, lane_upper_;
     std::vector<lanes_t<lanes>> lane_diagonal_;  // the diagonal blocks are multiples of I
     std::vector<lane_vector<n, lanes>> lane_rhs_;
+    line_fields<Flux, lanes> fields_;  // the scalar fields of the pack of lines being assembled
   };
 };
 

@@ -97,4 +97,63 @@ class node_prefetch {
   const double* fields_[6];
 };
 
+/// The six scalar fields a sweep reads at node k of a pack of `count` lines `stride` nodes apart,
+/// led by `lead` (the face metrics of the lead's direction, the scale, the dissipation
+/// coefficients), as packs. Along η the lanes are adjacent nodes and each pack is one load. Along
+/// ξ they are grid rows ni apart, and a pack is eight scalars from eight rows: those are gathered
+/// `chunk` nodes at a time, field by field, by 8 × 8 transposes (lanes::load_columns: 8 loads and
+/// 24 permutes for 8 nodes, where the strided loads are 64 broadcasts interleaved with the
+/// recursion), into two
+/// alternating buffers. Reads must advance along the line (node k, then nodes ≥ k − chunk).
+/// The block sweep reads through this: −6 … −11 % per step at 1000 × 100, the same on small
+/// grids. The diagonal sweep does not: there it cost 1–3 % on small grids and its gain at 1000 ×
+/// 100 did not stand out of this VM's drift (bench/RESULTS.md).
+template <class Flux, int W>
+class line_fields {
+ public:
+  enum field { normal_x, normal_y, speed, scale, second, fourth };
+  static constexpr int fields = 6, chunk = 32;
+
+  void begin(const implicit_system<Flux>& s, const line& lead, std::ptrdiff_t stride, int count) {
+    const bool xi = lead.along == direction::xi;
+    const auto& g = s.grid;
+    field_[normal_x] = (xi ? g.xi_x() : g.eta_x()).data();
+    field_[normal_y] = (xi ? g.xi_y() : g.eta_y()).data();
+    field_[speed] = (xi ? g.xi_t() : g.eta_t()).data();
+    field_[scale] = s.scale.data();
+    field_[second] = second_difference(s, lead).data();
+    field_[fourth] = fourth_difference(s, lead).data();
+    lead_ = lead, stride_ = stride, count_ = count;
+    gathered_ = xi && stride != 1;
+    end_ = 0;
+  }
+  [[nodiscard, gnu::always_inline]] lanes_t<W> operator()(field f, int k) {
+    if (!gathered_) return lanes::load_strided<W>(field_[f] + lead_.at(k), stride_, count_);
+    while (k >= end_) gather_next();
+    return buffer_[(k / chunk) & 1][f][k % chunk];
+  }
+
+ private:
+  [[gnu::noinline]] void gather_next() {
+    const int first = end_, nodes = std::min(chunk, lead_.length - first);
+    auto& to = buffer_[(first / chunk) & 1];
+    for (int f = 0; f < fields; ++f) {
+      int k = 0;
+      if constexpr (W == 8)
+        for (; k + 8 <= nodes; k += 8)
+          lanes::load_columns<8>(field_[f] + lead_.at(first + k), stride_, count_, &to[f][k]);
+      for (; k < nodes; ++k) to[f][k] = lanes::load_strided<W>(field_[f] + lead_.at(first + k), stride_, count_);
+    }
+    end_ = first + chunk;
+  }
+
+  const double* field_[fields] = {};
+  line lead_{};
+  std::ptrdiff_t stride_ = 1;
+  int count_ = W;
+  bool gathered_ = false;
+  int end_ = 0;
+  lanes_t<W> buffer_[2][fields][chunk];
+};
+
 }  // namespace tdflutter::adi

@@ -182,6 +182,34 @@ template <int W>
   for (int w = 0; w < W; ++w) v[w] = p[s * (w < count ? w : count - 1)];
   return v;
 }
+/// Eight consecutive doubles from each of eight rows s apart (rows from count on repeating the
+/// last) as eight packs, one per column: out[k][w] = p[s·w + k]. Eight loads and an 8 × 8
+/// transpose in 24 two-register permutes, where eight packs of load_strided are 64 broadcasts.
+/// A template (W = 8 only), as join and half are, for units built without AVX-512 (-Wpsabi).
+template <int W>
+[[gnu::always_inline]] inline void load_columns(const double* p, std::ptrdiff_t s, int count, lanes_t<W>* out) {
+  static_assert(W == 8, "load_columns: an 8 x 8 transpose");
+  lanes_t<8> r[8];
+  for (int w = 0; w < 8; ++w) r[w] = load<8>(p + s * (w < count ? w : count - 1));
+#if defined(__GNUC__) && !defined(__clang__)
+  using detail::permutation;
+  constexpr permutation pairs_low = {0, 8, 2, 10, 4, 12, 6, 14}, pairs_high = {1, 9, 3, 11, 5, 13, 7, 15};
+  constexpr permutation quads_low = {0, 1, 8, 9, 4, 5, 12, 13}, quads_high = {2, 3, 10, 11, 6, 7, 14, 15};
+  constexpr permutation halves_low = {0, 1, 2, 3, 8, 9, 10, 11}, halves_high = {4, 5, 6, 7, 12, 13, 14, 15};
+  lanes_t<8> t[8], u[8];
+  for (int w = 0; w < 8; w += 2) t[w] = __builtin_shuffle(r[w], r[w + 1], pairs_low), t[w + 1] = __builtin_shuffle(r[w], r[w + 1], pairs_high);
+  // u[4h + c]: columns c and c + 4 (c = 0 … 3) of rows 4h … 4h + 3.
+  for (int h = 0; h < 2; ++h) {
+    const lanes_t<8>*x = t + 4 * h;
+    u[4 * h + 0] = __builtin_shuffle(x[0], x[2], quads_low), u[4 * h + 2] = __builtin_shuffle(x[0], x[2], quads_high);
+    u[4 * h + 1] = __builtin_shuffle(x[1], x[3], quads_low), u[4 * h + 3] = __builtin_shuffle(x[1], x[3], quads_high);
+  }
+  for (int c = 0; c < 4; ++c) out[c] = __builtin_shuffle(u[c], u[4 + c], halves_low), out[c + 4] = __builtin_shuffle(u[c], u[4 + c], halves_high);
+#else
+  for (int k = 0; k < 8; ++k)
+    for (int w = 0; w < 8; ++w) out[k][w] = r[w][k];
+#endif
+}
 /// The first `count` lanes of N packs into the records p + N·s·w.
 template <int W, int N>
 [[gnu::always_inline]] inline void store_records_strided(double* p, std::ptrdiff_t s, const lanes_t<W> (&in)[N], int count) {
