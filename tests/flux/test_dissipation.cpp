@@ -187,7 +187,8 @@ TEST(lanes, columns_load_transposed) {
     lanes_t<8> out[8];
     lanes::load_columns<8>(rows.data() + 2, s, count, out);
     for (int k = 0; k < 8; ++k)
-      for (int w = 0; w < 8; ++w) EXPECT_EQ(out[k][w], rows[2 + s * std::min(w, count - 1) + k]) << "count " << count << " column " << k << " lane " << w;
+      for (int w = 0; w < 8; ++w)
+        EXPECT_EQ(out[k][w], rows[2 + s * std::min(w, count - 1) + k]) << "count " << count << " column " << k << " lane " << w;
   }
 }
 

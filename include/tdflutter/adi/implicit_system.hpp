@@ -103,8 +103,8 @@ class node_prefetch {
 /// ξ they are grid rows ni apart, and a pack is eight scalars from eight rows: those are gathered
 /// `chunk` nodes at a time, field by field, by 8 × 8 transposes (lanes::load_columns: 8 loads and
 /// 24 permutes for 8 nodes, where the strided loads are 64 broadcasts interleaved with the
-/// recursion), into two
-/// alternating buffers. Reads must advance along the line (node k, then nodes ≥ k − chunk).
+/// recursion), into two alternating buffers. Reads must advance along the line: after node k,
+/// only nodes ≥ k − 1 (the buffer of the chunk before k's is still there).
 /// The block sweep reads through this: −6 … −11 % per step at 1000 × 100, the same on small
 /// grids. The diagonal sweep does not: there it cost 1–3 % on small grids and its gain at 1000 ×
 /// 100 did not stand out of this VM's drift (bench/RESULTS.md).

@@ -197,14 +197,21 @@ template <int W>
   constexpr permutation quads_low = {0, 1, 8, 9, 4, 5, 12, 13}, quads_high = {2, 3, 10, 11, 6, 7, 14, 15};
   constexpr permutation halves_low = {0, 1, 2, 3, 8, 9, 10, 11}, halves_high = {4, 5, 6, 7, 12, 13, 14, 15};
   lanes_t<8> t[8], u[8];
-  for (int w = 0; w < 8; w += 2) t[w] = __builtin_shuffle(r[w], r[w + 1], pairs_low), t[w + 1] = __builtin_shuffle(r[w], r[w + 1], pairs_high);
+  // t[w], t[w + 1]: the even and the odd columns of rows w and w + 1, interleaved.
+  for (int w = 0; w < 8; w += 2) {
+    t[w] = __builtin_shuffle(r[w], r[w + 1], pairs_low);
+    t[w + 1] = __builtin_shuffle(r[w], r[w + 1], pairs_high);
+  }
   // u[4h + c]: columns c and c + 4 (c = 0 … 3) of rows 4h … 4h + 3.
   for (int h = 0; h < 2; ++h) {
-    const lanes_t<8>*x = t + 4 * h;
+    const lanes_t<8>* x = t + 4 * h;
     u[4 * h + 0] = __builtin_shuffle(x[0], x[2], quads_low), u[4 * h + 2] = __builtin_shuffle(x[0], x[2], quads_high);
     u[4 * h + 1] = __builtin_shuffle(x[1], x[3], quads_low), u[4 * h + 3] = __builtin_shuffle(x[1], x[3], quads_high);
   }
-  for (int c = 0; c < 4; ++c) out[c] = __builtin_shuffle(u[c], u[4 + c], halves_low), out[c + 4] = __builtin_shuffle(u[c], u[4 + c], halves_high);
+  for (int c = 0; c < 4; ++c) {
+    out[c] = __builtin_shuffle(u[c], u[4 + c], halves_low);
+    out[c + 4] = __builtin_shuffle(u[c], u[4 + c], halves_high);
+  }
 #else
   for (int k = 0; k < 8; ++k)
     for (int w = 0; w < 8; ++w) out[k][w] = r[w][k];
