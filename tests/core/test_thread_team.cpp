@@ -1,10 +1,11 @@
 // thread_team: every task of every run runs exactly once, whatever the task counts of
-// consecutive runs (a worker leaving one run's claim loop must not take a task of the
-// next with the previous count; the previous claim loop could, and hung this test).
+// consecutive runs (a worker still in one run must not take a task of the next with the
+// previous count; an earlier claim loop could, and hung this test).
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include <tdflutter/core/thread_team.hpp>
@@ -22,6 +23,32 @@ TEST(thread_team, each_task_of_runs_with_changing_counts_runs_once) {
     auto f = [&](int k) { ++runs[static_cast<std::size_t>(k)]; };
     team.run(tasks, f);
     for (int k = 0; k < tasks; ++k) ASSERT_EQ(runs[static_cast<std::size_t>(k)].load(), 1) << "run " << run << ", task " << k;
+  }
+}
+
+// Each thread runs one contiguous block of the tasks, the same in every run of that count, the
+// caller the first: a passage stays with one core (and its caches) from fork to fork.
+TEST(thread_team, the_same_task_runs_on_the_same_thread_in_every_run) {
+  for (const int threads : {2, 3}) {
+    thread_team team(threads);
+    constexpr int tasks = 12;
+    std::vector<std::thread::id> first(tasks), now(tasks);
+    auto record = [&](std::vector<std::thread::id>& into) {
+      auto f = [&](int k) { into[static_cast<std::size_t>(k)] = std::this_thread::get_id(); };
+      team.run(tasks, f);
+    };
+    record(first);
+    for (int run = 0; run < 200; ++run) {
+      record(now);
+      ASSERT_EQ(now, first) << threads << " threads, run " << run;
+    }
+    for (int t = 0; t < threads; ++t)
+      for (int k = team.first_task(t, tasks); k < team.first_task(t + 1, tasks); ++k) {
+        EXPECT_EQ(first[static_cast<std::size_t>(k)], first[static_cast<std::size_t>(team.first_task(t, tasks))]);
+        if (t == 0) EXPECT_EQ(first[static_cast<std::size_t>(k)], std::this_thread::get_id()) << "task " << k;
+        else EXPECT_NE(first[static_cast<std::size_t>(k)], std::this_thread::get_id()) << "task " << k;
+      }
+    EXPECT_EQ(team.first_task(threads, tasks), tasks);
   }
 }
 

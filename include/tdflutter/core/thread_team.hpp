@@ -14,10 +14,14 @@
 
 namespace tdflutter {
 
-/// `threads` − 1 workers plus the calling thread. Tasks are claimed from an atomic counter, so
-/// which thread runs which task varies, but each task's work is the same sequential code: results
-/// do not depend on the number of threads. run() allocates nothing; the first exception thrown by
-/// a task is rethrown by run() after every task has finished.
+/// `threads` − 1 workers plus the calling thread. A run's n tasks are split into one contiguous
+/// block per thread, the same in every run of that count: thread t (the caller is t = 0) runs
+/// tasks t·n/T … (t+1)·n/T − 1. Why fixed blocks: a group's tasks are its passages, and a
+/// passage's fields (1.6 MB at 199 × 22) stay in the caches of the core that stepped it last.
+/// Claimed from a shared counter, the passages moved between the cores every fork and each task
+/// took about 20 % longer on two threads than on one (bench/RESULTS.md). Each task's work is the
+/// same sequential code, so results do not depend on the number of threads. run() allocates
+/// nothing; the first exception thrown by a task is rethrown by run() after every task finished.
 ///
 /// Waiting spins for up to `spin` before it sleeps on a condition variable: a passage's step takes
 /// a few hundred µs and a group forks twice per step, while waking a sleeping thread on this VM
@@ -25,7 +29,7 @@ namespace tdflutter {
 class thread_team {
  public:
   explicit thread_team(int threads) {
-    for (int t = 1; t < threads; ++t) workers_.emplace_back([this] { work(); });
+    for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { work(t); });
   }
   thread_team(const thread_team&) = delete;
   thread_team& operator=(const thread_team&) = delete;
@@ -33,13 +37,18 @@ class thread_team {
     {
       std::lock_guard lock(mutex_);
       stop_ = true;
-      ++generation_;
+      generation_.fetch_add(1, std::memory_order_release);
     }
     wake_.notify_all();
     for (auto& w : workers_) w.join();
   }
 
   [[nodiscard]] int size() const { return static_cast<int>(workers_.size()) + 1; }
+
+  /// The first task of thread t's block of a run of `tasks` tasks (t = size(): one past the last).
+  [[nodiscard]] int first_task(int t, int tasks) const {
+    return static_cast<int>(static_cast<std::int64_t>(tasks) * t / size());
+  }
 
   template <class F>
   void run(int tasks, F& f) {
@@ -51,40 +60,37 @@ class thread_team {
       std::lock_guard lock(mutex_);
       invoke_ = [](void* context, int k) { (*static_cast<F*>(context))(k); };
       context_ = &f;
-      pending_ = tasks;
+      tasks_ = tasks;
       failure_ = nullptr;
-      // Last, in one word: a worker still leaving the previous run's claim() may take a task the
-      // moment it is stored, which is then a claim of this run with everything above in place
-      // (the count and the next index change together, so no claim mixes two runs).
-      work_.store(static_cast<std::uint64_t>(tasks) << index_bits, std::memory_order_release);
-      ++generation_;
+      // Every thread takes part in every run (possibly with an empty block), and the next run
+      // starts only when all have: no thread can miss a run or see two at once.
+      participants_left_.store(size(), std::memory_order_relaxed);
+      generation_.fetch_add(1, std::memory_order_release);
     }
     wake_.notify_all();
-    claim();
-    if (!spin_until([this] { return pending_.load(std::memory_order_acquire) == 0; })) {
+    run_block(0);
+    if (!spin_until([this] { return participants_left_.load(std::memory_order_acquire) == 0; })) {
       std::unique_lock lock(mutex_);
-      done_.wait(lock, [this] { return pending_ == 0; });
+      done_.wait(lock, [this] { return participants_left_.load(std::memory_order_acquire) == 0; });
     }
     std::lock_guard lock(mutex_);
     if (failure_) std::rethrow_exception(failure_);
   }
 
  private:
-  void claim() {
-    for (;;) {
-      std::uint64_t v = work_.load(std::memory_order_acquire);
-      do {
-        if ((v & index_mask) >= (v >> index_bits)) return;  // every task of the run is taken
-      } while (!work_.compare_exchange_weak(v, v + 1, std::memory_order_acq_rel, std::memory_order_acquire));
-      const int k = static_cast<int>(v & index_mask);
+  /// Thread t's block of the current run; then it leaves the run.
+  void run_block(int t) {
+    for (int k = first_task(t, tasks_), last = first_task(t + 1, tasks_); k < last; ++k) {
       try {
         invoke_(context_, k);
       } catch (...) {
         std::lock_guard lock(mutex_);
         if (!failure_) failure_ = std::current_exception();
       }
-      std::lock_guard lock(mutex_);
-      if (--pending_ == 0) done_.notify_one();
+    }
+    if (participants_left_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+      std::lock_guard lock(mutex_);  // the caller may be between its check and its wait
+      done_.notify_one();
     }
   }
   /// Polls `ready` for up to spin; true once it holds.
@@ -96,19 +102,19 @@ class thread_team {
       if (k % 64 == 63 && std::chrono::steady_clock::now() > until) return false;
     }
   }
-  void work() {
+  void work(int t) {
     unsigned long seen = 0;
     for (;;) {
       if (!spin_until([&] { return generation_.load(std::memory_order_acquire) != seen; })) {
         std::unique_lock lock(mutex_);
-        wake_.wait(lock, [&] { return generation_ != seen; });
+        wake_.wait(lock, [&] { return generation_.load(std::memory_order_acquire) != seen; });
       }
       {
         std::lock_guard lock(mutex_);
-        seen = generation_;
+        seen = generation_.load(std::memory_order_relaxed);
         if (stop_) return;
       }
-      claim();
+      run_block(t);
     }
   }
 
@@ -121,11 +127,8 @@ class thread_team {
   bool stop_ = false;
   void (*invoke_)(void*, int) = nullptr;
   void* context_ = nullptr;
-  /// The running task set: (task count << index_bits) | next task index.
-  static constexpr int index_bits = 32;
-  static constexpr std::uint64_t index_mask = (std::uint64_t{1} << index_bits) - 1;
-  std::atomic<std::uint64_t> work_{0};
-  std::atomic<int> pending_{0};
+  int tasks_ = 0;
+  std::atomic<int> participants_left_{0};
   std::exception_ptr failure_;
 };
 
