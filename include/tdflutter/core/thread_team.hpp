@@ -15,13 +15,15 @@
 namespace tdflutter {
 
 /// `threads` − 1 workers plus the calling thread. A run's n tasks are split into one contiguous
-/// block per thread, the same in every run of that count: thread t (the caller is t = 0) runs
-/// tasks t·n/T … (t+1)·n/T − 1. Why fixed blocks: a group's tasks are its passages, and a
-/// passage's fields (1.6 MB at 199 × 22) stay in the caches of the core that stepped it last.
-/// Claimed from a shared counter, the passages moved between the cores every fork and each task
-/// took about 20 % longer on two threads than on one (bench/RESULTS.md). Each task's work is the
-/// same sequential code, so results do not depend on the number of threads. run() allocates
-/// nothing; the first exception thrown by a task is rethrown by run() after every task finished.
+/// block per thread, the same in every run of that count: thread t (the caller is t = 0) runs tasks
+/// t·n/T … (t+1)·n/T − 1. Why fixed blocks: a group's tasks are its passages, and a passage's
+/// fields (1.6 MB at 199 × 22) stay in the caches of the core that stepped it last. Claimed from a
+/// shared counter, the passages moved between the cores every fork and each task took about 20 %
+/// longer on two threads than on one (bench/RESULTS.md). The price: a thread the system does not
+/// run (more threads than free cores) holds its block up, where with a shared counter the others
+/// took its tasks; give the team no more threads than free cores. Each task's work is the same
+/// sequential code, so results do not depend on the number of threads. run() allocates nothing; the
+/// first exception thrown by a task is rethrown by run() after every task finished.
 ///
 /// Waiting spins for up to `spin` before it sleeps on a condition variable: a passage's step takes
 /// a few hundred µs and a group forks twice per step, while waking a sleeping thread on this VM
