@@ -2,7 +2,7 @@
 /// \file implicit_system.hpp  What an ADI sweep needs to know about the current iterate.
 
 #include <algorithm>
-#include <iterator>
+#include <array>
 
 #include "tdflutter/core/lanes.hpp"
 #include "tdflutter/core/structured_field.hpp"
@@ -57,6 +57,17 @@ template <class Flux>
   return l.along == direction::xi ? s.fourth_xi : s.fourth_eta;
 }
 
+/// The six scalar fields a sweep reads at a node of a line in l's direction: the face metrics
+/// (normal x, normal y, grid speed), the scale and the two dissipation coefficients, in the order
+/// of line_fields::field.
+template <class Flux>
+[[nodiscard]] std::array<const double*, 6> sweep_scalar_fields(const implicit_system<Flux>& s, const line& l) {
+  const bool xi = l.along == direction::xi;
+  const auto& g = s.grid;
+  return {(xi ? g.xi_x() : g.eta_x()).data(), (xi ? g.xi_y() : g.eta_y()).data(), (xi ? g.xi_t() : g.eta_t()).data(),
+          s.scale.data(),                     second_difference(s, l).data(),     fourth_difference(s, l).data()};
+}
+
 /// The nodes a ξ sweep asks for ahead of its loads (2 and 8 gained less; bench/RESULTS.md).
 inline constexpr int prefetch_distance = 4;
 
@@ -72,14 +83,8 @@ class node_prefetch {
  public:
   node_prefetch(const implicit_system<Flux>& s, const structured_field<typename Flux::state_type>& rhs, const line& l,
                 std::ptrdiff_t stride, int count)
-      : l_(l), stride_(stride), count_(count), q_(s.q.data()->data()), rhs_(rhs.data()->data()) {
-    const bool xi = l.along == direction::xi;
-    const auto& g = s.grid;
-    const double* const fields[] = {(xi ? g.xi_x() : g.eta_x()).data(),  (xi ? g.xi_y() : g.eta_y()).data(),
-                                    (xi ? g.xi_t() : g.eta_t()).data(),  s.scale.data(),
-                                    second_difference(s, l).data(),      fourth_difference(s, l).data()};
-    std::copy(std::begin(fields), std::end(fields), fields_);
-  }
+      : l_(l), stride_(stride), count_(count), q_(s.q.data()->data()), rhs_(rhs.data()->data()),
+        fields_(sweep_scalar_fields(s, l)) {}
   void operator()(int k) const {
     constexpr int n = Flux::nvars;
     const int at = l_.at(k);
@@ -94,7 +99,7 @@ class node_prefetch {
   int count_;
   const double* q_;
   const double* rhs_;
-  const double* fields_[6];
+  std::array<const double*, 6> fields_;
 };
 
 /// The six scalar fields a sweep reads at node k of a pack of `count` lines `stride` nodes apart,
@@ -115,16 +120,9 @@ class line_fields {
   static constexpr int fields = 6, chunk = 32;
 
   void begin(const implicit_system<Flux>& s, const line& lead, std::ptrdiff_t stride, int count) {
-    const bool xi = lead.along == direction::xi;
-    const auto& g = s.grid;
-    field_[normal_x] = (xi ? g.xi_x() : g.eta_x()).data();
-    field_[normal_y] = (xi ? g.xi_y() : g.eta_y()).data();
-    field_[speed] = (xi ? g.xi_t() : g.eta_t()).data();
-    field_[scale] = s.scale.data();
-    field_[second] = second_difference(s, lead).data();
-    field_[fourth] = fourth_difference(s, lead).data();
+    field_ = sweep_scalar_fields(s, lead);
     lead_ = lead, stride_ = stride, count_ = count;
-    gathered_ = xi && stride != 1;
+    gathered_ = lead.along == direction::xi && stride != 1;
     end_ = 0;
   }
   [[nodiscard, gnu::always_inline]] lanes_t<W> operator()(field f, int k) {
@@ -147,7 +145,7 @@ class line_fields {
     end_ = first + chunk;
   }
 
-  const double* field_[fields] = {};
+  std::array<const double*, fields> field_{};
   line lead_{};
   std::ptrdiff_t stride_ = 1;
   int count_ = W;
