@@ -134,6 +134,13 @@ if(TDFLUTTER_BUILD_TESTS OR TDFLUTTER_BUILD_SAMPLES OR TDFLUTTER_BUILD_BENCH)
   target_compile_definitions(tdflutter_instances PUBLIC TDFLUTTER_SEPARATE_COMPILATION)
   # The non-template definitions once, in the kernels' unit.
   set_source_files_properties(samples/common/instances/kernels.cpp PROPERTIES COMPILE_DEFINITIONS TDFLUTTER_COMPILE_DEFINITIONS)
+  # The case file's, for the programs that read case files: they link this instead of
+  # tdflutter::case_file.
+  if(TARGET tdflutter::case_file)
+    add_library(tdflutter_case_file_instances STATIC samples/common/instances/case_file.cpp)
+    target_link_libraries(tdflutter_case_file_instances PUBLIC tdflutter_instances tdflutter::case_file)
+    target_compile_definitions(tdflutter_case_file_instances PRIVATE TDFLUTTER_COMPILE_CASE_FILE_DEFINITIONS)
+  endif()
 endif()
 
 # The renderer first: samples and tests use tdflutter::render when it is there.

@@ -14,7 +14,7 @@ target_link_libraries(peer_cascade_steps PRIVATE tdflutter_instances)
 # The flat-plate passage grid as an OpenFOAM polyMesh, for bench/peers/openfoam_passage.sh.
 if(TARGET tdflutter::case_file)
   add_executable(passage_foam_mesh peers/passage_foam_mesh.cpp)
-  target_link_libraries(passage_foam_mesh PRIVATE tdflutter::case_file tdflutter_instances)
+  target_link_libraries(passage_foam_mesh PRIVATE tdflutter_case_file_instances)
   # The writer checks its own mesh (6 faces a cell, periodic partners a gap apart) and prints its
   # counts only if they hold: 101 x 14 nodes, 100 x 13 cells, the wake's 16 face pairs merged.
   if(TDFLUTTER_BUILD_TESTS)

@@ -25,14 +25,14 @@ endif()
 # Samples that read case files. (A precompiled header shared by them was tried: its own compile
 # took what it saved, 83 -> 79 s for the nine.)
 foreach(sample IN ITEMS steady_cascade forced_pitching frequency_domain convergence_study convergence_to_theory flutter)
-  tdflutter_sample(${sample} tdflutter::case_file)
+  tdflutter_sample(${sample} tdflutter_case_file_instances)
 endforeach()
 
 # Case-file samples whose plots need the render library when it is there: bending–torsion
 # flutter (p-k and the coupled time domain) and the whole row (wheel: modes from one free
 # response, mistuning, the reduced-order model).
 foreach(sample IN ITEMS bending_torsion wheel)
-  tdflutter_sample(${sample} tdflutter::case_file)
+  tdflutter_sample(${sample} tdflutter_case_file_instances)
   if(TDFLUTTER_HAS_RENDER)
     target_link_libraries(${sample} PRIVATE tdflutter::render)
     target_compile_definitions(${sample} PRIVATE TDFLUTTER_HAS_RENDER)
@@ -44,7 +44,7 @@ find_package(CLI11 CONFIG QUIET)
 if(CLI11_FOUND)
   add_executable(tdflutter_cli tdflutter/main.cpp)
   set_target_properties(tdflutter_cli PROPERTIES OUTPUT_NAME tdflutter)
-  target_link_libraries(tdflutter_cli PRIVATE tdflutter::case_file tdflutter_instances CLI11::CLI11)
+  target_link_libraries(tdflutter_cli PRIVATE tdflutter_case_file_instances CLI11::CLI11)
   if(TDFLUTTER_HAS_RENDER)
     # The pictures live in a module loaded when the CLI draws (render/include/tdflutter/render/
     # plugin.hpp): the CLI itself links neither OpenCV nor OSMesa, whose ~250 shared libraries
@@ -68,7 +68,7 @@ if(CLI11_FOUND)
   endif()
   install(TARGETS tdflutter_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   # Sharp biconvex cascades against shock–expansion theory (docs/sections).
-  tdflutter_sample(sharp_sections tdflutter::case_file CLI11::CLI11)
+  tdflutter_sample(sharp_sections tdflutter_case_file_instances CLI11::CLI11)
   if(TDFLUTTER_HAS_RENDER)
     target_link_libraries(sharp_sections PRIVATE tdflutter::render)
     target_compile_definitions(sharp_sections PRIVATE TDFLUTTER_HAS_RENDER)

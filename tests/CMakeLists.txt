@@ -77,7 +77,7 @@ if(NOT TARGET tdflutter::case_file)
   return()
 endif()
 tdflutter_test(test_case_file case_file/test_case_file.cpp case_file/test_exit_status.cpp)
-target_link_libraries(test_case_file PRIVATE tdflutter::case_file)
+target_link_libraries(test_case_file PRIVATE tdflutter_case_file_instances)
 target_include_directories(test_case_file PRIVATE ${PROJECT_SOURCE_DIR}/samples)  # common/exit_status.hpp
 target_compile_definitions(test_case_file PRIVATE TDFLUTTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The fuzz target's inputs (seed corpus and every crash found) replayed with the normal compiler.

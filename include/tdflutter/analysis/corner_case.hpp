@@ -19,11 +19,16 @@ namespace tdflutter::analysis {
 using corner_conditions = bc::bc_set<bc::supersonic_inflow<conserved<2>>, bc::prescribed_state<conserved<2>>,
                                      bc::supersonic_outflow, bc::slip_wall>;
 
-[[nodiscard]] inline corner_conditions make_corner_conditions(const conserved<2>& inflow) {
+[[nodiscard]] TDFLUTTER_INLINE corner_conditions make_corner_conditions(const conserved<2>& inflow)
+#if TDFLUTTER_DEFINITIONS
+{
   return corner_conditions{bc::supersonic_inflow<conserved<2>>(inflow, {{bc::side::i_min}}),
                            bc::prescribed_state<conserved<2>>(inflow, {{bc::side::j_max}}),
                            bc::supersonic_outflow({{bc::side::i_max}}), bc::slip_wall({{bc::side::j_min}})};
 }
+#else
+;
+#endif
 
 /// The corner's solver with the sweep `Sweep`, local time steps for the steady state.
 template <class Sweep>

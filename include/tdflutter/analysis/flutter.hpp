@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 
 namespace tdflutter::analysis {
@@ -30,7 +31,9 @@ struct flutter_point {
 };
 
 /// ζ and ω/ω_α linearly interpolated to ζ = 0 between two responses (the paper's method).
-inline flutter_point interpolate_flutter(const response_point& a, const response_point& b) {
+TDFLUTTER_INLINE flutter_point interpolate_flutter(const response_point& a, const response_point& b)
+#if TDFLUTTER_DEFINITIONS
+{
   flutter_point f;
   f.responses = 2;
   f.bracketed = (a.damping_ratio > 0.0) != (b.damping_ratio > 0.0);
@@ -42,15 +45,20 @@ inline flutter_point interpolate_flutter(const response_point& a, const response
   f.reduced_frequency = f.frequency_ratio / f.reduced_speed;
   return f;
 }
+#else
+;
+#endif
 
 /// Regula falsi (Illinois variant) on ζ(V*) from a bracket [a, b] with ζ of opposite signs,
 /// until a response has |ζ| ≤ damping_tolerance (the flutter point is that response) or the
 /// bracket is narrower than speed_tolerance·V* (the point is interpolated between its ends), or
 /// max_responses new responses. `respond(V*)` computes one response; each is appended to
 /// `history` when given.
-inline flutter_point search_flutter(const std::function<response_point(double)>& respond, response_point a,
-                                    response_point b, double damping_tolerance, double speed_tolerance,
-                                    int max_responses, std::vector<response_point>* history = nullptr) {
+TDFLUTTER_INLINE flutter_point search_flutter(const std::function<response_point(double)>& respond, response_point a,
+                                              response_point b, double damping_tolerance, double speed_tolerance,
+                                              int max_responses, std::vector<response_point>* history = nullptr)
+#if TDFLUTTER_DEFINITIONS
+{
   if ((a.damping_ratio > 0.0) == (b.damping_ratio > 0.0))
     throw invalid_input("search_flutter: the responses at V* = " + std::to_string(a.reduced_speed) + " and " +
                         std::to_string(b.reduced_speed) + " do not bracket zero damping");
@@ -79,6 +87,9 @@ inline flutter_point search_flutter(const std::function<response_point(double)>&
   }
   return f;
 }
+#else
+;
+#endif
 
 /// How flutter_search ended.
 enum class search_ending {
@@ -102,8 +113,11 @@ struct search_result {
 /// responses converge, down while they diverge — by 25 % from the given V*, by 5 % growing to
 /// 25 % from the prediction (usually within a few per cent); then Illinois regula falsi
 /// (search_flutter). Any response with |ζ| ≤ damping_tolerance is the flutter point.
-inline search_result flutter_search(const std::function<response_point(double)>& respond, std::vector<response_point> given,
-                                    double predicted_v_star, double damping_tolerance, double speed_tolerance, int max_responses) {
+TDFLUTTER_INLINE search_result flutter_search(const std::function<response_point(double)>& respond,
+                                              std::vector<response_point> given, double predicted_v_star,
+                                              double damping_tolerance, double speed_tolerance, int max_responses)
+#if TDFLUTTER_DEFINITIONS
+{
   if (given.empty()) throw invalid_input("flutter_search: needs at least one response at a given V*");
   std::sort(given.begin(), given.end(), [](const auto& a, const auto& b) { return a.reduced_speed < b.reduced_speed; });
   const auto opposite = [](const response_point& a, const response_point& b) { return (a.damping_ratio > 0.0) != (b.damping_ratio > 0.0); };
@@ -185,5 +199,8 @@ inline search_result flutter_search(const std::function<response_point(double)>&
   r.ending = search_ending::responses_used_up;
   return r;
 }
+#else
+    ;
+#endif
 
 }  // namespace tdflutter::analysis

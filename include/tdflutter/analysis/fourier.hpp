@@ -7,6 +7,7 @@
 #include <span>
 #include <string>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 
 namespace tdflutter::analysis {
@@ -24,7 +25,9 @@ struct harmonic {
 /// From N ≥ 3 samples f_n = f(τ₀ + nΔτ), n = 0 … N−1, covering exactly one period (NΔτ = 2π/ω).
 /// The trapezoidal rule on a full period is exact for every harmonic below N/2, so h is exact to
 /// round-off for band-limited signals.
-[[nodiscard]] inline harmonic first_harmonic(std::span<const double> f, double tau0, double omega, double phase) {
+[[nodiscard]] TDFLUTTER_INLINE harmonic first_harmonic(std::span<const double> f, double tau0, double omega, double phase)
+#if TDFLUTTER_DEFINITIONS
+{
   const auto n = f.size();
   if (n < 3) throw invalid_input("first_harmonic: need at least 3 samples per cycle, got " + std::to_string(n));
   const double dtau = 2.0 * std::numbers::pi / omega / static_cast<double>(n);
@@ -40,5 +43,8 @@ struct harmonic {
   h.first = {2.0 * s / static_cast<double>(n), 2.0 * c / static_cast<double>(n)};
   return h;
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::analysis

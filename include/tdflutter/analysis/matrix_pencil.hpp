@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "tdflutter/analysis/response.hpp"
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 
 namespace tdflutter::analysis {
@@ -34,15 +35,25 @@ struct pencil_poles {
 };
 
 /// The decimation of a channel of `length` samples to at most `max_samples`: every stride-th.
-inline std::size_t decimation_stride(std::size_t length, std::size_t max_samples) {
+TDFLUTTER_INLINE std::size_t decimation_stride(std::size_t length, std::size_t max_samples)
+#if TDFLUTTER_DEFINITIONS
+{
   return std::max<std::size_t>(1, (length + max_samples - 1) / max_samples);
 }
+#else
+;
+#endif
 
 /// The largest order a record of `length` samples (decimated to `max_samples`) holds: the
 /// Hankel matrices' N/3 rows must be at least twice the order.
-inline int largest_order(std::size_t length, std::size_t max_samples) {
+TDFLUTTER_INLINE int largest_order(std::size_t length, std::size_t max_samples)
+#if TDFLUTTER_DEFINITIONS
+{
   return static_cast<int>(length / decimation_stride(length, max_samples) / 6);
 }
+#else
+;
+#endif
 
 /// The pencil of real or complex channels: the same algebra, the eigenvalues taken complex.
 template <class Scalar>
@@ -100,7 +111,9 @@ pencil_poles pencil(std::span<const std::span<const Scalar>> channels, double dt
 }
 
 /// The damped_mode of pole i (amplitudes per channel and the weight Σ|a_c|/scale_c).
-inline damped_mode mode_of(const pencil_poles& p, Eigen::Index i) {
+TDFLUTTER_INLINE damped_mode mode_of(const pencil_poles& p, Eigen::Index i)
+#if TDFLUTTER_DEFINITIONS
+{
   damped_mode mode;
   const std::complex<double> s = p.s[i];
   mode.growth_rate = s.real();
@@ -112,6 +125,9 @@ inline damped_mode mode_of(const pencil_poles& p, Eigen::Index i) {
   }
   return mode;
 }
+#else
+;
+#endif
 }  // namespace detail
 
 /// The modes (oscillating ones only, ω > 0; the mean and real exponentials are fitted, not

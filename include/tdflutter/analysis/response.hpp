@@ -42,7 +42,12 @@ struct damped_mode {
 
 namespace detail {
 /// ζ from the growth rate and damped frequency of x ∝ e^{λτ} cos ωτ: ζ = −λ/√(λ² + ω²).
-inline double damping_ratio(double lambda, double omega) { return -lambda / std::hypot(lambda, omega); }
+TDFLUTTER_INLINE double damping_ratio(double lambda, double omega)
+#if TDFLUTTER_DEFINITIONS
+{ return -lambda / std::hypot(lambda, omega); }
+#else
+;
+#endif
 }  // namespace detail
 
 /// Peaks (maxima and minima, parabolically interpolated) of x sampled every dtau; the amplitude

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "tdflutter/analysis/matrix_pencil.hpp"
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 
 namespace tdflutter::analysis {
@@ -45,7 +46,9 @@ template <std::floating_point Real>
 }
 
 /// The unscaled spatial DFT of a blade shape: Σ_k x_k e^{−2πikm/N} for every wave m.
-[[nodiscard]] inline std::vector<std::complex<double>> wave_sums(std::span<const std::complex<double>> shape) {
+[[nodiscard]] TDFLUTTER_INLINE std::vector<std::complex<double>> wave_sums(std::span<const std::complex<double>> shape)
+#if TDFLUTTER_DEFINITIONS
+{
   const auto n = shape.size();
   std::vector<std::complex<double>> s(n);
   for (std::size_t m = 0; m < n; ++m)
@@ -53,10 +56,15 @@ template <std::floating_point Real>
       s[m] += shape[k] * std::polar(1.0, -2.0 * std::numbers::pi * static_cast<double>((k * m) % n) / static_cast<double>(n));
   return s;
 }
+#else
+;
+#endif
 
 /// The share of each traveling wave n in a mode shape (complex amplitude per blade, positive
 /// frequency): |Σ_k a_k e^{−2πikn/N}|² normalised to sum 1.
-[[nodiscard]] inline std::vector<double> wave_content(std::span<const std::complex<double>> shape) {
+[[nodiscard]] TDFLUTTER_INLINE std::vector<double> wave_content(std::span<const std::complex<double>> shape)
+#if TDFLUTTER_DEFINITIONS
+{
   const auto sums = wave_sums(shape);
   std::vector<double> c(sums.size(), 0.0);
   double total = 0.0;
@@ -65,23 +73,36 @@ template <std::floating_point Real>
     for (auto& x : c) x /= total;
   return c;
 }
+#else
+;
+#endif
 
 /// The share of each traveling wave from a mode's wave amplitudes: |A_n|² normalised to sum 1.
-[[nodiscard]] inline std::vector<double> wave_content_of(std::span<const std::complex<double>> waves) {
+[[nodiscard]] TDFLUTTER_INLINE std::vector<double> wave_content_of(std::span<const std::complex<double>> waves)
+#if TDFLUTTER_DEFINITIONS
+{
   std::vector<double> c;
   double total = 0.0;
   for (const auto& a : waves) total += std::norm(a);
   for (const auto& a : waves) c.push_back(total > 0.0 ? std::norm(a) / total : 0.0);
   return c;
 }
+#else
+;
+#endif
 
 /// The index of the largest entry.
-[[nodiscard]] inline int dominant(const std::vector<double>& content) {
+[[nodiscard]] TDFLUTTER_INLINE int dominant(const std::vector<double>& content)
+#if TDFLUTTER_DEFINITIONS
+{
   int best = 0;
   for (std::size_t m = 1; m < content.size(); ++m)
     if (content[m] > content[static_cast<std::size_t>(best)]) best = static_cast<int>(m);
   return best;
 }
+#else
+;
+#endif
 
 /// One traveling-wave mode of a tuned row.
 struct wave_mode {

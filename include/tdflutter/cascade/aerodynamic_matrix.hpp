@@ -13,6 +13,7 @@
 
 #include "tdflutter/cascade/frequency_domain.hpp"
 #include "tdflutter/cascade/influence.hpp"
+#include "tdflutter/core/config.hpp"
 
 namespace tdflutter::cascade {
 
@@ -36,7 +37,9 @@ struct aerodynamic_matrix {
 
 /// The forced settings of one column: pitch of s.amplitude_deg alone, or plunge of
 /// `plunge_amplitude` (h₁/b) alone.
-[[nodiscard]] inline forced_settings single_motion(forced_settings s, bool plunge, double plunge_amplitude) {
+[[nodiscard]] TDFLUTTER_INLINE forced_settings single_motion(forced_settings s, bool plunge, double plunge_amplitude)
+#if TDFLUTTER_DEFINITIONS
+{
   if (plunge && !(plunge_amplitude > 0.0))
     throw invalid_input("aerodynamic matrix: the plunge amplitude h1/b = " + std::to_string(plunge_amplitude) + " must be > 0");
   s.plunge_phase_deg = 0.0;
@@ -44,6 +47,9 @@ struct aerodynamic_matrix {
   if (plunge) s.amplitude_deg = 0.0;
   return s;
 }
+#else
+;
+#endif
 
 /// The matrix at (σ, k_b) from two group runs (forced_coefficient): pitch by s.amplitude_deg,
 /// then plunge by `plunge_amplitude` h₁/b, both about/at s.elastic_axis from `steady`.

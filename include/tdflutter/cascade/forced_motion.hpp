@@ -18,6 +18,7 @@
 #include "tdflutter/cascade/interblade_phase.hpp"
 #include "tdflutter/cascade/results.hpp"
 #include "tdflutter/cascade/settings.hpp"
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/observer.hpp"
 
 namespace tdflutter::cascade {
@@ -95,11 +96,16 @@ class forced_motion {
 
 /// Harmonic pitch of every blade of case `c` (the paper's forced motion): α₁ in degrees, the
 /// elastic axis at x'/c; builds the case's C-grid.
-[[nodiscard]] inline forced_motion forced_pitching(const cascade_case& c, double sigma_deg, double reduced_frequency,
-                                                   double amplitude_deg, double elastic_axis_fraction,
-                                                   ideal_gas gas = ideal_gas{1.4}) {
+[[nodiscard]] TDFLUTTER_INLINE forced_motion forced_pitching(const cascade_case& c, double sigma_deg, double reduced_frequency,
+                                                             double amplitude_deg, double elastic_axis_fraction,
+                                                             ideal_gas gas = ideal_gas{1.4})
+#if TDFLUTTER_DEFINITIONS
+{
   return forced_motion(cascade_flow(c, gas), {sigma_deg, reduced_frequency, amplitude_deg, 0.0, 0.0, elastic_axis_fraction});
 }
+#else
+;
+#endif
 
 /// After every step of run_to_periodic: the group, the step within the cycle, the cycle.
 template <class Group>

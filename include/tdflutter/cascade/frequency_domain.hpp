@@ -8,6 +8,7 @@
 #include "tdflutter/cascade/forced_motion.hpp"
 #include "tdflutter/cascade/results.hpp"
 #include "tdflutter/cascade/settings.hpp"
+#include "tdflutter/core/config.hpp"
 
 namespace tdflutter::cascade {
 
@@ -26,8 +27,10 @@ aero_coefficient forced_coefficient(const cascade_flow& flow, const forced_setti
   return {sigma_deg, reduced_frequency, r.moment[0], r.lift[0], r.cycles, g.size(), r.periodic};
 }
 
-inline reduced_frequency_crossing find_crossing(const std::function<double(double)>& im_cm, double k_lo, double im_lo,
-                                                double k_hi, double im_hi, double tolerance = 1e-4, int max_runs = 8) {
+TDFLUTTER_INLINE reduced_frequency_crossing find_crossing(const std::function<double(double)>& im_cm, double k_lo, double im_lo,
+                                                          double k_hi, double im_hi, double tolerance = 1e-4, int max_runs = 8)
+#if TDFLUTTER_DEFINITIONS
+{
   reduced_frequency_crossing r;
   r.bracketed = im_lo > 0.0 && im_hi < 0.0;
   if (!r.bracketed) return r;
@@ -48,5 +51,8 @@ inline reduced_frequency_crossing find_crossing(const std::function<double(doubl
   r.refined = k;
   return r;
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::cascade

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 
 namespace tdflutter::cascade {
@@ -106,15 +107,23 @@ template <class KbOf>
   return w;
 }
 
-[[nodiscard]] inline frequency_weights nearest_weights(const std::vector<influence_coefficients>& runs, double kb) {
+[[nodiscard]] TDFLUTTER_INLINE frequency_weights nearest_weights(const std::vector<influence_coefficients>& runs, double kb)
+#if TDFLUTTER_DEFINITIONS
+{
   return nearest_weights(runs.size(), [&](std::size_t n) { return runs[n].reduced_frequency; }, kb);
 }
+#else
+;
+#endif
 
 /// C_k at `kb` from runs at other k_b: the Lagrange polynomial through the (at most) three runs
 /// nearest in k_b, term by term. Runs of narrower windows count as zero beyond their window (the
 /// sweep's root runs leave out blades whose C_k the wider runs showed to vanish); the result has
 /// the widest window's terms. With one run, that run.
-[[nodiscard]] inline influence_coefficients interpolate_in_frequency(const std::vector<influence_coefficients>& runs, double kb) {
+[[nodiscard]] TDFLUTTER_INLINE influence_coefficients interpolate_in_frequency(const std::vector<influence_coefficients>& runs,
+                                                                               double kb)
+#if TDFLUTTER_DEFINITIONS
+{
   const auto w = nearest_weights(runs, kb);
   const auto widest = std::max_element(runs.begin(), runs.end(), [](auto& a, auto& b) { return a.terms.size() < b.terms.size(); });
   influence_coefficients r = *widest;
@@ -125,6 +134,9 @@ template <class KbOf>
   }
   return r;
 }
+#else
+    ;
+#endif
 
 /// The passages of an influence window: `below` and `above` the reference blade.
 struct influence_window {
@@ -141,9 +153,11 @@ struct influence_window {
 /// The C_k of a window run from the loads it measured: `moment[j]`, `lift[j]` on passage j's
 /// blade per radian of the reference blade's pitch (first harmonics relative to that pitch).
 /// Passage j is neighbour d = window.offset(j), and the load on blade d is C_{−d}.
-[[nodiscard]] inline influence_coefficients from_window_loads(double reduced_frequency, const influence_window& window,
-                                                              const std::vector<std::complex<double>>& moment,
-                                                              const std::vector<std::complex<double>>& lift) {
+[[nodiscard]] TDFLUTTER_INLINE influence_coefficients from_window_loads(double reduced_frequency, const influence_window& window,
+                                                                        const std::vector<std::complex<double>>& moment,
+                                                                        const std::vector<std::complex<double>>& lift)
+#if TDFLUTTER_DEFINITIONS
+{
   const auto n = static_cast<std::size_t>(window.passages());
   if (moment.size() != n || lift.size() != n)
     throw invalid_input("from_window_loads: " + std::to_string(moment.size()) + " moments and " +
@@ -155,5 +169,8 @@ struct influence_window {
   std::sort(c.terms.begin(), c.terms.end(), [](const auto& a, const auto& b) { return a.k < b.k; });
   return c;
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::cascade

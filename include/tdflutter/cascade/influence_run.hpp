@@ -27,6 +27,7 @@
 #include "tdflutter/cascade/forced_motion.hpp"
 #include "tdflutter/cascade/influence.hpp"
 #include "tdflutter/cascade/settings.hpp"
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/observer.hpp"
 
 namespace tdflutter::cascade {
@@ -43,7 +44,9 @@ struct mach_wedge {
   double below_at_exit = 0.0;
 };
 
-[[nodiscard]] inline mach_wedge mach_wedge_of(const cascade_case& c) {
+[[nodiscard]] TDFLUTTER_INLINE mach_wedge mach_wedge_of(const cascade_case& c)
+#if TDFLUTTER_DEFINITIONS
+{
   const double beta = c.inlet_angle_deg * std::numbers::pi / 180.0, theta = c.grid.stagger_deg * std::numbers::pi / 180.0;
   const double axial_mach = c.inlet_mach * std::cos(beta);
   if (!(axial_mach > 1.0))
@@ -58,14 +61,22 @@ struct mach_wedge {
   const double run = c.grid.exit_distance;
   return {above_te / g, below_te / g, (above_te + std::max(up, 0.0) * run) / g, (below_te + std::min(down, 0.0) * run) / g};
 }
+#else
+;
+#endif
 
 /// The blades the wedge reaches before the trailing-edge plane (a neighbour whose chord line it
 /// meets), and one more each side.
-[[nodiscard]] inline influence_window mach_wave_window(const cascade_case& c) {
+[[nodiscard]] TDFLUTTER_INLINE influence_window mach_wave_window(const cascade_case& c)
+#if TDFLUTTER_DEFINITIONS
+{
   const auto w = mach_wedge_of(c);
   const auto reached = [](double reach) { return reach > 1e-9 ? static_cast<int>(std::ceil(reach - 1e-9)) : 0; };
   return {reached(-w.below_at_trailing_edge) + 1, reached(w.above_at_trailing_edge) + 1};
 }
+#else
+;
+#endif
 
 /// The flow of a window's passages at the end of an influence run: after whole cycles, so the
 /// reference blade is back at its rest pose and its grid undeformed. A run at a nearby k_b can

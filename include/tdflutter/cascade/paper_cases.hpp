@@ -5,6 +5,7 @@
 #include <string>
 
 #include "tdflutter/bc/wall_closure.hpp"
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/grid/airfoil.hpp"
 #include "tdflutter/grid/c_grid.hpp"
 
@@ -25,18 +26,25 @@ struct cascade_case {
 
 /// Flat plate: t/c = 0.005 with rounded edges, θ = 28°, g/c = 0.311, M₁ = 2.61, β = 28° (α₀ = 0),
 /// derived from the SSTF rotor (44 blades); 199 × 22 grid.
-[[nodiscard]] inline cascade_case flat_plate_case() {
+[[nodiscard]] TDFLUTTER_INLINE cascade_case flat_plate_case()
+#if TDFLUTTER_DEFINITIONS
+{
   cascade_case c;
   c.name = "flat plate";
   c.section = grid::airfoil_section::flat_plate(0.005);
   return c;
 }
+#else
+;
+#endif
 
 /// SSTF rotor mid-span section, *representative*: 5 % biconvex with round edges (the real
 /// coordinates, NASA TM-88908, are not available here), θ = 28°, g/c = 0.311, β = 36° (α₀ = 8°),
 /// 44 blades, chord 4.065 in. The paper does not state the rotor's M₁; 2.61, the flat plate's
 /// (which was derived from the rotor), is the default.
-[[nodiscard]] inline cascade_case sstf_rotor_case() {
+[[nodiscard]] TDFLUTTER_INLINE cascade_case sstf_rotor_case()
+#if TDFLUTTER_DEFINITIONS
+{
   cascade_case c;
   c.name = "SSTF rotor (representative section)";
   c.section = grid::airfoil_section::biconvex(0.05, 0.0, 0.002, 0.001);
@@ -44,10 +52,15 @@ struct cascade_case {
   c.chord_inches = 4.065;
   return c;
 }
+#else
+;
+#endif
 
 /// SSTF stator mid-span section, *representative* like the rotor's: θ = 11.7°, g/c = 0.295,
 /// M₁ = 2.72, β = 23.3° (α₀ = 11.6°), 52 blades, chord 3.49 in; 225 × 22 grid.
-[[nodiscard]] inline cascade_case sstf_stator_case() {
+[[nodiscard]] TDFLUTTER_INLINE cascade_case sstf_stator_case()
+#if TDFLUTTER_DEFINITIONS
+{
   cascade_case c;
   c.name = "SSTF stator (representative section)";
   c.section = grid::airfoil_section::biconvex(0.05, 0.0, 0.002, 0.001);
@@ -60,5 +73,8 @@ struct cascade_case {
   c.chord_inches = 3.49;
   return c;
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::cascade

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/rigid_pose.hpp"
 
 namespace tdflutter::cascade {
@@ -32,10 +33,15 @@ struct harmonic_pose {
 
 /// Phase of blade k for interblade phase angle σ (blade k leads blade 0 by kσ), reduced to
 /// [0, 2π) so that blades whose phases differ by whole turns move bit for bit alike.
-[[nodiscard]] inline double blade_phase(int k, double sigma_rad) {
+[[nodiscard]] TDFLUTTER_INLINE double blade_phase(int k, double sigma_rad)
+#if TDFLUTTER_DEFINITIONS
+{
   const double p = std::fmod(k * sigma_rad, 2.0 * std::numbers::pi);
   return p < 0.0 ? p + 2.0 * std::numbers::pi : p;
 }
+#else
+;
+#endif
 
 /// The poses of every blade of a group. Before release() blade k follows its forced law; after
 /// it, the pose set() for the time level being solved — the aeroelastic driver sets the poses

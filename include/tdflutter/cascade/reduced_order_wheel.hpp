@@ -22,6 +22,7 @@
 
 #include "tdflutter/analysis/traveling_waves.hpp"
 #include "tdflutter/cascade/influence.hpp"
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/structure/mistuned_row.hpp"
 
 namespace tdflutter::cascade {
@@ -94,9 +95,14 @@ wheel_eigen solve_wheel(const wheel_structure& s, const Coefficients& c) {
 extern template wheel_eigen solve_wheel(const wheel_structure&, const influence_coefficients&);
 #endif
 
-inline double assurance(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b) {
+TDFLUTTER_INLINE double assurance(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b)
+#if TDFLUTTER_DEFINITIONS
+{
   return std::norm(a.dot(b)) / (a.squaredNorm() * b.squaredNorm());
 }
+#else
+;
+#endif
 }  // namespace detail
 
 /// Every mode of `row` (N = row.blades() blades) with the moment influence coefficients

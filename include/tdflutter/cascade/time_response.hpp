@@ -16,6 +16,7 @@
 #include "tdflutter/analysis/response.hpp"
 #include "tdflutter/cascade/aeroelastic_cascade.hpp"
 #include "tdflutter/cascade/results.hpp"
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/observer.hpp"
 #include "tdflutter/io/checkpoint.hpp"
 
@@ -32,8 +33,10 @@ struct response_step {
 namespace detail {
 /// The tuned wave's coordinate (time_response::wave_fit) from step `from` on: q = (1/N)
 /// Σ_k cos(kσ) x_k of the group's N per-blade histories x_k, with blade_phase's kσ.
-[[nodiscard]] inline std::vector<double> tuned_wave(const std::vector<std::vector<double>>& per_blade, std::size_t from,
-                                                    double sigma_deg) {
+[[nodiscard]] TDFLUTTER_INLINE std::vector<double> tuned_wave(const std::vector<std::vector<double>>& per_blade, std::size_t from,
+                                                              double sigma_deg)
+#if TDFLUTTER_DEFINITIONS
+{
   const std::size_t n = per_blade.front().size() - from;
   std::vector<double> q(n, 0.0);
   for (std::size_t k = 0; k < per_blade.size(); ++k) {
@@ -43,10 +46,15 @@ namespace detail {
   }
   return q;
 }
+#else
+;
+#endif
 
 /// What identifies a response run in its checkpoint (a checkpoint of another run is refused).
-inline std::vector<double> response_identity(const cascade_case& c, const aeroelastic_settings& s, int free_cycles, int grids,
-                                             const structure::pitch_plunge_section* bending = nullptr) {
+TDFLUTTER_INLINE std::vector<double> response_identity(const cascade_case& c, const aeroelastic_settings& s, int free_cycles,
+                                                       int grids, const structure::pitch_plunge_section* bending = nullptr)
+#if TDFLUTTER_DEFINITIONS
+{
   std::vector<double> id{static_cast<double>(c.grid.ni), static_cast<double>(c.grid.nj), static_cast<double>(grids),
           s.section.reduced_speed,         s.section.mass_ratio,           s.section.radius_of_gyration,
           s.section.damping_ratio,         s.sigma_deg,                    s.amplitude_deg,
@@ -59,7 +67,15 @@ inline std::vector<double> response_identity(const cascade_case& c, const aeroel
   if (bending) id.insert(id.end(), {bending->static_unbalance, bending->frequency_ratio, bending->plunge_damping});
   return id;
 }
-inline const structure::pitch_plunge_section* bending_of(const structure::pitch_plunge_section& s) { return &s; }
+#else
+    ;
+#endif
+TDFLUTTER_INLINE const structure::pitch_plunge_section* bending_of(const structure::pitch_plunge_section& s)
+#if TDFLUTTER_DEFINITIONS
+{ return &s; }
+#else
+;
+#endif
 template <class Structure>
 const structure::pitch_plunge_section* bending_of(const Structure&) {
   return nullptr;

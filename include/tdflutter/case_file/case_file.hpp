@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "tdflutter/case_file/toml_reader.hpp"
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/grid/section_file.hpp"
 #include "tdflutter/io/atomic_file.hpp"
 #include "tdflutter/study/paper.hpp"
@@ -36,7 +37,9 @@ struct case_file {
 };
 
 /// The ranges of [render] (the analysis validates itself); throws invalid_input naming the key.
-inline void validate(const case_file& c) {
+TDFLUTTER_INLINE void validate(const case_file& c)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   c.analysis.validate();
   const auto need = [](bool ok, const std::string& what) {
     if (!ok) throw invalid_input(what);
@@ -48,12 +51,17 @@ inline void validate(const case_file& c) {
   need(r.blades_shown >= 1 && r.blades_shown <= 64, "render.blades_shown must lie in [1, 64]");
   c.wheel.validate(c.analysis.cascade.blades);
 }
+#else
+;
+#endif
 
 namespace detail {
 
 /// A string key whose value must be one of `allowed`.
-inline void read_choice(const std::filesystem::path& file, const toml::table& t, const std::string& table, const char* key,
-                        std::string& out, std::initializer_list<std::string_view> allowed) {
+TDFLUTTER_INLINE void read_choice(const std::filesystem::path& file, const toml::table& t, const std::string& table,
+                                  const char* key, std::string& out, std::initializer_list<std::string_view> allowed)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   read(file, t, table, key, out);
   for (const auto a : allowed)
     if (out == a) return;
@@ -62,14 +70,25 @@ inline void read_choice(const std::filesystem::path& file, const toml::table& t,
   const std::string name = table.empty() ? std::string(key) : table + "." + key;
   throw case_file_error(where(file, *t.get(key)) + ": " + name + " = '" + out + "' (allowed: " + list + ")");
 }
+#else
+    ;
+#endif
 
 /// geometry.section's names, in the order of grid::airfoil_section::shape.
 inline constexpr std::string_view section_names[] = {"flat_plate", "biconvex", "coordinates"};
-inline std::string section_name(grid::airfoil_section::shape kind) { return std::string(section_names[static_cast<int>(kind)]); }
+TDFLUTTER_INLINE std::string section_name(grid::airfoil_section::shape kind)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{ return std::string(section_names[static_cast<int>(kind)]); }
+#else
+;
+#endif
 
 /// geometry.file: the coordinate file of a "coordinates" section, relative to the case file's
 /// folder; its faults are reported with the file's own line and the case file's key.
-inline void read_coordinates_file(const std::filesystem::path& file, const toml::table& t, grid::airfoil_section& section) {
+TDFLUTTER_INLINE void read_coordinates_file(const std::filesystem::path& file, const toml::table& t,
+                                            grid::airfoil_section& section)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   const toml::node* n = t.get("file");
   const bool wanted = section.kind == grid::airfoil_section::shape::coordinates;
   if (n == nullptr) {
@@ -90,8 +109,13 @@ inline void read_coordinates_file(const std::filesystem::path& file, const toml:
     throw case_file_error(std::string(e.what()) + " (geometry.file, " + where(file, *n) + ")");
   }
 }
+#else
+    ;
+#endif
 
-inline void read_flow_and_geometry(const std::filesystem::path& file, const toml::table& root, study::analysis_case& a) {
+TDFLUTTER_INLINE void read_flow_and_geometry(const std::filesystem::path& file, const toml::table& root, study::analysis_case& a)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   auto& k = a.cascade;
   if (const auto* t = sub(file, root, "flow")) {
     only_keys(file, *t, "flow", {"mach", "inlet_angle_deg", "gamma", "wall"});
@@ -125,8 +149,13 @@ inline void read_flow_and_geometry(const std::filesystem::path& file, const toml
   if (k.section.kind == shape::flat_plate) k.section.leading_edge_radius = k.section.trailing_edge_radius = 0.5 * k.section.thickness;
   read_coordinates_file(file, *t, k.section);
 }
+#else
+;
+#endif
 
-inline void read_grid_and_steady(const std::filesystem::path& file, const toml::table& root, case_file& c) {
+TDFLUTTER_INLINE void read_grid_and_steady(const std::filesystem::path& file, const toml::table& root, case_file& c)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   auto& g = c.analysis.cascade.grid;
   if (const auto* t = sub(file, root, "grid")) {
     only_keys(file, *t, "grid", {"ni", "nj", "inlet_distance", "exit_distance", "wake_points", "wall_spacing",
@@ -162,17 +191,28 @@ inline void read_grid_and_steady(const std::filesystem::path& file, const toml::
     read(file, *t, "steady", "output_directory", c.output_directory);
   }
 }
+#else
+;
+#endif
 
 /// table.time_scheme, when present: "bdf2" or "euler_implicit".
-inline void read_time_scheme(const std::filesystem::path& file, const toml::table& t, const char* table,
-                             adi::time_scheme_kind& scheme) {
+TDFLUTTER_INLINE void read_time_scheme(const std::filesystem::path& file, const toml::table& t, const char* table,
+                                       adi::time_scheme_kind& scheme)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   if (t.get("time_scheme") == nullptr) return;
   std::string name;
   read_choice(file, t, table, "time_scheme", name, {"bdf2", "euler_implicit"});
   scheme = name == "bdf2" ? adi::time_scheme_kind::bdf2 : adi::time_scheme_kind::euler_implicit;
 }
+#else
+;
+#endif
 
-inline void read_structure_and_unsteady(const std::filesystem::path& file, const toml::table& root, study::analysis_case& a) {
+TDFLUTTER_INLINE void read_structure_and_unsteady(const std::filesystem::path& file, const toml::table& root,
+                                                  study::analysis_case& a)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   if (const auto* t = sub(file, root, "structure")) {
     only_keys(file, *t, "structure", {"model", "mass_ratio", "radius_of_gyration", "damping_ratio", "elastic_axis",
                                       "frequency_ratio", "static_unbalance", "plunge_damping"});
@@ -223,9 +263,14 @@ inline void read_structure_and_unsteady(const std::filesystem::path& file, const
   read(file, *t, "unsteady", "subiterations", u.subiterations);
   read_time_scheme(file, *t, "unsteady", u.time_scheme);
 }
+#else
+    ;
+#endif
 
-inline void read_frequency_domain_and_flutter(const std::filesystem::path& file, const toml::table& root,
-                                              study::analysis_case& a) {
+TDFLUTTER_INLINE void read_frequency_domain_and_flutter(const std::filesystem::path& file, const toml::table& root,
+                                                        study::analysis_case& a)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   if (const auto* t = sub(file, root, "frequency_domain")) {
     only_keys(file, *t, "frequency_domain",
               {"method", "window", "reduced_frequencies", "sigma_step_deg", "steps_per_cycle", "max_cycles", "enabled",
@@ -257,8 +302,13 @@ inline void read_frequency_domain_and_flutter(const std::filesystem::path& file,
     read(file, *t, "flutter", "max_responses", f.max_responses);
   }
 }
+#else
+;
+#endif
 
-inline void read_render(const std::filesystem::path& file, const toml::table& root, render_settings& r) {
+TDFLUTTER_INLINE void read_render(const std::filesystem::path& file, const toml::table& root, render_settings& r)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   const auto* t = sub(file, root, "render");
   if (t == nullptr) return;
   only_keys(file, *t, "render", {"width", "height", "frames_per_cycle", "cycles", "blades_shown", "field", "grid_lines", "enabled"});
@@ -271,10 +321,15 @@ inline void read_render(const std::filesystem::path& file, const toml::table& ro
   read(file, *t, "render", "grid_lines", r.grid_lines);
   read(file, *t, "render", "enabled", r.enabled);
 }
+#else
+;
+#endif
 
 /// An array of numbers of any length (integers allowed).
-inline void read_list(const std::filesystem::path& file, const toml::table& t, const std::string& table, const char* key,
-                      std::vector<double>& out) {
+TDFLUTTER_INLINE void read_list(const std::filesystem::path& file, const toml::table& t, const std::string& table,
+                                const char* key, std::vector<double>& out)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   const toml::node* n = t.get(key);
   if (n == nullptr) return;
   const auto* a = n->as_array();
@@ -289,6 +344,9 @@ inline void read_list(const std::filesystem::path& file, const toml::table& t, c
                             " is not a number");
   }
 }
+#else
+    ;
+#endif
 
 /// A name key of the wheel: one of `names`, mapped to its enum.
 template <class Enum, std::size_t N>
@@ -306,7 +364,9 @@ void read_named(const std::filesystem::path& file, const toml::table& t, const c
   throw case_file_error(where(file, *t.get(key)) + ": wheel." + key + " = '" + name + "' (allowed: " + list + ")");
 }
 
-inline void read_wheel(const std::filesystem::path& file, const toml::table& root, study::wheel_settings& w) {
+TDFLUTTER_INLINE void read_wheel(const std::filesystem::path& file, const toml::table& root, study::wheel_settings& w)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   const auto* t = sub(file, root, "wheel");
   if (t == nullptr) return;
   only_keys(file, *t, "wheel", {"blades", "mistuning", "mistuning_delta", "mistuning_list", "mistuning_seed", "start",
@@ -332,13 +392,19 @@ inline void read_wheel(const std::filesystem::path& file, const toml::table& roo
     throw case_file_error(where(file, *l) + ": wheel.mistuning_list has " + std::to_string(w.mistuning_list.size()) +
                           " entries, wheel.blades = " + std::to_string(w.blades) + " (one Delta omega/omega per blade)");
 }
+#else
+;
+#endif
 
 }  // namespace detail
 
 /// A case from a parsed table; keys not given keep the defaults of `base` (one of the paper's
 /// cases, study::paper_case, chosen by the file's `base = "flat_plate" | "sstf_rotor" |
 /// "sstf_stator"`, default flat_plate). `overrides` ("table.key=value") apply first.
-inline case_file from_table(const std::filesystem::path& file, toml::table root, const std::vector<std::string>& overrides = {}) {
+TDFLUTTER_INLINE case_file from_table(const std::filesystem::path& file, toml::table root,
+                                      const std::vector<std::string>& overrides = {})
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   using namespace detail;
   apply_overrides(file, root, overrides);
   only_keys(file, root, "", {"name", "base", "flow", "geometry", "grid", "steady", "structure", "unsteady",
@@ -361,9 +427,15 @@ inline case_file from_table(const std::filesystem::path& file, toml::table root,
   }
   return c;
 }
+#else
+    ;
+#endif
 
 /// The same from text in memory (`name` stands for the file in messages): what the fuzzer drives.
-inline case_file read_text(std::string_view text, const std::filesystem::path& name, const std::vector<std::string>& overrides = {}) {
+TDFLUTTER_INLINE case_file read_text(std::string_view text, const std::filesystem::path& name,
+                                     const std::vector<std::string>& overrides = {})
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   detail::refuse_unparseable(text, name);
   toml::table root;
   try {
@@ -375,12 +447,20 @@ inline case_file read_text(std::string_view text, const std::filesystem::path& n
   }
   return from_table(name, std::move(root), overrides);
 }
+#else
+    ;
+#endif
 
-inline case_file read(const std::filesystem::path& file, const std::vector<std::string>& overrides = {}) {
+TDFLUTTER_INLINE case_file read(const std::filesystem::path& file, const std::vector<std::string>& overrides = {})
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   std::ifstream in(file, std::ios::binary);
   if (!in) throw case_file_error(file.string() + ": cannot open the case file");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   return read_text(text, file, overrides);
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::case_file

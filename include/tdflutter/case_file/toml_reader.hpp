@@ -17,6 +17,8 @@
 
 #include <toml++/toml.h>
 
+#include "tdflutter/core/config.hpp"
+
 namespace tdflutter::case_file {
 
 /// A bad case file: what(), naming file, line and key, is meant for the user.
@@ -26,16 +28,24 @@ struct case_file_error : std::runtime_error {
 
 namespace detail {
 
-inline std::string where(const std::filesystem::path& file, const toml::node& n) {
+TDFLUTTER_INLINE std::string where(const std::filesystem::path& file, const toml::node& n)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   // A value from the command line (--set table.key=value) has no line in the file (toml++ does
   // not keep the source of inserted nodes), so it is named as coming from --set.
   if (n.source().begin.line == 0) return file.string() + ": --set";
   return file.string() + ":" + std::to_string(n.source().begin.line);
 }
+#else
+;
+#endif
 
 /// Applies "table.key=value" overrides to a parsed case: the value is read as TOML (numbers,
 /// booleans, arrays, quoted strings) or, failing that, taken as a bare string.
-inline void apply_overrides(const std::filesystem::path& file, toml::table& root, const std::vector<std::string>& overrides) {
+TDFLUTTER_INLINE void apply_overrides(const std::filesystem::path& file, toml::table& root,
+                                      const std::vector<std::string>& overrides)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   for (const auto& o : overrides) {
     const auto eq = o.find('=');
     if (eq == std::string::npos || eq == 0)
@@ -59,10 +69,15 @@ inline void apply_overrides(const std::filesystem::path& file, toml::table& root
     t->insert_or_assign(key.substr(start), *parsed.get("v"));
   }
 }
+#else
+    ;
+#endif
 
 /// Checks that a table holds only the allowed keys.
-inline void only_keys(const std::filesystem::path& file, const toml::table& t, const std::string& table,
-                      const std::set<std::string>& allowed) {
+TDFLUTTER_INLINE void only_keys(const std::filesystem::path& file, const toml::table& t, const std::string& table,
+                                const std::set<std::string>& allowed)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   for (const auto& [key, node] : t)
     if (!allowed.contains(std::string(key.str()))) {
       std::string list;
@@ -71,6 +86,9 @@ inline void only_keys(const std::filesystem::path& file, const toml::table& t, c
                             std::string(key.str()) + "' (allowed: " + list + ")");
     }
 }
+#else
+;
+#endif
 
 template <class T>
 void read(const std::filesystem::path& file, const toml::table& t, const std::string& table, const char* key, T& out) {
@@ -90,12 +108,17 @@ void read(const std::filesystem::path& file, const toml::table& t, const std::st
   out = *v;
 }
 
-inline const toml::table* sub(const std::filesystem::path& file, const toml::table& root, const char* name) {
+TDFLUTTER_INLINE const toml::table* sub(const std::filesystem::path& file, const toml::table& root, const char* name)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   const toml::node* n = root.get(name);
   if (n == nullptr) return nullptr;
   if (!n->is_table()) throw case_file_error(where(file, *n) + ": '" + name + "' must be a table [" + name + "]");
   return n->as_table();
 }
+#else
+;
+#endif
 
 /// An array of N numbers (T = double: integers allowed) or N integers (T = int).
 template <class T, std::size_t N>
@@ -123,7 +146,9 @@ void read_pair(const std::filesystem::path& file, const toml::table& t, const st
 /// outside comments and one-line strings (e.g. "β = 1", or after a line-ending backslash: toml++
 /// reaches __builtin_unreachable in its Unicode whitespace test), unterminated strings and
 /// quotes where no key or value can start. Found by the fuzzer (tests/fuzz/regressions).
-inline void refuse_unparseable(std::string_view text, const std::filesystem::path& file) {
+TDFLUTTER_INLINE void refuse_unparseable(std::string_view text, const std::filesystem::path& file)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   const auto fail = [&](int line, const std::string& why) {
     throw case_file_error(file.string() + ":" + std::to_string(line) + ": " + why);
   };
@@ -194,6 +219,9 @@ inline void refuse_unparseable(std::string_view text, const std::filesystem::pat
   }
   if (in_header) fail(line, "a table header must start with a name");
 }
+#else
+;
+#endif
 }  // namespace detail
 
 }  // namespace tdflutter::case_file

@@ -7,15 +7,23 @@
 #include <filesystem>
 
 #include "tdflutter/case_file/case_file.hpp"
+#include "tdflutter/core/config.hpp"
 
 namespace tdflutter::case_file {
 
 namespace detail {
-inline toml::array pair(const std::array<double, 2>& v) { return toml::array{v[0], v[1]}; }
+TDFLUTTER_INLINE toml::array pair(const std::array<double, 2>& v)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{ return toml::array{v[0], v[1]}; }
+#else
+;
+#endif
 
 /// [geometry]; a coordinates section names its file by its absolute path, so the run folder's
 /// case.toml reads it from anywhere.
-inline toml::table geometry_table(const case_file& c) {
+TDFLUTTER_INLINE toml::table geometry_table(const case_file& c)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   const auto& k = c.analysis.cascade;
   using shape = grid::airfoil_section::shape;
   toml::table t{{"section", section_name(k.section.kind)},
@@ -33,8 +41,13 @@ inline toml::table geometry_table(const case_file& c) {
   }
   return t;
 }
+#else
+;
+#endif
 
-inline toml::table cascade_tables(const case_file& c) {
+TDFLUTTER_INLINE toml::table cascade_tables(const case_file& c)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   const auto& a = c.analysis;
   const auto& k = a.cascade;
   toml::table t{
@@ -63,14 +76,24 @@ inline toml::table cascade_tables(const case_file& c) {
     t["grid"].as_table()->insert("fan_free_fraction", k.grid.elliptic_settings.fan_free_fraction);
   return t;
 }
+#else
+;
+#endif
 
-inline toml::array numbers(const std::vector<double>& v) {
+TDFLUTTER_INLINE toml::array numbers(const std::vector<double>& v)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   toml::array a;
   for (double x : v) a.push_back(x);
   return a;
 }
+#else
+;
+#endif
 
-inline toml::table wheel_table(const study::wheel_settings& w) {
+TDFLUTTER_INLINE toml::table wheel_table(const study::wheel_settings& w)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   toml::table t{{"blades", w.blades},
                 {"mistuning", std::string(study::mistuning_pattern_names[static_cast<std::size_t>(w.mistuning)])},
                 {"mistuning_delta", w.mistuning_delta},
@@ -87,8 +110,13 @@ inline toml::table wheel_table(const study::wheel_settings& w) {
   if (!w.influence_frequencies.empty()) t.insert("influence_frequencies", numbers(w.influence_frequencies));
   return t;
 }
+#else
+;
+#endif
 
-inline toml::table analysis_tables(const case_file& c) {
+TDFLUTTER_INLINE toml::table analysis_tables(const case_file& c)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   const auto& a = c.analysis;
   const auto& u = a.unsteady;
   const auto& f = a.frequency_domain;
@@ -143,20 +171,33 @@ inline toml::table analysis_tables(const case_file& c) {
                              {"enabled", c.render.enabled}}},
   };
 }
+#else
+;
+#endif
 }  // namespace detail
 
 /// The case as TOML text.
-[[nodiscard]] inline toml::table to_table(const case_file& c) {
+[[nodiscard]] TDFLUTTER_INLINE toml::table to_table(const case_file& c)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   toml::table t{{"name", c.analysis.cascade.name}, {"base", c.analysis.base}};
   for (auto&& [key, value] : detail::cascade_tables(c)) t.insert(key, value);
   for (auto&& [key, value] : detail::analysis_tables(c)) t.insert(key, value);
   return t;
 }
+#else
+;
+#endif
 
-inline void write(const case_file& c, const std::filesystem::path& path) {
+TDFLUTTER_INLINE void write(const case_file& c, const std::filesystem::path& path)
+#if TDFLUTTER_CASE_FILE_DEFINITIONS
+{
   io::atomic_ofstream out(path);
   out << "# The effective configuration of this run (case file, --set overrides and defaults).\n" << to_table(c) << '\n';
   out.commit();
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::case_file

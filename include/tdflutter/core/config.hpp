@@ -16,6 +16,13 @@
 ///   #else
 ///   ;
 ///   #endif
+///
+/// Most of the time of a program's unit that includes the study headers was parsing such bodies
+/// and instantiating the templates they use (a sample's compile 8.7 s with every body, 5.3 s
+/// without), so every non-template function above the kernels is written this way; the small
+/// functions the kernels call in their loops (core, flux, adi, bc, motion) stay inline. The case
+/// file's functions (toml++) are defined apart, with TDFLUTTER_COMPILE_CASE_FILE_DEFINITIONS, in
+/// the programs' library that links toml++, and test TDFLUTTER_CASE_FILE_DEFINITIONS.
 
 #if defined(TDFLUTTER_SEPARATE_COMPILATION)
 #define TDFLUTTER_INLINE
@@ -24,7 +31,13 @@
 #else
 #define TDFLUTTER_DEFINITIONS 0
 #endif
+#if defined(TDFLUTTER_COMPILE_CASE_FILE_DEFINITIONS)
+#define TDFLUTTER_CASE_FILE_DEFINITIONS 1
+#else
+#define TDFLUTTER_CASE_FILE_DEFINITIONS 0
+#endif
 #else
 #define TDFLUTTER_INLINE inline
 #define TDFLUTTER_DEFINITIONS 1
+#define TDFLUTTER_CASE_FILE_DEFINITIONS 1
 #endif

@@ -94,8 +94,18 @@ struct dense_contour {
 };
 
 /// Half-thickness of the biconvex law and its slope.
-inline double biconvex_half(double t, double x) { return 2.0 * t * x * (1.0 - x); }
-inline double biconvex_slope(double t, double x) { return 2.0 * t * (1.0 - 2.0 * x); }
+TDFLUTTER_INLINE double biconvex_half(double t, double x)
+#if TDFLUTTER_DEFINITIONS
+{ return 2.0 * t * x * (1.0 - x); }
+#else
+;
+#endif
+TDFLUTTER_INLINE double biconvex_slope(double t, double x)
+#if TDFLUTTER_DEFINITIONS
+{ return 2.0 * t * (1.0 - 2.0 * x); }
+#else
+;
+#endif
 
 /// A circle of radius r tangent to h(x) near the edge at x = 0: returns the tangent abscissa
 /// and the centre (on y = 0). For h = 2tx(1 − x): ρ(x) = √(h² + (h h')²) grows from 0, solve ρ = r.
@@ -232,10 +242,15 @@ TDFLUTTER_INLINE Eigen::Vector2d at_arc_length(const std::vector<Eigen::Vector2d
 #endif
 
 /// The angle (radians, 0 = straight on) a polyline turns through at b on its way a → b → c.
-inline double turning_angle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+TDFLUTTER_INLINE double turning_angle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c)
+#if TDFLUTTER_DEFINITIONS
+{
   const Eigen::Vector2d u = b - a, v = c - b;
   return std::abs(std::atan2(u[0] * v[1] - u[1] * v[0], u.dot(v)));
 }
+#else
+;
+#endif
 
 /// The arc-length positions, along a contour with cumulative lengths `len`, that a curvature
 /// weight c ∈ [0, 1) gives the parameters u ∈ [0, 1] of the side from node `from` to node `to`
@@ -243,8 +258,9 @@ inline double turning_angle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, 
 /// integral of the turning rate averaged over a window of 2 % of the contour's length, so that a
 /// sharp corner's turn (at an end of the side too) spreads over the nodes near it. Returns d(u)
 /// by inverting that monotone map on the contour's nodes.
-TDFLUTTER_INLINE std::vector<double> curvature_weighted_lengths(const std::vector<Eigen::Vector2d>& p, const std::vector<double>& len,
-                                                                int from, int to, const std::vector<double>& u, double c)
+TDFLUTTER_INLINE std::vector<double> curvature_weighted_lengths(const std::vector<Eigen::Vector2d>& p,
+                                                                const std::vector<double>& len, int from, int to,
+                                                                const std::vector<double>& u, double c)
 #if TDFLUTTER_DEFINITIONS
 {
   const int step = to > from ? 1 : -1, n = std::abs(to - from) + 1;
@@ -286,23 +302,28 @@ TDFLUTTER_INLINE std::vector<double> curvature_weighted_lengths(const std::vecto
   return out;
 }
 #else
-;
+    ;
 #endif
 
 }  // namespace detail
 
 /// Two-sided clustering on [0, 1]: u ↦ (1 − w)u + w(1 − cos πu)/2, fine at both ends for w → 1.
-[[nodiscard]] inline double cluster_both_ends(double u, double w) {
+[[nodiscard]] TDFLUTTER_INLINE double cluster_both_ends(double u, double w)
+#if TDFLUTTER_DEFINITIONS
+{
   return (1.0 - w) * u + w * 0.5 * (1.0 - std::cos(std::numbers::pi * u));
 }
+#else
+;
+#endif
 
 /// The section's surface as `points` nodes from the trailing edge along the lower surface to the
 /// leading edge and back along the upper surface to the trailing edge (first = last = TE),
 /// clustered towards both edges of each side by `clustering` ∈ [0, 1] and, with `curvature` c ∈
 /// [0, 1), towards where the surface turns (detail::curvature_weighted_lengths; c = 0 is plain
 /// arc length, the default). `points` must be odd so the leading edge is a node (index points/2).
-[[nodiscard]] TDFLUTTER_INLINE std::vector<Eigen::Vector2d> surface_points(const airfoil_section& s, int points, double clustering = 0.9,
-                                                                   double curvature = 0.0)
+[[nodiscard]] TDFLUTTER_INLINE std::vector<Eigen::Vector2d> surface_points(const airfoil_section& s, int points,
+                                                                           double clustering = 0.9, double curvature = 0.0)
 #if TDFLUTTER_DEFINITIONS
 {
   s.validate();
@@ -346,7 +367,7 @@ TDFLUTTER_INLINE std::vector<double> curvature_weighted_lengths(const std::vecto
   return out;
 }
 #else
-;
+    ;
 #endif
 
 }  // namespace tdflutter::grid

@@ -8,12 +8,15 @@
 #include <random>
 #include <string>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
 
 namespace tdflutter::grid {
 
 /// Uniform rectangle [x0, x1] × [y0, y1] with ni × nj nodes.
-[[nodiscard]] inline curvilinear_grid rectangle(int ni, int nj, double x0, double x1, double y0, double y1) {
+[[nodiscard]] TDFLUTTER_INLINE curvilinear_grid rectangle(int ni, int nj, double x0, double x1, double y0, double y1)
+#if TDFLUTTER_DEFINITIONS
+{
   if (ni < 3 || nj < 3) throw invalid_input("grid::rectangle: need ni, nj >= 3");
   if (!(x1 > x0 && y1 > y0)) throw invalid_input("grid::rectangle: need x1 > x0 and y1 > y0");
   Eigen::ArrayXXd x(ni, nj), y(ni, nj);
@@ -24,6 +27,9 @@ namespace tdflutter::grid {
     }
   return {std::move(x), std::move(y)};
 }
+#else
+;
+#endif
 
 /// Geometry of a corner flow: a straight wall along y = 0 for −upstream ≤ x ≤ 0 that turns by
 /// `turn_rad` at x = 0 (positive: compression ramp, negative: expansion corner) and runs to
@@ -36,7 +42,9 @@ struct corner_geometry {
 };
 
 /// Corner grid: vertical i-lines, nodes spread uniformly between the wall and y = height.
-[[nodiscard]] inline curvilinear_grid corner(int ni, int nj, const corner_geometry& g) {
+[[nodiscard]] TDFLUTTER_INLINE curvilinear_grid corner(int ni, int nj, const corner_geometry& g)
+#if TDFLUTTER_DEFINITIONS
+{
   if (ni < 3 || nj < 3) throw invalid_input("grid::corner: need ni, nj >= 3");
   if (!(g.upstream > 0.0 && g.downstream > 0.0 && g.height > 0.0))
     throw invalid_input("grid::corner: upstream, downstream and height must be positive");
@@ -57,12 +65,17 @@ struct corner_geometry {
   }
   return {std::move(x), std::move(y)};
 }
+#else
+;
+#endif
 
 /// Moves interior nodes by a smooth random field: a sum of three sine modes with random phases,
 /// bounded by `amplitude` times the grid's extent in x and y. Edges stay where they are;
 /// amplitudes up to about 0.05 keep the Jacobian positive (checked by the constructor).
-[[nodiscard]] inline curvilinear_grid smoothly_distorted(const curvilinear_grid& g, double amplitude,
-                                                         unsigned seed = 1) {
+[[nodiscard]] TDFLUTTER_INLINE curvilinear_grid smoothly_distorted(const curvilinear_grid& g, double amplitude,
+                                                                   unsigned seed = 1)
+#if TDFLUTTER_DEFINITIONS
+{
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> phase(0.0, 2.0 * std::numbers::pi);
   Eigen::ArrayXXd x = g.x(), y = g.y();
@@ -92,5 +105,8 @@ struct corner_geometry {
     }
   return {std::move(x), std::move(y)};
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::grid

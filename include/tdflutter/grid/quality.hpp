@@ -54,12 +54,17 @@ struct cascade_grid_quality {
   double aft_wall_skew_deg = 0.0, fan_wall_skew_deg = 0.0;
 };
 
-[[nodiscard]] inline cascade_grid_quality quality(const cascade_c_grid& c) {
+[[nodiscard]] TDFLUTTER_INLINE cascade_grid_quality quality(const cascade_c_grid& c)
+#if TDFLUTTER_DEFINITIONS
+{
   const auto& l = c.layout;
   return {quality(c.grid, l.trailing_edge_lower, l.trailing_edge_upper),
           std::max(quality(c.grid, l.trailing_edge_lower, l.fan_first - 1).max_wall_skew_deg,
                    quality(c.grid, l.fan_last + 1, l.trailing_edge_upper).max_wall_skew_deg),
           quality(c.grid, l.fan_first, l.fan_last).max_wall_skew_deg};
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::grid

@@ -69,11 +69,16 @@ struct file_point {
   throw invalid_input(file + ":" + std::to_string(line) + ": " + what);
 }
 
-inline std::string format_point(const Eigen::Vector2d& p) {
+TDFLUTTER_INLINE std::string format_point(const Eigen::Vector2d& p)
+#if TDFLUTTER_DEFINITIONS
+{
   char b[64];
   std::snprintf(b, sizeof b, "(%.6g, %.6g)", p[0], p[1]);
   return b;
 }
+#else
+;
+#endif
 
 /// The numbers of a line split at blanks, commas, semicolons and tabs; `numeric` false (and no
 /// numbers) when its first field is not a number, so a name or a header line can be told apart.
@@ -169,18 +174,30 @@ TDFLUTTER_INLINE std::vector<file_point> read_section_points(const std::string& 
 #endif
 
 /// Turning angle of a polyline at b (degrees, 0 = straight on).
-inline double turn_deg(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+TDFLUTTER_INLINE double turn_deg(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c)
+#if TDFLUTTER_DEFINITIONS
+{
   return turning_angle(a, b, c) * 180.0 / std::numbers::pi;
 }
+#else
+;
+#endif
 
 /// Radius of the circle through three points (∞ when they are in line).
-inline double three_point_radius(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+TDFLUTTER_INLINE double three_point_radius(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c)
+#if TDFLUTTER_DEFINITIONS
+{
   const double area2 = std::abs((b - a)[0] * (c - a)[1] - (b - a)[1] * (c - a)[0]);
   return area2 > 0.0 ? (a - b).norm() * (b - c).norm() * (c - a).norm() / (2.0 * area2) : INFINITY;
 }
+#else
+;
+#endif
 
 /// Points mapped so that `le` goes to (0, 0) and `te` to (1, 0).
-inline void normalize_chord(std::vector<Eigen::Vector2d>& p, const Eigen::Vector2d& le, const Eigen::Vector2d& te) {
+TDFLUTTER_INLINE void normalize_chord(std::vector<Eigen::Vector2d>& p, const Eigen::Vector2d& le, const Eigen::Vector2d& te)
+#if TDFLUTTER_DEFINITIONS
+{
   const Eigen::Vector2d d = te - le;
   const double c = d.norm(), cs = d[0] / c, sn = d[1] / c;
   for (auto& q : p) {
@@ -188,15 +205,24 @@ inline void normalize_chord(std::vector<Eigen::Vector2d>& p, const Eigen::Vector
     q = Eigen::Vector2d(cs * r[0] + sn * r[1], -sn * r[0] + cs * r[1]) / c;
   }
 }
+#else
+;
+#endif
 
 /// Two closed-polygon edges (a, b), (c, d) cross (touching ends of neighbours excluded by the caller).
-inline bool segments_cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& d) {
+TDFLUTTER_INLINE bool segments_cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                                     const Eigen::Vector2d& d)
+#if TDFLUTTER_DEFINITIONS
+{
   const auto orient = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
     return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
   };
   const double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
   return ((o1 > 0) != (o2 > 0)) && ((o3 > 0) != (o4 > 0)) && o1 != 0 && o2 != 0 && o3 != 0 && o4 != 0;
 }
+#else
+    ;
+#endif
 
 /// The first pair of crossing edges of the closed polygon, by a sweep over x (each edge is
 /// compared only with the edges whose x-range overlaps it); {-1, -1} if none.
@@ -226,7 +252,9 @@ TDFLUTTER_INLINE std::pair<int, int> first_crossing(const std::vector<Eigen::Vec
 ;
 #endif
 
-inline std::uint64_t fnv1a(const std::vector<Eigen::Vector2d>& p) {
+TDFLUTTER_INLINE std::uint64_t fnv1a(const std::vector<Eigen::Vector2d>& p)
+#if TDFLUTTER_DEFINITIONS
+{
   std::uint64_t h = 1469598103934665603ull;
   for (const auto& q : p)
     for (int c = 0; c < 2; ++c) {
@@ -235,6 +263,9 @@ inline std::uint64_t fnv1a(const std::vector<Eigen::Vector2d>& p) {
     }
   return h;
 }
+#else
+;
+#endif
 
 /// Largest upper − lower over the chord, on 400 stations (each surface interpolated linearly).
 TDFLUTTER_INLINE double contour_thickness(const std::vector<Eigen::Vector2d>& p, int le)
@@ -396,20 +427,34 @@ TDFLUTTER_INLINE double contour_thickness(const std::vector<Eigen::Vector2d>& p,
 #endif
 
 /// The section in a coordinate file (formats above); invalid_input names file:line and the fault.
-[[nodiscard]] inline section_contour read_section_file(const std::filesystem::path& path, const section_file_options& o = {}) {
+[[nodiscard]] TDFLUTTER_INLINE section_contour read_section_file(const std::filesystem::path& path,
+                                                                 const section_file_options& o = {})
+#if TDFLUTTER_DEFINITIONS
+{
   std::ifstream in(path);
   if (!in) throw invalid_input(path.string() + ": cannot open the section file");
   return section_from_points(path.string(), detail::read_section_points(path.string(), in), o);
 }
+#else
+    ;
+#endif
 
 /// The section of a coordinate file as an airfoil_section (geometry.section = "coordinates").
-[[nodiscard]] inline airfoil_section section_of_file(const std::filesystem::path& path, const section_file_options& o = {}) {
+[[nodiscard]] TDFLUTTER_INLINE airfoil_section section_of_file(const std::filesystem::path& path,
+                                                               const section_file_options& o = {})
+#if TDFLUTTER_DEFINITIONS
+{
   return airfoil_section::from_points(std::make_shared<const section_contour>(read_section_file(path, o)));
 }
+#else
+    ;
+#endif
 
 /// Any section as a Selig file: a name line, then the dense contour the grid is built from,
 /// trailing edge → upper surface → leading edge → lower surface → trailing edge, 17 digits.
-inline void write_section_file(const std::filesystem::path& path, const airfoil_section& s, const std::string& name) {
+TDFLUTTER_INLINE void write_section_file(const std::filesystem::path& path, const airfoil_section& s, const std::string& name)
+#if TDFLUTTER_DEFINITIONS
+{
   s.validate();
   const auto c = detail::contour(s, 4000);
   std::ofstream out(path);
@@ -422,5 +467,8 @@ inline void write_section_file(const std::filesystem::path& path, const airfoil_
   }
   if (!out) throw invalid_input(path.string() + ": writing the section file failed");
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::grid

@@ -8,22 +8,33 @@
 #include <string>
 #include <system_error>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 
 namespace tdflutter::io {
 
 /// The temporary name used for `target`: same folder, ".tmp" inserted before the extension so
 /// that tools choosing a format by extension (OpenCV, FFmpeg) still recognise it.
-[[nodiscard]] inline std::filesystem::path temporary_for(const std::filesystem::path& target) {
+[[nodiscard]] TDFLUTTER_INLINE std::filesystem::path temporary_for(const std::filesystem::path& target)
+#if TDFLUTTER_DEFINITIONS
+{
   return target.parent_path() / (target.stem().string() + ".tmp" + target.extension().string());
 }
+#else
+;
+#endif
 
 /// Renames a finished temporary over the target.
-inline void publish(const std::filesystem::path& temporary, const std::filesystem::path& target) {
+TDFLUTTER_INLINE void publish(const std::filesystem::path& temporary, const std::filesystem::path& target)
+#if TDFLUTTER_DEFINITIONS
+{
   std::error_code ec;
   std::filesystem::rename(temporary, target, ec);
   if (ec) throw invalid_input("cannot rename '" + temporary.string() + "' to '" + target.string() + "': " + ec.message());
 }
+#else
+;
+#endif
 
 /// An ofstream onto temporary_for(target); commit() closes, checks and renames it. Destroyed
 /// without commit() (an exception on the way), it removes the temporary.

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 #include "tdflutter/io/atomic_file.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
@@ -28,8 +29,10 @@ struct nodal_field {
 
 
 /// Writes a VTK XML StructuredGrid (ASCII) with z = 0 and the given point fields.
-inline void write_vts(const std::filesystem::path& path, const grid::curvilinear_grid& g,
-                      const std::vector<nodal_field>& fields = {}) {
+TDFLUTTER_INLINE void write_vts(const std::filesystem::path& path, const grid::curvilinear_grid& g,
+                                const std::vector<nodal_field>& fields = {})
+#if TDFLUTTER_DEFINITIONS
+{
   atomic_ofstream out(path);
   out.precision(17);
   const int ni = g.ni(), nj = g.nj();
@@ -48,6 +51,9 @@ inline void write_vts(const std::filesystem::path& path, const grid::curvilinear
   out << "</DataArray>\n</Points>\n</Piece>\n</StructuredGrid>\n</VTKFile>\n";
   out.commit();
 }
+#else
+;
+#endif
 
 /// A structured grid and its named point fields, as read back from a .vts.
 struct vts_data {
@@ -61,7 +67,9 @@ struct vts_data {
 };
 
 /// Reads a VTK XML StructuredGrid in the ASCII form write_vts produces (one piece, z ignored).
-[[nodiscard]] inline vts_data read_vts(const std::filesystem::path& path) {
+[[nodiscard]] TDFLUTTER_INLINE vts_data read_vts(const std::filesystem::path& path)
+#if TDFLUTTER_DEFINITIONS
+{
   std::ifstream in(path);
   if (!in) throw invalid_input("cannot open '" + path.string() + "'");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -103,10 +111,15 @@ struct vts_data {
   if (d.x.size() == 0) throw fail("no Points");
   return d;
 }
+#else
+;
+#endif
 
 /// Writes a 2-D, single-block, whole-format ASCII Plot3D grid: ni nj, then all x, then all y,
 /// i fastest (Fortran order).
-inline void write_plot3d(const std::filesystem::path& path, const grid::curvilinear_grid& g) {
+TDFLUTTER_INLINE void write_plot3d(const std::filesystem::path& path, const grid::curvilinear_grid& g)
+#if TDFLUTTER_DEFINITIONS
+{
   atomic_ofstream out(path);
   out.precision(17);
   out << g.ni() << ' ' << g.nj() << '\n';
@@ -115,9 +128,14 @@ inline void write_plot3d(const std::filesystem::path& path, const grid::curvilin
       for (int i = 0; i < g.ni(); ++i) out << (*a)(i, j) << '\n';
   out.commit();
 }
+#else
+;
+#endif
 
 /// Reads what write_plot3d wrote (for round-trip tests and for user-supplied grids).
-[[nodiscard]] inline grid::curvilinear_grid read_plot3d(const std::filesystem::path& path) {
+[[nodiscard]] TDFLUTTER_INLINE grid::curvilinear_grid read_plot3d(const std::filesystem::path& path)
+#if TDFLUTTER_DEFINITIONS
+{
   std::ifstream in(path);
   if (!in) throw invalid_input("cannot open Plot3D file '" + path.string() + "'");
   int ni = 0, nj = 0;
@@ -132,5 +150,8 @@ inline void write_plot3d(const std::filesystem::path& path, const grid::curvilin
                               std::to_string(i) + ", " + std::to_string(j) + ")");
   return {std::move(x), std::move(y)};
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::io

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 #include "tdflutter/io/atomic_file.hpp"
 
@@ -18,7 +19,9 @@ struct series_entry {
   std::filesystem::path file;  ///< relative to the .pvd's folder
 };
 
-inline void write_pvd(const std::filesystem::path& path, const std::vector<series_entry>& entries) {
+TDFLUTTER_INLINE void write_pvd(const std::filesystem::path& path, const std::vector<series_entry>& entries)
+#if TDFLUTTER_DEFINITIONS
+{
   atomic_ofstream out(path);
   out.precision(12);
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n<Collection>\n";
@@ -28,5 +31,8 @@ inline void write_pvd(const std::filesystem::path& path, const std::vector<serie
   out << "</Collection>\n</VTKFile>\n";
   out.commit();
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::io

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 #include "tdflutter/structure/typical_section.hpp"
 
@@ -55,17 +56,24 @@ struct mistuned_row {
 };
 
 /// δ_k = +Δ on even blades, −Δ on odd ones.
-[[nodiscard]] inline std::vector<double> alternate_mistuning(int blades, double delta) {
+[[nodiscard]] TDFLUTTER_INLINE std::vector<double> alternate_mistuning(int blades, double delta)
+#if TDFLUTTER_DEFINITIONS
+{
   std::vector<double> d(static_cast<std::size_t>(blades));
   for (int k = 0; k < blades; ++k) d[static_cast<std::size_t>(k)] = k % 2 == 0 ? delta : -delta;
   return d;
 }
+#else
+;
+#endif
 
 /// δ_k drawn from a normal distribution of standard deviation `deviation` with the Mersenne
 /// twister seeded by `seed`, then the row's mean removed (the scatter, not a shift of ω_α).
 /// std::normal_distribution is the library's: the same seed gives the same row with one
 /// standard library (GCC's here), not necessarily with another.
-[[nodiscard]] inline std::vector<double> random_mistuning(int blades, double deviation, std::uint32_t seed) {
+[[nodiscard]] TDFLUTTER_INLINE std::vector<double> random_mistuning(int blades, double deviation, std::uint32_t seed)
+#if TDFLUTTER_DEFINITIONS
+{
   std::mt19937 engine(seed);
   std::normal_distribution<double> normal(0.0, deviation);
   std::vector<double> d(static_cast<std::size_t>(blades));
@@ -75,5 +83,8 @@ struct mistuned_row {
   for (auto& x : d) x -= mean;
   return d;
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::structure

@@ -15,6 +15,7 @@
 #include "tdflutter/analysis/pk_flutter.hpp"
 #include "tdflutter/cascade/aerodynamic_matrix.hpp"
 #include "tdflutter/cascade/influence_run.hpp"
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/study/parallel.hpp"
 #include "tdflutter/study/report.hpp"
 #include "tdflutter/study/settings.hpp"
@@ -47,7 +48,9 @@ struct aerodynamic_matrices_result {
 };
 
 /// The leave-one-out interpolation error of each of a table's runs (k_b ascending; NaN at the ends).
-[[nodiscard]] inline std::vector<double> leave_one_out_errors(const std::vector<cascade::aerodynamic_matrix>& runs) {
+[[nodiscard]] TDFLUTTER_INLINE std::vector<double> leave_one_out_errors(const std::vector<cascade::aerodynamic_matrix>& runs)
+#if TDFLUTTER_DEFINITIONS
+{
   std::vector<double> e(runs.size(), NAN);
   for (std::size_t n = 1; n + 1 < runs.size(); ++n) {
     std::vector<cascade::aerodynamic_matrix> others;
@@ -58,6 +61,9 @@ struct aerodynamic_matrices_result {
   }
   return e;
 }
+#else
+;
+#endif
 
 /// The matrices at `sigma_deg` and every k_b of `reduced_frequencies`, in parallel over k_b. The
 /// pitch runs use unsteady.amplitude_deg (1° if that is 0); the plunge runs h₁/b = α₁ in radians
@@ -110,11 +116,16 @@ aerodynamic_matrices_result aerodynamic_matrices(const analysis_case& c, const s
 }
 
 /// V* geometrically spaced from `lowest` to `highest` (a p-k sweep's speeds).
-[[nodiscard]] inline std::vector<double> speed_grid(double lowest, double highest, int count) {
+[[nodiscard]] TDFLUTTER_INLINE std::vector<double> speed_grid(double lowest, double highest, int count)
+#if TDFLUTTER_DEFINITIONS
+{
   std::vector<double> v;
   for (int k = 0; k < count; ++k) v.push_back(lowest * std::pow(highest / lowest, k / (count - 1.0)));
   return v;
 }
+#else
+;
+#endif
 
 /// The V* at which the table's k_b cover the modes' frequencies (k_b = (ω/ω_α)/V*, the natural
 /// frequencies' ratios do not depend on V*), with 2 % to spare: all modes, or only the one

@@ -9,6 +9,8 @@
 #include <mutex>
 #include <string>
 
+#include "tdflutter/core/config.hpp"
+
 namespace tdflutter::study {
 
 /// Thread-safe: runs on two workers may report at once.
@@ -45,10 +47,15 @@ class progress_line {
 };
 
 /// A report line on stdout (line-buffered, so stages appear as they happen in logs too).
-inline void print_line(progress_line& bar, const std::string& text) {
+TDFLUTTER_INLINE void print_line(progress_line& bar, const std::string& text)
+#if TDFLUTTER_DEFINITIONS
+{
   bar.clear();
   std::printf("%s\n", text.c_str());
   std::fflush(stdout);
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::study

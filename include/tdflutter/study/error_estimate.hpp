@@ -21,6 +21,7 @@
 #include <optional>
 #include <string>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/study/frequency_domain.hpp"
 #include "tdflutter/study/parallel.hpp"
 #include "tdflutter/study/steady.hpp"
@@ -56,10 +57,15 @@ struct error_estimate_result {
 /// Δτ error, which moves V*_F ≈ 1/(k_b,F ω/ω_α) by the same fraction) and the time domain's own
 /// Δτ error, measured as the relative difference of its k_b,F and the frequency domain's
 /// Δτ-converged crossing at the same σ, added in quadrature.
-[[nodiscard]] inline double flutter_speed_band(const error_estimate_result& e, double v_flutter, double kb_time) {
+[[nodiscard]] TDFLUTTER_INLINE double flutter_speed_band(const error_estimate_result& e, double v_flutter, double kb_time)
+#if TDFLUTTER_DEFINITIONS
+{
   const double time_domain = std::abs(kb_time - e.crossing.value) / e.crossing.value;
   return v_flutter * std::hypot(e.relative_crossing_band(), time_domain);
 }
+#else
+;
+#endif
 
 namespace detail {
 
@@ -71,7 +77,9 @@ struct quiet_observer {
   [[nodiscard]] bool stop_requested() const { return outer.stop_requested(); }
 };
 
-inline error_bar two_grid_bar(double fine, double coarse, double ratio, double order) {
+TDFLUTTER_INLINE error_bar two_grid_bar(double fine, double coarse, double ratio, double order)
+#if TDFLUTTER_DEFINITIONS
+{
   error_bar b;
   b.value = fine;
   b.coarse = coarse;
@@ -80,12 +88,17 @@ inline error_bar two_grid_bar(double fine, double coarse, double ratio, double o
   b.grid_index = 3.0 * std::abs(fine - coarse) / denominator;
   return b;
 }
+#else
+;
+#endif
 
 }  // namespace detail
 
 /// The coarse member of the case grid's family (see the file comment): η intervals divided by
 /// about `factor`.
-[[nodiscard]] inline analysis_case coarse_grid_case(const analysis_case& c, double factor = 2.0) {
+[[nodiscard]] TDFLUTTER_INLINE analysis_case coarse_grid_case(const analysis_case& c, double factor = 2.0)
+#if TDFLUTTER_DEFINITIONS
+{
   analysis_case coarse = c;
   auto& g = coarse.cascade.grid;
   const int nj_coarse = std::max(5, static_cast<int>((c.cascade.grid.nj - 1) / factor) + 1);
@@ -97,6 +110,9 @@ inline error_bar two_grid_bar(double fine, double coarse, double ratio, double o
   if (c.cascade.grid.wake_points > 0) g.wake_points = static_cast<int>(std::lround(c.cascade.grid.wake_points / ratio));
   return coarse;
 }
+#else
+;
+#endif
 
 namespace detail {
 /// c_m at (σ, k_b) on the case grid with half the steps per cycle (`half`), by the method that

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tdflutter/analysis/flow_fields.hpp"
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/io/atomic_file.hpp"
 #include "tdflutter/io/grid_files.hpp"
 #include "tdflutter/study/flutter_analysis.hpp"
@@ -27,7 +28,9 @@ struct surface_pressure {
   std::vector<bool> lower;
 };
 
-[[nodiscard]] inline surface_pressure steady_surface_pressure(const steady_result& s) {
+[[nodiscard]] TDFLUTTER_INLINE surface_pressure steady_surface_pressure(const steady_result& s)
+#if TDFLUTTER_DEFINITIONS
+{
   const auto& flow = s.flow;
   const auto& l = flow.passage().layout;
   const auto& g = flow.passage().grid;
@@ -43,8 +46,13 @@ struct surface_pressure {
   }
   return p;
 }
+#else
+;
+#endif
 
-inline void write_steady_cp_csv(const std::filesystem::path& file, const surface_pressure& p) {
+TDFLUTTER_INLINE void write_steady_cp_csv(const std::filesystem::path& file, const surface_pressure& p)
+#if TDFLUTTER_DEFINITIONS
+{
   io::atomic_ofstream csv(file);
   csv.precision(12);
   csv << "# surface Cp = (p - p1)/(0.5 rho1 V1^2) of the steady flow; s: lower/upper surface\nx,y,cp,surface\n";
@@ -52,10 +60,15 @@ inline void write_steady_cp_csv(const std::filesystem::path& file, const surface
     csv << p.x[k] << ',' << p.y[k] << ',' << p.cp[k] << ',' << (p.lower[k] ? "lower" : "upper") << '\n';
   csv.commit();
 }
+#else
+;
+#endif
 
 /// A passage's C-grid part (ghost lines left out) with Cp, Mach, density and entropy.
-inline void write_flow_vts(const std::filesystem::path& file, const Eigen::ArrayXXd& x, const Eigen::ArrayXXd& y,
-                           const structured_field<conserved<2>>& q, int nj, const analysis::flow_fields& ff) {
+TDFLUTTER_INLINE void write_flow_vts(const std::filesystem::path& file, const Eigen::ArrayXXd& x, const Eigen::ArrayXXd& y,
+                                     const structured_field<conserved<2>>& q, int nj, const analysis::flow_fields& ff)
+#if TDFLUTTER_DEFINITIONS
+{
   const grid::curvilinear_grid g(x.leftCols(nj), y.leftCols(nj));
   io::write_vts(file, g,
                 {{"Cp", [&](int i, int j) { return ff.cp(q(i, j)); }},
@@ -63,16 +76,27 @@ inline void write_flow_vts(const std::filesystem::path& file, const Eigen::Array
                  {"density", [&](int i, int j) { return q(i, j)[0]; }},
                  {"entropy", [&](int i, int j) { return ff.entropy(q(i, j)); }}});
 }
+#else
+;
+#endif
 
-inline void write_steady_vts(const std::filesystem::path& file, const steady_result& s) {
+TDFLUTTER_INLINE void write_steady_vts(const std::filesystem::path& file, const steady_result& s)
+#if TDFLUTTER_DEFINITIONS
+{
   const auto& p = s.flow.passage();
   write_flow_vts(file, p.grid.x(), p.grid.y(), s.steady.state, p.layout.nj,
                  {s.flow.gas().gamma, s.flow.cascade().inlet_mach});
 }
+#else
+;
+#endif
 
 /// frequency_domain.csv: c_m and c_l per radian at (k_b, σ), from the influence runs at every
 /// 1° at the sweep's k_b and from every group run, a column naming which.
-inline void write_frequency_domain_csv(const std::filesystem::path& file, const analysis_case& c, const frequency_domain_result& f) {
+TDFLUTTER_INLINE void write_frequency_domain_csv(const std::filesystem::path& file, const analysis_case& c,
+                                                 const frequency_domain_result& f)
+#if TDFLUTTER_DEFINITIONS
+{
   io::atomic_ofstream csv(file);
   csv << "# c_m per radian of pitch about x'/c = " << c.structure.elastic_axis
       << " (nose-up +), c_l normal to the mean chord; Im > 0 unstable; blade k leads blade 0 by k sigma; method: influence "
@@ -93,11 +117,16 @@ inline void write_frequency_domain_csv(const std::filesystem::path& file, const 
         << p.cl.imag() << ",groups," << p.grids << ',' << p.cycles << ',' << p.periodic << '\n';
   csv.commit();
 }
+#else
+    ;
+#endif
 
 /// One row per C_k of every run (k ascending per run), exact doubles: k_b, k, C_k of c_m and
 /// c_l, passages, cycles, periodic. influence_coefficients.csv's rows and the run folder's
 /// checkpoint (run_folder.hpp) are these.
-inline void write_influence_rows(std::ostream& out, const std::vector<cascade::influence_coefficients>& runs) {
+TDFLUTTER_INLINE void write_influence_rows(std::ostream& out, const std::vector<cascade::influence_coefficients>& runs)
+#if TDFLUTTER_DEFINITIONS
+{
   char row[320];
   for (const auto& run : runs)
     for (const auto& t : run.terms) {
@@ -106,10 +135,16 @@ inline void write_influence_rows(std::ostream& out, const std::vector<cascade::i
       out << row;
     }
 }
+#else
+;
+#endif
 
 /// influence_coefficients.csv: every C_k of every influence run, and stability_boundary.csv:
 /// k_b,F(σ) on the σ grid.
-inline void write_influence_csv(const std::filesystem::path& directory, const analysis_case& c, const influence_sweep_result& s) {
+TDFLUTTER_INLINE void write_influence_csv(const std::filesystem::path& directory, const analysis_case& c,
+                                          const influence_sweep_result& s)
+#if TDFLUTTER_DEFINITIONS
+{
   {
     io::atomic_ofstream csv(directory / "influence_coefficients.csv");
     csv << "# C_k: blade 0's c_m (about x'/c = " << c.structure.elastic_axis
@@ -133,16 +168,27 @@ inline void write_influence_csv(const std::filesystem::path& directory, const an
   }
   csv.commit();
 }
+#else
+    ;
+#endif
 
 /// "response_v0.8473.csv": the file name of the response at V*.
-[[nodiscard]] inline std::string response_file_name(double v_star) {
+[[nodiscard]] TDFLUTTER_INLINE std::string response_file_name(double v_star)
+#if TDFLUTTER_DEFINITIONS
+{
   char name[64];
   std::snprintf(name, sizeof name, "response_v%.4f.csv", v_star);
   return name;
 }
+#else
+;
+#endif
 
 /// α (degrees) and c_m of every blade at every step; with plunge also h/b and c_l.
-inline void write_response_csv(const std::filesystem::path& file, const cascade::time_response& r, const std::string& name) {
+TDFLUTTER_INLINE void write_response_csv(const std::filesystem::path& file, const cascade::time_response& r,
+                                         const std::string& name)
+#if TDFLUTTER_DEFINITIONS
+{
   constexpr double degree = std::numbers::pi / 180.0;
   io::atomic_ofstream out(file);
   out.precision(10);
@@ -164,10 +210,15 @@ inline void write_response_csv(const std::filesystem::path& file, const cascade:
   }
   out.commit();
 }
+#else
+    ;
+#endif
 
 /// The last completed level of a diverged response, one .vts per passage (density, pressure,
 /// u, v, ghost lines included), into `directory`; returns what to add to the divergence message.
-inline std::string write_last_good_state(const std::filesystem::path& directory, const cascade::time_response& r) {
+TDFLUTTER_INLINE std::string write_last_good_state(const std::filesystem::path& directory, const cascade::time_response& r)
+#if TDFLUTTER_DEFINITIONS
+{
   if (r.last_good.empty()) return {};
   std::filesystem::create_directories(directory);
   for (std::size_t k = 0; k < r.last_good.size(); ++k) {
@@ -184,29 +235,49 @@ inline std::string write_last_good_state(const std::filesystem::path& directory,
   return "last good state (step " + std::to_string(r.last_good_step) + ", tau = " + std::to_string(r.tau.back()) + ") in " +
          directory.string();
 }
+#else
+;
+#endif
 
 namespace detail {
 /// A coefficient rounded to 1e-10: the far blades' C_k (~1e-10 and below) are round-off of the
 /// O(1) loads, and their digits change with how the compiler contracts the same arithmetic;
 /// 1e-10 is still far below what the periodicity tolerance resolves.
-inline double above_noise(double v) { return std::round(v * 1e10) / 1e10 + 0.0; }
+TDFLUTTER_INLINE double above_noise(double v)
+#if TDFLUTTER_DEFINITIONS
+{ return std::round(v * 1e10) / 1e10 + 0.0; }
+#else
+;
+#endif
 
-inline std::string json_number(double v) {
+TDFLUTTER_INLINE std::string json_number(double v)
+#if TDFLUTTER_DEFINITIONS
+{
   if (!std::isfinite(v)) return "null";
   char b[40];
   std::snprintf(b, sizeof b, "%.8g", v);
   return b;
 }
-inline std::string json_flutter(const std::optional<analysis::flutter_point>& f) {
+#else
+;
+#endif
+TDFLUTTER_INLINE std::string json_flutter(const std::optional<analysis::flutter_point>& f)
+#if TDFLUTTER_DEFINITIONS
+{
   if (!f) return "null";
   return "{\"v_star\": " + json_number(f->reduced_speed) + ", \"frequency_ratio\": " + json_number(f->frequency_ratio) +
          ", \"reduced_frequency\": " + json_number(f->reduced_frequency) + "}";
 }
+#else
+;
+#endif
 }  // namespace detail
 
 namespace detail {
 /// The linear theory's crossings and its c_m at the sweep's σ (null where it does not apply).
-inline std::string json_theory(const analysis_case& c, const std::optional<theory_result>& t) {
+TDFLUTTER_INLINE std::string json_theory(const analysis_case& c, const std::optional<theory_result>& t)
+#if TDFLUTTER_DEFINITIONS
+{
   if (!t) return "null";
   std::ostringstream j;
   j << "{\"least_stable_sigma_deg\": " << json_number(t->least_stable_sigma_deg)
@@ -226,16 +297,26 @@ inline std::string json_theory(const analysis_case& c, const std::optional<theor
   j << "]}";
   return j.str();
 }
+#else
+;
+#endif
 }  // namespace detail
 
 namespace detail {
-inline std::string json_bar(const error_bar& b) {
+TDFLUTTER_INLINE std::string json_bar(const error_bar& b)
+#if TDFLUTTER_DEFINITIONS
+{
   return "{\"value\": " + json_number(b.value) + ", \"coarse\": " + json_number(b.coarse) + ", \"richardson\": " +
          json_number(b.richardson) + ", \"gci\": " + json_number(b.grid_index) + ", \"time_part\": " + json_number(b.time_part) +
          ", \"band\": " + json_number(b.band()) + "}";
 }
+#else
+;
+#endif
 /// The error bars (null when not estimated), with the V*_F band of the search's flutter point.
-inline std::string json_errors(const flutter_result& r) {
+TDFLUTTER_INLINE std::string json_errors(const flutter_result& r)
+#if TDFLUTTER_DEFINITIONS
+{
   if (!r.errors) return "null";
   const auto& e = *r.errors;
   std::ostringstream j;
@@ -247,11 +328,16 @@ inline std::string json_errors(const flutter_result& r) {
   j << ", \"v_star_band\": " << json_number(f ? flutter_speed_band(e, f->reduced_speed, f->reduced_frequency) : NAN) << "}";
   return j.str();
 }
+#else
+;
+#endif
 }  // namespace detail
 
 namespace detail {
 /// The influence answers inside summary.json's "frequency_domain" (nothing for the group method).
-inline std::string json_influence(const flutter_result& r) {
+TDFLUTTER_INLINE std::string json_influence(const flutter_result& r)
+#if TDFLUTTER_DEFINITIONS
+{
   if (!r.frequency) return {};
   const auto& f = *r.frequency;
   std::ostringstream j;
@@ -278,12 +364,17 @@ inline std::string json_influence(const flutter_result& r) {
   j << "]";
   return j.str();
 }
+#else
+;
+#endif
 }  // namespace detail
 
 /// summary.json: the responses, both flutter points, the frequency domain's crossings and the
 /// paper's numbers. Deterministic (no timings: those go to timings.json), so two runs of the
 /// same case compare byte for byte.
-inline std::string summary_json(const analysis_case& c, const flutter_result& r) {
+TDFLUTTER_INLINE std::string summary_json(const analysis_case& c, const flutter_result& r)
+#if TDFLUTTER_DEFINITIONS
+{
   using detail::json_number;
   std::ostringstream json;
   const auto& k = c.cascade;
@@ -318,10 +409,15 @@ inline std::string summary_json(const analysis_case& c, const flutter_result& r)
        << "}\n}\n";
   return json.str();
 }
+#else
+;
+#endif
 
 /// theory.csv: the linear theory's c_m over σ at 1° at each k_b of the sweep, with its influence
 /// coefficients C_k in the header.
-inline void write_theory_csv(const std::filesystem::path& file, const theory_result& t, const std::vector<double>& kbs) {
+TDFLUTTER_INLINE void write_theory_csv(const std::filesystem::path& file, const theory_result& t, const std::vector<double>& kbs)
+#if TDFLUTTER_DEFINITIONS
+{
   io::atomic_ofstream csv(file);
   csv.precision(12);
   csv << "# linear theory of flat plates (M = " << t.cascade.mach << ", stagger " << t.cascade.stagger_deg
@@ -340,10 +436,15 @@ inline void write_theory_csv(const std::filesystem::path& file, const theory_res
     }
   csv.commit();
 }
+#else
+;
+#endif
 
 /// The influence answers under the flutter table: the critical and the worst σ with their k_b,F,
 /// and C_k at the sweep's k_b.
-inline std::string influence_table(const analysis_case& c, const frequency_domain_result& f) {
+TDFLUTTER_INLINE std::string influence_table(const analysis_case& c, const frequency_domain_result& f)
+#if TDFLUTTER_DEFINITIONS
+{
   const auto& s = *f.influence;
   const auto [kb0, kb1] = c.frequency_domain.reduced_frequencies;
   std::ostringstream t;
@@ -374,9 +475,14 @@ inline std::string influence_table(const analysis_case& c, const frequency_domai
   }
   return t.str();
 }
+#else
+;
+#endif
 
 /// The flutter table beside the paper's (summary.md and the command line's last lines).
-inline std::string summary_table(const analysis_case& c, const flutter_result& r) {
+TDFLUTTER_INLINE std::string summary_table(const analysis_case& c, const flutter_result& r)
+#if TDFLUTTER_DEFINITIONS
+{
   const auto cell = [](std::optional<double> v, const char* format) {
     char b[32];
     if (!v || !std::isfinite(*v)) return std::string("-");
@@ -436,9 +542,14 @@ inline std::string summary_table(const analysis_case& c, const flutter_result& r
   }
   return t.str();
 }
+#else
+;
+#endif
 
 /// One line naming the case, its grid, its structure and its time step.
-[[nodiscard]] inline std::string case_summary_line(const analysis_case& c) {
+[[nodiscard]] TDFLUTTER_INLINE std::string case_summary_line(const analysis_case& c)
+#if TDFLUTTER_DEFINITIONS
+{
   const auto& k = c.cascade;
   char line[512];
   std::snprintf(line, sizeof line,
@@ -449,11 +560,17 @@ inline std::string summary_table(const analysis_case& c, const flutter_result& r
                 c.unsteady.sigma_deg, c.unsteady.steps_per_cycle, c.thread_count());
   return line;
 }
+#else
+;
+#endif
 
 /// summary.json, summary.md, frequency_domain.csv, theory.csv (flat plates), steady_cp.csv, steady_flow.vts and
 /// timings.json of a whole analysis, into `directory` (the response CSVs are written as each
 /// response finishes, by study::run_folder).
-inline void write_analysis_files(const std::filesystem::path& directory, const analysis_case& c, const flutter_result& r) {
+TDFLUTTER_INLINE void write_analysis_files(const std::filesystem::path& directory, const analysis_case& c,
+                                           const flutter_result& r)
+#if TDFLUTTER_DEFINITIONS
+{
   std::filesystem::create_directories(directory);
   write_steady_cp_csv(directory / "steady_cp.csv", steady_surface_pressure(r.steady));
   write_steady_vts(directory / "steady_flow.vts", r.steady);
@@ -479,5 +596,8 @@ inline void write_analysis_files(const std::filesystem::path& directory, const a
     << ", \"analysis_seconds\": " << detail::json_number(r.seconds) << "}\n";
   t.commit();
 }
+#else
+    ;
+#endif
 
 }  // namespace tdflutter::study

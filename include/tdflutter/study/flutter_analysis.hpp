@@ -9,6 +9,7 @@
 
 #include <optional>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/study/error_estimate.hpp"
 #include "tdflutter/study/frequency_domain.hpp"
 #include "tdflutter/study/paper.hpp"
@@ -38,10 +39,15 @@ struct flutter_result {
 
 /// The linear theory solved ahead of stage 1 when stage 2 and the theory are to run (theory_ahead:
 /// on the core time the Euler stages leave idle).
-[[nodiscard]] inline theory_ahead theory_ahead_of(const analysis_case& c, const stages& which) {
+[[nodiscard]] TDFLUTTER_INLINE theory_ahead theory_ahead_of(const analysis_case& c, const stages& which)
+#if TDFLUTTER_DEFINITIONS
+{
   if (which.theory && which.frequency_domain && c.frequency_domain.enabled) return theory_ahead(c);
   return {};
 }
+#else
+;
+#endif
 
 /// What goes beside stage 2's result: the linear theory (flat plates; the one solved `ahead` when
 /// it was started) and the error bars; an estimate that cannot be made is reported, and the
@@ -60,10 +66,15 @@ void add_theory_and_error_bars(const analysis_case& c, const stages& which, flut
 
 /// Where the time domain's flutter search starts: V* = 1/k_b,F of the frequency domain at the
 /// case's σ (ω/ω_α ≈ 1: the paper's mass ratios barely shift the frequency); NaN without one.
-[[nodiscard]] inline double predicted_flutter_speed(const flutter_result& r) {
+[[nodiscard]] TDFLUTTER_INLINE double predicted_flutter_speed(const flutter_result& r)
+#if TDFLUTTER_DEFINITIONS
+{
   if (!r.frequency || !r.frequency->compared().bracketed) return NAN;
   return 1.0 / r.frequency->compared().refined;
 }
+#else
+;
+#endif
 
 /// Stage 1 always; stage 2 with the flow model FrequencyModel when c.frequency_domain.enabled and
 /// `which` asks for it (with the linear theory beside it on flat plates and its error bars when

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tdflutter/cascade/frequency_domain.hpp"
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/study/influence_sweep.hpp"
 #include "tdflutter/study/paper.hpp"
 #include "tdflutter/study/parallel.hpp"
@@ -22,18 +23,28 @@ namespace tdflutter::study {
 
 namespace detail {
 /// The run at (σ, k_b) among `runs`, nullptr if there is none.
-[[nodiscard]] inline const cascade::aero_coefficient* run_at(const std::vector<cascade::aero_coefficient>& runs, double sigma,
-                                                             double kb) {
+[[nodiscard]] TDFLUTTER_INLINE const cascade::aero_coefficient* run_at(const std::vector<cascade::aero_coefficient>& runs,
+                                                                       double sigma, double kb)
+#if TDFLUTTER_DEFINITIONS
+{
   for (const auto& p : runs)
     if (std::abs(p.sigma_deg - sigma) < 1e-9 && p.reduced_frequency == kb) return &p;
   return nullptr;
 }
+#else
+    ;
+#endif
 
 /// Im{c_m} of the run at (σ, k_b) among `runs`, NaN if there is none.
-[[nodiscard]] inline double im_of(const std::vector<cascade::aero_coefficient>& runs, double sigma, double kb) {
+[[nodiscard]] TDFLUTTER_INLINE double im_of(const std::vector<cascade::aero_coefficient>& runs, double sigma, double kb)
+#if TDFLUTTER_DEFINITIONS
+{
   const auto* p = run_at(runs, sigma, kb);
   return p ? p->cm.imag() : NAN;
 }
+#else
+;
+#endif
 }  // namespace detail
 
 struct frequency_domain_result {
@@ -168,8 +179,11 @@ void group_sweep(const analysis_case& c, const Runs& runs, frequency_domain_resu
 
 /// The crossing at σ from influence runs: the paper's linear interpolation between the sweep's
 /// two k_b, and the root of the C_k interpolated through every run.
-[[nodiscard]] inline cascade::reduced_frequency_crossing influence_crossing(const analysis_case& c, const influence_sweep_result& s,
-                                                                           double sigma) {
+[[nodiscard]] TDFLUTTER_INLINE cascade::reduced_frequency_crossing influence_crossing(const analysis_case& c,
+                                                                                      const influence_sweep_result& s,
+                                                                                      double sigma)
+#if TDFLUTTER_DEFINITIONS
+{
   const auto [kb0, kb1] = c.frequency_domain.reduced_frequencies;
   const double im0 = s.run_at(kb0)->moment(sigma).imag(), im1 = s.run_at(kb1)->moment(sigma).imag();
   cascade::reduced_frequency_crossing x;
@@ -179,6 +193,9 @@ void group_sweep(const analysis_case& c, const Runs& runs, frequency_domain_resu
   x.runs = static_cast<int>(s.runs.size());
   return x;
 }
+#else
+    ;
+#endif
 
 template <class Model, class Observer>
 void influence_answers(const analysis_case& c, const steady_result& steady, frequency_domain_result& r, Observer& observer) {

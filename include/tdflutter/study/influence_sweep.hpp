@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "tdflutter/cascade/influence_run.hpp"
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/study/events.hpp"
 #include "tdflutter/study/parallel.hpp"
 #include "tdflutter/study/report.hpp"
@@ -42,7 +43,9 @@ struct sigma_maximum {
   double im_cm = 0.0;
 };
 
-[[nodiscard]] inline sigma_maximum largest_im_cm(const cascade::influence_coefficients& c) {
+[[nodiscard]] TDFLUTTER_INLINE sigma_maximum largest_im_cm(const cascade::influence_coefficients& c)
+#if TDFLUTTER_DEFINITIONS
+{
   const auto im = [&](double s) { return c.moment(s).imag(); };
   double best = 0.0;
   for (int s = 1; s < 360; ++s)
@@ -59,10 +62,15 @@ struct sigma_maximum {
   if (im(refined) > im(best)) best = refined;
   return {std::fmod(best + 360.0, 360.0), im(best)};
 }
+#else
+;
+#endif
 
 /// The first + → − sign change of f on [lo, hi] (scan of 400 intervals, then bisection to
 /// 1e-12); NaN if there is none.
-[[nodiscard]] inline double downward_root(const std::function<double(double)>& f, double lo, double hi) {
+[[nodiscard]] TDFLUTTER_INLINE double downward_root(const std::function<double(double)>& f, double lo, double hi)
+#if TDFLUTTER_DEFINITIONS
+{
   constexpr int intervals = 400;
   double a = lo, fa = f(a);
   for (int m = 1; m <= intervals; ++m) {
@@ -80,6 +88,9 @@ struct sigma_maximum {
   }
   return NAN;
 }
+#else
+;
+#endif
 
 /// |C_k| (per radian, c_m and c_l) below which the window's outermost blades count as unreached:
 /// a tenth of the window-invariance bar of issue 17 (1e-4).
@@ -138,11 +149,16 @@ struct influence_sweep_result {
 };
 
 /// The window of case c: frequency_domain.window when set, else from the Mach-wave geometry.
-[[nodiscard]] inline cascade::influence_window influence_window_of(const analysis_case& c) {
+[[nodiscard]] TDFLUTTER_INLINE cascade::influence_window influence_window_of(const analysis_case& c)
+#if TDFLUTTER_DEFINITIONS
+{
   const auto& w = c.frequency_domain.window;
   if (w[0] > 0 || w[1] > 0) return {w[0], w[1]};
   return cascade::mach_wave_window(c.cascade);
 }
+#else
+;
+#endif
 
 namespace detail {
 
@@ -226,7 +242,9 @@ class influence_runs {
 
 /// The root runs' window: a window set by hand as set; the Mach-wave window without its check
 /// blades if they carried nothing (|C_k| < negligible_coefficient) in every run so far.
-[[nodiscard]] inline cascade::influence_window root_window_of(const analysis_case& c, const influence_sweep_result& r) {
+[[nodiscard]] TDFLUTTER_INLINE cascade::influence_window root_window_of(const analysis_case& c, const influence_sweep_result& r)
+#if TDFLUTTER_DEFINITIONS
+{
   const auto outer_vanish = [](const cascade::influence_coefficients& ic) {
     for (const auto& t : {ic.terms.front(), ic.terms.back()})
       if (!(std::abs(t.cm) < negligible_coefficient && std::abs(t.cl) < negligible_coefficient)) return false;
@@ -237,10 +255,15 @@ class influence_runs {
     return r.window.narrowed();
   return r.window;
 }
+#else
+;
+#endif
 
 /// The interpolation errors of r (C_k of c_m, k_b,F over σ): each interior run left out and
 /// predicted from the others.
-inline void measure_interpolation_error(influence_sweep_result& r) {
+TDFLUTTER_INLINE void measure_interpolation_error(influence_sweep_result& r)
+#if TDFLUTTER_DEFINITIONS
+{
   const int count = static_cast<int>(r.boundary_kb.size());
   double error_cm = 0.0, error_kb = 0.0;
   bool measured = false;
@@ -259,6 +282,9 @@ inline void measure_interpolation_error(influence_sweep_result& r) {
   }
   if (measured) r.interpolation_error_cm = error_cm, r.interpolation_error_kb = error_kb;
 }
+#else
+;
+#endif
 
 }  // namespace detail
 

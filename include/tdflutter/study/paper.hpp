@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 #include "tdflutter/study/settings.hpp"
 
@@ -20,17 +21,24 @@ struct paper_reference {
 };
 
 /// The paper's numbers for "flat_plate", "sstf_rotor", "sstf_stator"; nothing for any other base.
-[[nodiscard]] inline std::optional<paper_reference> paper_reference_for(std::string_view base) {
+[[nodiscard]] TDFLUTTER_INLINE std::optional<paper_reference> paper_reference_for(std::string_view base)
+#if TDFLUTTER_DEFINITIONS
+{
   if (base == "flat_plate") return paper_reference{0.762, 0.995, 1.311, 1.4};
   if (base == "sstf_rotor") return paper_reference{2.915, 0.877, 0.301, 0.29};
   if (base == "sstf_stator") return paper_reference{2.30, 0.902, 0.392, 0.389};
   return std::nullopt;
 }
+#else
+;
+#endif
 
 /// The paper's analysis of one of its cases: the cascade (paper_cases.hpp), μ = 456,
 /// r_α = 0.4311, the elastic axis (0.3 for the flat plate, "near mid-chord", 0.5, for the SSTF
 /// sections), the k_b of its Im{c_m} figures (6, 9b, 11) and the V* of its responses (7, 10, 12).
-[[nodiscard]] inline analysis_case paper_case(std::string_view base) {
+[[nodiscard]] TDFLUTTER_INLINE analysis_case paper_case(std::string_view base)
+#if TDFLUTTER_DEFINITIONS
+{
   analysis_case a;
   a.base = std::string(base);
   if (base == "flat_plate") {
@@ -50,5 +58,8 @@ struct paper_reference {
   }
   return a;
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::study

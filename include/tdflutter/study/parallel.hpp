@@ -10,6 +10,8 @@
 #if defined(__linux__)
 #include <sched.h>
 #include <unistd.h>
+
+#include "tdflutter/core/config.hpp"
 #endif
 
 namespace tdflutter::study {
@@ -40,11 +42,16 @@ void parallel_for(int n, int threads, Task&& task) {
 /// Gives the calling thread the lowest scheduling priority (Linux: SCHED_IDLE for this thread
 /// alone, which any thread runnable at normal priority preempts at once), so that work on it runs
 /// on core time the others leave idle. Elsewhere a no-op.
-inline void lower_this_threads_priority() {
+TDFLUTTER_INLINE void lower_this_threads_priority()
+#if TDFLUTTER_DEFINITIONS
+{
 #if defined(__linux__)
   const sched_param none{};
   (void)sched_setscheduler(gettid(), SCHED_IDLE, &none);  // failure: it runs at normal priority
 #endif
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::study

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/io/time_series.hpp"
 #include "tdflutter/study/events.hpp"
 #include "tdflutter/study/files.hpp"
@@ -74,7 +75,9 @@ class run_checkpoint {
 
 /// Everything a forced run's result depends on (and the row format: "cl" since c_l is kept
 /// too, so an older file is not misread).
-[[nodiscard]] inline std::string forced_run_identity(const analysis_case& c) {
+[[nodiscard]] TDFLUTTER_INLINE std::string forced_run_identity(const analysis_case& c)
+#if TDFLUTTER_DEFINITIONS
+{
   const auto& k = c.cascade;
   const auto s = c.forced();
   char id[640];
@@ -93,6 +96,9 @@ class run_checkpoint {
   if (k.wall != bc::wall_closure::zeroth_order) section += " wall " + std::to_string(static_cast<int>(k.wall));
   return std::string(id) + section + " cl";
 }
+#else
+;
+#endif
 
 /// A group run per row: σ, k_b, c_m, c_l, cycles, grids, periodic.
 struct group_rows {
@@ -146,7 +152,9 @@ using influence_checkpoint = run_checkpoint<cascade::influence_coefficients, inf
 
 /// The influence runs' identity: the forced runs' and the window (a run of another window is
 /// not reused; none where no window closes — the sweep says so when, if, it runs).
-[[nodiscard]] inline std::string influence_run_identity(const analysis_case& c) {
+[[nodiscard]] TDFLUTTER_INLINE std::string influence_run_identity(const analysis_case& c)
+#if TDFLUTTER_DEFINITIONS
+{
   std::string id = forced_run_identity(c);
   if (c.frequency_domain.method == frequency_domain_method::groups) return id;
   try {
@@ -156,6 +164,9 @@ using influence_checkpoint = run_checkpoint<cascade::influence_coefficients, inf
     return id;
   }
 }
+#else
+;
+#endif
 
 /// What a run folder records.
 struct run_folder_options {

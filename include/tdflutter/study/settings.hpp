@@ -33,12 +33,22 @@ enum class structure_model { pitch, pitch_plunge };
 
 /// The models' names in case files, in the enum's order.
 inline constexpr std::array<std::string_view, 2> structure_model_names = {"pitch", "pitch_plunge"};
-[[nodiscard]] inline std::string_view name_of(structure_model m) { return structure_model_names[static_cast<std::size_t>(m)]; }
-[[nodiscard]] inline std::optional<structure_model> structure_model_named(std::string_view name) {
+[[nodiscard]] TDFLUTTER_INLINE std::string_view name_of(structure_model m)
+#if TDFLUTTER_DEFINITIONS
+{ return structure_model_names[static_cast<std::size_t>(m)]; }
+#else
+;
+#endif
+[[nodiscard]] TDFLUTTER_INLINE std::optional<structure_model> structure_model_named(std::string_view name)
+#if TDFLUTTER_DEFINITIONS
+{
   for (std::size_t n = 0; n < structure_model_names.size(); ++n)
     if (structure_model_names[n] == name) return static_cast<structure_model>(n);
   return std::nullopt;
 }
+#else
+;
+#endif
 
 /// The typical section of every blade (paper eq. 4, or with plunge) and where it pitches.
 struct structure_settings {
@@ -82,15 +92,25 @@ enum class frequency_domain_method { influence, groups, both };
 
 /// The methods' names in case files and on command lines, in the enum's order.
 inline constexpr std::array<std::string_view, 3> frequency_domain_method_names = {"influence", "groups", "both"};
-[[nodiscard]] inline std::string_view name_of(frequency_domain_method m) {
+[[nodiscard]] TDFLUTTER_INLINE std::string_view name_of(frequency_domain_method m)
+#if TDFLUTTER_DEFINITIONS
+{
   return frequency_domain_method_names[static_cast<std::size_t>(m)];
 }
+#else
+;
+#endif
 /// The method called `name`, nothing if none is.
-[[nodiscard]] inline std::optional<frequency_domain_method> frequency_domain_method_named(std::string_view name) {
+[[nodiscard]] TDFLUTTER_INLINE std::optional<frequency_domain_method> frequency_domain_method_named(std::string_view name)
+#if TDFLUTTER_DEFINITIONS
+{
   for (std::size_t n = 0; n < frequency_domain_method_names.size(); ++n)
     if (frequency_domain_method_names[n] == name) return static_cast<frequency_domain_method>(n);
   return std::nullopt;
 }
+#else
+;
+#endif
 
 /// The forced-motion sweep of the frequency-domain analysis.
 struct frequency_domain_settings {

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/study/parallel.hpp"
 #include "tdflutter/study/report.hpp"
 #include "tdflutter/study/settings.hpp"
@@ -46,7 +47,9 @@ struct theory_result {
 };
 
 /// Why the linear theory does not describe case c (empty: it does).
-[[nodiscard]] inline std::string theory_not_applicable(const analysis_case& c) {
+[[nodiscard]] TDFLUTTER_INLINE std::string theory_not_applicable(const analysis_case& c)
+#if TDFLUTTER_DEFINITIONS
+{
   if (c.cascade.section.kind != grid::airfoil_section::shape::flat_plate)
     return "geometry.section is not 'flat_plate': the linear theory is of flat plates";
   if (std::abs(c.cascade.incidence_deg()) > 0.01)
@@ -60,6 +63,9 @@ struct theory_result {
   }
   return {};
 }
+#else
+;
+#endif
 
 namespace detail {
 
@@ -94,7 +100,10 @@ class cached_pitch_solves {
 
 /// The theory of case c on `threads` threads (linear_theory below), without a report; ends
 /// with theory_abandoned once `abandoned` (if given) is set.
-inline theory_result solve_linear_theory(const analysis_case& c, int threads, const std::atomic<bool>* abandoned = nullptr) {
+TDFLUTTER_INLINE theory_result solve_linear_theory(const analysis_case& c, int threads,
+                                                   const std::atomic<bool>* abandoned = nullptr)
+#if TDFLUTTER_DEFINITIONS
+{
   const stopwatch clock;
   theory_result r;
   r.cascade = {c.cascade.inlet_mach, c.cascade.grid.stagger_deg, c.cascade.grid.gap};
@@ -134,6 +143,9 @@ inline theory_result solve_linear_theory(const analysis_case& c, int threads, co
   r.seconds = clock.seconds();
   return r;
 }
+#else
+    ;
+#endif
 
 template <class Observer>
 void report_linear_theory(Observer& observer, const analysis_case& c, const theory_result& r) {

@@ -13,6 +13,7 @@
 
 #include "tdflutter/analysis/flutter.hpp"
 #include "tdflutter/cascade/time_response.hpp"
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/study/parallel.hpp"
 #include "tdflutter/study/report.hpp"
 #include "tdflutter/study/settings.hpp"
@@ -127,10 +128,16 @@ void report_response(Observer& o, const analysis_case& c, const cascade::time_re
 /// responses show: two given V* with the prediction strictly between them (inside their bracket,
 /// or the first try when they do not bracket). Only a neutral given response, which ends the
 /// search at once, leaves it unused.
-inline bool prediction_runs_first(const analysis_case& c, const std::vector<double>& sorted_speeds, double predicted_v_star) {
+TDFLUTTER_INLINE bool prediction_runs_first(const analysis_case& c, const std::vector<double>& sorted_speeds,
+                                            double predicted_v_star)
+#if TDFLUTTER_DEFINITIONS
+{
   return c.flutter.search && c.flutter.max_responses > 0 && sorted_speeds.size() == 2 && std::isfinite(predicted_v_star) &&
          predicted_v_star > sorted_speeds[0] && predicted_v_star < sorted_speeds[1];
 }
+#else
+    ;
+#endif
 
 /// A response run ahead of the search that will ask for it, and its wall time.
 struct timed_response {

@@ -17,6 +17,7 @@
 #include "tdflutter/cascade/influence_run.hpp"
 #include "tdflutter/cascade/reduced_order_wheel.hpp"
 #include "tdflutter/cascade/time_response.hpp"
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/study/influence_sweep.hpp"
 #include "tdflutter/study/parallel.hpp"
 #include "tdflutter/study/report.hpp"
@@ -45,11 +46,16 @@ struct wheel_response_result {
 };
 
 /// The row at V* as the case and the wheel settings make it.
-[[nodiscard]] inline structure::mistuned_row wheel_row(const analysis_case& c, const wheel_settings& w, double v_star) {
+[[nodiscard]] TDFLUTTER_INLINE structure::mistuned_row wheel_row(const analysis_case& c, const wheel_settings& w, double v_star)
+#if TDFLUTTER_DEFINITIONS
+{
   auto p = c.response(v_star).section;
   p.mach = c.cascade.inlet_mach;
   return {p, w.deviation()};
 }
+#else
+;
+#endif
 
 /// The initial (α, α') of every blade of a random start: a random-phase sum of every traveling
 /// wave with the same content in each (x_k = Σ_n c_n e^{2πink/N}, |c_n| = 1, c_{N−n} = c̄_n so
@@ -57,7 +63,10 @@ struct wheel_response_result {
 /// the largest blade has |α| = amplitude (pitch) or |α'| = ω_α·amplitude (rate). A start of
 /// independent random numbers per blade can leave a wave nearly unexcited (its DFT is then
 /// small by chance), and that wave's damping unmeasurable.
-[[nodiscard]] inline std::vector<std::array<double, 2>> wheel_initial_states(const wheel_settings& w, double pitch_frequency) {
+[[nodiscard]] TDFLUTTER_INLINE std::vector<std::array<double, 2>> wheel_initial_states(const wheel_settings& w,
+                                                                                       double pitch_frequency)
+#if TDFLUTTER_DEFINITIONS
+{
   const int n = w.blades;
   std::mt19937 engine(w.start_seed);
   std::uniform_real_distribution<double> phase(0.0, 2.0 * std::numbers::pi);
@@ -84,6 +93,9 @@ struct wheel_response_result {
   }
   return s;
 }
+#else
+    ;
+#endif
 
 /// One free response of the whole wheel at V* with the flow model `Model`: N = w.blades passages
 /// periodic around the row, every blade its own section (mistuning), on c.thread_count() threads
@@ -143,7 +155,9 @@ wheel_response_result wheel_response(const analysis_case& c, const wheel_setting
 
 /// The k_b the reduced-order model needs over `speeds`: modes run at ω/ω_α ≈ 1 ± a few per cent,
 /// k_b = (ω/ω_α)/V*; five k_b from 0.8/V_max to 1.25/V_min.
-[[nodiscard]] inline std::vector<double> wheel_influence_frequencies(const wheel_settings& w) {
+[[nodiscard]] TDFLUTTER_INLINE std::vector<double> wheel_influence_frequencies(const wheel_settings& w)
+#if TDFLUTTER_DEFINITIONS
+{
   if (!w.influence_frequencies.empty()) return w.influence_frequencies;
   const auto [lo, hi] = std::minmax_element(w.reduced_speeds.begin(), w.reduced_speeds.end());
   const double k0 = 0.8 / *hi, k1 = 1.25 / *lo;
@@ -151,6 +165,9 @@ wheel_response_result wheel_response(const analysis_case& c, const wheel_setting
   for (int n = 0; n < 5; ++n) k.push_back(k0 + (k1 - k0) * n / 4.0);
   return k;
 }
+#else
+;
+#endif
 
 /// Influence runs (pitch) at every k_b, in parallel: the reduced-order model's aerodynamics.
 template <class Model, class Observer = null_observer>
@@ -172,16 +189,23 @@ std::vector<cascade::influence_coefficients> influence_runs(const analysis_case&
 /// response x(τ) = Re{a φ e^{pτ}} at τ = 0, α_k = a Re φ_k and dα_k/dτ = a Re(p φ_k), with a the
 /// amplitude (the shape's largest entry is 1). The flow does not start in that mode's unsteady
 /// state, so the other modes are excited a little; the chosen one dominates the record.
-[[nodiscard]] inline std::vector<std::array<double, 2>> modal_start(const cascade::wheel_mode& m, double amplitude_deg) {
+[[nodiscard]] TDFLUTTER_INLINE std::vector<std::array<double, 2>> modal_start(const cascade::wheel_mode& m, double amplitude_deg)
+#if TDFLUTTER_DEFINITIONS
+{
   const double a = amplitude_deg * std::numbers::pi / 180.0;
   std::vector<std::array<double, 2>> s;
   for (Eigen::Index k = 0; k < m.shape.size(); ++k) s.push_back({a * m.shape[k].real(), a * (m.p * m.shape[k]).real()});
   return s;
 }
+#else
+;
+#endif
 
 /// The warnings a program shows beside a wheel's modes: how they were identified, and whether
 /// the record resolved them.
-[[nodiscard]] inline std::vector<std::string> wheel_mode_warnings(const wheel_response_result& r, int blades) {
+[[nodiscard]] TDFLUTTER_INLINE std::vector<std::string> wheel_mode_warnings(const wheel_response_result& r, int blades)
+#if TDFLUTTER_DEFINITIONS
+{
   std::vector<std::string> w;
   const auto n = static_cast<std::size_t>(blades);
   if (r.identified_by == mode_identification::blades)
@@ -196,13 +220,21 @@ std::vector<cascade::influence_coefficients> influence_runs(const analysis_case&
                 "--random-scatter does)");
   return w;
 }
+#else
+;
+#endif
 
 /// The reduced-order model of the wheel at V* from influence runs (interpolated in k_b).
-[[nodiscard]] inline std::vector<cascade::wheel_mode> wheel_reduced_order(const analysis_case& c, const wheel_settings& w,
-                                                                        const std::vector<cascade::influence_coefficients>& runs,
-                                                                        double v_star, bool per_mode_frequency = true) {
+[[nodiscard]] TDFLUTTER_INLINE std::vector<cascade::wheel_mode> wheel_reduced_order(
+    const analysis_case& c, const wheel_settings& w, const std::vector<cascade::influence_coefficients>& runs, double v_star,
+    bool per_mode_frequency = true)
+#if TDFLUTTER_DEFINITIONS
+{
   return cascade::reduced_order_wheel(
       wheel_row(c, w, v_star), [&](double kb) { return cascade::interpolate_in_frequency(runs, kb); }, per_mode_frequency);
 }
+#else
+    ;
+#endif
 
 }  // namespace tdflutter::study

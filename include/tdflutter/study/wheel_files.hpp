@@ -10,20 +10,28 @@
 #include <numbers>
 #include <string>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/io/atomic_file.hpp"
 #include "tdflutter/study/wheel.hpp"
 
 namespace tdflutter::study {
 
 /// "v0.6000": the V* part of a wheel's file names.
-[[nodiscard]] inline std::string speed_tag(double v_star) {
+[[nodiscard]] TDFLUTTER_INLINE std::string speed_tag(double v_star)
+#if TDFLUTTER_DEFINITIONS
+{
   char tag[32];
   std::snprintf(tag, sizeof tag, "v%.4f", v_star);
   return tag;
 }
+#else
+;
+#endif
 
 /// alpha_v<V>.csv: τ and every blade's α (deg) at every step.
-inline void write_wheel_histories(const std::filesystem::path& file, const wheel_response_result& w) {
+TDFLUTTER_INLINE void write_wheel_histories(const std::filesystem::path& file, const wheel_response_result& w)
+#if TDFLUTTER_DEFINITIONS
+{
   io::atomic_ofstream csv(file);
   const auto& r = w.response;
   csv.precision(17);
@@ -37,9 +45,14 @@ inline void write_wheel_histories(const std::filesystem::path& file, const wheel
   }
   csv.commit();
 }
+#else
+;
+#endif
 
 /// waves_v<V>.csv: each traveling wave's damping and frequency from the spatial DFT.
-inline void write_wheel_waves(const std::filesystem::path& file, const wheel_response_result& w) {
+TDFLUTTER_INLINE void write_wheel_waves(const std::filesystem::path& file, const wheel_response_result& w)
+#if TDFLUTTER_DEFINITIONS
+{
   io::atomic_ofstream csv(file);
   csv.precision(10);
   csv << "# traveling waves of the wheel's free response (spatial DFT over blades, complex matrix pencil per wave); V* = "
@@ -48,9 +61,14 @@ inline void write_wheel_waves(const std::filesystem::path& file, const wheel_res
     csv << x.index << ',' << x.sigma_deg << ',' << x.mode.damping_ratio << ',' << x.mode.frequency / w.response.pitch_frequency << '\n';
   csv.commit();
 }
+#else
+;
+#endif
 
 /// mode_map_v<V>.csv: the coupled modes, each with its blade amplitudes and traveling-wave shares.
-inline void write_wheel_mode_map(const std::filesystem::path& file, const wheel_response_result& w) {
+TDFLUTTER_INLINE void write_wheel_mode_map(const std::filesystem::path& file, const wheel_response_result& w)
+#if TDFLUTTER_DEFINITIONS
+{
   io::atomic_ofstream csv(file);
   csv.precision(10);
   csv << "# the coupled modes from all blades (matrix pencil): |amplitude| per blade normalised to the largest, then the "
@@ -70,5 +88,8 @@ inline void write_wheel_mode_map(const std::filesystem::path& file, const wheel_
   }
   csv.commit();
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::study

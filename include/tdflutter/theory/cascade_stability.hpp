@@ -15,6 +15,7 @@
 #include <numbers>
 #include <vector>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/theory/supersonic_cascade.hpp"
 
 namespace tdflutter::theory {
@@ -25,18 +26,25 @@ struct least_stable_phase {
   double im_moment = 0.0;     ///< Im{c_m} there
 };
 
-[[nodiscard]] inline least_stable_phase least_stable(const influence& pitching) {
+[[nodiscard]] TDFLUTTER_INLINE least_stable_phase least_stable(const influence& pitching)
+#if TDFLUTTER_DEFINITIONS
+{
   const complex up = pitching.of(+1).moment, down = pitching.of(-1).moment;
   const double a = up.imag() + down.imag(), s = up.real() - down.real();
   double sigma = std::atan2(s, a);
   if (sigma < 0.0) sigma += 2.0 * std::numbers::pi;
   return {sigma, pitching.of(0).moment.imag() + std::hypot(a, s)};
 }
+#else
+;
+#endif
 
 /// The root of f in k_b: the first sign change from + to − on the geometric scan k_lo·rᵐ ≤ k_hi,
 /// refined by regula falsi (Illinois) to |f| < tolerance; NaN if f never changes sign there.
-[[nodiscard]] inline double first_downward_root(const std::function<double(double)>& f, double k_lo = 0.05,
-                                                double k_hi = 8.0, double ratio = 1.25, double tolerance = 1e-10) {
+[[nodiscard]] TDFLUTTER_INLINE double first_downward_root(const std::function<double(double)>& f, double k_lo = 0.05,
+                                                          double k_hi = 8.0, double ratio = 1.25, double tolerance = 1e-10)
+#if TDFLUTTER_DEFINITIONS
+{
   double a = k_lo, fa = f(a);
   double b = a, fb = fa;
   for (;;) {
@@ -62,27 +70,45 @@ struct least_stable_phase {
   }
   return k;
 }
+#else
+;
+#endif
 
 /// The k_b at which first_downward_root evaluates its scan (the same doubles, in order): what a
 /// caller can solve ahead, in parallel, for the root finders below.
-[[nodiscard]] inline std::vector<double> scan_points(double k_lo = 0.05, double k_hi = 8.0, double ratio = 1.25) {
+[[nodiscard]] TDFLUTTER_INLINE std::vector<double> scan_points(double k_lo = 0.05, double k_hi = 8.0, double ratio = 1.25)
+#if TDFLUTTER_DEFINITIONS
+{
   std::vector<double> k{k_lo};
   while (k.back() < k_hi) k.push_back(std::min(k.back() * ratio, k_hi));
   return k;
 }
+#else
+;
+#endif
 
 /// The pitching solution at a k_b: a supersonic_cascade's solve, or a cache of them.
 using pitch_solver = std::function<influence(double)>;
 
 /// k_b,F at one σ: the k_b where Im{c_m}(σ) of pitch changes from + (unstable, low k_b) to −
 /// (stable); NaN if it does not in [0.05, 8].
-[[nodiscard]] inline double crossing_reduced_frequency(const pitch_solver& solve, double sigma_rad) {
+[[nodiscard]] TDFLUTTER_INLINE double crossing_reduced_frequency(const pitch_solver& solve, double sigma_rad)
+#if TDFLUTTER_DEFINITIONS
+{
   return first_downward_root([&](double k) { return solve(k).at(sigma_rad).moment.imag(); });
 }
+#else
+;
+#endif
 /// The same about `pivot`, solved by `theory`.
-[[nodiscard]] inline double crossing_reduced_frequency(const supersonic_cascade& theory, double sigma_rad, double pivot) {
+[[nodiscard]] TDFLUTTER_INLINE double crossing_reduced_frequency(const supersonic_cascade& theory, double sigma_rad, double pivot)
+#if TDFLUTTER_DEFINITIONS
+{
   return crossing_reduced_frequency([&](double k) { return theory.solve(k, {1.0, 0.0, pivot}); }, sigma_rad);
 }
+#else
+;
+#endif
 
 /// The row's flutter boundary over all σ: the k_b where max_σ Im{c_m} changes sign, and the σ
 /// that flutters there first.
@@ -91,14 +117,24 @@ struct flutter_boundary {
   double sigma_rad = NAN;
 };
 
-[[nodiscard]] inline flutter_boundary worst_crossing(const pitch_solver& solve) {
+[[nodiscard]] TDFLUTTER_INLINE flutter_boundary worst_crossing(const pitch_solver& solve)
+#if TDFLUTTER_DEFINITIONS
+{
   flutter_boundary b;
   b.reduced_frequency = first_downward_root([&](double k) { return least_stable(solve(k)).im_moment; });
   if (std::isfinite(b.reduced_frequency)) b.sigma_rad = least_stable(solve(b.reduced_frequency)).sigma_rad;
   return b;
 }
-[[nodiscard]] inline flutter_boundary worst_crossing(const supersonic_cascade& theory, double pivot) {
+#else
+;
+#endif
+[[nodiscard]] TDFLUTTER_INLINE flutter_boundary worst_crossing(const supersonic_cascade& theory, double pivot)
+#if TDFLUTTER_DEFINITIONS
+{
   return worst_crossing([&](double k) { return theory.solve(k, {1.0, 0.0, pivot}); });
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::theory

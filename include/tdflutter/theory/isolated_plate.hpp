@@ -17,6 +17,7 @@
 #include <cmath>
 #include <complex>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/theory/supersonic_cascade.hpp"
 
 namespace tdflutter::theory {
@@ -44,11 +45,16 @@ complex gauss_integral(F&& f, double a, double b, int panels) {
 }
 
 /// Normal velocity w = ikz + z_x of a rigid motion: pitch α about x_a (semichords), plunge h₀ down.
-inline complex surface_velocity(double k, const section_motion& m, double x) {
+TDFLUTTER_INLINE complex surface_velocity(double k, const section_motion& m, double x)
+#if TDFLUTTER_DEFINITIONS
+{
   const double xa = 2.0 * m.pivot;
   const complex i(0.0, 1.0);
   return -m.pitch * (i * k * (x - xa) + 1.0) - i * k * m.plunge;
 }
+#else
+;
+#endif
 
 /// Lift and nose-up moment about the pivot from ΔCp(x) on [0, 2] semichords.
 template <class DeltaCp>
@@ -65,7 +71,9 @@ load_coefficients loads_from_jump(DeltaCp&& delta_cp, double pivot, int panels) 
 /// Garrick & Rubinow's isolated plate at Mach `mach`, k_b = k: lift and moment of motion m.
 /// `panels` per integral (8 points each); the integrands are entire, so 24 panels give ~1e-12
 /// for k_b ≲ 5.
-[[nodiscard]] inline load_coefficients isolated_plate(double mach, double k, const section_motion& m, int panels = 24) {
+[[nodiscard]] TDFLUTTER_INLINE load_coefficients isolated_plate(double mach, double k, const section_motion& m, int panels = 24)
+#if TDFLUTTER_DEFINITIONS
+{
   const double b2 = mach * mach - 1.0, beta = std::sqrt(b2);
   const double mu = k * mach * mach / b2, lambda = k * mach / b2;
   const complex i(0.0, 1.0);
@@ -83,17 +91,30 @@ load_coefficients loads_from_jump(DeltaCp&& delta_cp, double pivot, int panels) 
   };
   return detail::loads_from_jump(delta_cp, m.pivot, panels);
 }
+#else
+;
+#endif
 
 /// Ackeret's plate (k_b → 0): ΔCp = −4w/B with w = z_x only (quasi-steady pitch), per radian.
-[[nodiscard]] inline load_coefficients ackeret_plate(double mach, const section_motion& m) {
+[[nodiscard]] TDFLUTTER_INLINE load_coefficients ackeret_plate(double mach, const section_motion& m)
+#if TDFLUTTER_DEFINITIONS
+{
   const double beta = std::sqrt(mach * mach - 1.0);
   return {4.0 * m.pitch / beta, -4.0 * m.pitch / beta * (0.5 - m.pivot)};
 }
+#else
+;
+#endif
 
 /// First-order piston theory: the local pressure ρa·w on each side, ΔCp = −4w/M, with the full
 /// w = ikz + z_x (exact as k_b → ∞ at any M, and as M → ∞).
-[[nodiscard]] inline load_coefficients piston_plate(double mach, double k, const section_motion& m) {
+[[nodiscard]] TDFLUTTER_INLINE load_coefficients piston_plate(double mach, double k, const section_motion& m)
+#if TDFLUTTER_DEFINITIONS
+{
   return detail::loads_from_jump([&](double x) { return -4.0 * detail::surface_velocity(k, m, x) / mach; }, m.pivot, 2);
 }
+#else
+;
+#endif
 
 }  // namespace tdflutter::theory

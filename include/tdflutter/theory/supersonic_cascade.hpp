@@ -48,6 +48,7 @@
 #include <string>
 #include <vector>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 
 namespace tdflutter::theory {
@@ -115,7 +116,9 @@ struct influence {
 };
 
 /// Richardson's limit of a second-order method from spacings h (fine) and 2h (coarse).
-[[nodiscard]] inline influence second_order_limit(const influence& fine, const influence& coarse) {
+[[nodiscard]] TDFLUTTER_INLINE influence second_order_limit(const influence& fine, const influence& coarse)
+#if TDFLUTTER_DEFINITIONS
+{
   influence r = fine;
   for (std::size_t b = 0; b < 3; ++b) {
     r.by_blade[b].lift = (4.0 * fine.by_blade[b].lift - coarse.by_blade[b].lift) / 3.0;
@@ -123,6 +126,9 @@ struct influence {
   }
   return r;
 }
+#else
+;
+#endif
 
 /// Nodes per semichord of the finer of the two marches (the coarser has half as many).
 struct theory_resolution {
@@ -167,7 +173,7 @@ struct wall_function {
 
 /// Nodes on [a, b] with every point of `breaks` inside it doubled (left and right limits) and at
 /// most `spacing` between nodes.
-inline std::vector<double> wall_nodes(double a, double b, std::vector<double> breaks, double spacing);
+TDFLUTTER_INLINE std::vector<double> wall_nodes(double a, double b, std::vector<double> breaks, double spacing);
 
 }  // namespace detail
 
@@ -221,7 +227,9 @@ inline complex wall_function::operator()(double at, bool from_below) const {
   return value[lo] + (at - x[lo]) / (x[hi] - x[lo]) * (value[hi] - value[lo]);
 }
 
-inline std::vector<double> wall_nodes(double a, double b, std::vector<double> breaks, double spacing) {
+TDFLUTTER_INLINE std::vector<double> wall_nodes(double a, double b, std::vector<double> breaks, double spacing)
+#if TDFLUTTER_DEFINITIONS
+{
   breaks.push_back(a);
   breaks.push_back(b);
   std::sort(breaks.begin(), breaks.end());
@@ -236,6 +244,9 @@ inline std::vector<double> wall_nodes(double a, double b, std::vector<double> br
   }
   return nodes;  // interior break points appear twice (the end of one segment, the start of the next)
 }
+#else
+;
+#endif
 
 }  // namespace detail
 

@@ -4,10 +4,12 @@
 // declarations (`extern template` in adi/, cascade/ and study/instances.hpp). Users of the
 // installed headers need none of it: without the macros everything is inline.
 //
-// This unit: the definitions of the heavy non-template functions (grid generation, metrics,
-// damping fits, the settings' checks), the sweeps and the limited dissipation's lane kernel of
-// the 2-D Euler flux.
+// This unit: the definitions of the non-template functions above the kernels (grid generation,
+// metrics, damping fits, the settings' checks, the study stages' helpers, the writers, the linear
+// theory), the sweeps and the limited dissipation's lane kernel of the 2-D Euler flux. (The case
+// file's functions, which need toml++, are defined in case_file.cpp.)
 #include <tdflutter/tdflutter.hpp>
+#include <tdflutter/study/wheel_files.hpp>
 
 namespace tdflutter {
 template class adi::block_tridiagonal::solver<flux::euler<2>>;
