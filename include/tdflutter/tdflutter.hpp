@@ -4,6 +4,8 @@
 ///                      toml++) and the renderer (tdflutter/render/, OpenCV and OSMesa) are
 ///                      optional targets with their own headers.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/study/run_folder.hpp"
 #include "tdflutter/version.hpp"
 
 #include "tdflutter/core/concepts.hpp"
@@ -122,7 +124,6 @@
 #include "tdflutter/study/parallel.hpp"
 #include "tdflutter/study/picture_settings.hpp"
 #include "tdflutter/study/report.hpp"
-#include "tdflutter/study/run_folder.hpp"
 #include "tdflutter/study/settings.hpp"
 #include "tdflutter/study/steady.hpp"
 #include "tdflutter/study/theory.hpp"

@@ -2,6 +2,8 @@
 /// \file diagonal_pentadiagonal.hpp  Pulliam–Chaussee (1981) diagonalized ADI sweep: scalar
 ///                                   pentadiagonal systems in characteristic variables.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/flux/dissipation.hpp"
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstring>
@@ -11,7 +13,6 @@
 #include "tdflutter/adi/implicit_system.hpp"
 #include "tdflutter/adi/pentadiagonal.hpp"
 #include "tdflutter/core/lanes.hpp"
-#include "tdflutter/flux/dissipation.hpp"
 
 namespace tdflutter::adi {
 

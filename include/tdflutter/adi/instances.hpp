@@ -4,8 +4,9 @@
 ///                      (core/config.hpp) they are declared `extern template` here and compiled
 ///                      once in samples/common/instances/.
 
-#include "tdflutter/adi/block_tridiagonal.hpp"
+// First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/adi/diagonal_pentadiagonal.hpp"
+#include "tdflutter/adi/block_tridiagonal.hpp"
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/flux/dissipation.hpp"
 #include "tdflutter/flux/euler.hpp"

@@ -4,10 +4,11 @@
 ///                        x = 0 (grid::corner), supersonic inflow on the left, the freestream
 ///                        held on top, supersonic outflow on the right, a slip wall below.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/bc/slip_wall.hpp"
 #include "tdflutter/adi/euler_solver.hpp"
 #include "tdflutter/bc/bc_set.hpp"
 #include "tdflutter/bc/prescribed_state.hpp"
-#include "tdflutter/bc/slip_wall.hpp"
 #include "tdflutter/bc/supersonic_inflow.hpp"
 #include "tdflutter/bc/supersonic_outflow.hpp"
 #include "tdflutter/core/config.hpp"

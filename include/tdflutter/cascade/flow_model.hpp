@@ -2,10 +2,11 @@
 /// \file flow_model.hpp  The flow of a cascade as one named bundle of policies: the flux, the
 ///                       scheme, the passage boundary conditions and the interface exchange.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/flux/euler.hpp"
 #include "tdflutter/adi/beam_warming.hpp"
 #include "tdflutter/cascade/exchange.hpp"
 #include "tdflutter/cascade/passage_conditions.hpp"
-#include "tdflutter/flux/euler.hpp"
 
 namespace tdflutter::cascade {
 

@@ -5,11 +5,12 @@
 ///                      samples/common/instances/ (TDFLUTTER_SEPARATE_COMPILATION); users of the
 ///                      installed headers instantiate them where used.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/cascade/passage_motion.hpp"
 #include "tdflutter/adi/euler_solver.hpp"
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/cascade/flow_model.hpp"
 #include "tdflutter/cascade/passage_group.hpp"
-#include "tdflutter/cascade/passage_motion.hpp"
 #include "tdflutter/motion/stationary.hpp"
 
 #if defined(TDFLUTTER_SEPARATE_COMPILATION)

@@ -2,6 +2,8 @@
 /// \file passage_conditions.hpp  The boundary conditions of a passage grid in supersonic axial
 ///                               flow (paper, "Boundary conditions"), as a policy of the group.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/bc/supersonic_outflow.hpp"
 #include <cmath>
 #include <string>
 #include <utility>
@@ -12,7 +14,6 @@
 #include "tdflutter/bc/bc_set.hpp"
 #include "tdflutter/bc/prescribed_state.hpp"
 #include "tdflutter/bc/slip_wall.hpp"
-#include "tdflutter/bc/supersonic_outflow.hpp"
 #include "tdflutter/bc/wake_cut.hpp"
 #include "tdflutter/cascade/passage_grid.hpp"
 #include "tdflutter/core/error.hpp"

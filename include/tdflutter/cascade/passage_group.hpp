@@ -3,6 +3,8 @@
 ///                          same time level and periodicity across the group (paper, "Boundary
 ///                          conditions", "Periodic boundary conditions and interblade phase angle").
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/cascade/flow_model.hpp"
 #include <algorithm>
 #include <concepts>
 #include <memory>
@@ -13,7 +15,6 @@
 
 #include "tdflutter/adi/euler_solver.hpp"
 #include "tdflutter/cascade/concepts.hpp"
-#include "tdflutter/cascade/flow_model.hpp"
 #include "tdflutter/cascade/passage_grid.hpp"
 #include "tdflutter/core/thread_team.hpp"
 #include "tdflutter/motion/stationary.hpp"

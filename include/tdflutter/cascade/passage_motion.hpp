@@ -2,6 +2,8 @@
 /// \file passage_motion.hpp  Motion of a passage grid in a group of moving blades: its own C-grid
 ///                           deforms with its blade, its ghost lines with the neighbours'.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/motion/weighted_deformation.hpp"
 #include <Eigen/Core>
 #include <memory>
 #include <utility>
@@ -10,7 +12,6 @@
 #include "tdflutter/cascade/pose_schedule.hpp"
 #include "tdflutter/core/error.hpp"
 #include "tdflutter/motion/rigid_blade.hpp"
-#include "tdflutter/motion/weighted_deformation.hpp"
 
 namespace tdflutter::cascade {
 

@@ -3,6 +3,8 @@
 ///                          release, free cycles; histories of every blade and their damping;
 ///                          periodic checkpoints, restart, and a clean stop on request.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/cascade/aeroelastic_cascade.hpp"
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -14,7 +16,6 @@
 #include "tdflutter/analysis/flutter.hpp"
 #include "tdflutter/analysis/matrix_pencil.hpp"
 #include "tdflutter/analysis/response.hpp"
-#include "tdflutter/cascade/aeroelastic_cascade.hpp"
 #include "tdflutter/cascade/results.hpp"
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/core/observer.hpp"

@@ -3,12 +3,13 @@
 ///                into flow-model types (the configuration edge; the stages themselves take the
 ///                type). Each stage is compiled for study::observer_base once.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/study/instances.hpp"
 #include <cmath>
 #include <vector>
 
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/study/flutter_analysis.hpp"
-#include "tdflutter/study/instances.hpp"
 
 namespace tdflutter::case_file {
 

@@ -2,6 +2,8 @@
 /// \file c_grid.hpp  C-grid about one blade of a cascade whose outer boundary is the two
 ///                   mid-passage periodic lines, the inlet and the exit (paper, "Grids"; fig. 2).
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/grid/elliptic_smoothing.hpp"
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -15,7 +17,6 @@
 #include "tdflutter/grid/airfoil.hpp"
 #include "tdflutter/grid/c_grid_layout.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
-#include "tdflutter/grid/elliptic_smoothing.hpp"
 
 namespace tdflutter::grid {
 

@@ -2,13 +2,14 @@
 /// \file wheel.hpp  The whole-row response (study::wheel_response) with its passages spread over
 ///                  the processes of an MPI communicator: `mpirun -np P tdflutter wheel CASE.toml`.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/study/steady.hpp"
 #include <memory>
 #include <string>
 #include <type_traits>
 
 #include "tdflutter/mpi/communicator.hpp"
 #include "tdflutter/mpi/ring.hpp"
-#include "tdflutter/study/steady.hpp"
 #include "tdflutter/study/wheel.hpp"
 
 namespace tdflutter::mpi {

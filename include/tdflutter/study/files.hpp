@@ -2,6 +2,8 @@
 /// \file files.hpp  Writers of the study results: CSV, JSON, Markdown and VTK files, each
 ///                  written atomically (io/atomic_file.hpp). No computation happens here.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/study/flutter_analysis.hpp"
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -16,7 +18,6 @@
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/io/atomic_file.hpp"
 #include "tdflutter/io/grid_files.hpp"
-#include "tdflutter/study/flutter_analysis.hpp"
 
 namespace tdflutter::study {
 

@@ -3,6 +3,8 @@
 ///                             (paper figs. 6, 9b, 11), the critical σ, and the k_b where
 ///                             Im{c_m} = 0 there and at the time domain's σ.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/study/influence_sweep.hpp"
 #include <atomic>
 #include <cmath>
 #include <optional>
@@ -12,7 +14,6 @@
 
 #include "tdflutter/cascade/frequency_domain.hpp"
 #include "tdflutter/core/config.hpp"
-#include "tdflutter/study/influence_sweep.hpp"
 #include "tdflutter/study/paper.hpp"
 #include "tdflutter/study/parallel.hpp"
 #include "tdflutter/study/report.hpp"

@@ -17,6 +17,8 @@
 /// interpolated C_k; its error is measured by leaving each interior run out and predicting it
 /// from the others.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/study/settings.hpp"
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -32,7 +34,6 @@
 #include "tdflutter/study/events.hpp"
 #include "tdflutter/study/parallel.hpp"
 #include "tdflutter/study/report.hpp"
-#include "tdflutter/study/settings.hpp"
 #include "tdflutter/study/steady.hpp"
 
 namespace tdflutter::study {

@@ -5,13 +5,14 @@
 ///                      with TDFLUTTER_SEPARATE_COMPILATION undefined, as for every user of the
 ///                      installed headers, they are instantiated where used.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/study/time_domain.hpp"
 #include "tdflutter/study/bending_torsion.hpp"
 #include "tdflutter/study/error_estimate.hpp"
 #include "tdflutter/study/events.hpp"
 #include "tdflutter/study/frequency_domain.hpp"
 #include "tdflutter/study/steady.hpp"
 #include "tdflutter/study/theory.hpp"
-#include "tdflutter/study/time_domain.hpp"
 
 #if defined(TDFLUTTER_SEPARATE_COMPILATION)
 namespace tdflutter::study {

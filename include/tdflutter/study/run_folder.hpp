@@ -11,6 +11,8 @@
 ///   <folder>/vtk/flow.pvd, passage*_*.vts      the recorded response's last cycle
 ///   <folder>/diverged_v*/last_good_passage*.vts
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/study/files.hpp"
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -26,7 +28,6 @@
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/io/time_series.hpp"
 #include "tdflutter/study/events.hpp"
-#include "tdflutter/study/files.hpp"
 #include "tdflutter/study/influence_sweep.hpp"
 
 namespace tdflutter::study {

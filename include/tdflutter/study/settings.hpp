@@ -3,6 +3,8 @@
 ///                     the gas, the structure, and the settings of each stage. The case file
 ///                     (tdflutter/case_file) maps onto this struct key for key.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/cascade/paper_cases.hpp"
 #include <array>
 #include <optional>
 #include <string>
@@ -13,7 +15,6 @@
 #include "tdflutter/adi/time_scheme.hpp"
 #include "tdflutter/cascade/settings.hpp"
 #include "tdflutter/cascade/interblade_phase.hpp"
-#include "tdflutter/cascade/paper_cases.hpp"
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 #include "tdflutter/core/ideal_gas.hpp"

@@ -1,8 +1,9 @@
 #pragma once
 /// \file steady.hpp  Stage 1: the cascade's C-grid and steady flow (every blade at α₀).
 
-#include "tdflutter/cascade/cascade_flow.hpp"
+// First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/study/report.hpp"
+#include "tdflutter/cascade/cascade_flow.hpp"
 #include "tdflutter/study/settings.hpp"
 
 namespace tdflutter::study {

@@ -3,6 +3,8 @@
 ///                        (paper figs. 7, 10, 12), their damping, the paper's linear flutter
 ///                        interpolation, and an automatic search for V*_F.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/cascade/time_response.hpp"
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -12,7 +14,6 @@
 #include <vector>
 
 #include "tdflutter/analysis/flutter.hpp"
-#include "tdflutter/cascade/time_response.hpp"
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/study/parallel.hpp"
 #include "tdflutter/study/report.hpp"

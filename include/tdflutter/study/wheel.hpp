@@ -4,6 +4,8 @@
 ///                  its modes (traveling waves by the spatial DFT, coupled modes by the matrix
 ///                  pencil), and the reduced-order model from influence coefficients beside it.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/cascade/influence_run.hpp"
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,7 +16,6 @@
 #include <vector>
 
 #include "tdflutter/analysis/traveling_waves.hpp"
-#include "tdflutter/cascade/influence_run.hpp"
 #include "tdflutter/cascade/reduced_order_wheel.hpp"
 #include "tdflutter/cascade/time_response.hpp"
 #include "tdflutter/core/config.hpp"

@@ -3,6 +3,8 @@
 ///                        computation: every blade's pitch history, its traveling waves and its
 ///                        coupled modes, as CSV.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/study/wheel.hpp"
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -12,7 +14,6 @@
 
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/io/atomic_file.hpp"
-#include "tdflutter/study/wheel.hpp"
 
 namespace tdflutter::study {
 
