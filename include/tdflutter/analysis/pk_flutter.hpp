@@ -48,21 +48,23 @@ Eigen::Matrix<double, Structure::dofs, 2> load_map(const Structure& s) {
 }
 
 /// The eigensystem of a section's 2n × 2n first-order form, and its undamped eigenvalues ω²
-/// (K x = ω² M x): they depend on the number of coordinates only, so there is one instance
-/// per section size, whatever the structure and aerodynamics types (compiled once in this
-/// project's programs: the complex Schur form is most of a p-k unit's compile).
+/// (K x = ω² M x), whatever the structure and aerodynamics types (compiled once in this
+/// project's programs: the complex Schur form is most of a p-k unit's compile). Solved at
+/// dynamic size: one instance of each eigensolver for every section size, the complex one the
+/// matrix pencil's and the reduced-order wheel's too (fixed 2 × 2 and 4 × 4 instances were 23 s
+/// of mode_fits.cpp's 55 s).
 template <int n>
-Eigen::ComplexEigenSolver<Eigen::Matrix<std::complex<double>, 2 * n, 2 * n>> first_order_eigen(
-    const Eigen::Matrix<std::complex<double>, 2 * n, 2 * n>& a) {
-  return Eigen::ComplexEigenSolver<Eigen::Matrix<std::complex<double>, 2 * n, 2 * n>>(a);
+Eigen::ComplexEigenSolver<Eigen::MatrixXcd> first_order_eigen(const Eigen::Matrix<std::complex<double>, 2 * n, 2 * n>& a) {
+  return Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(Eigen::MatrixXcd(a));
 }
 template <int n>
 Eigen::Matrix<double, n, 1> undamped_eigenvalues(const Eigen::Matrix<double, n, n>& stiffness, const Eigen::Matrix<double, n, n>& mass) {
-  return Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix<double, n, n>>(stiffness, mass).eigenvalues();
+  const Eigen::MatrixXd k = stiffness, m = mass;
+  return Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd>(k, m).eigenvalues();
 }
 #if defined(TDFLUTTER_SEPARATE_COMPILATION)  // this project's programs: compiled once (samples/common/instances/)
-extern template Eigen::ComplexEigenSolver<Eigen::Matrix2cd> first_order_eigen<1>(const Eigen::Matrix2cd&);
-extern template Eigen::ComplexEigenSolver<Eigen::Matrix4cd> first_order_eigen<2>(const Eigen::Matrix4cd&);
+extern template Eigen::ComplexEigenSolver<Eigen::MatrixXcd> first_order_eigen<1>(const Eigen::Matrix2cd&);
+extern template Eigen::ComplexEigenSolver<Eigen::MatrixXcd> first_order_eigen<2>(const Eigen::Matrix4cd&);
 extern template Eigen::Matrix<double, 1, 1> undamped_eigenvalues<1>(const Eigen::Matrix<double, 1, 1>&, const Eigen::Matrix<double, 1, 1>&);
 extern template Eigen::Vector2d undamped_eigenvalues<2>(const Eigen::Matrix2d&, const Eigen::Matrix2d&);
 #endif

@@ -14,8 +14,8 @@ template std::vector<row_mode> row_modes<double>(const std::vector<std::vector<d
                                                  double);
 }  // namespace tdflutter::analysis
 namespace tdflutter::analysis::detail {
-template Eigen::ComplexEigenSolver<Eigen::Matrix2cd> first_order_eigen<1>(const Eigen::Matrix2cd&);
-template Eigen::ComplexEigenSolver<Eigen::Matrix4cd> first_order_eigen<2>(const Eigen::Matrix4cd&);
+template Eigen::ComplexEigenSolver<Eigen::MatrixXcd> first_order_eigen<1>(const Eigen::Matrix2cd&);
+template Eigen::ComplexEigenSolver<Eigen::MatrixXcd> first_order_eigen<2>(const Eigen::Matrix4cd&);
 template Eigen::Matrix<double, 1, 1> undamped_eigenvalues<1>(const Eigen::Matrix<double, 1, 1>&, const Eigen::Matrix<double, 1, 1>&);
 template Eigen::Vector2d undamped_eigenvalues<2>(const Eigen::Matrix2d&, const Eigen::Matrix2d&);
 }  // namespace tdflutter::analysis::detail
