@@ -21,8 +21,8 @@
 /// and instantiating the templates they use (a sample's compile 8.7 s with every body, 5.3 s
 /// without), so every non-template function above the kernels is written this way; the small
 /// functions the kernels call in their loops (core, flux, adi, bc, motion) stay inline. The case
-/// file's functions (toml++) are defined apart, with TDFLUTTER_COMPILE_CASE_FILE_DEFINITIONS, in
-/// the programs' library that links toml++, and test TDFLUTTER_CASE_FILE_DEFINITIONS.
+/// file's functions (toml++) test TDFLUTTER_CASE_FILE_DEFINITIONS instead: their unit, in the
+/// programs' library that links toml++, defines TDFLUTTER_COMPILE_CASE_FILE_DEFINITIONS.
 
 #if defined(TDFLUTTER_SEPARATE_COMPILATION)
 #define TDFLUTTER_INLINE
