@@ -6,6 +6,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/study/run_folder.hpp"
+
 #include "tdflutter/version.hpp"
 
 #include "tdflutter/core/concepts.hpp"

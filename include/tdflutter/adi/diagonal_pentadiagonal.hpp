@@ -4,6 +4,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/flux/dissipation.hpp"
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstring>

@@ -6,6 +6,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/adi/diagonal_pentadiagonal.hpp"
+
 #include "tdflutter/adi/block_tridiagonal.hpp"
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/flux/dissipation.hpp"

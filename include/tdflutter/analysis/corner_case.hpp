@@ -6,6 +6,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/bc/slip_wall.hpp"
+
 #include "tdflutter/adi/euler_solver.hpp"
 #include "tdflutter/bc/bc_set.hpp"
 #include "tdflutter/bc/prescribed_state.hpp"

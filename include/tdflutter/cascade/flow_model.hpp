@@ -4,6 +4,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/flux/euler.hpp"
+
 #include "tdflutter/adi/beam_warming.hpp"
 #include "tdflutter/cascade/exchange.hpp"
 #include "tdflutter/cascade/passage_conditions.hpp"

@@ -7,6 +7,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/cascade/passage_motion.hpp"
+
 #include "tdflutter/adi/euler_solver.hpp"
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/cascade/flow_model.hpp"

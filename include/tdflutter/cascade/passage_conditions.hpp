@@ -4,6 +4,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/bc/supersonic_outflow.hpp"
+
 #include <cmath>
 #include <string>
 #include <utility>

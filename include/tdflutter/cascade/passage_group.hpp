@@ -5,6 +5,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/cascade/flow_model.hpp"
+
 #include <algorithm>
 #include <concepts>
 #include <memory>

@@ -4,6 +4,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/motion/weighted_deformation.hpp"
+
 #include <Eigen/Core>
 #include <memory>
 #include <utility>

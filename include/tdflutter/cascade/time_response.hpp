@@ -5,6 +5,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/cascade/aeroelastic_cascade.hpp"
+
 #include <cmath>
 #include <cstring>
 #include <filesystem>

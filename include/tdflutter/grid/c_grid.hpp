@@ -4,6 +4,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/grid/elliptic_smoothing.hpp"
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>

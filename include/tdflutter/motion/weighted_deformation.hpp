@@ -3,6 +3,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/grid/c_grid.hpp"
+
 #include <Eigen/Core>
 #include <cmath>
 #include <numbers>

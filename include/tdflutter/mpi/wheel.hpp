@@ -4,6 +4,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/study/steady.hpp"
+
 #include <memory>
 #include <string>
 #include <type_traits>

@@ -4,6 +4,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/study/flutter_analysis.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>

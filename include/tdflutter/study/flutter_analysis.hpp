@@ -9,6 +9,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/study/frequency_domain.hpp"
+
 #include <optional>
 
 #include "tdflutter/core/config.hpp"

@@ -19,6 +19,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/study/settings.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <complex>

@@ -7,6 +7,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/study/time_domain.hpp"
+
 #include "tdflutter/study/bending_torsion.hpp"
 #include "tdflutter/study/error_estimate.hpp"
 #include "tdflutter/study/events.hpp"

@@ -13,6 +13,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/study/files.hpp"
+
 #include <atomic>
 #include <cmath>
 #include <cstdio>

@@ -5,6 +5,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/cascade/paper_cases.hpp"
+
 #include <array>
 #include <optional>
 #include <string>

@@ -3,6 +3,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/study/report.hpp"
+
 #include "tdflutter/cascade/cascade_flow.hpp"
 #include "tdflutter/study/settings.hpp"
 

@@ -5,6 +5,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/cascade/time_response.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>

@@ -6,6 +6,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/cascade/influence_run.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>

@@ -5,6 +5,7 @@
 
 // First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/study/wheel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
