@@ -23,6 +23,7 @@ run_step(${CMAKE_COMMAND} --install "${lib_build}")
 if(CCACHE)
   set(ENV{CCACHE_BASEDIR} "${SOURCE_DIR}")
   set(ENV{CCACHE_NOHASHDIR} 1)
+  set(ENV{CCACHE_DEPEND} 1)
   set(ENV{CCACHE_SLOPPINESS} "pch_defines,time_macros,include_file_mtime,include_file_ctime")
 endif()
 run_step(${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/downstream" -B "${consumer_build}" -G "${GENERATOR}"
