@@ -143,6 +143,19 @@ if(TDFLUTTER_BUILD_TESTS OR TDFLUTTER_BUILD_SAMPLES OR TDFLUTTER_BUILD_BENCH)
     target_link_libraries(tdflutter_case_file_instances PUBLIC tdflutter_instances tdflutter::case_file)
     target_compile_definitions(tdflutter_case_file_instances PRIVATE TDFLUTTER_COMPILE_CASE_FILE_DEFINITIONS)
   endif()
+  # The library's declarations, parsed once for the programs' units (samples and tests reuse it:
+  # tdflutter_programs_pch(<target>)). A sample's unit took 5.2 s, 2.2 s with it. It is built at
+  # the programs' level, which its users must share: GCC takes a precompiled header's optimization
+  # level with it (a -O3 unit that used it compiled as at -O1), so the -O3 units (the command line,
+  # its render module, the benchmarks) parse for themselves. The case file and GoogleTest stay
+  # out: their defines would have to be every user's.
+  add_library(tdflutter_programs_pch OBJECT samples/common/precompiled.cpp)
+  target_link_libraries(tdflutter_programs_pch PUBLIC tdflutter_instances)
+  target_compile_options(tdflutter_programs_pch PRIVATE ${TDFLUTTER_PROGRAM_OPTIONS})
+  target_precompile_headers(tdflutter_programs_pch PRIVATE <tdflutter/tdflutter.hpp>)
+  function(tdflutter_programs_pch target)
+    target_precompile_headers(${target} REUSE_FROM tdflutter_programs_pch)
+  endfunction()
 endif()
 
 # The renderer first: samples and tests use tdflutter::render when it is there.

@@ -4,6 +4,7 @@ function(tdflutter_sample name)
   add_executable(${name} ${name}/main.cpp)
   target_link_libraries(${name} PRIVATE tdflutter_instances ${ARGN})
   target_compile_options(${name} PRIVATE ${TDFLUTTER_PROGRAM_OPTIONS})
+  tdflutter_programs_pch(${name})
 endfunction()
 
 tdflutter_sample(wedge)
@@ -22,8 +23,7 @@ if(NOT TARGET tdflutter::case_file)
   return()
 endif()
 
-# Samples that read case files. (A precompiled header shared by them was tried: its own compile
-# took what it saved, 83 -> 79 s for the nine.)
+# Samples that read case files.
 foreach(sample IN ITEMS steady_cascade forced_pitching frequency_domain convergence_study convergence_to_theory flutter)
   tdflutter_sample(${sample} tdflutter_case_file_instances)
 endforeach()

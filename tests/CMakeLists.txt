@@ -5,11 +5,9 @@ include(GoogleTest)
 
 # One executable per module keeps the build short on two cores; each test is a ctest test. The
 # cascade solvers and study stages come precompiled from tdflutter_instances, and the library's
-# and GoogleTest's headers from one precompiled header that every test shares (parsing them,
-# and the templates their inline functions use, was half of each test file's compile time).
-add_library(tdflutter_test_pch OBJECT pch.cpp)
-target_link_libraries(tdflutter_test_pch PUBLIC tdflutter_instances GTest::gtest)
-target_precompile_headers(tdflutter_test_pch PUBLIC <tdflutter/tdflutter.hpp> <gtest/gtest.h>)
+# headers from the precompiled header the samples use too (tdflutter_programs_pch, top-level
+# CMakeLists.txt). GoogleTest's are parsed by each test unit (0.4 s): in that header they would
+# put GoogleTest's defines on every sample.
 function(tdflutter_test name)
   # A module's test files compile as one unit: they share the templates they instantiate. The
   # unit includes them by paths relative to itself (CMake's own unity files name them absolutely,
@@ -25,7 +23,7 @@ function(tdflutter_test name)
   set_source_files_properties(${ARGN} PROPERTIES HEADER_FILE_ONLY ON)
   add_executable(${name} ${unit} ${ARGN})
   target_link_libraries(${name} PRIVATE tdflutter_instances GTest::gtest GTest::gtest_main)
-  target_precompile_headers(${name} REUSE_FROM tdflutter_test_pch)
+  tdflutter_programs_pch(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -68,6 +66,7 @@ endfunction()
 if(TARGET tdflutter::mpi)
   add_executable(test_mpi mpi/test_distributed_wheel.cpp)
   target_link_libraries(test_mpi PRIVATE tdflutter_instances tdflutter::mpi GTest::gtest)
+  tdflutter_programs_pch(test_mpi)
   foreach(ranks 1 2 3)
     tdflutter_mpi_test(mpi.distributed_wheel.ranks_${ranks} ${ranks} $<TARGET_FILE:test_mpi>)
   endforeach()
