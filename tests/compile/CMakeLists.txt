@@ -94,9 +94,6 @@ target_compile_definitions(tdflutter_headers_alone PRIVATE TDFLUTTER_SEPARATE_CO
 # Eigen and the standard library come precompiled: parsing them was half of each unit's time.
 # The check is about tdflutter's own includes; a missing standard or Eigen include would pass it.
 target_precompile_headers(tdflutter_headers_alone PRIVATE ${precompiled_headers})
-# Not through ccache: a unit compiles at -O0 in about the time ccache takes to hash the 130 MB
-# precompiled header it includes (1.0 s, against 2.1 s for a compile that is also stored).
-set_target_properties(tdflutter_headers_alone PROPERTIES CXX_COMPILER_LAUNCHER "")
 # The umbrella header-only, with its definitions, warnings on: the downstream test does that
 # (-Wall -Wextra -Wpedantic -Werror, tests/downstream/run.cmake) where the command line is built;
 # without it, this unit.

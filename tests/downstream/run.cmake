@@ -24,6 +24,7 @@ if(CCACHE)
   set(ENV{CCACHE_BASEDIR} "${SOURCE_DIR}")
   set(ENV{CCACHE_NOHASHDIR} 1)
   set(ENV{CCACHE_DEPEND} 1)
+  set(ENV{CCACHE_INODECACHE} 1)
   set(ENV{CCACHE_SLOPPINESS} "pch_defines,time_macros,include_file_mtime,include_file_ctime")
 endif()
 run_step(${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/downstream" -B "${consumer_build}" -G "${GENERATOR}"
