@@ -1,13 +1,31 @@
 find_package(GTest REQUIRED)
 # Every unit here at the programs' level (TDFLUTTER_PROGRAM_OPTIONS, top-level CMakeLists.txt).
 add_compile_options(${TDFLUTTER_PROGRAM_OPTIONS})
-include(GoogleTest)
 
 # One executable per module keeps the build short on two cores; each test is a ctest test. The
 # cascade solvers and study stages come precompiled from tdflutter_instances, and the library's
 # headers from the precompiled header the samples use too (tdflutter_programs_pch, top-level
 # CMakeLists.txt). GoogleTest's are parsed by each test unit (0.4 s): in that header they would
 # put GoogleTest's defines on every sample.
+# Each GoogleTest suite is one ctest test, module.suite (study.wheel runs every wheel.* case):
+# a suite's cases share what its first case computes (the reduced plate's steady flow, influence
+# runs), which one process per case computed again for each. test_study's cases took 42.6 s as
+# one process each, 14.9 s as one process per suite. The list is read from the executable after
+# each link, as gtest_discover_tests reads single cases.
+function(tdflutter_test_suites target)
+  string(REGEX REPLACE "^test_" "" module ${target})
+  set(suites_file ${CMAKE_CURRENT_BINARY_DIR}/${target}_suites.cmake)
+  add_custom_command(TARGET ${target} POST_BUILD BYPRODUCTS ${suites_file} VERBATIM
+                     COMMAND ${CMAKE_COMMAND} -DEXECUTABLE=$<TARGET_FILE:${target}> -DPREFIX=${module}.
+                             -DWORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR} -DOUTPUT=${suites_file}
+                             -P ${CMAKE_CURRENT_SOURCE_DIR}/gtest_suites.cmake)
+  # Until the executable is built, a test that says so (as gtest_discover_tests does).
+  set(include_file ${CMAKE_CURRENT_BINARY_DIR}/${target}_include.cmake)
+  file(WRITE ${include_file} "if(EXISTS [=[${suites_file}]=])\n  include([=[${suites_file}]=])\nelse()\n"
+                             "  add_test([=[${target}_NOT_BUILT]=] [=[${target}_NOT_BUILT]=])\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${include_file})
+endfunction()
+
 function(tdflutter_test name)
   # A module's test files compile as one unit: they share the templates they instantiate. The
   # unit includes them by paths relative to itself (CMake's own unity files name them absolutely,
@@ -24,7 +42,7 @@ function(tdflutter_test name)
   add_executable(${name} ${unit} ${ARGN})
   target_link_libraries(${name} PRIVATE tdflutter_instances GTest::gtest GTest::gtest_main)
   tdflutter_programs_pch(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  tdflutter_test_suites(${name})
 endfunction()
 
 tdflutter_test(test_flux flux/test_euler.cpp flux/test_dissipation.cpp flux/test_boundary_conditions.cpp)
