@@ -149,8 +149,8 @@ if(TDFLUTTER_BUILD_TESTS OR TDFLUTTER_BUILD_SAMPLES OR TDFLUTTER_BUILD_BENCH)
   # The library's declarations, parsed once for the programs' units (samples and tests reuse it:
   # tdflutter_programs_pch(<target>)). A sample's unit took 5.2 s, 2.2 s with it. It is built at
   # the programs' level, which its users must share: GCC takes a precompiled header's optimization
-  # level with it (a -O3 unit that used it compiled as at -O1), so the -O3 units (the command line,
-  # its render module, the benchmarks) parse for themselves. The case file and GoogleTest stay
+  # settings with it (the -O3 command line built with it had 501 kB of text instead of 593), so the
+  # -O3 units (the command line, its render module, the benchmarks) parse for themselves. The case file and GoogleTest stay
   # out: their defines would have to be every user's.
   add_library(tdflutter_programs_pch OBJECT samples/common/precompiled.cpp)
   target_link_libraries(tdflutter_programs_pch PUBLIC tdflutter_instances)

@@ -2,11 +2,12 @@ find_package(GTest REQUIRED)
 # Every unit here at the programs' level (TDFLUTTER_PROGRAM_OPTIONS, top-level CMakeLists.txt).
 add_compile_options(${TDFLUTTER_PROGRAM_OPTIONS})
 
-# One executable per module keeps the build short on two cores; each test is a ctest test. The
-# cascade solvers and study stages come precompiled from tdflutter_instances, and the library's
+# One executable per module keeps the build short on two cores; each suite is a ctest test
+# (below). The cascade solvers and study stages come precompiled from tdflutter_instances, and the library's
 # headers from the precompiled header the samples use too (tdflutter_programs_pch, top-level
 # CMakeLists.txt). GoogleTest's are parsed by each test unit (0.4 s): in that header they would
 # put GoogleTest's defines on every sample.
+
 # Each GoogleTest suite is one ctest test, module.suite (study.wheel runs every wheel.* case):
 # a suite's cases share what its first case computes (the reduced plate's steady flow, influence
 # runs), which one process per case computed again for each. test_study's cases took 42.6 s as
