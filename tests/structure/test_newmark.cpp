@@ -1,7 +1,7 @@
 // Newmark constant-average-acceleration integrator against exact SDOF/MDOF results.
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -125,9 +125,19 @@ TEST(TypicalSection, PitchPlungeReducesToPitchAndHasItsModalFrequencies) {
   EXPECT_DOUBLE_EQ(uncoupled.forces({0.3, 0.1})[1], pitch.forces({0.3, 0.1})[0]);
   // Coupled section: a free response projected on each mode oscillates at that mode's ω.
   const structure::pitch_plunge_section s(p, 0.2, 0.6);
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> modes(s.stiffness(), s.mass());
-  const Eigen::Vector2d omega = modes.eigenvalues().cwiseSqrt();
-  const Eigen::Matrix2d phi = modes.eigenvectors();
+  // Its modes in closed form: λ = ω² are the roots of det(K − λM) = 0, a quadratic, and
+  // (K − λM)φ = 0 gives φ from K's and M's first rows, scaled to φᵀMφ = 1.
+  const Eigen::Matrix2d m = s.mass(), k = s.stiffness();
+  const double qa = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0), qc = k(0, 0) * k(1, 1) - k(0, 1) * k(1, 0);
+  const double qb = -(k(0, 0) * m(1, 1) + k(1, 1) * m(0, 0) - k(0, 1) * m(1, 0) - k(1, 0) * m(0, 1));
+  const double root = std::sqrt(qb * qb - 4.0 * qa * qc);
+  const Eigen::Vector2d lambda((-qb - root) / (2.0 * qa), (-qb + root) / (2.0 * qa));
+  const Eigen::Vector2d omega = lambda.cwiseSqrt();
+  Eigen::Matrix2d phi;
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Vector2d v(-(k(0, 1) - lambda[i] * m(0, 1)), k(0, 0) - lambda[i] * m(0, 0));
+    phi.col(i) = v / std::sqrt(v.dot(m * v));
+  }
   const double dt = 2.0 * pi / omega[1] / 400.0;
   const newmark<>::stepper<2> st(s.mass(), s.damping(), s.stiffness(), dt);
   auto state = st.start(phi.col(0) + phi.col(1), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());

@@ -4,7 +4,9 @@
 // multi-channel matrix pencil on an exact two-mode signal.
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -49,16 +51,49 @@ struct piston_theory {
   }
 };
 
+// The four p of a two-DOF system M q'' + C q' + K q = 0 (q = q̂ e^{pτ}), found without an
+// eigensolver: the roots of the quartic det(M p² + C p + K) = 0 by Weierstrass' simultaneous
+// iteration (Durand–Kerner), each polished by Newton's method on the quartic.
+std::array<complex, 4> quadratic_eigenvalues(const Eigen::Matrix2d& m, const Eigen::Matrix2d& c, const Eigen::Matrix2d& k) {
+  // (a2 p² + a1 p + a0)(b2 p² + b1 p + b0) as the coefficients of p⁰ … p⁴.
+  const auto times = [](double a2, double a1, double a0, double b2, double b1, double b0) {
+    return std::array<double, 5>{a0 * b0, a1 * b0 + a0 * b1, a2 * b0 + a1 * b1 + a0 * b2, a2 * b1 + a1 * b2, a2 * b2};
+  };
+  const auto diagonal = times(m(0, 0), c(0, 0), k(0, 0), m(1, 1), c(1, 1), k(1, 1));
+  const auto coupling = times(m(0, 1), c(0, 1), k(0, 1), m(1, 0), c(1, 0), k(1, 0));
+  std::array<double, 5> q{};  // monic: q[4] = 1
+  for (std::size_t i = 0; i < 5; ++i) q[i] = (diagonal[i] - coupling[i]) / (diagonal[4] - coupling[4]);
+  const auto value = [&](complex p) { return (((p + q[3]) * p + q[2]) * p + q[1]) * p + q[0]; };
+  const auto slope = [&](complex p) { return ((4.0 * p + 3.0 * q[3]) * p + 2.0 * q[2]) * p + q[1]; };
+  double bound = 0.0;  // every root lies within 1 + max |q_i| (Cauchy)
+  for (std::size_t i = 0; i < 4; ++i) bound = std::max(bound, std::abs(q[i]));
+  std::array<complex, 4> p;
+  for (std::size_t i = 0; i < 4; ++i) p[i] = (1.0 + bound) * std::pow(complex(0.4, 0.9), static_cast<int>(i));
+  for (int sweep = 0; sweep < 500; ++sweep) {
+    double change = 0.0;
+    for (std::size_t i = 0; i < 4; ++i) {
+      complex others = 1.0;
+      for (std::size_t j = 0; j < 4; ++j)
+        if (j != i) others *= p[i] - p[j];
+      const complex step = value(p[i]) / others;
+      p[i] -= step;
+      change = std::max(change, std::abs(step) / std::max(std::abs(p[i]), 1e-300));
+    }
+    if (change < 1e-15) break;
+  }
+  for (auto& root : p)
+    for (int n = 0; n < 3; ++n) root -= value(root) / slope(root);
+  return p;
+}
+
 // The largest growth rate of M q'' + (C − D B) q' + (K − D A0) q = 0 at V*.
 double direct_growth(double v_star, double mu, double x_alpha, double omega_ratio, const piston_theory& aero) {
   const structure::pitch_plunge_section s(section(v_star, mu), x_alpha, omega_ratio);
   const Eigen::Matrix<double, 2, 2> d = analysis::detail::load_map(s);
-  const Eigen::Matrix2d minv = s.mass().inverse();
-  Eigen::Matrix4d a = Eigen::Matrix4d::Zero();
-  a.topRightCorner<2, 2>().setIdentity();
-  a.bottomLeftCorner<2, 2>() = -minv * (s.stiffness() - d * aero.stiffness_part());
-  a.bottomRightCorner<2, 2>() = -minv * (s.damping() - d * aero.rate_part());
-  return Eigen::EigenSolver<Eigen::Matrix4d>(a).eigenvalues().real().maxCoeff();
+  double growth = -1e300;
+  for (const complex p : quadratic_eigenvalues(s.mass(), s.damping() - d * aero.rate_part(), s.stiffness() - d * aero.stiffness_part()))
+    growth = std::max(growth, p.real());
+  return growth;
 }
 
 }  // namespace
@@ -70,15 +105,11 @@ TEST(pk_flutter, with_no_aerodynamics_the_modes_are_the_structures) {
   const auto none = [](double) { return Eigen::Matrix2cd::Zero().eval(); };
   const auto modes = analysis::pk_modes(s, none);
   // The exact eigenvalues of the damped structure.
-  Eigen::Matrix4d a = Eigen::Matrix4d::Zero();
-  a.topRightCorner<2, 2>().setIdentity();
-  a.bottomLeftCorner<2, 2>() = -s.mass().inverse() * s.stiffness();
-  a.bottomRightCorner<2, 2>() = -s.mass().inverse() * s.damping();
-  const Eigen::Vector4cd exact = Eigen::EigenSolver<Eigen::Matrix4d>(a).eigenvalues();
+  const auto exact = quadratic_eigenvalues(s.mass(), s.damping(), s.stiffness());
   ASSERT_EQ(modes.size(), 2u);
   for (const auto& m : modes) {
     double nearest = 1e300;
-    for (int j = 0; j < 4; ++j) nearest = std::min(nearest, std::abs(exact[j] - m.p));
+    for (const complex e : exact) nearest = std::min(nearest, std::abs(e - m.p));
     EXPECT_LT(nearest, 1e-12 * std::abs(m.p));
     EXPECT_TRUE(m.converged);
     EXPECT_GT(m.damping_ratio, 0.0);
