@@ -147,16 +147,19 @@ if(TDFLUTTER_BUILD_TESTS OR TDFLUTTER_BUILD_SAMPLES OR TDFLUTTER_BUILD_BENCH)
     target_compile_definitions(tdflutter_case_file_instances PRIVATE TDFLUTTER_COMPILE_CASE_FILE_DEFINITIONS)
   endif()
   # The library's declarations, parsed once for the programs' units (samples and tests reuse it:
-  # tdflutter_programs_pch(<target>)). A sample's unit took 5.2 s, 2.2 s with it. It is built at
+  # tdflutter_program_unit(<target>)). A sample's unit took 5.2 s, 2.2 s with it. It is built at
   # the programs' level, which its users must share: GCC takes a precompiled header's optimization
   # settings with it (the -O3 command line built with it had 501 kB of text instead of 593), so the
-  # -O3 units (the command line, its render module, the benchmarks) parse for themselves. The case file and GoogleTest stay
-  # out: their defines would have to be every user's.
+  # -O3 units (the command line, its render module, the timing benchmarks) parse for themselves.
+  # The case file and GoogleTest stay out: their defines would have to be every user's.
   add_library(tdflutter_programs_pch OBJECT samples/common/precompiled.cpp)
   target_link_libraries(tdflutter_programs_pch PUBLIC tdflutter_instances)
   target_compile_options(tdflutter_programs_pch PRIVATE ${TDFLUTTER_PROGRAM_OPTIONS})
   target_precompile_headers(tdflutter_programs_pch PRIVATE <tdflutter/tdflutter.hpp>)
-  function(tdflutter_programs_pch target)
+  # A program's own unit: at the programs' level and with their precompiled header, together,
+  # since the header is only valid at its own level.
+  function(tdflutter_program_unit target)
+    target_compile_options(${target} PRIVATE ${TDFLUTTER_PROGRAM_OPTIONS})
     target_precompile_headers(${target} REUSE_FROM tdflutter_programs_pch)
   endfunction()
 endif()

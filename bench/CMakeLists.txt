@@ -2,8 +2,7 @@
 # the instances' (-O3): its own unit is at the programs' level with their precompiled header.
 add_executable(bench_memory bench_memory.cpp)
 target_link_libraries(bench_memory PRIVATE tdflutter_instances)
-target_compile_options(bench_memory PRIVATE ${TDFLUTTER_PROGRAM_OPTIONS})
-tdflutter_programs_pch(bench_memory)
+tdflutter_program_unit(bench_memory)
 
 # The deforming channel of bench_step for a given number of steps: counted under valgrind by
 # bench/roofline.sh (flops and bytes per point per step).
@@ -18,8 +17,7 @@ target_link_libraries(peer_cascade_steps PRIVATE tdflutter_instances)
 if(TARGET tdflutter::case_file)
   add_executable(passage_foam_mesh peers/passage_foam_mesh.cpp)
   target_link_libraries(passage_foam_mesh PRIVATE tdflutter_case_file_instances)
-  target_compile_options(passage_foam_mesh PRIVATE ${TDFLUTTER_PROGRAM_OPTIONS})  # a writer: times nothing
-  tdflutter_programs_pch(passage_foam_mesh)
+  tdflutter_program_unit(passage_foam_mesh)  # a writer: times nothing
   # The writer checks its own mesh (6 faces a cell, periodic partners a gap apart) and prints its
   # counts only if they hold: 101 x 14 nodes, 100 x 13 cells, the wake's 16 face pairs merged.
   if(TDFLUTTER_BUILD_TESTS)

@@ -3,8 +3,7 @@
 function(tdflutter_sample name)
   add_executable(${name} ${name}/main.cpp)
   target_link_libraries(${name} PRIVATE tdflutter_instances ${ARGN})
-  target_compile_options(${name} PRIVATE ${TDFLUTTER_PROGRAM_OPTIONS})
-  tdflutter_programs_pch(${name})
+  tdflutter_program_unit(${name})
 endfunction()
 
 tdflutter_sample(wedge)

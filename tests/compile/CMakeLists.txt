@@ -107,7 +107,7 @@ endif()
 # Concept checks are static_asserts: this test passes by compiling, and runs to show it did.
 add_executable(test_concepts test_concepts.cpp)
 target_link_libraries(test_concepts PRIVATE tdflutter_instances)
-tdflutter_programs_pch(test_concepts)
+tdflutter_program_unit(test_concepts)
 add_test(NAME compile.concepts COMMAND test_concepts)
 
 # A wrong type is rejected with the concept's name: each file in fail/ must not compile, and the
