@@ -200,7 +200,7 @@ TDFLUTTER_INLINE search_result flutter_search(const std::function<response_point
   return r;
 }
 #else
-    ;
+;
 #endif
 
 }  // namespace tdflutter::analysis

@@ -135,7 +135,7 @@ template <class KbOf>
   return r;
 }
 #else
-    ;
+;
 #endif
 
 /// The passages of an influence window: `below` and `above` the reference blade.

@@ -70,7 +70,7 @@ TDFLUTTER_INLINE std::vector<double> response_identity(const cascade_case& c, co
   return id;
 }
 #else
-    ;
+;
 #endif
 TDFLUTTER_INLINE const structure::pitch_plunge_section* bending_of(const structure::pitch_plunge_section& s)
 #if TDFLUTTER_DEFINITIONS

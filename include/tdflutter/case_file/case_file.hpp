@@ -71,7 +71,7 @@ TDFLUTTER_INLINE void read_choice(const std::filesystem::path& file, const toml:
   throw case_file_error(where(file, *t.get(key)) + ": " + name + " = '" + out + "' (allowed: " + list + ")");
 }
 #else
-    ;
+;
 #endif
 
 /// geometry.section's names, in the order of grid::airfoil_section::shape.
@@ -110,7 +110,7 @@ TDFLUTTER_INLINE void read_coordinates_file(const std::filesystem::path& file, c
   }
 }
 #else
-    ;
+;
 #endif
 
 TDFLUTTER_INLINE void read_flow_and_geometry(const std::filesystem::path& file, const toml::table& root, study::analysis_case& a)
@@ -264,7 +264,7 @@ TDFLUTTER_INLINE void read_structure_and_unsteady(const std::filesystem::path& f
   read_time_scheme(file, *t, "unsteady", u.time_scheme);
 }
 #else
-    ;
+;
 #endif
 
 TDFLUTTER_INLINE void read_frequency_domain_and_flutter(const std::filesystem::path& file, const toml::table& root,
@@ -345,7 +345,7 @@ TDFLUTTER_INLINE void read_list(const std::filesystem::path& file, const toml::t
   }
 }
 #else
-    ;
+;
 #endif
 
 /// A name key of the wheel: one of `names`, mapped to its enum.
@@ -428,7 +428,7 @@ TDFLUTTER_INLINE case_file from_table(const std::filesystem::path& file, toml::t
   return c;
 }
 #else
-    ;
+;
 #endif
 
 /// The same from text in memory (`name` stands for the file in messages): what the fuzzer drives.
@@ -448,7 +448,7 @@ TDFLUTTER_INLINE case_file read_text(std::string_view text, const std::filesyste
   return from_table(name, std::move(root), overrides);
 }
 #else
-    ;
+;
 #endif
 
 TDFLUTTER_INLINE case_file read(const std::filesystem::path& file, const std::vector<std::string>& overrides = {})

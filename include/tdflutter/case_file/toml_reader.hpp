@@ -70,7 +70,7 @@ TDFLUTTER_INLINE void apply_overrides(const std::filesystem::path& file, toml::t
   }
 }
 #else
-    ;
+;
 #endif
 
 /// Checks that a table holds only the allowed keys.

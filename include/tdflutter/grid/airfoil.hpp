@@ -302,7 +302,7 @@ TDFLUTTER_INLINE std::vector<double> curvature_weighted_lengths(const std::vecto
   return out;
 }
 #else
-    ;
+;
 #endif
 
 }  // namespace detail
@@ -367,7 +367,7 @@ TDFLUTTER_INLINE std::vector<double> curvature_weighted_lengths(const std::vecto
   return out;
 }
 #else
-    ;
+;
 #endif
 
 }  // namespace tdflutter::grid

@@ -221,7 +221,7 @@ TDFLUTTER_INLINE bool segments_cross(const Eigen::Vector2d& a, const Eigen::Vect
   return ((o1 > 0) != (o2 > 0)) && ((o3 > 0) != (o4 > 0)) && o1 != 0 && o2 != 0 && o3 != 0 && o4 != 0;
 }
 #else
-    ;
+;
 #endif
 
 /// The first pair of crossing edges of the closed polygon, by a sweep over x (each edge is
@@ -436,7 +436,7 @@ TDFLUTTER_INLINE double contour_thickness(const std::vector<Eigen::Vector2d>& p,
   return section_from_points(path.string(), detail::read_section_points(path.string(), in), o);
 }
 #else
-    ;
+;
 #endif
 
 /// The section of a coordinate file as an airfoil_section (geometry.section = "coordinates").
@@ -447,7 +447,7 @@ TDFLUTTER_INLINE double contour_thickness(const std::vector<Eigen::Vector2d>& p,
   return airfoil_section::from_points(std::make_shared<const section_contour>(read_section_file(path, o)));
 }
 #else
-    ;
+;
 #endif
 
 /// Any section as a Selig file: a name line, then the dense contour the grid is built from,

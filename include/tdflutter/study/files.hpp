@@ -120,7 +120,7 @@ TDFLUTTER_INLINE void write_frequency_domain_csv(const std::filesystem::path& fi
   csv.commit();
 }
 #else
-    ;
+;
 #endif
 
 /// One row per C_k of every run (k ascending per run), exact doubles: k_b, k, C_k of c_m and
@@ -171,7 +171,7 @@ TDFLUTTER_INLINE void write_influence_csv(const std::filesystem::path& directory
   csv.commit();
 }
 #else
-    ;
+;
 #endif
 
 /// "response_v0.8473.csv": the file name of the response at V*.
@@ -213,7 +213,7 @@ TDFLUTTER_INLINE void write_response_csv(const std::filesystem::path& file, cons
   out.commit();
 }
 #else
-    ;
+;
 #endif
 
 /// The last completed level of a diverged response, one .vts per passage (density, pressure,
@@ -599,7 +599,7 @@ TDFLUTTER_INLINE void write_analysis_files(const std::filesystem::path& director
   t.commit();
 }
 #else
-    ;
+;
 #endif
 
 }  // namespace tdflutter::study

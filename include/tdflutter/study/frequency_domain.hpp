@@ -34,7 +34,7 @@ namespace detail {
   return nullptr;
 }
 #else
-    ;
+;
 #endif
 
 /// Im{c_m} of the run at (σ, k_b) among `runs`, NaN if there is none.
@@ -196,7 +196,7 @@ void group_sweep(const analysis_case& c, const Runs& runs, frequency_domain_resu
   return x;
 }
 #else
-    ;
+;
 #endif
 
 template <class Model, class Observer>

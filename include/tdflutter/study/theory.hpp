@@ -144,7 +144,7 @@ TDFLUTTER_INLINE theory_result solve_linear_theory(const analysis_case& c, int t
   return r;
 }
 #else
-    ;
+;
 #endif
 
 template <class Observer>

@@ -138,7 +138,7 @@ TDFLUTTER_INLINE bool prediction_runs_first(const analysis_case& c, const std::v
          predicted_v_star > sorted_speeds[0] && predicted_v_star < sorted_speeds[1];
 }
 #else
-    ;
+;
 #endif
 
 /// A response run ahead of the search that will ask for it, and its wall time.

@@ -96,7 +96,7 @@ struct wheel_response_result {
   return s;
 }
 #else
-    ;
+;
 #endif
 
 /// One free response of the whole wheel at V* with the flow model `Model`: N = w.blades passages
@@ -236,7 +236,7 @@ std::vector<cascade::influence_coefficients> influence_runs(const analysis_case&
       wheel_row(c, w, v_star), [&](double kb) { return cascade::interpolate_in_frequency(runs, kb); }, per_mode_frequency);
 }
 #else
-    ;
+;
 #endif
 
 }  // namespace tdflutter::study
