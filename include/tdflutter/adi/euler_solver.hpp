@@ -194,32 +194,51 @@ class euler_solver {
     x_n_ = grid_.x();
     y_n_ = grid_.y();
     motion_.displace(grid_, tau_ + dtau);
-    // The velocity's change over the step is the nodes' acceleration (first order in Δτ: a wall
-    // condition multiplies it by the first spacing). Kept out of checkpoints: the next step makes it.
-    grid_.x_acceleration() = -grid_.x_velocity() / dtau;
-    grid_.y_acceleration() = -grid_.y_velocity() / dtau;
-    grid_.x_velocity() = (a.a0 * grid_.x() + a.a1 * x_n_ + a.a2 * x_nm1_) / dtau;
-    grid_.y_velocity() = (a.a0 * grid_.y() + a.a1 * y_n_ + a.a2 * y_nm1_) / dtau;
-    grid_.x_acceleration() += grid_.x_velocity() / dtau;
-    grid_.y_acceleration() += grid_.y_velocity() / dtau;
+    node_rates(grid_.x(), x_n_, x_nm1_, grid_.x_velocity(), grid_.x_acceleration(), dtau, a);
+    node_rates(grid_.y(), y_n_, y_nm1_, grid_.y_velocity(), grid_.y_acceleration(), dtau, a);
     grid_.update_metrics();
+    // Vⁿ⁺¹ by the GCL, Vⁿ taken from the V it replaces in the same pass (a copy of the field
+    // first was a pass more over memory); the edges keep their volumes.
     std::swap(volume_nm1_, volume_n_);
-    volume_n_ = volume_;
-    const auto& xt = grid_.xi_t();
-    const auto& et = grid_.eta_t();
     const int ni = grid_.ni(), nj = grid_.nj();
-    const double *x_t = xt.data(), *e_t = et.data();
-    for (int j = 1; j < nj - 1; ++j)
+    const double *x_t = grid_.xi_t().data(), *e_t = grid_.eta_t().data();
+    double *__restrict v = volume_.data(), *__restrict v_n = volume_n_.data();
+    const double* v_nm1 = volume_nm1_.data();
+    const double a0 = a.a0, a1 = a.a1, a2 = a.a2;
+    std::copy_n(v, ni, v_n);
+    std::copy_n(v + (nj - 1) * ni, ni, v_n + (nj - 1) * ni);
+    for (int j = 1; j < nj - 1; ++j) {
+      v_n[j * ni] = v[j * ni];
+      v_n[(j + 1) * ni - 1] = v[(j + 1) * ni - 1];
       for (int k = j * ni + 1; k < (j + 1) * ni - 1; ++k) {
         const double divergence = 0.5 * (x_t[k + 1] - x_t[k - 1]) + 0.5 * (e_t[k + ni] - e_t[k - ni]);
-        volume_[k] = (-a.a1 * volume_n_[k] - a.a2 * volume_nm1_[k] - dtau * divergence) / a.a0;
+        const double now = v[k];
+        v_n[k] = now;
+        v[k] = (-a1 * now - a2 * v_nm1[k] - dtau * divergence) / a0;
       }
+    }
     if (const auto node = first_non_positive_volume()) {  // checked after the loop above, which then vectorizes
       const auto [i, j] = *node;
       std::ostringstream m;
       m << "euler_solver: the moving grid folded: GCL volume " << volume_(i, j) << " at node (" << i << ", " << j
         << ") at tau = " << tau_ + dtau;
       throw divergence_error(m.str());
+    }
+  }
+
+  /// One coordinate's node velocities x_τ = (a₀xⁿ⁺¹ + a₁xⁿ + a₂xⁿ⁻¹)/Δτ and their change over
+  /// the step, the nodes' acceleration (first order in Δτ: a wall condition multiplies it by the
+  /// first spacing; kept out of checkpoints, the next step makes it), in one pass: as six array
+  /// expressions they were six passes over memory, which on grids beyond the caches cost.
+  static void node_rates(const Eigen::ArrayXXd& x, const Eigen::ArrayXXd& x_n, const Eigen::ArrayXXd& x_nm1,
+                         Eigen::ArrayXXd& velocity, Eigen::ArrayXXd& acceleration, double dtau, const adi::time_coefficients& a) {
+    acceleration.resize(x.rows(), x.cols());  // sized on the first step only
+    const double *p = x.data(), *p_n = x_n.data(), *p_nm1 = x_nm1.data();
+    double *__restrict v = velocity.data(), *__restrict acc = acceleration.data();
+    for (Eigen::Index k = 0, n = x.size(); k < n; ++k) {
+      const double previous = v[k];
+      v[k] = (a.a0 * p[k] + a.a1 * p_n[k] + a.a2 * p_nm1[k]) / dtau;
+      acc[k] = -previous / dtau + v[k] / dtau;
     }
   }
 
