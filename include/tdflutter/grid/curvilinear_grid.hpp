@@ -86,16 +86,7 @@ class curvilinear_grid {
   /// on a grid that had not folded (flat plate 797 × 22 at 2°). Where a metric is one-sided
   /// (the first and last lines across it) the node's own velocity is kept.
   void update_time_metrics() {
-    const int n_i = ni(), n_j = nj(), inner_i = n_i - 2, inner_j = n_j - 2;
-    // ξ̂ metrics difference j ± 1, across columns
-    for (int j : {0, n_j - 1}) xi_t_.col(j) = -(x_dot_.col(j) * xi_x_.col(j) + y_dot_.col(j) * xi_y_.col(j));
-    xi_t_.middleCols(1, inner_j) = -(0.5 * (x_dot_.rightCols(inner_j) + x_dot_.leftCols(inner_j)) * xi_x_.middleCols(1, inner_j) +
-                                     0.5 * (y_dot_.rightCols(inner_j) + y_dot_.leftCols(inner_j)) * xi_y_.middleCols(1, inner_j));
-    // η̂ metrics difference i ± 1, across rows
-    for (int i : {0, n_i - 1}) eta_t_.row(i) = -(x_dot_.row(i) * eta_x_.row(i) + y_dot_.row(i) * eta_y_.row(i));
-    eta_t_.middleRows(1, inner_i) =
-        -(0.5 * (x_dot_.bottomRows(inner_i) + x_dot_.topRows(inner_i)) * eta_x_.middleRows(1, inner_i) +
-          0.5 * (y_dot_.bottomRows(inner_i) + y_dot_.topRows(inner_i)) * eta_y_.middleRows(1, inner_i));
+    for (int j = 0; j < nj(); ++j) time_metrics_of_row(j);
   }
 
   /// The volumes the flux balance belongs to: at an interior node a quarter of the area of the
@@ -121,6 +112,25 @@ class curvilinear_grid {
     if (j == 0) return 0.5 * (-3.0 * f(i, 0) + 4.0 * f(i, 1) - f(i, 2));
     if (j == n - 1) return 0.5 * (3.0 * f(i, n - 1) - 4.0 * f(i, n - 2) + f(i, n - 3));
     return 0.5 * (f(i, j + 1) - f(i, j - 1));
+  }
+  /// ξ̂_t, η̂_t of row j (update_time_metrics): the ξ̂ metrics difference j ± 1, across the
+  /// rows, the η̂ metrics i ± 1, along it; on the first and last row and column the node's own
+  /// velocity. A row at a time so that update_metrics forms them with the row's spatial metrics,
+  /// while those are in cache (a pass over the grid fewer than after all of them).
+  void time_metrics_of_row(int j) {
+    const int n_i = ni(), row = j * n_i;
+    const double *xd = x_dot_.data() + row, *yd = y_dot_.data() + row;
+    const double *xx = xi_x_.data() + row, *xy = xi_y_.data() + row, *ex = eta_x_.data() + row, *ey = eta_y_.data() + row;
+    double *xt = xi_t_.data() + row, *et = eta_t_.data() + row;
+    if (j == 0 || j == nj() - 1) {
+      for (int i = 0; i < n_i; ++i) xt[i] = -(xd[i] * xx[i] + yd[i] * xy[i]);
+    } else {
+      for (int i = 0; i < n_i; ++i)
+        xt[i] = -(0.5 * (xd[i + n_i] + xd[i - n_i]) * xx[i] + 0.5 * (yd[i + n_i] + yd[i - n_i]) * xy[i]);
+    }
+    et[0] = -(xd[0] * ex[0] + yd[0] * ey[0]);
+    for (int i = 1; i < n_i - 1; ++i) et[i] = -(0.5 * (xd[i + 1] + xd[i - 1]) * ex[i] + 0.5 * (yd[i + 1] + yd[i - 1]) * ey[i]);
+    et[n_i - 1] = -(xd[n_i - 1] * ex[n_i - 1] + yd[n_i - 1] * ey[n_i - 1]);
   }
   static std::string shape(const Eigen::ArrayXXd& a) {
     return std::to_string(a.rows()) + " x " + std::to_string(a.cols());
@@ -159,6 +169,7 @@ TDFLUTTER_INLINE void curvilinear_grid::update_metrics() {
   for (int j = 0; j < n_j; ++j) {
     if (j == 0 || j == n_j - 1) {  // one-sided in η: node by node
       for (int i = 0; i < n_i; ++i) at_node(i, j);
+      time_metrics_of_row(j);
       continue;
     }
     at_node(0, j);
@@ -169,8 +180,8 @@ TDFLUTTER_INLINE void curvilinear_grid::update_metrics() {
       set(i, j, 0.5 * (x[i + 1] - x[i - 1]), 0.5 * (y[i + 1] - y[i - 1]), 0.5 * (x[i + n_i] - x[i - n_i]),
           0.5 * (y[i + n_i] - y[i - n_i]));
     at_node(n_i - 1, j);
+    time_metrics_of_row(j);
   }
-  update_time_metrics();
 }
 
 TDFLUTTER_INLINE Eigen::ArrayXXd curvilinear_grid::control_volumes() const {
