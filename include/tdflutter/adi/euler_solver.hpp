@@ -256,9 +256,12 @@ class euler_solver {
     const int ni = grid_.ni(), nj = grid_.nj();
     if constexpr (on_lanes) node_terms_on_lanes();
     else node_terms_by_node();
-    for (int j = 1; j < nj - 1; ++j)
-      for (int k = j * ni + 1; k < (j + 1) * ni - 1; ++k)
-        residual_[k] = 0.5 * (flux_xi_[k + 1] - flux_xi_[k - 1] + flux_eta_[k + ni] - flux_eta_[k - ni]);
+    {  // the fields as local pointers: Eigen's packet stores may alias anything, members included
+      state_type* r = residual_.data();
+      const state_type *f = flux_xi_.data(), *g = flux_eta_.data();
+      for (int j = 1; j < nj - 1; ++j)
+        for (int k = j * ni + 1; k < (j + 1) * ni - 1; ++k) r[k] = 0.5 * (f[k + 1] - f[k - 1] + g[k + ni] - g[k - ni]);
+    }
     if constexpr (on_lanes) {
       for (int j = 1; j < nj - 1; ++j) add_xi_dissipation_on_lanes(j);
       for (int i = 1; i < ni - 1; i += lanes_per_group) add_eta_dissipation_on_lanes(i, std::min(lanes_per_group, ni - 1 - i));
@@ -496,12 +499,15 @@ class euler_solver {
     sweep_.solve(sys, rhs_);
     double change = 0.0;
     const int ni = grid_.ni(), nj = grid_.nj();
+    const unsigned char* held_nodes = held_.size() != 0 ? held_.data() : nullptr;
+    state_type* nodes = q_.data();
+    const state_type* dq = rhs_.data();
     for (int j = 1; j < nj - 1; ++j)
       for (int k = j * ni + 1; k < (j + 1) * ni - 1; ++k) {
-        if (held(k)) continue;
-        state_type& q = q_[k];
-        q += rhs_[k];
-        change = std::max(change, rhs_[k].cwiseAbs().maxCoeff());
+        if (held_nodes && held_nodes[k]) continue;
+        state_type& q = nodes[k];
+        q += dq[k];
+        change = std::max(change, dq[k].cwiseAbs().maxCoeff());
         if (!(q[0] > 0.0 && flux_.pressure(q) > 0.0)) unphysical(k % ni, k / ni);
       }
     conditions_.apply(q_, grid_, flux_);
@@ -611,15 +617,21 @@ double euler_solver<Flux, Scheme, Conditions, Motion>::subiterate(double dtau) {
   const auto a = time_scheme_type::coefficients(step_);
   const int ni = grid_.ni(), nj = grid_.nj();
   compute_spatial_residual();
+  // The fields as local pointers (Eigen's packet stores may alias anything, so members would be
+  // loaded again after every store).
+  const unsigned char* held_nodes = held_.size() != 0 ? held_.data() : nullptr;
+  const double *v_now = volume_.data(), *v_n = volume_n_.data(), *v_nm1 = volume_nm1_.data();
+  const state_type *r = residual_.data(), *q = q_.data(), *q_n = q_n_.data(), *q_nm1 = q_nm1_.data();
+  double* scale = scale_.data();
+  state_type* rhs = rhs_.data();
+  const double a0 = a.a0, a1 = a.a1, a2 = a.a2;
   for (int j = 1; j < nj - 1; ++j)
     for (int k = j * ni + 1; k < (j + 1) * ni - 1; ++k) {  // interior nodes of row j, by flat index
-      const double v = volume_[k];
-      scale_[k] = dtau / (a.a0 * v);
-      rhs_[k] = held(k) ? state_type::Zero().eval()
-                        : ((dtau * residual_[k] + a.a0 * v * q_[k] + a.a1 * volume_n_[k] * q_n_[k] +
-                            a.a2 * volume_nm1_[k] * q_nm1_[k]) /
-                           (-a.a0 * v))
-                              .eval();
+      const double v = v_now[k];
+      scale[k] = dtau / (a0 * v);
+      rhs[k] = (held_nodes && held_nodes[k])
+                   ? state_type::Zero().eval()
+                   : ((dtau * r[k] + a0 * v * q[k] + a1 * v_n[k] * q_n[k] + a2 * v_nm1[k] * q_nm1[k]) / (-a0 * v)).eval();
     }
   return solve_and_update();
 }
