@@ -8,6 +8,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <map>
 #include <numbers>
 #include <span>
 #include <vector>
@@ -38,6 +39,13 @@ struct wheel_plate {
     if (influence.empty())
       influence = study::influence_runs<cascade::bdf2_flow>(c, steady, study::wheel_influence_frequencies(w), quiet);
     return influence;
+  }
+  // The tuned 4-blade wheel's response at V*, computed once for the two tests that use it.
+  std::map<double, study::wheel_response_result> tuned;
+  const study::wheel_response_result& tuned_wheel(double v) {
+    auto it = tuned.find(v);
+    if (it == tuned.end()) it = tuned.emplace(v, study::wheel_response<cascade::bdf2_flow>(c, wheel(4), steady, v, quiet)).first;
+    return it->second;
   }
 };
 wheel_plate& wheel_case() { return tdflutter_tests::shared<wheel_plate>(); }
@@ -78,7 +86,7 @@ TEST(wheel, every_traveling_wave_from_one_random_start_is_the_tuned_group_respon
   auto& r = wheel_case();
   const auto w = r.wheel(4);
   for (const double v : {0.6, 1.0}) {
-    const auto wheel = study::wheel_response<cascade::bdf2_flow>(r.c, w, r.steady, v, r.quiet);
+    const auto& wheel = r.tuned_wheel(v);
     ASSERT_EQ(wheel.waves.size(), 4u);
     double least_wheel = 1e300, least_tuned = 1e300;
     int least_wheel_n = -1, least_tuned_n = -1;
@@ -111,7 +119,7 @@ TEST(wheel, the_reduced_order_model_agrees_with_the_time_domain_wheel) {
     if (delta > 0.0) w.mistuning = study::mistuning_pattern::alternate, w.mistuning_delta = delta;
     const auto& runs = r.influence_runs(w);
     for (const double v : {0.6, 1.0}) {
-      const auto wheel = study::wheel_response<cascade::bdf2_flow>(r.c, w, r.steady, v, r.quiet);
+      const auto& wheel = delta > 0.0 ? study::wheel_response<cascade::bdf2_flow>(r.c, w, r.steady, v, r.quiet) : r.tuned_wheel(v);
       const auto model = study::wheel_reduced_order(r.c, w, runs, v);
       ASSERT_EQ(model.size(), 4u);
       for (const auto& x : wheel.modes) {
