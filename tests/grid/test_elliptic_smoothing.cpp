@@ -40,9 +40,20 @@ const std::vector<cascade::cascade_case>& paper_cases() {
   return cases;
 }
 
+// both(c) of paper_cases()[n], made once for the two tests that look at them.
+const pair_of_grids& paper_pair(std::size_t n) {
+  static const std::vector<pair_of_grids> pairs = [] {
+    std::vector<pair_of_grids> v;
+    for (const auto& c : paper_cases()) v.push_back(both(c));
+    return v;
+  }();
+  return pairs[n];
+}
+
 TEST(elliptic_smoothing, keeps_the_airfoil_the_outer_line_the_fan_and_the_wake_cut_pairing) {
-  for (const auto& c : paper_cases()) {
-    const auto p = both(c);
+  for (std::size_t n = 0; n < paper_cases().size(); ++n) {
+    const auto& c = paper_cases()[n];
+    const auto& p = paper_pair(n);
     const auto& a = p.algebraic.grid;
     const auto& e = p.elliptic.grid;
     const auto& l = p.elliptic.layout;
@@ -80,8 +91,9 @@ TEST(elliptic_smoothing, keeps_the_airfoil_the_outer_line_the_fan_and_the_wake_c
 }
 
 TEST(elliptic_smoothing, makes_the_grid_near_orthogonal_at_the_whole_airfoil_with_the_same_first_spacing) {
-  for (const auto& c : paper_cases()) {
-    const auto p = both(c);
+  for (std::size_t n = 0; n < paper_cases().size(); ++n) {
+    const auto& c = paper_cases()[n];
+    const auto& p = paper_pair(n);
     const auto& l = p.elliptic.layout;
     const auto quality_before = grid::quality(p.algebraic), quality_after = grid::quality(p.elliptic);
     const double before = quality_before.aft_wall_skew_deg, after = quality_after.aft_wall_skew_deg;
