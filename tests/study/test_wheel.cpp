@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -119,7 +120,9 @@ TEST(wheel, the_reduced_order_model_agrees_with_the_time_domain_wheel) {
     if (delta > 0.0) w.mistuning = study::mistuning_pattern::alternate, w.mistuning_delta = delta;
     const auto& runs = r.influence_runs(w);
     for (const double v : {0.6, 1.0}) {
-      const auto& wheel = delta > 0.0 ? study::wheel_response<cascade::bdf2_flow>(r.c, w, r.steady, v, r.quiet) : r.tuned_wheel(v);
+      std::optional<study::wheel_response_result> mistuned;
+      if (delta > 0.0) mistuned = study::wheel_response<cascade::bdf2_flow>(r.c, w, r.steady, v, r.quiet);
+      const auto& wheel = mistuned ? *mistuned : r.tuned_wheel(v);
       const auto model = study::wheel_reduced_order(r.c, w, runs, v);
       ASSERT_EQ(model.size(), 4u);
       for (const auto& x : wheel.modes) {

@@ -107,6 +107,8 @@ class euler_solver {
   }
   [[nodiscard]] bool held(int i, int j) const { return held_.size() != 0 && held_(i, j) != 0; }
   [[nodiscard]] bool held(std::size_t flat) const { return held_.size() != 0 && held_[flat] != 0; }
+  /// The held marks by flat index, or null where no node is held (for loops that test them).
+  [[nodiscard]] const unsigned char* held_mask() const { return held_.size() != 0 ? held_.data() : nullptr; }
 
   /// One steady-state iteration with local time steps (Euler implicit in pseudo-time).
   /// Returns the L2 norm of the density residual R_ρ/V over the interior before the update.
@@ -499,7 +501,7 @@ class euler_solver {
     sweep_.solve(sys, rhs_);
     double change = 0.0;
     const int ni = grid_.ni(), nj = grid_.nj();
-    const unsigned char* held_nodes = held_.size() != 0 ? held_.data() : nullptr;
+    const unsigned char* held_nodes = held_mask();
     state_type* nodes = q_.data();
     const state_type* dq = rhs_.data();
     for (int j = 1; j < nj - 1; ++j)
@@ -619,7 +621,7 @@ double euler_solver<Flux, Scheme, Conditions, Motion>::subiterate(double dtau) {
   compute_spatial_residual();
   // The fields as local pointers (Eigen's packet stores may alias anything, so members would be
   // loaded again after every store).
-  const unsigned char* held_nodes = held_.size() != 0 ? held_.data() : nullptr;
+  const unsigned char* held_nodes = held_mask();
   const double *v_now = volume_.data(), *v_n = volume_n_.data(), *v_nm1 = volume_nm1_.data();
   const state_type *r = residual_.data(), *q = q_.data(), *q_n = q_n_.data(), *q_nm1 = q_nm1_.data();
   double* scale = scale_.data();
