@@ -72,6 +72,7 @@ namespace detail {
 /// Thrown by a theory whose result nobody will take (theory_ahead's owner went away).
 struct theory_abandoned {};
 
+#if TDFLUTTER_DEFINITIONS  // only solve_linear_theory uses it
 /// The pitching solutions of one theory by k_b, each solved once, from any thread: the three
 /// root finders of linear_theory scan the same k_b (theory::scan_points).
 class cached_pitch_solves {
@@ -97,6 +98,7 @@ class cached_pitch_solves {
   std::mutex m_;
   std::map<double, theory::influence> solved_;
 };
+#endif
 
 /// The theory of case c on `threads` threads (linear_theory below), without a report; ends
 /// with theory_abandoned once `abandoned` (if given) is set.
@@ -180,14 +182,7 @@ class theory_ahead {
  public:
   theory_ahead() = default;
   /// Starts when the theory applies to c; c must outlive this object.
-  explicit theory_ahead(const analysis_case& c) {
-    if (!theory_not_applicable(c).empty()) return;
-    abandoned_ = std::make_shared<std::atomic<bool>>(false);
-    solving_ = std::async(std::launch::async, [&c, abandoned = abandoned_] {
-      lower_this_threads_priority();
-      return detail::solve_linear_theory(c, 1, abandoned.get());
-    });
-  }
+  explicit theory_ahead(const analysis_case& c);
   theory_ahead(theory_ahead&&) noexcept = default;
   theory_ahead& operator=(theory_ahead&&) = delete;  // would drop a running theory unabandoned
   ~theory_ahead() {
@@ -205,5 +200,18 @@ class theory_ahead {
   std::shared_ptr<std::atomic<bool>> abandoned_;
   std::future<theory_result> solving_;
 };
+
+// Defined out of the class, so that the declaration view does not instantiate std::async's
+// machinery in every unit that includes this header.
+#if TDFLUTTER_DEFINITIONS
+TDFLUTTER_INLINE theory_ahead::theory_ahead(const analysis_case& c) {
+  if (!theory_not_applicable(c).empty()) return;
+  abandoned_ = std::make_shared<std::atomic<bool>>(false);
+  solving_ = std::async(std::launch::async, [&c, abandoned = abandoned_] {
+    lower_this_threads_priority();
+    return detail::solve_linear_theory(c, 1, abandoned.get());
+  });
+}
+#endif
 
 }  // namespace tdflutter::study

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "tdflutter/theory/supersonic_cascade.hpp"
+#include "tdflutter/core/config.hpp"
 
 namespace tdflutter::theory {
 
@@ -61,7 +62,8 @@ class potential_marching {
   wake_condition wake_;
 };
 
-inline potential_marching::walls potential_marching::channel(double k, const std::function<complex(double)>& w_lower,
+#if TDFLUTTER_DEFINITIONS
+TDFLUTTER_INLINE potential_marching::walls potential_marching::channel(double k, const std::function<complex(double)>& w_lower,
                                                              const std::function<complex(double)>& w_upper,
                                                              int per_semichord) const {
   const double b = c_.beta(), d = c_.offset(), big_h = b * c_.normal_spacing(), period = 2.0 * big_h;
@@ -152,7 +154,7 @@ inline potential_marching::walls potential_marching::channel(double k, const std
   return r;
 }
 
-inline influence potential_marching::solve_at(double k, const section_motion& m, int per_semichord) const {
+TDFLUTTER_INLINE influence potential_marching::solve_at(double k, const section_motion& m, int per_semichord) const {
   const double d = c_.offset(), pivot = 2.0 * m.pivot;
   const complex i(0.0, 1.0);
   const auto w = [&](double x) { return -m.pitch * (1.0 + i * k * (x - pivot)) - i * k * m.plunge; };
@@ -182,5 +184,6 @@ inline influence potential_marching::solve_at(double k, const section_motion& m,
   r.by_blade[0] = loads(own.upper_x, own.upper, d, 1.0);
   return r;
 }
+#endif
 
 }  // namespace tdflutter::theory

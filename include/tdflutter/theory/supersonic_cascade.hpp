@@ -207,7 +207,8 @@ class supersonic_cascade {
 
 namespace detail {
 
-inline complex wall_function::operator()(double at, bool from_below) const {
+#if TDFLUTTER_DEFINITIONS
+TDFLUTTER_INLINE complex wall_function::operator()(double at, bool from_below) const {
   // Points closer than `tie` are the same point: a break shifted by H and back differs from
   // itself in the last bits.
   constexpr double tie = 1e-11;
@@ -226,6 +227,7 @@ inline complex wall_function::operator()(double at, bool from_below) const {
   const std::size_t hi = lo + 1;
   return value[lo] + (at - x[lo]) / (x[hi] - x[lo]) * (value[hi] - value[lo]);
 }
+#endif
 
 TDFLUTTER_INLINE std::vector<double> wall_nodes(double a, double b, std::vector<double> breaks, double spacing)
 #if TDFLUTTER_DEFINITIONS
@@ -250,7 +252,8 @@ TDFLUTTER_INLINE std::vector<double> wall_nodes(double a, double b, std::vector<
 
 }  // namespace detail
 
-inline channel_solution supersonic_cascade::channel(double k, const std::function<complex(double)>& w_lower,
+#if TDFLUTTER_DEFINITIONS
+TDFLUTTER_INLINE channel_solution supersonic_cascade::channel(double k, const std::function<complex(double)>& w_lower,
                                                     const std::function<complex(double)>& w_upper, int per_semichord) const {
   const double b = c_.beta(), d = c_.offset(), big_h = b * c_.normal_spacing();
   const double m2 = c_.mach * c_.mach, mu = k * m2 / (b * b), lambda = k * c_.mach / (b * b);
@@ -360,7 +363,7 @@ inline channel_solution supersonic_cascade::channel(double k, const std::functio
   return {cp_on(g_lower, g_upper), cp_on(g_upper, g_lower)};
 }
 
-inline influence supersonic_cascade::solve_at(double k, const section_motion& m, int per_semichord) const {
+TDFLUTTER_INLINE influence supersonic_cascade::solve_at(double k, const section_motion& m, int per_semichord) const {
   const double d = c_.offset(), pivot = 2.0 * m.pivot;
   const complex i(0.0, 1.0);
   // w = ikz + z_x of z = −pitch (x − x_a) − plunge, on blade 0 in its own coordinate.
@@ -389,12 +392,13 @@ inline influence supersonic_cascade::solve_at(double k, const section_motion& m,
   return r;
 }
 
-inline influence supersonic_cascade::solve(double k, const section_motion& m) const {
+TDFLUTTER_INLINE influence supersonic_cascade::solve(double k, const section_motion& m) const {
   if (!(k >= 0.0)) throw invalid_input("theory: k_b = " + std::to_string(k) + " must be >= 0");
   const int n = r_.nodes_per_semichord;
   const influence fine = solve_at(k, m, n);
   if (!r_.extrapolate) return fine;
   return second_order_limit(fine, solve_at(k, m, n / 2));
 }
+#endif
 
 }  // namespace tdflutter::theory
