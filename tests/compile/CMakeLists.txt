@@ -19,10 +19,14 @@ set(precompiled_headers <Eigen/Dense> <algorithm> <array> <atomic> <chrono> <cma
 # include and H has nothing before it but comments, `#pragma once` and precompiled includes (no-ops
 # after the precompiled header), H's unit compiles B's text first, after the same precompiled
 # header, exactly as B's own unit would. Such a B needs no unit of its own (a third of the header
-# units' compile time). The heavy headers open with the heaviest header they include for that
-# (marked "First:"), so that one unit checks a chain of them: study/files.hpp → flutter_analysis →
-# frequency_domain → influence_sweep → settings → paper_cases, for instance (131 headers in 78 units
-# instead of 98). The include-guard check of every header is then the layer check's lint.
+# units' compile time). Headers open with a header they include (marked "First:") so that one
+# unit checks a chain of them: tdflutter.hpp → study/run_folder → files → flutter_analysis →
+# error_estimate → frequency_domain → influence_sweep → cascade/influence_run → settings →
+# adi/numerics → flux/dissipation_coefficients, for instance. A header no other header opens with
+# costs a unit; the first includes are chosen so that as few as possible are left (a maximum
+# matching of headers to the headers they include: 131 headers in 56 units, 78 before and 98
+# without chains). A new header should open with one of its includes that no header opens with
+# yet. The include-guard check of every header is then the layer check's lint.
 set(opened)  # every header that is some header's first include, as above
 foreach(header IN LISTS tdflutter_headers)
   # The lines that are not blank and not // comments (comments can hold brackets and semicolons,

@@ -1,10 +1,12 @@
 #pragma once
 /// \file numerics.hpp  Run-time numerical parameters of the ADI Euler solver.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/flux/dissipation_coefficients.hpp"
+
 #include <string>
 
 #include "tdflutter/core/error.hpp"
-#include "tdflutter/flux/dissipation_coefficients.hpp"
 
 namespace tdflutter::adi {
 

@@ -8,6 +8,9 @@
 /// as eigenvalues; the amplitudes a_ci from least squares on the Vandermonde matrix. A coupled
 /// pitch–plunge response (α, h/b) holds two modes and a mean: order 5.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/analysis/response.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
@@ -20,7 +23,6 @@
 #include <type_traits>
 #include <vector>
 
-#include "tdflutter/analysis/response.hpp"
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 

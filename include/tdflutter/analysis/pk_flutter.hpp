@@ -9,6 +9,9 @@
 /// solved by fixed-point iteration on k_b for each mode: the aerodynamics of the mode's own
 /// frequency, exact where Re p = 0, i.e. at the flutter point. Damping ζ = −Re p/|p|.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/core/rigid_pose.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -21,7 +24,6 @@
 #include <vector>
 
 #include "tdflutter/core/error.hpp"
-#include "tdflutter/core/rigid_pose.hpp"
 
 namespace tdflutter::analysis {
 

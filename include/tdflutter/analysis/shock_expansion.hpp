@@ -9,10 +9,11 @@
 /// the turning (for the 3–5 % sections checked, below 0.1 % of p), and it holds only ahead of
 /// the first wave that reaches the surface from elsewhere (a neighbouring blade).
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/analysis/gas_dynamics.hpp"
+
 #include <cmath>
 #include <limits>
-
-#include "tdflutter/analysis/gas_dynamics.hpp"
 
 namespace tdflutter::analysis {
 

@@ -1,8 +1,10 @@
 #pragma once
 /// \file periodic.hpp  Periodicity in i or j through one line of ghost nodes on each side.
 
-#include "tdflutter/core/structured_field.hpp"
+// First: this header's unit in tests/compile then checks it alone as well.
 #include "tdflutter/bc/patch.hpp"
+
+#include "tdflutter/core/structured_field.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
 
 namespace tdflutter::bc {

@@ -1,6 +1,9 @@
 #pragma once
 /// \file slip_wall.hpp  Inviscid wall that may move: zero normal velocity relative to the wall.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/bc/wall_closure.hpp"
+
 #include <Eigen/Core>
 #include <cmath>
 #include <numbers>
@@ -8,7 +11,6 @@
 
 #include "tdflutter/core/structured_field.hpp"
 #include "tdflutter/bc/patch.hpp"
-#include "tdflutter/bc/wall_closure.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
 
 namespace tdflutter::bc {

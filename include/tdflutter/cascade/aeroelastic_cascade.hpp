@@ -3,6 +3,9 @@
 ///                                the flow every time step (paper, "Procedure for aeroelastic
 ///                                analysis"): forced harmonic cycles, then release.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/structure/concepts.hpp"
+
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -12,7 +15,6 @@
 
 #include "tdflutter/cascade/forced_motion.hpp"
 #include "tdflutter/cascade/settings.hpp"
-#include "tdflutter/structure/concepts.hpp"
 #include "tdflutter/structure/newmark.hpp"
 #include "tdflutter/structure/typical_section.hpp"
 

@@ -1,10 +1,12 @@
 #pragma once
 /// \file blade_loads.hpp  Lift and moment of a blade from its wall pressure (paper eq. 3).
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/grid/c_grid.hpp"
+
 #include <Eigen/Core>
 
 #include "tdflutter/core/rigid_pose.hpp"
-#include "tdflutter/grid/c_grid.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
 
 namespace tdflutter::cascade {

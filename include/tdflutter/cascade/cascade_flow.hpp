@@ -3,6 +3,9 @@
 ///                         builds passage groups (steady or with moving blades), finds the steady
 ///                         flow, and measures blade loads.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/adi/steady_convergence.hpp"
+
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -10,7 +13,6 @@
 #include <utility>
 
 #include "tdflutter/adi/numerics.hpp"
-#include "tdflutter/adi/steady_convergence.hpp"
 #include "tdflutter/cascade/blade_loads.hpp"
 #include "tdflutter/cascade/flow_model.hpp"
 #include "tdflutter/cascade/paper_cases.hpp"

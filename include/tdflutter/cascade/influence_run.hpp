@@ -14,6 +14,9 @@
 /// closed before the exit, 6 passages instead of 5 for the flat plate, gives the same C_k to
 /// 1e-13: README, "Influence coefficients".)
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/cascade/settings.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -26,7 +29,6 @@
 
 #include "tdflutter/cascade/forced_motion.hpp"
 #include "tdflutter/cascade/influence.hpp"
-#include "tdflutter/cascade/settings.hpp"
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/core/observer.hpp"
 

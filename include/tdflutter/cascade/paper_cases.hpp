@@ -1,12 +1,14 @@
 #pragma once
 /// \file paper_cases.hpp  The three cascades of NASA TM-105625 ("Results and Discussion").
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/grid/airfoil.hpp"
+
 #include <numbers>
 #include <string>
 
 #include "tdflutter/bc/wall_closure.hpp"
 #include "tdflutter/core/config.hpp"
-#include "tdflutter/grid/airfoil.hpp"
 #include "tdflutter/grid/c_grid.hpp"
 
 namespace tdflutter::cascade {

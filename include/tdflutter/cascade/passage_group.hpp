@@ -4,6 +4,8 @@
 ///                          conditions", "Periodic boundary conditions and interblade phase angle").
 
 // First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/adi/euler_solver.hpp"
+
 #include "tdflutter/cascade/flow_model.hpp"
 
 #include <algorithm>
@@ -14,7 +16,6 @@
 #include <string>
 #include <vector>
 
-#include "tdflutter/adi/euler_solver.hpp"
 #include "tdflutter/cascade/concepts.hpp"
 #include "tdflutter/cascade/passage_grid.hpp"
 #include "tdflutter/core/thread_team.hpp"

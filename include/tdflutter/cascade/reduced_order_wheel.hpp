@@ -12,6 +12,9 @@
 /// traveling waves and each is the single blade's eq. 4 with c_m(σ_n) — what a tuned group
 /// response at σ_n measures.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/cascade/influence.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -21,7 +24,6 @@
 #include <vector>
 
 #include "tdflutter/analysis/traveling_waves.hpp"
-#include "tdflutter/cascade/influence.hpp"
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/structure/mistuned_row.hpp"
 

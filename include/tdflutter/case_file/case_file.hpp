@@ -8,6 +8,9 @@
 ///                      [render] for the pictures and steady.output_directory for the folder.
 ///                      Part of the optional target tdflutter::case_file (needs toml++).
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/case_file/toml_reader.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -17,7 +20,6 @@
 #include <string_view>
 #include <vector>
 
-#include "tdflutter/case_file/toml_reader.hpp"
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/grid/section_file.hpp"
 #include "tdflutter/io/atomic_file.hpp"

@@ -2,6 +2,9 @@
 /// \file euler.hpp  Inviscid flux of the Euler equations in Dim dimensions, with its
 ///                  Jacobian and eigen-system, through a moving metric-weighted face.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/flux/finite_difference_jacobian.hpp"
+
 #include <Eigen/Core>
 #include <cmath>
 #include <type_traits>
@@ -10,7 +13,6 @@
 #include "tdflutter/core/lanes.hpp"
 #include "tdflutter/core/state.hpp"
 #include "tdflutter/core/face.hpp"
-#include "tdflutter/flux/finite_difference_jacobian.hpp"
 
 namespace tdflutter::flux {
 

@@ -3,6 +3,9 @@
 ///                    parameterized thin supersonic section (cambered biconvex, round or sharp
 ///                    edges), or any section read from a coordinate file (section_file.hpp).
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/grid/section_contour.hpp"
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -13,7 +16,6 @@
 
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
-#include "tdflutter/grid/section_contour.hpp"
 
 namespace tdflutter::grid {
 

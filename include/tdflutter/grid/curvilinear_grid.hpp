@@ -2,6 +2,9 @@
 /// \file curvilinear_grid.hpp  A body-fitted 2-D structured grid, its metrics (paper eqs. 9–10)
 ///                             and its grid velocities.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/core/face.hpp"
+
 #include <Eigen/Core>
 #include <cmath>
 #include <sstream>
@@ -9,7 +12,6 @@
 
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
-#include "tdflutter/core/face.hpp"
 
 namespace tdflutter::grid {
 

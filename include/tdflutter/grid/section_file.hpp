@@ -26,6 +26,9 @@
 /// Write: `write_section_file` puts any section (built-in or read) out as a Selig file of its
 /// dense contour at full precision, which reads back to the same grid (tests/grid).
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/grid/parametric_spline.hpp"
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <charconv>
@@ -44,7 +47,6 @@
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 #include "tdflutter/grid/airfoil.hpp"
-#include "tdflutter/grid/parametric_spline.hpp"
 #include "tdflutter/grid/section_contour.hpp"
 
 namespace tdflutter::grid {

@@ -4,6 +4,9 @@
 ///                       checkpoint on disk is always complete (an interrupted write leaves the
 ///                       previous one).
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/io/atomic_file.hpp"
+
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -15,7 +18,6 @@
 #include <Eigen/Core>
 
 #include "tdflutter/core/error.hpp"
-#include "tdflutter/io/atomic_file.hpp"
 #include "tdflutter/core/structured_field.hpp"
 
 namespace tdflutter::io {

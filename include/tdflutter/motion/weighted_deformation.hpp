@@ -2,6 +2,8 @@
 /// \file weighted_deformation.hpp  Deforming C-grid of a pitching blade (paper eqs. 11–12).
 
 // First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/motion/rigid_blade.hpp"
+
 #include "tdflutter/grid/c_grid.hpp"
 
 #include <Eigen/Core>
@@ -12,7 +14,6 @@
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 #include "tdflutter/grid/curvilinear_grid.hpp"
-#include "tdflutter/motion/rigid_blade.hpp"
 
 namespace tdflutter::motion {
 

@@ -2,12 +2,14 @@
 /// \file ring.hpp  The paper's multipassage exchange with the passages of a row spread over MPI
 ///                 processes: a policy of the passage group (cascade::flow_model's Exchange).
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/cascade/flow_model.hpp"
+
 #include <memory>
 #include <span>
 #include <type_traits>
 #include <vector>
 
-#include "tdflutter/cascade/flow_model.hpp"
 #include "tdflutter/cascade/row_partition.hpp"
 #include "tdflutter/grid/c_grid_layout.hpp"
 #include "tdflutter/mpi/communicator.hpp"

@@ -6,6 +6,9 @@
 /// V*_k = V*/(1 + δ_k), with its own ζ_α relative to its own ω_α. The patterns people study:
 /// alternate mistuning (±Δ, the known stabiliser), a seeded random scatter, or a measured list.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/structure/typical_section.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -14,7 +17,6 @@
 
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
-#include "tdflutter/structure/typical_section.hpp"
 
 namespace tdflutter::structure {
 

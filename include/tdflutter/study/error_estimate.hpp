@@ -16,13 +16,15 @@
 /// ratio, so that both directions refine together and the wall spacing (scaled with nj, or the
 /// case's value scaled by that ratio) keeps its shape.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/study/frequency_domain.hpp"
+
 #include <cmath>
 #include <complex>
 #include <optional>
 #include <string>
 
 #include "tdflutter/core/config.hpp"
-#include "tdflutter/study/frequency_domain.hpp"
 #include "tdflutter/study/parallel.hpp"
 #include "tdflutter/study/steady.hpp"
 

@@ -18,6 +18,9 @@
 /// Events may come from several worker threads at once (independent forced runs and responses
 /// run in parallel); an observer with state guards it.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/cascade/results.hpp"
+
 #include <optional>
 #include <span>
 #include <string>
@@ -26,7 +29,6 @@
 #include <Eigen/Core>
 
 #include "tdflutter/cascade/influence.hpp"
-#include "tdflutter/cascade/results.hpp"
 #include "tdflutter/core/rigid_pose.hpp"
 #include "tdflutter/core/state.hpp"
 #include "tdflutter/core/structured_field.hpp"

@@ -8,12 +8,13 @@
 /// Writers (io/study_files.hpp, render/study_pictures.hpp) turn the result into files.
 
 // First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/study/error_estimate.hpp"
+
 #include "tdflutter/study/frequency_domain.hpp"
 
 #include <optional>
 
 #include "tdflutter/core/config.hpp"
-#include "tdflutter/study/error_estimate.hpp"
 #include "tdflutter/study/paper.hpp"
 #include "tdflutter/study/steady.hpp"
 #include "tdflutter/study/theory.hpp"

@@ -18,6 +18,8 @@
 /// from the others.
 
 // First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/cascade/influence_run.hpp"
+
 #include "tdflutter/study/settings.hpp"
 
 #include <algorithm>
@@ -30,7 +32,6 @@
 #include <type_traits>
 #include <vector>
 
-#include "tdflutter/cascade/influence_run.hpp"
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/study/events.hpp"
 #include "tdflutter/study/parallel.hpp"

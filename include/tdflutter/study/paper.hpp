@@ -2,13 +2,15 @@
 /// \file paper.hpp  The three cases of NASA TM-105625 as complete analyses (cascade, structure,
 ///                  the paper's two k_b and two V*), and the paper's reported numbers.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/study/settings.hpp"
+
 #include <optional>
 #include <string>
 #include <string_view>
 
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
-#include "tdflutter/study/settings.hpp"
 
 namespace tdflutter::study {
 

@@ -8,6 +8,9 @@
 /// is the flat plate and whose inflow is along its chord (|β − θ| ≤ 0.01°); the plate's 0.5 %
 /// thickness and round edges are what the Euler solution has and the theory has not.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/study/parallel.hpp"
+
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -23,7 +26,6 @@
 #include <vector>
 
 #include "tdflutter/core/config.hpp"
-#include "tdflutter/study/parallel.hpp"
 #include "tdflutter/study/report.hpp"
 #include "tdflutter/study/settings.hpp"
 #include "tdflutter/theory/cascade_stability.hpp"

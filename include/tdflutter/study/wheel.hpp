@@ -5,6 +5,8 @@
 ///                  pencil), and the reduced-order model from influence coefficients beside it.
 
 // First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/analysis/traveling_waves.hpp"
+
 #include "tdflutter/cascade/influence_run.hpp"
 
 #include <algorithm>
@@ -16,7 +18,6 @@
 #include <string>
 #include <vector>
 
-#include "tdflutter/analysis/traveling_waves.hpp"
 #include "tdflutter/cascade/reduced_order_wheel.hpp"
 #include "tdflutter/cascade/time_response.hpp"
 #include "tdflutter/core/config.hpp"

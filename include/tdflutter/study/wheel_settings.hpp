@@ -2,6 +2,9 @@
 /// \file wheel_settings.hpp  A whole row in the time domain as plain values ([wheel] of a case
 ///                           file): how many blades, their mistuning, the start, the speeds.
 
+// First: this header's unit in tests/compile then checks it alone as well.
+#include "tdflutter/structure/mistuned_row.hpp"
+
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -10,7 +13,6 @@
 #include <vector>
 
 #include "tdflutter/core/error.hpp"
-#include "tdflutter/structure/mistuned_row.hpp"
 
 namespace tdflutter::study {
 
