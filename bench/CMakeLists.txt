@@ -9,9 +9,11 @@ tdflutter_program_unit(bench_memory)
 add_executable(count_step count_step.cpp)
 target_link_libraries(count_step PRIVATE tdflutter_instances)
 
-# Steps per forced cycle (implicit vs an explicit scheme's Courant limit) for bench/peers.
+# Steps per forced cycle (implicit vs an explicit scheme's Courant limit) for bench/peers. The
+# cycle it times is the instances' group (-O3), so its own unit is at the programs' level.
 add_executable(peer_cascade_steps peer_cascade_steps.cpp)
 target_link_libraries(peer_cascade_steps PRIVATE tdflutter_instances)
+tdflutter_program_unit(peer_cascade_steps)
 
 # The flat-plate passage grid as an OpenFOAM polyMesh, for bench/peers/openfoam_passage.sh.
 if(TARGET tdflutter::case_file)
