@@ -53,6 +53,12 @@ if(CLI11_FOUND)
     target_link_libraries(tdflutter_render_plugin PRIVATE tdflutter::render tdflutter_build_flags)
     set_target_properties(tdflutter_render_plugin PROPERTIES OUTPUT_NAME tdflutter_render PREFIX lib
                           CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+    # The module draws the study's results and calls none of its heavy functions: in the
+    # declaration view (core/config.hpp) it does not parse their bodies (its unit 16 -> 6 s). The
+    # few small functions it calls are inline in both views; --no-undefined makes the link fail,
+    # not the CLI's dlopen, if it ever calls one that is only declared.
+    target_compile_definitions(tdflutter_render_plugin PRIVATE TDFLUTTER_SEPARATE_COMPILATION)
+    target_link_options(tdflutter_render_plugin PRIVATE -Wl,--no-undefined)
     add_dependencies(tdflutter_cli tdflutter_render_plugin)
     file(RELATIVE_PATH plugin_dir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/tdflutter)
     target_include_directories(tdflutter_cli PRIVATE ${PROJECT_SOURCE_DIR}/render/include)

@@ -20,9 +20,11 @@
 /// Most of the time of a program's unit that includes the study headers was parsing such bodies
 /// and instantiating the templates they use (a sample's compile 8.7 s with every body, 5.3 s
 /// without), so every non-template function above the kernels is written this way; the small
-/// functions the kernels call in their loops (core, flux, adi, bc, motion) stay inline. The case
-/// file's functions (toml++) test TDFLUTTER_CASE_FILE_DEFINITIONS instead: their unit, in the
-/// programs' library that links toml++, defines TDFLUTTER_COMPILE_CASE_FILE_DEFINITIONS.
+/// functions the kernels call in their loops (core, flux, adi, bc, motion) stay inline, and so do
+/// four small helpers the render module calls (it compiles in the declaration view and links no
+/// definitions): io::temporary_for and publish, study::steady_surface_pressure and speed_tag.
+/// The case file's functions (toml++) test TDFLUTTER_CASE_FILE_DEFINITIONS instead: their unit,
+/// in the programs' library that links toml++, defines TDFLUTTER_COMPILE_CASE_FILE_DEFINITIONS.
 
 #if defined(TDFLUTTER_SEPARATE_COMPILATION)
 #define TDFLUTTER_INLINE

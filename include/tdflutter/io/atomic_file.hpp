@@ -15,26 +15,18 @@ namespace tdflutter::io {
 
 /// The temporary name used for `target`: same folder, ".tmp" inserted before the extension so
 /// that tools choosing a format by extension (OpenCV, FFmpeg) still recognise it.
-[[nodiscard]] TDFLUTTER_INLINE std::filesystem::path temporary_for(const std::filesystem::path& target)
-#if TDFLUTTER_DEFINITIONS
-{
+/// Inline in both views of core/config.hpp: the render module, compiled in the declaration view, calls it.
+[[nodiscard]] inline std::filesystem::path temporary_for(const std::filesystem::path& target) {
   return target.parent_path() / (target.stem().string() + ".tmp" + target.extension().string());
 }
-#else
-;
-#endif
 
 /// Renames a finished temporary over the target.
-TDFLUTTER_INLINE void publish(const std::filesystem::path& temporary, const std::filesystem::path& target)
-#if TDFLUTTER_DEFINITIONS
-{
+/// Inline in both views of core/config.hpp: the render module, compiled in the declaration view, calls it.
+inline void publish(const std::filesystem::path& temporary, const std::filesystem::path& target) {
   std::error_code ec;
   std::filesystem::rename(temporary, target, ec);
   if (ec) throw invalid_input("cannot rename '" + temporary.string() + "' to '" + target.string() + "': " + ec.message());
 }
-#else
-;
-#endif
 
 /// An ofstream onto temporary_for(target); commit() closes, checks and renames it. Destroyed
 /// without commit() (an exception on the way), it removes the temporary.

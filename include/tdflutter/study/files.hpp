@@ -30,9 +30,8 @@ struct surface_pressure {
   std::vector<bool> lower;
 };
 
-[[nodiscard]] TDFLUTTER_INLINE surface_pressure steady_surface_pressure(const steady_result& s)
-#if TDFLUTTER_DEFINITIONS
-{
+/// Inline in both views of core/config.hpp: the render module, compiled in the declaration view, calls it.
+[[nodiscard]] inline surface_pressure steady_surface_pressure(const steady_result& s) {
   const auto& flow = s.flow;
   const auto& l = flow.passage().layout;
   const auto& g = flow.passage().grid;
@@ -48,9 +47,6 @@ struct surface_pressure {
   }
   return p;
 }
-#else
-;
-#endif
 
 TDFLUTTER_INLINE void write_steady_cp_csv(const std::filesystem::path& file, const surface_pressure& p)
 #if TDFLUTTER_DEFINITIONS

@@ -19,16 +19,12 @@
 namespace tdflutter::study {
 
 /// "v0.6000": the V* part of a wheel's file names.
-[[nodiscard]] TDFLUTTER_INLINE std::string speed_tag(double v_star)
-#if TDFLUTTER_DEFINITIONS
-{
+/// Inline in both views of core/config.hpp: the render module, compiled in the declaration view, calls it.
+[[nodiscard]] inline std::string speed_tag(double v_star) {
   char tag[32];
   std::snprintf(tag, sizeof tag, "v%.4f", v_star);
   return tag;
 }
-#else
-;
-#endif
 
 /// alpha_v<V>.csv: τ and every blade's α (deg) at every step.
 TDFLUTTER_INLINE void write_wheel_histories(const std::filesystem::path& file, const wheel_response_result& w)
