@@ -4,11 +4,6 @@ add_executable(bench_memory bench_memory.cpp)
 target_link_libraries(bench_memory PRIVATE tdflutter_instances)
 tdflutter_program_unit(bench_memory)
 
-# The deforming channel of bench_step for a given number of steps: counted under valgrind by
-# bench/roofline.sh (flops and bytes per point per step).
-add_executable(count_step count_step.cpp)
-target_link_libraries(count_step PRIVATE tdflutter_instances)
-
 # Steps per forced cycle (implicit vs an explicit scheme's Courant limit) for bench/peers. The
 # cycle it times is the instances' group (-O3), so its own unit is at the programs' level.
 add_executable(peer_cascade_steps peer_cascade_steps.cpp)
@@ -35,6 +30,9 @@ if(NOT benchmark_FOUND)
   message(STATUS "tdflutter: benchmarks disabled (needs Google Benchmark: apt-get install libbenchmark-dev)")
   return()
 endif()
+# `bench_step count …` advances the deforming channel a given number of steps, counted under
+# valgrind by bench/roofline.sh (flops and bytes per point per step): the counted code is the
+# timed code, compiled once (a count_step program of its own compiled the channel's solvers again).
 add_executable(bench_step bench_step.cpp)
 target_link_libraries(bench_step PRIVATE tdflutter_instances benchmark::benchmark)
 

@@ -1,9 +1,14 @@
 // Cost of one time step per grid point, for both sweep policies, on the paper's grid size and
-// around it; and the flux kernel beside a hand-written loop. Counters: "us_per_point_step" and
+// around it; and the flux kernel beside a hand-written loop. `bench_step count …` (at the end)
+// only advances the channel, for bench/roofline.sh. Counters: "us_per_point_step" and
 // "cray_ratio" = (CRAY Y-MP: 2.11e-5 s per step per point, paper p. 8) / ours.
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <numbers>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include <tdflutter/cascade/forced_motion.hpp>
@@ -107,6 +112,35 @@ void flux_raw_loop(benchmark::State& st) {
 }
 BENCHMARK(flux_raw_loop);
 
+/// `bench_step count block|diagonal NI NJ STEPS`: the channel of unsteady_step advanced STEPS
+/// steps and nothing else, for counting under valgrind (bench/roofline.sh runs it with two step
+/// counts; the difference is the cost of the extra steps alone, without the set-up). The counted
+/// step is the timed one's code: one unit compiles the channel's solvers for both.
+int count_steps(int argc, char** argv) {
+  const std::string scheme = argc == 5 ? argv[1] : "";
+  const int ni = argc == 5 ? std::atoi(argv[2]) : 0, nj = argc == 5 ? std::atoi(argv[3]) : 0,
+            steps = argc == 5 ? std::atoi(argv[4]) : -1;
+  if (ni < 5 || nj < 5 || steps < 0 || (scheme != "block" && scheme != "diagonal")) {
+    std::fprintf(stderr, "usage: bench_step count block|diagonal NI NJ STEPS (NI, NJ >= 5, STEPS >= 0)\n");
+    return 2;
+  }
+  const auto run = [&](auto solver) {
+    double change = 0.0;
+    for (int n = 0; n < steps; ++n) change += solver.advance(0.01);
+    std::printf("%s %d x %d, %d steps: sum of step changes %.6e\n", scheme.c_str(), ni, nj, steps, change);
+  };
+  if (scheme == "block") run(bench::make_channel_solver<adi::block_tridiagonal>(ni, nj));
+  else run(bench::make_channel_solver<adi::diagonal_pentadiagonal>(ni, nj));
+  return 0;
+}
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  if (argc > 1 && std::string_view(argv[1]) == "count") return count_steps(argc - 1, argv + 1);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

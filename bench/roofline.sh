@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # bench/roofline.sh — what one step of the deforming channel (bench_step's unsteady_step) does
-# per grid point, counted by instrumentation: valgrind's cachegrind runs count_step with two step
-# counts, and the difference is the cost of the extra steps alone (no set-up). Printed per point
+# per grid point, counted by instrumentation: valgrind's cachegrind runs `bench_step count` with
+# two step counts, and the difference is the cost of the extra steps alone (no set-up). Printed per point
 # per step: instructions, data references, and cache lines filled into L1 (from L2), into L2 (from
 # L3) and into L3 (from memory) — cachegrind models one first level and one last level, so it runs
 # once with the last level as this core's L2 and once as the L3. The bytes moved are the line
@@ -13,8 +13,8 @@
 set -euo pipefail
 build=${1:-build/release}
 scheme=${2:-block}
-program="$build/bench/count_step"
-[[ -x "$program" ]] || { echo "roofline.sh: no $program (build the count_step target first)" >&2; exit 2; }
+program="$build/bench/bench_step"
+[[ -x "$program" ]] || { echo "roofline.sh: no $program (build the bench_step target first)" >&2; exit 2; }
 command -v valgrind >/dev/null || bash "$(dirname "$0")/../scripts/setup.sh" valgrind
 D1=${D1:-32768,8,64}
 L2=${L2:-524288,8,64}
@@ -24,7 +24,7 @@ L3=${L3:-33554432,16,64}
 count() {
   local out
   out=$(valgrind --tool=cachegrind --cache-sim=yes --D1="$D1" --LL="$1" --cachegrind-out-file=/dev/null \
-        "$program" "$scheme" "$3" "$4" "$2" 2>&1)
+        "$program" count "$scheme" "$3" "$4" "$2" 2>&1)
   local i d m1 ml
   i=$(sed -n 's/.*I *refs: *\([0-9,]*\).*/\1/p' <<<"$out" | tr -d ,)
   d=$(sed -n 's/.*D *refs: *\([0-9,]*\).*/\1/p' <<<"$out" | tr -d ,)
@@ -36,11 +36,11 @@ count() {
 # valgrind 3.19 does not decode AVX-512: a native build on such a CPU stops at its first vector
 # instruction. Count a build for AVX2 + FMA then (its counts are of that code, not of what the
 # native build runs).
-if ! probe=$(valgrind --tool=none "$program" "$scheme" 31 5 1 2>&1); then
+if ! probe=$(valgrind --tool=none "$program" count "$scheme" 31 5 1 2>&1); then
   if grep -q "Unrecognised instruction" <<<"$probe"; then
     echo "roofline.sh: valgrind cannot run $program (an instruction it does not know: AVX-512 in a native build on" \
          "this CPU). Count an AVX2 build: cmake -S . -B build/x86-64-v3 -G Ninja -DCMAKE_BUILD_TYPE=Release" \
-         "-DTDFLUTTER_MARCH=x86-64-v3 && cmake --build build/x86-64-v3 --target count_step && bash bench/roofline.sh build/x86-64-v3" >&2
+         "-DTDFLUTTER_MARCH=x86-64-v3 && cmake --build build/x86-64-v3 --target bench_step && bash bench/roofline.sh build/x86-64-v3" >&2
   else
     echo "roofline.sh: $program failed under valgrind:" >&2
     tail -5 <<<"$probe" >&2
