@@ -14,6 +14,7 @@
 #include "tdflutter/study/frequency_domain.hpp"
 #include "tdflutter/study/steady.hpp"
 #include "tdflutter/study/theory.hpp"
+#include "tdflutter/study/wheel.hpp"
 
 #if defined(TDFLUTTER_SEPARATE_COMPILATION)
 namespace tdflutter::study {
@@ -39,5 +40,19 @@ extern template aerodynamic_matrices_result aerodynamic_matrices<cascade::bdf2_f
     const analysis_case&, const steady_result&, double, std::vector<double>, matrix_source, observer_base&);
 extern template aerodynamic_matrices_result aerodynamic_matrices<cascade::paper_flow, observer_base&>(
     const analysis_case&, const steady_result&, double, std::vector<double>, matrix_source, observer_base&);
+extern template cascade::time_response response<cascade::bdf2_flow, observer_base&>(const analysis_case&, const steady_result&, double,
+                                                                                   int, observer_base&);
+extern template cascade::time_response response<cascade::paper_flow, observer_base&>(const analysis_case&, const steady_result&, double,
+                                                                                    int, observer_base&);
+extern template wheel_response_result wheel_response<cascade::bdf2_flow, observer_base>(const analysis_case&, const wheel_settings&,
+                                                                                       const steady_result&, double, observer_base&,
+                                                                                       cascade::bdf2_flow::exchange_type);
+extern template wheel_response_result wheel_response<cascade::paper_flow, observer_base>(const analysis_case&, const wheel_settings&,
+                                                                                        const steady_result&, double, observer_base&,
+                                                                                        cascade::paper_flow::exchange_type);
+extern template std::vector<cascade::influence_coefficients> influence_runs<cascade::bdf2_flow, observer_base&>(
+    const analysis_case&, const steady_result&, std::vector<double>, observer_base&);
+extern template std::vector<cascade::influence_coefficients> influence_runs<cascade::paper_flow, observer_base&>(
+    const analysis_case&, const steady_result&, std::vector<double>, observer_base&);
 }  // namespace tdflutter::study
 #endif

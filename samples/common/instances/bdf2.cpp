@@ -21,4 +21,13 @@ template error_estimate_result error_estimate<cascade::bdf2_flow, observer_base&
 template aerodynamic_matrices_result aerodynamic_matrices<cascade::bdf2_flow, observer_base&>(const analysis_case&, const steady_result&,
                                                                                          double, std::vector<double>, matrix_source,
                                                                                          observer_base&);
+template cascade::time_response response<cascade::bdf2_flow, observer_base&>(const analysis_case&, const steady_result&, double, int,
+                                                                       observer_base&);
+template wheel_response_result wheel_response<cascade::bdf2_flow, observer_base>(const analysis_case&, const wheel_settings&,
+                                                                           const steady_result&, double, observer_base&,
+                                                                           cascade::bdf2_flow::exchange_type);
+template std::vector<cascade::influence_coefficients> influence_runs<cascade::bdf2_flow, observer_base&>(const analysis_case&,
+                                                                                                   const steady_result&,
+                                                                                                   std::vector<double>,
+                                                                                                   observer_base&);
 }  // namespace tdflutter::study

@@ -24,4 +24,13 @@ template time_domain_result time_domain<cascade::paper_flow, observer_base&>(con
 template aerodynamic_matrices_result aerodynamic_matrices<cascade::paper_flow, observer_base&>(const analysis_case&, const steady_result&,
                                                                                          double, std::vector<double>, matrix_source,
                                                                                          observer_base&);
+template cascade::time_response response<cascade::paper_flow, observer_base&>(const analysis_case&, const steady_result&, double, int,
+                                                                       observer_base&);
+template wheel_response_result wheel_response<cascade::paper_flow, observer_base>(const analysis_case&, const wheel_settings&,
+                                                                           const steady_result&, double, observer_base&,
+                                                                           cascade::paper_flow::exchange_type);
+template std::vector<cascade::influence_coefficients> influence_runs<cascade::paper_flow, observer_base&>(const analysis_case&,
+                                                                                                   const steady_result&,
+                                                                                                   std::vector<double>,
+                                                                                                   observer_base&);
 }  // namespace tdflutter::study
