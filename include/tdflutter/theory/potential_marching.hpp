@@ -64,8 +64,8 @@ class potential_marching {
 
 #if TDFLUTTER_DEFINITIONS
 TDFLUTTER_INLINE potential_marching::walls potential_marching::channel(double k, const std::function<complex(double)>& w_lower,
-                                                             const std::function<complex(double)>& w_upper,
-                                                             int per_semichord) const {
+                                                                       const std::function<complex(double)>& w_upper,
+                                                                       int per_semichord) const {
   const double b = c_.beta(), d = c_.offset(), big_h = b * c_.normal_spacing(), period = 2.0 * big_h;
   const double m2 = c_.mach * c_.mach;
   const complex i(0.0, 1.0);

@@ -254,7 +254,7 @@ TDFLUTTER_INLINE std::vector<double> wall_nodes(double a, double b, std::vector<
 
 #if TDFLUTTER_DEFINITIONS
 TDFLUTTER_INLINE channel_solution supersonic_cascade::channel(double k, const std::function<complex(double)>& w_lower,
-                                                    const std::function<complex(double)>& w_upper, int per_semichord) const {
+                                                              const std::function<complex(double)>& w_upper, int per_semichord) const {
   const double b = c_.beta(), d = c_.offset(), big_h = b * c_.normal_spacing();
   const double m2 = c_.mach * c_.mach, mu = k * m2 / (b * b), lambda = k * c_.mach / (b * b);
   const complex i(0.0, 1.0);
