@@ -117,13 +117,14 @@ BENCHMARK(flux_raw_loop);
 /// counts; the difference is the cost of the extra steps alone, without the set-up). The counted
 /// step is the timed one's code: one unit compiles the channel's solvers for both.
 int count_steps(int argc, char** argv) {
-  const std::string scheme = argc == 5 ? argv[1] : "";
-  const int ni = argc == 5 ? std::atoi(argv[2]) : 0, nj = argc == 5 ? std::atoi(argv[3]) : 0,
-            steps = argc == 5 ? std::atoi(argv[4]) : -1;
-  if (ni < 5 || nj < 5 || steps < 0 || (scheme != "block" && scheme != "diagonal")) {
+  const auto usage = [] {
     std::fprintf(stderr, "usage: bench_step count block|diagonal NI NJ STEPS (NI, NJ >= 5, STEPS >= 0)\n");
     return 2;
-  }
+  };
+  if (argc != 5) return usage();
+  const std::string scheme = argv[1];
+  const int ni = std::atoi(argv[2]), nj = std::atoi(argv[3]), steps = std::atoi(argv[4]);
+  if (ni < 5 || nj < 5 || steps < 0 || (scheme != "block" && scheme != "diagonal")) return usage();
   const auto run = [&](auto solver) {
     double change = 0.0;
     for (int n = 0; n < steps; ++n) change += solver.advance(0.01);

@@ -54,7 +54,7 @@ if(CLI11_FOUND)
     set_target_properties(tdflutter_render_plugin PROPERTIES OUTPUT_NAME tdflutter_render PREFIX lib
                           CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
     # The module draws the study's results and calls none of its heavy functions: in the
-    # declaration view (core/config.hpp) it does not parse their bodies (its unit 16 -> 6 s). The
+    # declaration view (core/config.hpp) it does not parse their bodies (its unit 16 -> 7 s). The
     # few small functions it calls are inline in both views; --no-undefined makes the link fail,
     # not the CLI's dlopen, if it ever calls one that is only declared.
     target_compile_definitions(tdflutter_render_plugin PRIVATE TDFLUTTER_SEPARATE_COMPILATION)
