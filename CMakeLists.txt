@@ -117,11 +117,12 @@ if(TDFLUTTER_HAS_FP_CONTRACT)
   target_compile_options(tdflutter_build_flags INTERFACE -ffp-contract=off)
 endif()
 
-# The programs' own units (samples, tests) orchestrate: the kernels they run come -O3 from
-# tdflutter_instances below. At -O1 they compile in about three quarters of the time, and the
-# outputs are the same (the flat plate's summary.json and CSVs byte-identical, the tests' run
-# time unchanged; 2026-12-22). The command line and its render module stay at the build type's
-# level: the CLI's frequency-domain stage runs code of its own unit (0.2-0.3 s slower at -O1).
+# The programs' own units (samples, tests, the command line) orchestrate: the kernels they run
+# come -O3 from tdflutter_instances below. At -O1 they compile in about three quarters of the
+# time, and the outputs are the same (the flat plate's summary.json and CSVs byte-identical, the
+# tests' run time unchanged; 2026-12-22). The command line's unit: 23.9 -> 13.8 s, its main job
+# as fast (12.30 s against 12.31, means of 3, interleaved; 2026-12-24). The render module stays
+# at the build type's level, with a unit of its own.
 set(TDFLUTTER_PROGRAM_OPTIONS "")
 if(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
   set(TDFLUTTER_PROGRAM_OPTIONS -O1)
@@ -150,7 +151,7 @@ if(TDFLUTTER_BUILD_TESTS OR TDFLUTTER_BUILD_SAMPLES OR TDFLUTTER_BUILD_BENCH)
   # tdflutter_program_unit(<target>)). A sample's unit took 5.2 s, 2.2 s with it. It is built at
   # the programs' level, which its users must share: GCC takes a precompiled header's optimization
   # settings with it (the -O3 command line built with it had 501 kB of text instead of 593), so the
-  # -O3 units (the command line, its render module, the timing benchmarks) parse for themselves.
+  # -O3 units (the render module, the timing benchmarks) parse for themselves.
   # The case file and GoogleTest stay out: their defines would have to be every user's.
   add_library(tdflutter_programs_pch OBJECT samples/common/precompiled.cpp)
   target_link_libraries(tdflutter_programs_pch PUBLIC tdflutter_instances)
@@ -161,6 +162,12 @@ if(TDFLUTTER_BUILD_TESTS OR TDFLUTTER_BUILD_SAMPLES OR TDFLUTTER_BUILD_BENCH)
   function(tdflutter_program_unit target)
     target_compile_options(${target} PRIVATE ${TDFLUTTER_PROGRAM_OPTIONS})
     target_precompile_headers(${target} REUSE_FROM tdflutter_programs_pch)
+    # The instances' objects first on the link line. An inline function that both they (-O3) and
+    # this unit (-O1, where it is not inlined) emit is one COMDAT group, which the linker takes
+    # from the first object that has it: without this, the program's -O1 copy (the slip wall's
+    # pressure, called once per wall node per step, for one: the flat plate's main job ran 3-4 %
+    # slower with the command line at -O1).
+    target_link_options(${target} PRIVATE $<TARGET_OBJECTS:tdflutter_instances>)
   endfunction()
 endif()
 

@@ -44,6 +44,7 @@ if(CLI11_FOUND)
   add_executable(tdflutter_cli tdflutter/main.cpp)
   set_target_properties(tdflutter_cli PROPERTIES OUTPUT_NAME tdflutter)
   target_link_libraries(tdflutter_cli PRIVATE tdflutter_case_file_instances CLI11::CLI11)
+  tdflutter_program_unit(tdflutter_cli)
   if(TDFLUTTER_HAS_RENDER)
     # The pictures live in a module loaded when the CLI draws (render/include/tdflutter/render/
     # plugin.hpp): the CLI itself links neither OpenCV nor OSMesa, whose ~250 shared libraries
