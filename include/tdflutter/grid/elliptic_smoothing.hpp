@@ -32,6 +32,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <type_traits>
 
 #include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
@@ -102,15 +103,10 @@ TDFLUTTER_INLINE elliptic_report smooth_elliptic_nodes(Eigen::ArrayXXd& x, Eigen
   const int ni = l.ni, nj = l.nj, top = nj - 1;
   const detail::c_grid_nodes r{x, y, l};
 
-  // Free nodes: the interior outside the held fan, and the lower wake cut (i = 1 …
-  // wake_points−1, j = 0) whose mirror follows.
+  // Free nodes: the interior (i = 1 … ni−2, j = 1 … nj−2) outside the held fan, and the lower
+  // wake cut (i = 1 … wake_points−1, j = 0) whose mirror follows (row_view below).
   const int wake_last = l.wake_points - 1;
   const int fan_free_layers = static_cast<int>(std::lround(o.fan_free_fraction * top));
-  const auto free_node = [&](int i, int j) {
-    if (i < 1 || i > ni - 2 || j >= top) return false;
-    if (o.hold_fan && i >= l.fan_first && i <= l.fan_last && j >= fan_free_layers) return false;
-    return j > 0 || i <= wake_last;
-  };
 
   // Control functions of the starting grid.
   Eigen::ArrayXXd p_base(ni, nj), q_base(ni, nj);
@@ -162,30 +158,98 @@ TDFLUTTER_INLINE elliptic_report smooth_elliptic_nodes(Eigen::ArrayXXd& x, Eigen
     }
   };
 
+  // A row of nodes as the update reads it: pointers into the column-major arrays, the south
+  // row's step (−1 for row 0, whose south neighbours are row 1 across the wake cut, in the other
+  // direction), the free nodes (from … to, less the held fan) and, for row 0, where its nodes'
+  // copies on the upper side of the cut go.
+  struct row_view {
+    double *x, *y, *x_mirror, *y_mirror;
+    const double *x_north, *y_north, *x_south, *y_south, *p_base, *q_base;
+    int south_step, from, to, held_from, held_to;
+    double decay;
+  };
+  const auto view = [&](int j) {
+    const Eigen::Index at = static_cast<Eigen::Index>(j) * ni;
+    row_view v{x.data() + at, y.data() + at, nullptr, nullptr, x.data() + at + ni, y.data() + at + ni,
+               x.data() + at - ni, y.data() + at - ni, p_base.data() + at, q_base.data() + at, 1, 1, ni - 2, ni, ni - 1,
+               decay(j)};
+    if (j == 0) {  // (i, −1) is (ni − 1 − i, 1); the nodes past the lower wake are copies
+      v.x_south = x.data() + ni + (ni - 1);
+      v.y_south = y.data() + ni + (ni - 1);
+      v.south_step = -1;
+      v.to = std::min(wake_last, ni - 2);
+      v.x_mirror = x.data() + (ni - 1);
+      v.y_mirror = y.data() + (ni - 1);
+    }
+    if (o.hold_fan && j >= fan_free_layers) {
+      v.held_from = l.fan_first;
+      v.held_to = l.fan_last;
+    }
+    return v;
+  };
+  const double* const p_wall_at = p_wall.data();
+  const double* const q_wall_at = q_wall.data();
+  const double* const spacing_at = spacing.data();
+  // One node's Gauss–Seidel update (the equation above in index space, the terms in this order);
+  // `change` takes its move over the local wall spacing. `on_cut` (std::true_type for row 0)
+  // compiles the south row's reversed step and the copy in only where they are.
+  const auto relax = [&](const row_view& v, int i, double& change, auto on_cut) {
+    const int step = on_cut ? v.south_step : 1;
+    const int s = step * i, s_east = s + step, s_west = s - step;
+    const double ex = v.x[i + 1], ey = v.y[i + 1], wx = v.x[i - 1], wy = v.y[i - 1];
+    const double nx = v.x_north[i], ny = v.y_north[i], sx = v.x_south[s], sy = v.y_south[s];
+    const double dxi_x = 0.5 * (ex - wx), dxi_y = 0.5 * (ey - wy), deta_x = 0.5 * (nx - sx), deta_y = 0.5 * (ny - sy);
+    const double cross_x = 0.25 * (v.x_north[i + 1] - v.x_south[s_east] - v.x_north[i - 1] + v.x_south[s_west]);
+    const double cross_y = 0.25 * (v.y_north[i + 1] - v.y_south[s_east] - v.y_north[i - 1] + v.y_south[s_west]);
+    const double alpha = deta_x * deta_x + deta_y * deta_y, beta = dxi_x * deta_x + dxi_y * deta_y;
+    const double gamma = dxi_x * dxi_x + dxi_y * dxi_y;
+    const double p = v.p_base[i] + p_wall_at[i] * v.decay, q = v.q_base[i] + q_wall_at[i] * v.decay;
+    const double two_beta = 2.0 * beta, denominator = 2.0 * (alpha + gamma);
+    const double tx = (alpha * (ex + wx + p * dxi_x) + gamma * (nx + sx + q * deta_x) - two_beta * cross_x) / denominator;
+    const double ty = (alpha * (ey + wy + p * dxi_y) + gamma * (ny + sy + q * deta_y) - two_beta * cross_y) / denominator;
+    const double old_x = v.x[i], old_y = v.y[i];
+    const double now_x = old_x + o.relaxation * (tx - old_x), now_y = old_y + o.relaxation * (ty - old_y);
+    v.x[i] = now_x;
+    v.y[i] = now_y;
+    if constexpr (on_cut) {
+      v.x_mirror[-i] = now_x;
+      v.y_mirror[-i] = now_y;
+    }
+    const double move_x = now_x - old_x, move_y = now_y - old_y;
+    change = std::max(change, std::sqrt(move_x * move_x + move_y * move_y) / spacing_at[i]);
+  };
+  const auto is_free = [](const row_view& v, int i) { return i >= v.from && i <= v.to && (i < v.held_from || i > v.held_to); };
+
+  // A sweep is Gauss–Seidel in the order j = 0, 1, …, i = 1 … ni−2: each node sees the new values
+  // of the nodes before it. Above row 0 it runs as a wavefront, `rows` rows at a time, row j + 1
+  // two nodes behind row j. A node reads rows j − 1 … j + 1 at i − 1 … i + 1 only, so at its turn
+  // the rows below have passed i + 1 and the rows above have not reached i − 1: it sees exactly
+  // what the plain order gives it, and the grid is the same bit for bit. But the rows' updates
+  // are independent chains the core overlaps, where the plain order is one chain through each
+  // node's west neighbour and its division (node by node: 2.1× the time, 32 against 15 ns per
+  // node and sweep on the 399 × 43 flat plate).
+  constexpr int rows = 4;
   elliptic_report report;
   for (report.iterations = 1; report.iterations <= o.max_iterations; ++report.iterations) {
     if (o.wall_orthogonality) update_wall_terms();
     double change = 0.0;
-    for (int j = 0; j < nj; ++j)
-      for (int i = 1; i < ni - 1; ++i) {
-        if (!free_node(i, j)) continue;
-        const Eigen::Vector2d e = r(i + 1, j), w = r(i - 1, j), n = r(i, j + 1), s = r(i, j - 1);
-        const Eigen::Vector2d d_xi = 0.5 * (e - w), d_eta = 0.5 * (n - s);
-        const Eigen::Vector2d cross = 0.25 * (r(i + 1, j + 1) - r(i + 1, j - 1) - r(i - 1, j + 1) + r(i - 1, j - 1));
-        const double alpha = d_eta.squaredNorm(), beta = d_xi.dot(d_eta), gamma = d_xi.squaredNorm();
-        const double p = p_base(i, j) + p_wall(i) * decay(j), q = q_base(i, j) + q_wall(i) * decay(j);
-        const Eigen::Vector2d target =
-            (alpha * (e + w + p * d_xi) + gamma * (n + s + q * d_eta) - 2.0 * beta * cross) / (2.0 * (alpha + gamma));
-        const Eigen::Vector2d old(x(i, j), y(i, j));
-        const Eigen::Vector2d now = old + o.relaxation * (target - old);
-        x(i, j) = now[0];
-        y(i, j) = now[1];
-        change = std::max(change, (now - old).norm() / spacing(i));
-        if (j == 0) {  // the other side of the wake cut
-          x(l.mirror(i), 0) = now[0];
-          y(l.mirror(i), 0) = now[1];
-        }
-      }
+    const row_view wake_cut = view(0);
+    for (int i = 1; i <= ni - 2; ++i)
+      if (is_free(wake_cut, i)) relax(wake_cut, i, change, std::true_type{});
+    int first = 1;
+    for (; first + rows <= top; first += rows) {
+      row_view v[rows];
+      for (int k = 0; k < rows; ++k) v[k] = view(first + k);
+      for (int step = 1; step <= ni - 2 + 2 * (rows - 1); ++step)
+#pragma GCC unroll 4
+        for (int k = 0; k < rows; ++k)
+          if (is_free(v[k], step - 2 * k)) relax(v[k], step - 2 * k, change, std::false_type{});
+    }
+    for (; first < top; ++first) {  // the rows left over, one by one
+      const row_view v = view(first);
+      for (int i = 1; i <= ni - 2; ++i)
+        if (is_free(v, i)) relax(v, i, change, std::false_type{});
+    }
     report.last_change = change;
     if (change < o.tolerance) {
       report.converged = true;
