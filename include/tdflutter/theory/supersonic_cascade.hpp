@@ -331,17 +331,30 @@ TDFLUTTER_INLINE channel_solution supersonic_cascade::channel(double k, const st
       ++nu;
     }
   }
-  // ψ and ψ_x on each wall, then Cp = −2e^{−iμx}(i(k − μ)ψ + ψ_x).
-  const auto own = [&](const detail::wall_function& g, std::size_t at, double x, bool derivative) {
-    complex sum = 0.0;
+  // ψ and ψ_x on each wall, then Cp = −2e^{−iμx}(i(k − μ)ψ + ψ_x). The own wall's two integrals
+  // (of J₀ for ψ, of λ²r·k1 for ψ_x) in one pass, each kernel once per node: a segment's end is
+  // the next one's start (this march is most of the theory's time).
+  struct own_integrals {
+    complex psi = 0.0, psi_x = 0.0;
+  };
+  const auto own = [&](const detail::wall_function& g, std::size_t at, double x) {
+    own_integrals sum;
+    if (at == 0) return sum;
+    const auto j0_at = [&](double xi) { return j0((x - xi) * (x - xi)); };
+    const auto k1_at = [&](double xi) {
+      const double r = x - xi;
+      return lambda * lambda * r * k1(r * r);
+    };
+    double j0_a = j0_at(g.x[0]), k1_a = k1_at(g.x[0]);
     for (std::size_t n = 0; n < at; ++n) {
       const double a = g.x[n], e = g.x[n + 1];
-      if (e <= a) continue;
-      const auto f = [&](double xi) {
-        const double r = x - xi;
-        return derivative ? lambda * lambda * r * k1(r * r) : j0(r * r);
-      };
-      sum += 0.5 * (e - a) * (g.value[n] * f(a) + g.value[n + 1] * f(e));
+      const double j0_e = j0_at(e), k1_e = k1_at(e);
+      if (e > a) {
+        sum.psi += 0.5 * (e - a) * (g.value[n] * j0_a + g.value[n + 1] * j0_e);
+        sum.psi_x += 0.5 * (e - a) * (g.value[n] * k1_a + g.value[n + 1] * k1_e);
+      }
+      j0_a = j0_e;
+      k1_a = k1_e;
     }
     return sum;
   };
@@ -353,8 +366,9 @@ TDFLUTTER_INLINE channel_solution supersonic_cascade::channel(double k, const st
       const bool right_of_break = n > 0 && g.x[n - 1] == x;
       // The own wall's integral runs to this node: the segments before it (a right limit at a
       // repeated node has the same integral as its left one).
-      const complex psi = -own(g, n, x, false) - across(other, x, j0, one);
-      const complex psi_x = -g.value[n] + own(g, n, x, true) - other(x - big_h, !right_of_break) +
+      const own_integrals on_own = own(g, n, x);
+      const complex psi = -on_own.psi - across(other, x, j0, one);
+      const complex psi_x = -g.value[n] + on_own.psi_x - other(x - big_h, !right_of_break) +
                             lambda * lambda * across(other, x, k1, dist);
       cp.value[n] = -2.0 * std::exp(-i * mu * x) * (i * (k - mu) * psi + psi_x);
     }
