@@ -115,15 +115,23 @@ tdflutter_program_unit(test_concepts)
 add_test(NAME compile.concepts COMMAND test_concepts)
 
 # A wrong type is rejected with the concept's name: each file in fail/ must not compile, and the
-# compiler's message must name the concept its first line says (// expect: <regex>).
+# compiler's message must name the concept its first line says (// expect: <regex>). The files
+# are compiled together once (compile.rejects.compile: 3 s, where one at a time took 14 s), and
+# each case's test reads its message from that compile's log.
 get_target_property(eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 file(GLOB fail_cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fail/*.cpp)
+set(fail_log ${CMAKE_CURRENT_BINARY_DIR}/fail/messages.txt)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fail)
+add_test(NAME compile.rejects.compile
+         COMMAND ${CMAKE_COMMAND} -DMODE=compile -DCOMPILER=${CMAKE_CXX_COMPILER} "-DSOURCES=${fail_cases}" -DLOG=${fail_log}
+                 "-DINCLUDES=${PROJECT_SOURCE_DIR}/include;${eigen_includes}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_compile_error.cmake)
+set_tests_properties(compile.rejects.compile PROPERTIES FIXTURES_SETUP rejected_types COST 10)
 foreach(source IN LISTS fail_cases)
   get_filename_component(name ${source} NAME_WE)
   add_test(NAME compile.rejects_${name}
-           COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER} -DSOURCE=${source}
-                   "-DINCLUDES=${PROJECT_SOURCE_DIR}/include;${eigen_includes}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_compile_error.cmake)
-  set_tests_properties(compile.rejects_${name} PROPERTIES COST 10)
+           COMMAND ${CMAKE_COMMAND} -DMODE=check -DSOURCE=${source} -DLOG=${fail_log}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_compile_error.cmake)
+  set_tests_properties(compile.rejects_${name} PROPERTIES FIXTURES_REQUIRED rejected_types)
 endforeach()
 
 # No header includes one of a higher layer (core → grid, flux, structure, theory → bc, motion,

@@ -6,5 +6,6 @@
 #include <tdflutter/flux/euler.hpp>
 
 struct no_conditions {};
-using solver = tdflutter::euler_solver<tdflutter::flux::euler<2>, tdflutter::adi::beam_warming<>, no_conditions>;
-static_assert(sizeof(solver) > 0);
+using solver_without_conditions =
+    tdflutter::euler_solver<tdflutter::flux::euler<2>, tdflutter::adi::beam_warming<>, no_conditions>;
+static_assert(sizeof(solver_without_conditions) > 0);

@@ -6,5 +6,6 @@
 #include <tdflutter/flux/euler.hpp>
 
 using conditions = tdflutter::bc::bc_set<tdflutter::bc::supersonic_outflow>;
-using solver = tdflutter::euler_solver<tdflutter::flux::euler<2>, tdflutter::adi::beam_warming<>, conditions, int>;
-static_assert(sizeof(solver) > 0);
+using solver_moved_by_an_int =
+    tdflutter::euler_solver<tdflutter::flux::euler<2>, tdflutter::adi::beam_warming<>, conditions, int>;
+static_assert(sizeof(solver_moved_by_an_int) > 0);
