@@ -166,7 +166,8 @@ if(NOT TARGET tdflutter_cli)
   return()
 endif()
 # A consumer project built against the *installed* package (find_package(tdflutter CONFIG)): a
-# ~30-line flat-plate analysis gives the command line's summary.json.
+# ~30-line flat-plate analysis gives the command line's summary.json (that of cli.flutter.runs
+# below, the same case: a fixture, so the command line's analysis runs once).
 # The consumer compiles through ccache when the main build does (run.cmake sets its settings).
 set(ccache "")
 if(CMAKE_CXX_COMPILER_LAUNCHER AND TDFLUTTER_CCACHE_PROGRAM)
@@ -174,11 +175,12 @@ if(CMAKE_CXX_COMPILER_LAUNCHER AND TDFLUTTER_CCACHE_PROGRAM)
 endif()
 add_test(NAME downstream_find_package
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
-                 -DGENERATOR=${CMAKE_GENERATOR} -DCLI=$<TARGET_FILE:tdflutter_cli> -DMARCH=${TDFLUTTER_MARCH}
+                 -DGENERATOR=${CMAKE_GENERATOR} -DCLI_SUMMARY=${CMAKE_CURRENT_BINARY_DIR}/flutter_small/summary.json
+                 -DMARCH=${TDFLUTTER_MARCH}
                  -DCCACHE=${ccache}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.cmake)
 # COST: the longest tests start first, so a clean clone (no timing history) does not end on them.
-set_tests_properties(downstream_find_package PROPERTIES TIMEOUT 400 COST 90)
+set_tests_properties(downstream_find_package PROPERTIES TIMEOUT 400 COST 90 FIXTURES_REQUIRED flutter_small)
 
 # The whole analysis on a reduced grid and time step: the two V* bracket zero damping, the
 # search ends, and the plots, animation and ParaView series are written.
@@ -225,7 +227,8 @@ string(APPEND flutter_expect ".*Error bars at sigma = 180 deg.*V\\*_F = 0\\.[0-9
 if(TDFLUTTER_HAS_RENDER)
   string(APPEND flutter_expect ".*animation: [0-9]+ frames")
 endif()
-set_tests_properties(cli.flutter.runs PROPERTIES PASS_REGULAR_EXPRESSION "${flutter_expect}" TIMEOUT 300 COST 8)
+set_tests_properties(cli.flutter.runs PROPERTIES PASS_REGULAR_EXPRESSION "${flutter_expect}" TIMEOUT 300 COST 8
+                     FIXTURES_SETUP flutter_small)
 if(TDFLUTTER_HAS_RENDER)
   # The pictures are a module the CLI loads when it draws (render/plugin.hpp): the CLI itself must
   # not link OpenCV or OSMesa, whose ~250 libraries the loader would map on every start.

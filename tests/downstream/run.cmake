@@ -6,7 +6,7 @@ set(lib_build "${WORK_DIR}/library-build")
 set(prefix "${WORK_DIR}/prefix")
 set(consumer_build "${WORK_DIR}/consumer-build")
 set(subdirectory_build "${WORK_DIR}/subdirectory-build")
-file(REMOVE_RECURSE "${lib_build}" "${prefix}" "${consumer_build}" "${subdirectory_build}" "${WORK_DIR}/library" "${WORK_DIR}/cli")
+file(REMOVE_RECURSE "${lib_build}" "${prefix}" "${consumer_build}" "${subdirectory_build}" "${WORK_DIR}/library")
 
 function(run_step)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -35,17 +35,15 @@ run_step(${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/downstream" -B "${consumer_bui
          "-DCMAKE_CXX_FLAGS=-march=${MARCH} -ffp-contract=off -Wall -Wextra -Wpedantic -Werror -Wno-maybe-uninitialized -Wno-uninitialized -Wno-psabi")
 run_step(${CMAKE_COMMAND} --build "${consumer_build}")
 run_step("${consumer_build}/consumer")
-# The flat-plate analysis from the installed headers, and the command line on the same case:
-# the two summary.json must be the same file.
+# The flat-plate analysis from the installed headers against the command line's on the same
+# case (CLI_SUMMARY: the summary.json of the test cli.flutter.runs, a fixture of this one): the
+# two must be the same file.
 run_step("${consumer_build}/flat_plate_analysis" "${WORK_DIR}/library")
-run_step("${CLI}" flutter "${SOURCE_DIR}/tests/cases/small_flat_plate.toml" --no-render --threads 2
-         --set unsteady.steps_per_cycle=60 --set unsteady.free_cycles=5 --set frequency_domain.sigma_step_deg=90
-         --output "${WORK_DIR}/cli")
-execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${WORK_DIR}/library/summary.json" "${WORK_DIR}/cli/summary.json"
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${WORK_DIR}/library/summary.json" "${CLI_SUMMARY}"
                 RESULT_VARIABLE different)
 if(different)
   file(READ "${WORK_DIR}/library/summary.json" a)
-  file(READ "${WORK_DIR}/cli/summary.json" b)
+  file(READ "${CLI_SUMMARY}" b)
   message(FATAL_ERROR "summary.json differs between the library program and the command line:\n${a}\n${b}")
 endif()
 message(STATUS "the installed library's flat-plate analysis and the command line wrote the same summary.json")
