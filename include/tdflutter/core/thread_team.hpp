@@ -28,6 +28,10 @@ namespace tdflutter {
 /// Waiting spins for up to `spin` before it sleeps on a condition variable: a passage's step takes
 /// a few hundred µs and a group forks twice per step, while waking a sleeping thread on this VM
 /// takes tens of µs (measured: 2 threads gave 1.26× on the two-blade group with sleeping workers).
+/// The spin yields the core every 64 polls: with more runnable threads than cores (two 2-thread
+/// runs on 2 cores, as ctest -j2 runs the suite) a spinning thread held the core that a working
+/// thread of the other run was waiting for (study.wheel: 17 s → 10 s under ctest -j2; on an idle
+/// machine the same, 0.0336 µs per point and step for the two-blade group on 2 threads).
 class thread_team {
  public:
   explicit thread_team(int threads) {
@@ -101,7 +105,10 @@ class thread_team {
     const auto until = std::chrono::steady_clock::now() + spin;
     for (int k = 0;; ++k) {
       if (ready()) return true;
-      if (k % 64 == 63 && std::chrono::steady_clock::now() > until) return false;
+      if (k % 64 == 63) {
+        if (std::chrono::steady_clock::now() > until) return false;
+        std::this_thread::yield();
+      }
     }
   }
   void work(int t) {
