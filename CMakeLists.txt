@@ -164,9 +164,9 @@ if(TDFLUTTER_BUILD_TESTS OR TDFLUTTER_BUILD_SAMPLES OR TDFLUTTER_BUILD_BENCH)
     target_precompile_headers(${target} REUSE_FROM tdflutter_programs_pch)
     # The instances' objects first on the link line. An inline function that both they (-O3) and
     # this unit (-O1, where it is not inlined) emit is one COMDAT group, which the linker takes
-    # from the first object that has it: without this, the program's -O1 copy (the slip wall's
-    # pressure, called once per wall node per step, for one: the flat plate's main job ran 3-4 %
-    # slower with the command line at -O1).
+    # from the first object that has it. Without this the program's -O1 copies ran: the slip
+    # wall's pressure, for one, at every wall node in every step (the flat plate's main job ran
+    # 3-4 % slower with the command line at -O1).
     target_link_options(${target} PRIVATE $<TARGET_OBJECTS:tdflutter_instances>)
   endfunction()
 endif()

@@ -170,22 +170,25 @@ TDFLUTTER_INLINE elliptic_report smooth_elliptic_nodes(Eigen::ArrayXXd& x, Eigen
   };
   const auto view = [&](int j) {
     const Eigen::Index at = static_cast<Eigen::Index>(j) * ni;
-    row_view v{x.data() + at, y.data() + at, nullptr, nullptr, x.data() + at + ni, y.data() + at + ni,
-               x.data() + at - ni, y.data() + at - ni, p_base.data() + at, q_base.data() + at, 1, 1, ni - 2, ni, ni - 1,
-               decay(j)};
-    if (j == 0) {  // (i, −1) is (ni − 1 − i, 1); the nodes past the lower wake are copies
-      v.x_south = x.data() + ni + (ni - 1);
-      v.y_south = y.data() + ni + (ni - 1);
-      v.south_step = -1;
-      v.to = std::min(wake_last, ni - 2);
-      v.x_mirror = x.data() + (ni - 1);
-      v.y_mirror = y.data() + (ni - 1);
-    }
-    if (o.hold_fan && j >= fan_free_layers) {
-      v.held_from = l.fan_first;
-      v.held_to = l.fan_last;
-    }
-    return v;
+    const bool cut = j == 0;  // (i, −1) is (ni − 1 − i, 1); the nodes past the lower wake are copies
+    const Eigen::Index south = cut ? ni + (ni - 1) : at - ni;
+    const bool held = o.hold_fan && j >= fan_free_layers;
+    return row_view{.x = x.data() + at,
+                    .y = y.data() + at,
+                    .x_mirror = cut ? x.data() + (ni - 1) : nullptr,
+                    .y_mirror = cut ? y.data() + (ni - 1) : nullptr,
+                    .x_north = x.data() + at + ni,
+                    .y_north = y.data() + at + ni,
+                    .x_south = x.data() + south,
+                    .y_south = y.data() + south,
+                    .p_base = p_base.data() + at,
+                    .q_base = q_base.data() + at,
+                    .south_step = cut ? -1 : 1,
+                    .from = 1,
+                    .to = cut ? std::min(wake_last, ni - 2) : ni - 2,
+                    .held_from = held ? l.fan_first : ni,  // (ni … ni − 1: none held)
+                    .held_to = held ? l.fan_last : ni - 1,
+                    .decay = decay(j)};
   };
   const double* const p_wall_at = p_wall.data();
   const double* const q_wall_at = q_wall.data();
