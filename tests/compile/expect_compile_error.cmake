@@ -1,6 +1,6 @@
 # The compile-fail cases of fail/: each must be rejected with a message matching the regex on
 # its first line, "// expect: <regex>". They are compiled together, in one unit (syntax only):
-# GCC reports every case's errors, and one parse of the headers costs what six did for one.
+# GCC reports every case's errors, and the headers are parsed once instead of once a case.
 #   -DMODE=compile -DSOURCES=<a;b;…> -DLOG=<file> -DCOMPILER=… -DINCLUDES=<dirs>
 #       compiles them and writes the messages to LOG (fails if the unit compiles);
 #   -DMODE=check -DSOURCE=<case> -DLOG=<file>

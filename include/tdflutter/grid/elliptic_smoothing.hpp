@@ -158,33 +158,28 @@ TDFLUTTER_INLINE elliptic_report smooth_elliptic_nodes(Eigen::ArrayXXd& x, Eigen
     }
   };
 
-  // A row of nodes as the update reads it: pointers into the column-major arrays, the south
-  // row's step (−1 for row 0, whose south neighbours are row 1 across the wake cut, in the other
-  // direction), the free nodes (from … to, less the held fan) and, for row 0, where its nodes'
-  // copies on the upper side of the cut go.
+  // A row of nodes as the update reads it: pointers into the column-major arrays and its free
+  // nodes (1 … to, less the held fan). Row 0's south neighbours (i, −1) are row 1's nodes
+  // (ni − 1 − i, 1), read backwards from the row's end.
   struct row_view {
-    double *x, *y, *x_mirror, *y_mirror;
+    double *x, *y;
     const double *x_north, *y_north, *x_south, *y_south, *p_base, *q_base;
-    int south_step, from, to, held_from, held_to;
+    int to, held_from, held_to;
     double decay;
   };
   const auto view = [&](int j) {
     const Eigen::Index at = static_cast<Eigen::Index>(j) * ni;
-    const bool cut = j == 0;  // (i, −1) is (ni − 1 − i, 1); the nodes past the lower wake are copies
+    const bool cut = j == 0;
     const Eigen::Index south = cut ? ni + (ni - 1) : at - ni;
     const bool held = o.hold_fan && j >= fan_free_layers;
     return row_view{.x = x.data() + at,
                     .y = y.data() + at,
-                    .x_mirror = cut ? x.data() + (ni - 1) : nullptr,
-                    .y_mirror = cut ? y.data() + (ni - 1) : nullptr,
                     .x_north = x.data() + at + ni,
                     .y_north = y.data() + at + ni,
                     .x_south = x.data() + south,
                     .y_south = y.data() + south,
                     .p_base = p_base.data() + at,
                     .q_base = q_base.data() + at,
-                    .south_step = cut ? -1 : 1,
-                    .from = 1,
                     .to = cut ? std::min(wake_last, ni - 2) : ni - 2,
                     .held_from = held ? l.fan_first : ni,  // (ni … ni − 1: none held)
                     .held_to = held ? l.fan_last : ni - 1,
@@ -195,9 +190,9 @@ TDFLUTTER_INLINE elliptic_report smooth_elliptic_nodes(Eigen::ArrayXXd& x, Eigen
   const double* const spacing_at = spacing.data();
   // One node's Gauss–Seidel update (the equation above in index space, the terms in this order);
   // `change` takes its move over the local wall spacing. `on_cut` (std::true_type for row 0)
-  // compiles the south row's reversed step and the copy in only where they are.
+  // compiles the south row's reversed step and the copy across the cut in only where they are.
   const auto relax = [&](const row_view& v, int i, double& change, auto on_cut) {
-    const int step = on_cut ? v.south_step : 1;
+    constexpr int step = decltype(on_cut)::value ? -1 : 1;
     const int s = step * i, s_east = s + step, s_west = s - step;
     const double ex = v.x[i + 1], ey = v.y[i + 1], wx = v.x[i - 1], wy = v.y[i - 1];
     const double nx = v.x_north[i], ny = v.y_north[i], sx = v.x_south[s], sy = v.y_south[s];
@@ -214,14 +209,14 @@ TDFLUTTER_INLINE elliptic_report smooth_elliptic_nodes(Eigen::ArrayXXd& x, Eigen
     const double now_x = old_x + o.relaxation * (tx - old_x), now_y = old_y + o.relaxation * (ty - old_y);
     v.x[i] = now_x;
     v.y[i] = now_y;
-    if constexpr (on_cut) {
-      v.x_mirror[-i] = now_x;
-      v.y_mirror[-i] = now_y;
+    if constexpr (decltype(on_cut)::value) {  // the node's copy on the upper side of the cut
+      v.x[l.mirror(i)] = now_x;
+      v.y[l.mirror(i)] = now_y;
     }
     const double move_x = now_x - old_x, move_y = now_y - old_y;
     change = std::max(change, std::sqrt(move_x * move_x + move_y * move_y) / spacing_at[i]);
   };
-  const auto is_free = [](const row_view& v, int i) { return i >= v.from && i <= v.to && (i < v.held_from || i > v.held_to); };
+  const auto is_free = [](const row_view& v, int i) { return i >= 1 && i <= v.to && (i < v.held_from || i > v.held_to); };
 
   // A sweep is Gauss–Seidel in the order j = 0, 1, …, i = 1 … ni−2: each node sees the new values
   // of the nodes before it. Above row 0 it runs as a wavefront, `rows` rows at a time, row j + 1
