@@ -67,6 +67,14 @@ class euler_solver {
   using dissipation_type = typename Scheme::dissipation_type;
 
   euler_solver(grid::curvilinear_grid g, Flux flux, Conditions conditions, adi::numerics num = {}, Motion motion = {});
+  // Copy, move and destruction are the members' (defaulted below, out of the class, so that an
+  // `extern template` of a solver type keeps them out of every unit that moves or destroys a
+  // solver: implicit, they were compiled in each, about 250 kB of code in 46 of this project's).
+  euler_solver(const euler_solver&);
+  euler_solver(euler_solver&&) noexcept;
+  euler_solver& operator=(const euler_solver&);
+  euler_solver& operator=(euler_solver&&) noexcept;
+  ~euler_solver();
 
   /// Sets every node to `uniform`, then applies the boundary conditions.
   void initialize(const state_type& uniform) {
@@ -588,6 +596,17 @@ euler_solver<Flux, Scheme, Conditions, Motion>::euler_solver(grid::curvilinear_g
   sensor_.resize(static_cast<std::size_t>(std::max(ni, nj)));
   sweep_.resize(ni, nj);
 }
+
+template <class Flux, class Scheme, class Conditions, class Motion>
+euler_solver<Flux, Scheme, Conditions, Motion>::euler_solver(const euler_solver&) = default;
+template <class Flux, class Scheme, class Conditions, class Motion>
+euler_solver<Flux, Scheme, Conditions, Motion>::euler_solver(euler_solver&&) noexcept = default;
+template <class Flux, class Scheme, class Conditions, class Motion>
+auto euler_solver<Flux, Scheme, Conditions, Motion>::operator=(const euler_solver&) -> euler_solver& = default;
+template <class Flux, class Scheme, class Conditions, class Motion>
+auto euler_solver<Flux, Scheme, Conditions, Motion>::operator=(euler_solver&&) noexcept -> euler_solver& = default;
+template <class Flux, class Scheme, class Conditions, class Motion>
+euler_solver<Flux, Scheme, Conditions, Motion>::~euler_solver() = default;
 
 template <class Flux, class Scheme, class Conditions, class Motion>
 double euler_solver<Flux, Scheme, Conditions, Motion>::iterate() {

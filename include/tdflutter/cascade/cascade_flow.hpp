@@ -11,6 +11,7 @@
 #include <numbers>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "tdflutter/adi/numerics.hpp"
 #include "tdflutter/cascade/blade_loads.hpp"
@@ -19,6 +20,7 @@
 #include "tdflutter/cascade/passage_group.hpp"
 #include "tdflutter/cascade/row_partition.hpp"
 #include "tdflutter/cascade/passage_motion.hpp"
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/state.hpp"
 #include "tdflutter/motion/rigid_blade.hpp"
 
@@ -84,14 +86,15 @@ class cascade_flow {
     if (part.total != n || part.first < 0 || part.count < 1 || part.first + part.count > n)
       throw invalid_input("cascade_flow::moving_group: passages " + std::to_string(part.first) + " + " + std::to_string(part.count) +
                           " of a row of " + std::to_string(part.total) + " do not fit the schedule's " + std::to_string(n) + " blades");
-    return passage_group<Model, passage_motion>(
-        passage_, part.count, typename Model::flux_type{gas_}, inflow_, numerics, solid_blades,
-        [&](int local) {
-          const int k = part.first + local;
-          return passage_motion(passage_, blade, schedule, k, (k + n - 1) % n, (k + 1) % n);
-        },
-        std::move(exchange));
+    return passage_group<Model, passage_motion>(passage_, typename Model::flux_type{gas_}, inflow_, numerics, solid_blades,
+                                                passage_motions(schedule, blade, part), std::move(exchange));
   }
+
+  /// The motions of the passages `part` of a row of one passage per blade of `schedule` (each
+  /// grid moved by its blade and its neighbours' ghost lines by theirs).
+  [[nodiscard]] TDFLUTTER_INLINE std::vector<passage_motion> passage_motions(const std::shared_ptr<const pose_schedule>& schedule,
+                                                                             const motion::rigid_blade& blade,
+                                                                             row_partition part) const;
 
   /// The converged steady flow of one passage on the mean grid (every blade at α₀), local time
   /// steps: max_iterations, orders as in converge_steady.
@@ -121,5 +124,20 @@ class cascade_flow {
   passage_grid passage_;
   conserved<2> inflow_;
 };
+
+#if TDFLUTTER_DEFINITIONS
+TDFLUTTER_INLINE std::vector<passage_motion> cascade_flow::passage_motions(const std::shared_ptr<const pose_schedule>& schedule,
+                                                                           const motion::rigid_blade& blade,
+                                                                           row_partition part) const {
+  const int n = schedule->blades();
+  std::vector<passage_motion> motions;
+  motions.reserve(static_cast<std::size_t>(part.count));
+  for (int local = 0; local < part.count; ++local) {
+    const int k = part.first + local;
+    motions.emplace_back(passage_, blade, schedule, k, (k + n - 1) % n, (k + 1) % n);
+  }
+  return motions;
+}
+#endif
 
 }  // namespace tdflutter::cascade

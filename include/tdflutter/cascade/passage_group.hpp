@@ -63,17 +63,20 @@ class passage_group {
   template <class MotionFor>
   passage_group(const passage_grid& p, int grids, flux_type flux, const state_type& inflow, adi::numerics numerics,
                 bool solid_blades, MotionFor&& motion_for, exchange_type exchange = {})
-      : layout_(p.layout), gap_(p.gap), exchange_(std::move(exchange)) {
-    if (grids < 1) throw invalid_input("passage_group: the group needs at least one grid, got " + std::to_string(grids));
-    conditions_policy::validate(p, flux, inflow);
-    passages_.reserve(static_cast<std::size_t>(grids));
-    for (int k = 0; k < grids; ++k)
-      passages_.emplace_back(p.grid, flux, conditions_policy::make(p, inflow, solid_blades), numerics, motion_for(k));
-    for (auto& s : passages_) conditions_policy::hold(s, layout_);
-    change_.assign(static_cast<std::size_t>(grids), 0.0);
-    order_.resize(static_cast<std::size_t>(grids));
-    std::iota(order_.begin(), order_.end(), 0);
-  }
+      : passage_group(p, std::move(flux), inflow, numerics, solid_blades, motions(grids, motion_for), std::move(exchange)) {}
+
+  /// One passage per motion (out of the class, so that the solvers' construction is compiled
+  /// once per group type; the constructor above only makes the motions).
+  passage_group(const passage_grid& p, flux_type flux, const state_type& inflow, adi::numerics numerics, bool solid_blades,
+                std::vector<Motion> motions, exchange_type exchange = {});
+
+  // Copy, move and destruction are the members' (defaulted below, out of the class, so that an
+  // `extern template` of a group type keeps them out of the units that only use a group).
+  passage_group(const passage_group&);
+  passage_group(passage_group&&) noexcept;
+  passage_group& operator=(const passage_group&);
+  passage_group& operator=(passage_group&&) noexcept;
+  ~passage_group();
 
   /// The passages this group holds (a distributed group: this process's share of the row).
   [[nodiscard]] int size() const { return static_cast<int>(passages_.size()); }
@@ -194,6 +197,15 @@ class passage_group {
     collectively(std::forward<Work>(work), [] {});
   }
 
+  template <class MotionFor>
+  static std::vector<Motion> motions(int grids, MotionFor& motion_for) {
+    if (grids < 1) throw invalid_input("passage_group: the group needs at least one grid, got " + std::to_string(grids));
+    std::vector<Motion> m;
+    m.reserve(static_cast<std::size_t>(grids));
+    for (int k = 0; k < grids; ++k) m.push_back(motion_for(k));
+    return m;
+  }
+
   template <class Task>
   void for_each_passage(Task& task) {
     if (team_) team_->run(size(), task);
@@ -214,6 +226,30 @@ class passage_group {
 
 // The group's work, out of the class so that an `extern template` of a group type
 // (cascade/instances.hpp) keeps it out of the translation units that only call it.
+
+template <class Model, class Motion>
+passage_group<Model, Motion>::passage_group(const passage_grid& p, flux_type flux, const state_type& inflow,
+                                            adi::numerics numerics, bool solid_blades, std::vector<Motion> motions,
+                                            exchange_type exchange)
+    : layout_(p.layout), gap_(p.gap), exchange_(std::move(exchange)) {
+  conditions_policy::validate(p, flux, inflow);
+  passages_.reserve(motions.size());
+  for (auto& m : motions) passages_.emplace_back(p.grid, flux, conditions_policy::make(p, inflow, solid_blades), numerics, std::move(m));
+  for (auto& s : passages_) conditions_policy::hold(s, layout_);
+  change_.assign(passages_.size(), 0.0);
+  order_.resize(passages_.size());
+  std::iota(order_.begin(), order_.end(), 0);
+}
+template <class Model, class Motion>
+passage_group<Model, Motion>::passage_group(const passage_group&) = default;
+template <class Model, class Motion>
+passage_group<Model, Motion>::passage_group(passage_group&&) noexcept = default;
+template <class Model, class Motion>
+auto passage_group<Model, Motion>::operator=(const passage_group&) -> passage_group& = default;
+template <class Model, class Motion>
+auto passage_group<Model, Motion>::operator=(passage_group&&) noexcept -> passage_group& = default;
+template <class Model, class Motion>
+passage_group<Model, Motion>::~passage_group() = default;
 
 template <class Model, class Motion>
 void passage_group<Model, Motion>::initialize(const state_type& uniform) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "tdflutter/adi/numerics.hpp"
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 #include "tdflutter/structure/typical_section.hpp"
 
@@ -21,14 +22,18 @@ struct harmonic_motion {
   double plunge_phase_deg = 0.0;    ///< ψ, the lead of plunge over pitch
   double elastic_axis = 0.3;        ///< x'/c
 
-  void validate() const {
-    if (!(reduced_frequency > 0.0)) throw invalid_input("forced motion: k_b = " + std::to_string(reduced_frequency) + " must be > 0");
-    if (!(pitch_amplitude_deg >= 0.0 && plunge_amplitude >= 0.0 && pitch_amplitude_deg + plunge_amplitude > 0.0))
-      throw invalid_input("forced motion: the amplitudes must be >= 0 and not both 0");
-    if (!(elastic_axis > 0.0 && elastic_axis < 1.0))
-      throw invalid_input("forced motion: the elastic axis x'/c = " + std::to_string(elastic_axis) + " must lie in (0, 1)");
-  }
+  void validate() const;
 };
+
+#if TDFLUTTER_DEFINITIONS
+TDFLUTTER_INLINE void harmonic_motion::validate() const {
+  if (!(reduced_frequency > 0.0)) throw invalid_input("forced motion: k_b = " + std::to_string(reduced_frequency) + " must be > 0");
+  if (!(pitch_amplitude_deg >= 0.0 && plunge_amplitude >= 0.0 && pitch_amplitude_deg + plunge_amplitude > 0.0))
+    throw invalid_input("forced motion: the amplitudes must be >= 0 and not both 0");
+  if (!(elastic_axis > 0.0 && elastic_axis < 1.0))
+    throw invalid_input("forced motion: the elastic axis x'/c = " + std::to_string(elastic_axis) + " must lie in (0, 1)");
+}
+#endif
 
 /// Which aerodynamic load the structural step from τⁿ to τⁿ⁺¹ uses.
 enum class load_coupling {

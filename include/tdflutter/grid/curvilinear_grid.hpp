@@ -30,6 +30,14 @@ class curvilinear_grid {
   curvilinear_grid() = default;
   /// Checks the shape, computes the metrics, and refuses a folded or left-handed grid.
   curvilinear_grid(Eigen::ArrayXXd x, Eigen::ArrayXXd y);
+  // Copy, move and destruction are the arrays' (defaulted below, with the definitions: a grid is
+  // copied wherever a passage, a flow set-up or a forced motion is, and the implicit ones, thirteen
+  // arrays each, were compiled in every unit that does).
+  curvilinear_grid(const curvilinear_grid&);
+  curvilinear_grid(curvilinear_grid&&) noexcept;
+  curvilinear_grid& operator=(const curvilinear_grid&);
+  curvilinear_grid& operator=(curvilinear_grid&&) noexcept;
+  ~curvilinear_grid();
 
   [[nodiscard]] int ni() const { return static_cast<int>(x_.rows()); }
   [[nodiscard]] int nj() const { return static_cast<int>(x_.cols()); }
@@ -143,6 +151,12 @@ class curvilinear_grid {
 };
 
 #if TDFLUTTER_DEFINITIONS
+TDFLUTTER_INLINE curvilinear_grid::curvilinear_grid(const curvilinear_grid&) = default;
+TDFLUTTER_INLINE curvilinear_grid::curvilinear_grid(curvilinear_grid&&) noexcept = default;
+TDFLUTTER_INLINE curvilinear_grid& curvilinear_grid::operator=(const curvilinear_grid&) = default;
+TDFLUTTER_INLINE curvilinear_grid& curvilinear_grid::operator=(curvilinear_grid&&) noexcept = default;
+TDFLUTTER_INLINE curvilinear_grid::~curvilinear_grid() = default;
+
 TDFLUTTER_INLINE curvilinear_grid::curvilinear_grid(Eigen::ArrayXXd x, Eigen::ArrayXXd y) : x_(std::move(x)), y_(std::move(y)) {
   if (x_.rows() != y_.rows() || x_.cols() != y_.cols())
     throw invalid_input("curvilinear_grid: x is " + shape(x_) + " but y is " + shape(y_));

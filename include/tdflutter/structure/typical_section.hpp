@@ -13,6 +13,7 @@
 #include <numbers>
 #include <string>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 #include "tdflutter/core/rigid_pose.hpp"
 
@@ -27,22 +28,26 @@ struct section_parameters {
   double reduced_speed = 1.0;          ///< V*
   double mach = 2.61;                  ///< M₁ = V₁/a₁
 
-  void validate() const {
-    const auto need = [](bool ok, const std::string& what) {
-      if (!ok) throw invalid_input("typical section: " + what);
-    };
-    need(mass_ratio > 0.0, "mass ratio mu = " + std::to_string(mass_ratio) + " must be > 0");
-    need(radius_of_gyration > 0.0, "radius of gyration r_alpha = " + std::to_string(radius_of_gyration) + " must be > 0");
-    need(damping_ratio >= 0.0 && damping_ratio < 1.0,
-         "damping ratio zeta_alpha = " + std::to_string(damping_ratio) + " must lie in [0, 1)");
-    need(reduced_speed > 0.0, "reduced speed V* = " + std::to_string(reduced_speed) + " must be > 0");
-    need(mach > 0.0, "Mach number = " + std::to_string(mach) + " must be > 0");
-  }
+  void validate() const;
   /// ω_α in τ units: 2b ω_α / a₁ = 2 M₁ / V*.
   [[nodiscard]] double pitch_frequency() const { return 2.0 * mach / reduced_speed; }
   /// 2M₁²/(πμ): the factor of c_m on the right of eq. 4.
   [[nodiscard]] double load_factor() const { return 2.0 * mach * mach / (std::numbers::pi * mass_ratio); }
 };
+
+#if TDFLUTTER_DEFINITIONS
+TDFLUTTER_INLINE void section_parameters::validate() const {
+  const auto need = [](bool ok, const std::string& what) {
+    if (!ok) throw invalid_input("typical section: " + what);
+  };
+  need(mass_ratio > 0.0, "mass ratio mu = " + std::to_string(mass_ratio) + " must be > 0");
+  need(radius_of_gyration > 0.0, "radius of gyration r_alpha = " + std::to_string(radius_of_gyration) + " must be > 0");
+  need(damping_ratio >= 0.0 && damping_ratio < 1.0,
+       "damping ratio zeta_alpha = " + std::to_string(damping_ratio) + " must lie in [0, 1)");
+  need(reduced_speed > 0.0, "reduced speed V* = " + std::to_string(reduced_speed) + " must be > 0");
+  need(mach > 0.0, "Mach number = " + std::to_string(mach) + " must be > 0");
+}
+#endif
 
 /// Single-degree-of-freedom pitch, the paper's eq. 4:
 /// (r_α/2)² α'' + (ζ_α r_α² M/V*) α' + (r_α M/V*)² α = 2 c_m M²/(π μ).

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "tdflutter/core/config.hpp"
 #include "tdflutter/core/error.hpp"
 
 namespace tdflutter::study {
@@ -78,38 +79,42 @@ struct wheel_settings {
   }
 
   /// Ranges, named by the case file's keys; throws invalid_input.
-  void validate(int geometry_blades) const {
-    const auto need = [](bool ok, const std::string& what) {
-      if (!ok) throw invalid_input(what);
-    };
-    need(blades >= 2 && blades <= geometry_blades && blades <= 128,
-         "wheel.blades = " + std::to_string(blades) + " must lie in [2, min(geometry.blades = " + std::to_string(geometry_blades) +
-             ", 128)]");
-    if (mistuning == mistuning_pattern::list)
-      need(static_cast<int>(mistuning_list.size()) == blades,
-           "wheel.mistuning_list has " + std::to_string(mistuning_list.size()) + " entries for wheel.blades = " +
-               std::to_string(blades) + " (one Delta omega/omega per blade)");
-    if (mistuning == mistuning_pattern::alternate) need(blades % 2 == 0, "wheel.mistuning = \"alternate\" needs an even wheel.blades");
-    need(mistuning_delta >= 0.0 && mistuning_delta < 0.2, "wheel.mistuning_delta = " + std::to_string(mistuning_delta) +
-                                                              " must lie in [0, 0.2)");
-    const auto d = deviation();
-    for (std::size_t k = 0; k < d.size(); ++k)
-      need(d[k] > -0.5 && d[k] < 0.5, "wheel.mistuning_list: blade " + std::to_string(k) + "'s Delta omega/omega = " +
-                                          std::to_string(d[k]) + " must lie in (-0.5, 0.5) (a positive frequency)");
-    need(start_amplitude_deg > 0.0 && start_amplitude_deg <= 1.0,
-         "wheel.start_amplitude_deg = " + std::to_string(start_amplitude_deg) + " must lie in (0, 1]");
-    need(start_mode >= 0 && start_mode < blades,
-         "wheel.start_mode = " + std::to_string(start_mode) + " must lie in [0, wheel.blades)");
-    need(start_states.empty() || static_cast<int>(start_states.size()) == blades,
-         "wheel: " + std::to_string(start_states.size()) + " start states for wheel.blades = " + std::to_string(blades));
-    need(skip_cycles >= 0 && free_cycles >= skip_cycles + 3,
-         "wheel.free_cycles = " + std::to_string(free_cycles) + " must be >= wheel.skip_cycles + 3");
-    need(!reduced_speeds.empty(), "wheel.reduced_speeds must not be empty");
-    for (double v : reduced_speeds) need(v > 0.0, "wheel.reduced_speeds must be > 0");
-    for (double k : influence_frequencies) need(k > 0.0, "wheel.influence_frequencies must be > 0");
-    need(influence_frequencies.empty() || influence_frequencies.size() >= 3,
-         "wheel.influence_frequencies: give none (from the speeds) or at least three k_b to interpolate between");
-  }
+  void validate(int geometry_blades) const;
 };
+
+#if TDFLUTTER_DEFINITIONS
+TDFLUTTER_INLINE void wheel_settings::validate(int geometry_blades) const {
+  const auto need = [](bool ok, const std::string& what) {
+    if (!ok) throw invalid_input(what);
+  };
+  need(blades >= 2 && blades <= geometry_blades && blades <= 128,
+       "wheel.blades = " + std::to_string(blades) + " must lie in [2, min(geometry.blades = " + std::to_string(geometry_blades) +
+           ", 128)]");
+  if (mistuning == mistuning_pattern::list)
+    need(static_cast<int>(mistuning_list.size()) == blades,
+         "wheel.mistuning_list has " + std::to_string(mistuning_list.size()) + " entries for wheel.blades = " +
+             std::to_string(blades) + " (one Delta omega/omega per blade)");
+  if (mistuning == mistuning_pattern::alternate) need(blades % 2 == 0, "wheel.mistuning = \"alternate\" needs an even wheel.blades");
+  need(mistuning_delta >= 0.0 && mistuning_delta < 0.2, "wheel.mistuning_delta = " + std::to_string(mistuning_delta) +
+                                                            " must lie in [0, 0.2)");
+  const auto d = deviation();
+  for (std::size_t k = 0; k < d.size(); ++k)
+    need(d[k] > -0.5 && d[k] < 0.5, "wheel.mistuning_list: blade " + std::to_string(k) + "'s Delta omega/omega = " +
+                                        std::to_string(d[k]) + " must lie in (-0.5, 0.5) (a positive frequency)");
+  need(start_amplitude_deg > 0.0 && start_amplitude_deg <= 1.0,
+       "wheel.start_amplitude_deg = " + std::to_string(start_amplitude_deg) + " must lie in (0, 1]");
+  need(start_mode >= 0 && start_mode < blades,
+       "wheel.start_mode = " + std::to_string(start_mode) + " must lie in [0, wheel.blades)");
+  need(start_states.empty() || static_cast<int>(start_states.size()) == blades,
+       "wheel: " + std::to_string(start_states.size()) + " start states for wheel.blades = " + std::to_string(blades));
+  need(skip_cycles >= 0 && free_cycles >= skip_cycles + 3,
+       "wheel.free_cycles = " + std::to_string(free_cycles) + " must be >= wheel.skip_cycles + 3");
+  need(!reduced_speeds.empty(), "wheel.reduced_speeds must not be empty");
+  for (double v : reduced_speeds) need(v > 0.0, "wheel.reduced_speeds must be > 0");
+  for (double k : influence_frequencies) need(k > 0.0, "wheel.influence_frequencies must be > 0");
+  need(influence_frequencies.empty() || influence_frequencies.size() >= 3,
+       "wheel.influence_frequencies: give none (from the speeds) or at least three k_b to interpolate between");
+}
+#endif
 
 }  // namespace tdflutter::study
