@@ -98,16 +98,23 @@ tdflutter_test(test_case_file case_file/test_case_file.cpp case_file/test_exit_s
 target_link_libraries(test_case_file PRIVATE tdflutter_case_file_instances)
 target_include_directories(test_case_file PRIVATE ${PROJECT_SOURCE_DIR}/samples)  # common/exit_status.hpp
 target_compile_definitions(test_case_file PRIVATE TDFLUTTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# The fuzz target's inputs (seed corpus and every crash found) replayed with the normal compiler.
-add_executable(fuzz_case_file_replay fuzz/replay.cpp fuzz/fuzz_case_file.cpp)
-target_link_libraries(fuzz_case_file_replay PRIVATE tdflutter::case_file tdflutter_build_flags)
+# The fuzz target's inputs (seed corpus and every crash found) replayed with the normal compiler,
+# at the programs' level like the tests (the reader's definitions from the instances; the
+# libFuzzer build, scripts/fuzz.sh, compiles the same file header-only).
+# The replay driver (no tdflutter header, so no precompiled one: that cost it 2.7 s), compiled
+# once for both fuzz targets.
+add_library(fuzz_replay_driver OBJECT fuzz/replay.cpp)
+add_executable(fuzz_case_file_replay fuzz/fuzz_case_file.cpp $<TARGET_OBJECTS:fuzz_replay_driver>)
+target_link_libraries(fuzz_case_file_replay PRIVATE tdflutter_case_file_instances)
+tdflutter_program_unit(fuzz_case_file_replay)
 add_test(NAME reliability.fuzz_corpus_replay
          COMMAND fuzz_case_file_replay ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_SOURCE_DIR}/cases
                  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions)
 
 # The coordinate-file reader's fuzz target, replayed on every section file of the project.
-add_executable(fuzz_section_file_replay fuzz/replay.cpp fuzz/fuzz_section_file.cpp)
-target_link_libraries(fuzz_section_file_replay PRIVATE tdflutter tdflutter_build_flags)
+add_executable(fuzz_section_file_replay fuzz/fuzz_section_file.cpp $<TARGET_OBJECTS:fuzz_replay_driver>)
+target_link_libraries(fuzz_section_file_replay PRIVATE tdflutter_instances)
+tdflutter_program_unit(fuzz_section_file_replay)
 add_test(NAME reliability.fuzz_section_corpus_replay
          COMMAND fuzz_section_file_replay ${PROJECT_SOURCE_DIR}/cases/sections ${CMAKE_CURRENT_SOURCE_DIR}/sections)
 
