@@ -60,6 +60,24 @@ TYPED_TEST(freestream, is_preserved_on_a_moving_deforming_grid) {
   EXPECT_LE(freestream_error<TypeParam>(motion::prescribed{deforming_box{}}, 200), 1e-12);
 }
 
+// The solver's copy and moves are declared in the class and defaulted out of it (so that the
+// precompiled solvers hold them); their noexcept must still be the policies'. A motion whose
+// move may throw makes the solver's moves potentially throwing, and a vector of solvers then
+// copies on growth instead of moving half-moved solvers.
+struct motion_with_throwing_move : motion::stationary {
+  motion_with_throwing_move() = default;
+  motion_with_throwing_move(const motion_with_throwing_move&) = default;
+  motion_with_throwing_move(motion_with_throwing_move&&) noexcept(false) {}
+  motion_with_throwing_move& operator=(const motion_with_throwing_move&) = default;
+  motion_with_throwing_move& operator=(motion_with_throwing_move&&) noexcept(false) { return *this; }
+};
+using plain_conditions = bc::bc_set<bc::supersonic_inflow<state>, bc::supersonic_outflow>;
+static_assert(std::is_nothrow_move_constructible_v<euler_solver<flux::euler<2>, adi::beam_warming<>, plain_conditions>> &&
+              std::is_nothrow_move_assignable_v<euler_solver<flux::euler<2>, adi::beam_warming<>, plain_conditions>>);
+static_assert(!std::is_nothrow_move_constructible_v<
+                  euler_solver<flux::euler<2>, adi::beam_warming<>, plain_conditions, motion_with_throwing_move>> &&
+              std::is_copy_constructible_v<euler_solver<flux::euler<2>, adi::beam_warming<>, plain_conditions, motion_with_throwing_move>>);
+
 /// A thin, strongly stretched annular sector (i clockwise, j outward, first spacing 1/40 of the
 /// outer one) whose lines turn by up to 0.2 rad, the inner ones most: node velocities that are
 /// not affine across a cell, as round a pitching blade's edge.

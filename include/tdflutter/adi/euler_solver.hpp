@@ -7,6 +7,7 @@
 #include <cmath>
 #include <optional>
 #include <sstream>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -70,10 +71,16 @@ class euler_solver {
   // Copy, move and destruction are the members' (defaulted below, out of the class, so that an
   // `extern template` of a solver type keeps them out of every unit that moves or destroys a
   // solver: implicit, they were compiled in each, about 250 kB of code in 46 of this project's).
+  // The moves are noexcept when the policies' are (the library's own members' always are).
+  static constexpr bool nothrow_movable =
+      std::is_nothrow_move_constructible_v<Flux> && std::is_nothrow_move_constructible_v<Conditions> &&
+      std::is_nothrow_move_constructible_v<Motion> && std::is_nothrow_move_constructible_v<sweep_solver> &&
+      std::is_nothrow_move_assignable_v<Flux> && std::is_nothrow_move_assignable_v<Conditions> &&
+      std::is_nothrow_move_assignable_v<Motion> && std::is_nothrow_move_assignable_v<sweep_solver>;
   euler_solver(const euler_solver&);
-  euler_solver(euler_solver&&) noexcept;
+  euler_solver(euler_solver&&) noexcept(nothrow_movable);
   euler_solver& operator=(const euler_solver&);
-  euler_solver& operator=(euler_solver&&) noexcept;
+  euler_solver& operator=(euler_solver&&) noexcept(nothrow_movable);
   ~euler_solver();
 
   /// Sets every node to `uniform`, then applies the boundary conditions.
@@ -600,11 +607,11 @@ euler_solver<Flux, Scheme, Conditions, Motion>::euler_solver(grid::curvilinear_g
 template <class Flux, class Scheme, class Conditions, class Motion>
 euler_solver<Flux, Scheme, Conditions, Motion>::euler_solver(const euler_solver&) = default;
 template <class Flux, class Scheme, class Conditions, class Motion>
-euler_solver<Flux, Scheme, Conditions, Motion>::euler_solver(euler_solver&&) noexcept = default;
+euler_solver<Flux, Scheme, Conditions, Motion>::euler_solver(euler_solver&&) noexcept(nothrow_movable) = default;
 template <class Flux, class Scheme, class Conditions, class Motion>
 auto euler_solver<Flux, Scheme, Conditions, Motion>::operator=(const euler_solver&) -> euler_solver& = default;
 template <class Flux, class Scheme, class Conditions, class Motion>
-auto euler_solver<Flux, Scheme, Conditions, Motion>::operator=(euler_solver&&) noexcept -> euler_solver& = default;
+auto euler_solver<Flux, Scheme, Conditions, Motion>::operator=(euler_solver&&) noexcept(nothrow_movable) -> euler_solver& = default;
 template <class Flux, class Scheme, class Conditions, class Motion>
 euler_solver<Flux, Scheme, Conditions, Motion>::~euler_solver() = default;
 

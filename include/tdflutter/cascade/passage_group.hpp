@@ -14,6 +14,8 @@
 #include <numeric>
 #include <span>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "tdflutter/cascade/concepts.hpp"
@@ -72,10 +74,13 @@ class passage_group {
 
   // Copy, move and destruction are the members' (defaulted below, out of the class, so that an
   // `extern template` of a group type keeps them out of the units that only use a group).
+  // The moves are noexcept when the exchange's are (the solvers sit in a vector).
+  static constexpr bool nothrow_movable =
+      std::is_nothrow_move_constructible_v<exchange_type> && std::is_nothrow_move_assignable_v<exchange_type>;
   passage_group(const passage_group&);
-  passage_group(passage_group&&) noexcept;
+  passage_group(passage_group&&) noexcept(nothrow_movable);
   passage_group& operator=(const passage_group&);
-  passage_group& operator=(passage_group&&) noexcept;
+  passage_group& operator=(passage_group&&) noexcept(nothrow_movable);
   ~passage_group();
 
   /// The passages this group holds (a distributed group: this process's share of the row).
@@ -243,11 +248,11 @@ passage_group<Model, Motion>::passage_group(const passage_grid& p, flux_type flu
 template <class Model, class Motion>
 passage_group<Model, Motion>::passage_group(const passage_group&) = default;
 template <class Model, class Motion>
-passage_group<Model, Motion>::passage_group(passage_group&&) noexcept = default;
+passage_group<Model, Motion>::passage_group(passage_group&&) noexcept(nothrow_movable) = default;
 template <class Model, class Motion>
 auto passage_group<Model, Motion>::operator=(const passage_group&) -> passage_group& = default;
 template <class Model, class Motion>
-auto passage_group<Model, Motion>::operator=(passage_group&&) noexcept -> passage_group& = default;
+auto passage_group<Model, Motion>::operator=(passage_group&&) noexcept(nothrow_movable) -> passage_group& = default;
 template <class Model, class Motion>
 passage_group<Model, Motion>::~passage_group() = default;
 
