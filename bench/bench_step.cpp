@@ -44,13 +44,18 @@ void grid_sizes(benchmark::internal::Benchmark* b) {
 BENCHMARK(unsteady_step<adi::block_tridiagonal>)->Apply(grid_sizes);
 BENCHMARK(unsteady_step<adi::diagonal_pentadiagonal>)->Apply(grid_sizes);
 
-/// Where the per-point cost grows with size: 800 × 11 has the long lines of 800 × 88 with the
-/// node count of 100 × 88 (short lines), so line length and field size are told apart.
+/// Where the per-point cost grows with size: grids of one node count in different shapes (long
+/// ξ lines against long η lines: 3000 × 11 / 100 × 100 / 1000 × 11 near 10⁴ nodes and beyond,
+/// 6000 × 11 / 100 × 700 against 800 × 88, 9000 × 11 / 100 × 1000 against 1000 × 100), so that
+/// line length and field size are told apart (bench/RESULTS.md, session q).
 void shape_probes(benchmark::internal::Benchmark* b) {
-  for (const auto& [ni, nj] : {std::pair{800, 11}, {100, 88}}) b->Args({ni, nj});
+  for (const auto& [ni, nj] : {std::pair{800, 11}, {100, 88}, {1000, 11}, {100, 100}, {3000, 11}, {6000, 11}, {100, 700},
+                               {9000, 11}, {100, 1000}})
+    b->Args({ni, nj});
   b->Unit(benchmark::kMillisecond);
 }
 BENCHMARK(unsteady_step<adi::block_tridiagonal>)->Name("shape_probe<block>")->Apply(shape_probes);
+BENCHMARK(unsteady_step<adi::diagonal_pentadiagonal>)->Name("shape_probe<diagonal>")->Apply(shape_probes);
 
 /// A two-blade flat-plate group at σ = 180°, 199 × 22 per blade (plus 2 ghost lines), pitching
 /// at k_b = 1: one group step is both passages' full unsteady steps and the interface exchange.
