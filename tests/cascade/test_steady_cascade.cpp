@@ -166,6 +166,9 @@ TEST(passage_group, refuses_a_fan_that_reaches_the_leading_edge_waves_and_subson
   const state slow = to_conserved(inlet_state(1.05, 28.0 * degree, ideal_gas{1.4}), ideal_gas{1.4});  // axial M 0.93
   EXPECT_THROW(group(ok.passage, 1, flux::euler<2>{ideal_gas{1.4}}, slow), invalid_input);
   EXPECT_THROW(group(ok.passage, 0, flux::euler<2>{ideal_gas{1.4}}, ok.inflow), invalid_input);
+  EXPECT_THROW(group(ok.passage, flux::euler<2>{ideal_gas{1.4}}, ok.inflow, {}, true, std::vector<motion::stationary>{}),
+               invalid_input);
+  EXPECT_EQ(group(ok.passage, flux::euler<2>{ideal_gas{1.4}}, ok.inflow, {}, true, std::vector<motion::stationary>(3)).size(), 3);
 }
 
 }  // namespace

@@ -237,6 +237,7 @@ passage_group<Model, Motion>::passage_group(const passage_grid& p, flux_type flu
                                             adi::numerics numerics, bool solid_blades, std::vector<Motion> motions,
                                             exchange_type exchange)
     : layout_(p.layout), gap_(p.gap), exchange_(std::move(exchange)) {
+  if (motions.empty()) throw invalid_input("passage_group: the group needs at least one grid, got no passage motion");
   conditions_policy::validate(p, flux, inflow);
   passages_.reserve(motions.size());
   for (auto& m : motions) passages_.emplace_back(p.grid, flux, conditions_policy::make(p, inflow, solid_blades), numerics, std::move(m));
