@@ -434,16 +434,20 @@ class euler_solver {
     constexpr int W = lanes_per_group;
     const auto& g = grid_;
     const int ni = g.ni(), nj = g.nj();
-    const auto row_of = [&](int j, pack (&q)[nv]) {
-      if (j < 0 || j >= nj) {  // beyond the ends: the linear extrapolation
-        const int end = j < 0 ? 0 : nj - 1, inner = j < 0 ? 1 : nj - 2;
-        pack qe[nv], qi[nv];
-        lanes::load_records_clamped<W, nv>(node_data(end * ni), i0, ni, qe);
-        lanes::load_records_clamped<W, nv>(node_data(inner * ni), i0, ni, qi);
-        for (int a = 0; a < nv; ++a) q[a] = 2.0 * qe[a] - qi[a];
-      } else {
-        lanes::load_records_clamped<W, nv>(node_data(j * ni), i0, ni, q);
-      }
+    // Beyond the ends (rows −1 and nj, twice per group of lines) the linear extrapolation, out of
+    // line; inside, the load itself, in line. Left to the inliner, the choice moved with whatever
+    // else the unit compiled: the same function was 9.7, 14.8 or 20.8 kB in different units, and
+    // took a quarter longer than this form (bench/RESULTS.md, session q).
+    const auto extrapolated_row = [&](int j, pack (&q)[nv]) __attribute__((noinline)) {
+      const int end = j < 0 ? 0 : nj - 1, inner = j < 0 ? 1 : nj - 2;
+      pack qe[nv], qi[nv];
+      lanes::load_records_clamped<W, nv>(node_data(end * ni), i0, ni, qe);
+      lanes::load_records_clamped<W, nv>(node_data(inner * ni), i0, ni, qi);
+      for (int a = 0; a < nv; ++a) q[a] = 2.0 * qe[a] - qi[a];
+    };
+    const auto row_of = [&](int j, pack (&q)[nv]) __attribute__((always_inline)) {
+      if (j < 0 || j >= nj) extrapolated_row(j, q);
+      else lanes::load_records_clamped<W, nv>(node_data(j * ni), i0, ni, q);
     };
     const auto load_row = [&](const double* field, int j) { return lanes::load_clamped<W>(field + j * ni, i0, ni); };
     const double *ex = g.eta_x().data(), *ey = g.eta_y().data(), *et = g.eta_t().data();
