@@ -372,7 +372,9 @@ class euler_solver {
     const double* line = node_data(row);
     const double *xx = g.xi_x().data() + row, *xy = g.xi_y().data() + row, *xt = g.xi_t().data() + row;
     const double* lam = lambda_xi_.data() + row;
-    const auto ghost = [&](pack (&q)[nv], int first) {  // lanes at node −1 or ni: the extrapolation
+    // Lanes at node −1 or ni: the extrapolation, at a row's two ends only, so out of line (left
+    // to the inliner, this function was 9.1 kB in one unit and 17.7–19.1 kB in the others).
+    const auto ghost = [&](pack (&q)[nv], int first) __attribute__((noinline)) {
       for (int w = 0; w < W; ++w) {
         const int k = first + w;
         if (k != -1 && k != ni) continue;
