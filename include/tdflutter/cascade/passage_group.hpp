@@ -203,10 +203,9 @@ class passage_group {
   }
 
   template <class MotionFor>
-  static std::vector<Motion> motions(int grids, MotionFor& motion_for) {
-    if (grids < 1) throw invalid_input("passage_group: the group needs at least one grid, got " + std::to_string(grids));
+  static std::vector<Motion> motions(int grids, MotionFor& motion_for) {  // none for grids < 1: refused below
     std::vector<Motion> m;
-    m.reserve(static_cast<std::size_t>(grids));
+    m.reserve(static_cast<std::size_t>(std::max(grids, 0)));
     for (int k = 0; k < grids; ++k) m.push_back(motion_for(k));
     return m;
   }
@@ -237,7 +236,7 @@ passage_group<Model, Motion>::passage_group(const passage_grid& p, flux_type flu
                                             adi::numerics numerics, bool solid_blades, std::vector<Motion> motions,
                                             exchange_type exchange)
     : layout_(p.layout), gap_(p.gap), exchange_(std::move(exchange)) {
-  if (motions.empty()) throw invalid_input("passage_group: the group needs at least one grid, got no passage motion");
+  if (motions.empty()) throw invalid_input("passage_group: the group needs at least one grid, got none");
   conditions_policy::validate(p, flux, inflow);
   passages_.reserve(motions.size());
   for (auto& m : motions) passages_.emplace_back(p.grid, flux, conditions_policy::make(p, inflow, solid_blades), numerics, std::move(m));
