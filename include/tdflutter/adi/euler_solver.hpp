@@ -206,13 +206,19 @@ class euler_solver {
   }
 
   void move_grid(double dtau, const adi::time_coefficients& a) {
+    // The three levels of positions rotate without a copy: the motion writes every node's
+    // position at τ (mesh_motion's contract) into the buffer that held xⁿ⁻¹ (copying xⁿ out of
+    // the grid first was two passes over memory more per coordinate).
     x_nm1_.swap(x_n_);
     y_nm1_.swap(y_n_);
-    x_n_ = grid_.x();
-    y_n_ = grid_.y();
+    x_n_.swap(grid_.x());
+    y_n_.swap(grid_.y());
     motion_.displace(grid_, tau_ + dtau);
-    node_rates(grid_.x(), x_n_, x_nm1_, grid_.x_velocity(), grid_.x_acceleration(), dtau, a);
-    node_rates(grid_.y(), y_n_, y_nm1_, grid_.y_velocity(), grid_.y_acceleration(), dtau, a);
+    // A two-level scheme (a₂ = 0: Euler implicit, BDF2's first step) reads nothing of level
+    // n−1: the term it would add is ±0, which leaves every sum as it is.
+    const bool two_levels = a.a2 == 0.0;
+    node_rates(grid_.x(), x_n_, x_nm1_, grid_.x_velocity(), grid_.x_acceleration(), dtau, a, two_levels);
+    node_rates(grid_.y(), y_n_, y_nm1_, grid_.y_velocity(), grid_.y_acceleration(), dtau, a, two_levels);
     grid_.update_metrics();
     // Vⁿ⁺¹ by the GCL, Vⁿ taken from the V it replaces in the same pass (a copy of the field
     // first was a pass more over memory); the edges keep their volumes.
@@ -224,16 +230,21 @@ class euler_solver {
     const double a0 = a.a0, a1 = a.a1, a2 = a.a2;
     std::copy_n(v, ni, v_n);
     std::copy_n(v + (nj - 1) * ni, ni, v_n + (nj - 1) * ni);
-    for (int j = 1; j < nj - 1; ++j) {
-      v_n[j * ni] = v[j * ni];
-      v_n[(j + 1) * ni - 1] = v[(j + 1) * ni - 1];
-      for (int k = j * ni + 1; k < (j + 1) * ni - 1; ++k) {
-        const double divergence = 0.5 * (x_t[k + 1] - x_t[k - 1]) + 0.5 * (e_t[k + ni] - e_t[k - ni]);
-        const double now = v[k];
-        v_n[k] = now;
-        v[k] = (-a1 * now - a2 * v_nm1[k] - dtau * divergence) / a0;
+    const auto advance_volumes = [&](auto with_level_nm1) {
+      for (int j = 1; j < nj - 1; ++j) {
+        v_n[j * ni] = v[j * ni];
+        v_n[(j + 1) * ni - 1] = v[(j + 1) * ni - 1];
+        for (int k = j * ni + 1; k < (j + 1) * ni - 1; ++k) {
+          const double divergence = 0.5 * (x_t[k + 1] - x_t[k - 1]) + 0.5 * (e_t[k + ni] - e_t[k - ni]);
+          const double now = v[k];
+          v_n[k] = now;
+          if constexpr (with_level_nm1) v[k] = (-a1 * now - a2 * v_nm1[k] - dtau * divergence) / a0;
+          else v[k] = (-a1 * now - dtau * divergence) / a0;
+        }
       }
-    }
+    };
+    if (two_levels) advance_volumes(std::false_type{});
+    else advance_volumes(std::true_type{});
     if (const auto node = first_non_positive_volume()) {  // checked after the loop above, which then vectorizes
       const auto [i, j] = *node;
       std::ostringstream m;
@@ -247,16 +258,23 @@ class euler_solver {
   /// the step, the nodes' acceleration (first order in Δτ: a wall condition multiplies it by the
   /// first spacing; kept out of checkpoints, the next step makes it), in one pass: as six array
   /// expressions they were six passes over memory, which on grids beyond the caches cost.
+  /// Level n−1 is read only when the scheme has one (two_levels false).
   static void node_rates(const Eigen::ArrayXXd& x, const Eigen::ArrayXXd& x_n, const Eigen::ArrayXXd& x_nm1,
-                         Eigen::ArrayXXd& velocity, Eigen::ArrayXXd& acceleration, double dtau, const adi::time_coefficients& a) {
+                         Eigen::ArrayXXd& velocity, Eigen::ArrayXXd& acceleration, double dtau, const adi::time_coefficients& a,
+                         bool two_levels) {
     acceleration.resize(x.rows(), x.cols());  // sized on the first step only
     const double *p = x.data(), *p_n = x_n.data(), *p_nm1 = x_nm1.data();
     double *__restrict v = velocity.data(), *__restrict acc = acceleration.data();
-    for (Eigen::Index k = 0, n = x.size(); k < n; ++k) {
-      const double previous = v[k];
-      v[k] = (a.a0 * p[k] + a.a1 * p_n[k] + a.a2 * p_nm1[k]) / dtau;
-      acc[k] = -previous / dtau + v[k] / dtau;
-    }
+    const auto rates = [&](auto with_level_nm1) {
+      for (Eigen::Index k = 0, n = x.size(); k < n; ++k) {
+        const double previous = v[k];
+        if constexpr (with_level_nm1) v[k] = (a.a0 * p[k] + a.a1 * p_n[k] + a.a2 * p_nm1[k]) / dtau;
+        else v[k] = (a.a0 * p[k] + a.a1 * p_n[k]) / dtau;
+        acc[k] = -previous / dtau + v[k] / dtau;
+      }
+    };
+    if (two_levels) rates(std::false_type{});
+    else rates(std::true_type{});
   }
 
   /// The first interior node whose volume V is not positive, if any.
@@ -659,14 +677,21 @@ double euler_solver<Flux, Scheme, Conditions, Motion>::subiterate(double dtau) {
   double* scale = scale_.data();
   state_type* rhs = rhs_.data();
   const double a0 = a.a0, a1 = a.a1, a2 = a.a2;
-  for (int j = 1; j < nj - 1; ++j)
-    for (int k = j * ni + 1; k < (j + 1) * ni - 1; ++k) {  // interior nodes of row j, by flat index
-      const double v = v_now[k];
-      scale[k] = dtau / (a0 * v);
-      rhs[k] = (held_nodes && held_nodes[k])
-                   ? state_type::Zero().eval()
-                   : ((dtau * r[k] + a0 * v * q[k] + a1 * v_n[k] * q_n[k] + a2 * v_nm1[k] * q_nm1[k]) / (-a0 * v)).eval();
-    }
+  // A two-level scheme (a₂ = 0) reads nothing of level n−1 (its term is ±0 and changes no sum):
+  // 40 bytes per node less to stream.
+  const auto form_rhs = [&](auto with_level_nm1) {
+    for (int j = 1; j < nj - 1; ++j)
+      for (int k = j * ni + 1; k < (j + 1) * ni - 1; ++k) {  // interior nodes of row j, by flat index
+        const double v = v_now[k];
+        scale[k] = dtau / (a0 * v);
+        if (held_nodes && held_nodes[k]) rhs[k] = state_type::Zero();
+        else if constexpr (with_level_nm1)
+          rhs[k] = ((dtau * r[k] + a0 * v * q[k] + a1 * v_n[k] * q_n[k] + a2 * v_nm1[k] * q_nm1[k]) / (-a0 * v)).eval();
+        else rhs[k] = ((dtau * r[k] + a0 * v * q[k] + a1 * v_n[k] * q_n[k]) / (-a0 * v)).eval();
+      }
+  };
+  if (a2 == 0.0) form_rhs(std::false_type{});
+  else form_rhs(std::true_type{});
   return solve_and_update();
 }
 
