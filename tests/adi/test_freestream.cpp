@@ -2,6 +2,7 @@
 // time scheme: the metric identities and the discrete GCL make a uniform flow exact.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <type_traits>
@@ -142,6 +143,35 @@ TEST(freestream, gcl_volumes_stay_the_areas_of_the_flux_quadrilaterals) {
       gcl_drift(annular_sector(41, 21), motion::prescribed<twisting_annulus>{twisting_annulus{}}, 0.005, 200).first;
   std::printf("  with half the step: %.3g (ratio %.2f)\n", fine, sector / fine);
   EXPECT_GT(sector / fine, 3.0);
+}
+
+// A motion writes every node's position (mesh_motion): the solver hands it the buffer of an
+// older time level. One that writes the interior only would leave the edges where they were two
+// steps before; debug builds catch that (the check is a pass over the positions per step, so
+// release builds, this suite's, leave it out and skip the test).
+struct interior_only_motion {
+  static constexpr bool moves = true;
+  void attach(const grid::curvilinear_grid& g) { x0 = g.x(), y0 = g.y(); }
+  void displace(grid::curvilinear_grid& g, double tau) const {
+    for (int j = 1; j < g.nj() - 1; ++j)
+      for (int i = 1; i < g.ni() - 1; ++i) g.x()(i, j) = x0(i, j) + 1e-3 * std::sin(tau), g.y()(i, j) = y0(i, j);
+  }
+  Eigen::ArrayXXd x0, y0;
+};
+
+TEST(euler_solver, a_motion_that_leaves_nodes_unwritten_is_refused_in_debug_builds) {
+#ifdef NDEBUG
+  GTEST_SKIP() << "checked in debug builds only (the debug and sanitize presets)";
+#else
+  const ideal_gas gas{1.4};
+  const state inflow = to_conserved(inlet_state(2.0, 0.0, gas), gas);
+  bc::bc_set conditions{bc::supersonic_inflow<state>(inflow, {{bc::side::i_min}}),
+                        bc::supersonic_outflow({{bc::side::i_max}, {bc::side::j_min}, {bc::side::j_max}})};
+  euler_solver<flux::euler<2>, adi::beam_warming<>, decltype(conditions), interior_only_motion> solver(
+      grid::rectangle(21, 11, 0.0, 2.0, 0.0, 1.0), flux::euler<2>{gas}, conditions, {}, interior_only_motion{});
+  solver.initialize(inflow);
+  EXPECT_THROW(solver.advance(0.01), invalid_input);
+#endif
 }
 
 // The block sweep assembles its blocks on vectors when the flux offers jacobian_entries, else

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <type_traits>
@@ -213,9 +214,23 @@ class euler_solver {
     y_nm1_.swap(y_n_);
     x_n_.swap(grid_.x());
     y_n_.swap(grid_.y());
+#ifndef NDEBUG  // a motion that leaves nodes would move them back two levels: caught in debug builds
+    grid_.x().setConstant(std::numeric_limits<double>::quiet_NaN());
+    grid_.y().setConstant(std::numeric_limits<double>::quiet_NaN());
+#endif
     motion_.displace(grid_, tau_ + dtau);
+#ifndef NDEBUG
+    for (int j = 0; j < grid_.nj(); ++j)
+      for (int i = 0; i < grid_.ni(); ++i)
+        if (std::isnan(grid_.x()(i, j)) || std::isnan(grid_.y()(i, j))) {
+          std::ostringstream m;
+          m << "euler_solver: the mesh motion left node (" << i << ", " << j << ") unwritten at tau = " << tau_ + dtau
+            << " (displace must write every node: mesh_motion)";
+          throw invalid_input(m.str());
+        }
+#endif
     // A two-level scheme (a₂ = 0: Euler implicit, BDF2's first step) reads nothing of level
-    // n−1: the term it would add is ±0, which leaves every sum as it is.
+    // n−1: the term it would add is ±0, which changes no sum's value (at most an exact zero's sign).
     const bool two_levels = a.a2 == 0.0;
     node_rates(grid_.x(), x_n_, x_nm1_, grid_.x_velocity(), grid_.x_acceleration(), dtau, a, two_levels);
     node_rates(grid_.y(), y_n_, y_nm1_, grid_.y_velocity(), grid_.y_acceleration(), dtau, a, two_levels);
@@ -230,7 +245,7 @@ class euler_solver {
     const double a0 = a.a0, a1 = a.a1, a2 = a.a2;
     std::copy_n(v, ni, v_n);
     std::copy_n(v + (nj - 1) * ni, ni, v_n + (nj - 1) * ni);
-    const auto advance_volumes = [&](auto with_level_nm1) {
+    by_levels(two_levels, [&](auto with_level_nm1) {
       for (int j = 1; j < nj - 1; ++j) {
         v_n[j * ni] = v[j * ni];
         v_n[(j + 1) * ni - 1] = v[(j + 1) * ni - 1];
@@ -242,9 +257,7 @@ class euler_solver {
           else v[k] = (-a1 * now - dtau * divergence) / a0;
         }
       }
-    };
-    if (two_levels) advance_volumes(std::false_type{});
-    else advance_volumes(std::true_type{});
+    });
     if (const auto node = first_non_positive_volume()) {  // checked after the loop above, which then vectorizes
       const auto [i, j] = *node;
       std::ostringstream m;
@@ -265,16 +278,22 @@ class euler_solver {
     acceleration.resize(x.rows(), x.cols());  // sized on the first step only
     const double *p = x.data(), *p_n = x_n.data(), *p_nm1 = x_nm1.data();
     double *__restrict v = velocity.data(), *__restrict acc = acceleration.data();
-    const auto rates = [&](auto with_level_nm1) {
+    by_levels(two_levels, [&](auto with_level_nm1) {
       for (Eigen::Index k = 0, n = x.size(); k < n; ++k) {
         const double previous = v[k];
         if constexpr (with_level_nm1) v[k] = (a.a0 * p[k] + a.a1 * p_n[k] + a.a2 * p_nm1[k]) / dtau;
         else v[k] = (a.a0 * p[k] + a.a1 * p_n[k]) / dtau;
         acc[k] = -previous / dtau + v[k] / dtau;
       }
-    };
-    if (two_levels) rates(std::false_type{});
-    else rates(std::true_type{});
+    });
+  }
+
+  /// loop(std::true_type) when level n−1 enters (a₂ ≠ 0), else loop(std::false_type): the loops
+  /// over nodes test the scheme's levels at compile time.
+  template <class Loop>
+  static void by_levels(bool two_levels, Loop&& loop) {
+    if (two_levels) loop(std::false_type{});
+    else loop(std::true_type{});
   }
 
   /// The first interior node whose volume V is not positive, if any.
@@ -677,9 +696,8 @@ double euler_solver<Flux, Scheme, Conditions, Motion>::subiterate(double dtau) {
   double* scale = scale_.data();
   state_type* rhs = rhs_.data();
   const double a0 = a.a0, a1 = a.a1, a2 = a.a2;
-  // A two-level scheme (a₂ = 0) reads nothing of level n−1 (its term is ±0 and changes no sum):
-  // 40 bytes per node less to stream.
-  const auto form_rhs = [&](auto with_level_nm1) {
+  // A two-level scheme (a₂ = 0) reads nothing of level n−1 (move_grid): 40 bytes per node less.
+  by_levels(a2 == 0.0, [&](auto with_level_nm1) {
     for (int j = 1; j < nj - 1; ++j)
       for (int k = j * ni + 1; k < (j + 1) * ni - 1; ++k) {  // interior nodes of row j, by flat index
         const double v = v_now[k];
@@ -689,9 +707,7 @@ double euler_solver<Flux, Scheme, Conditions, Motion>::subiterate(double dtau) {
           rhs[k] = ((dtau * r[k] + a0 * v * q[k] + a1 * v_n[k] * q_n[k] + a2 * v_nm1[k] * q_nm1[k]) / (-a0 * v)).eval();
         else rhs[k] = ((dtau * r[k] + a0 * v * q[k] + a1 * v_n[k] * q_n[k]) / (-a0 * v)).eval();
       }
-  };
-  if (a2 == 0.0) form_rhs(std::false_type{});
-  else form_rhs(std::true_type{});
+  });
   return solve_and_update();
 }
 
