@@ -161,7 +161,7 @@ struct interior_only_motion {
 
 TEST(euler_solver, a_motion_that_leaves_nodes_unwritten_is_refused_in_debug_builds) {
 #ifdef NDEBUG
-  GTEST_SKIP() << "checked in debug builds only (the debug and sanitize presets)";
+  GTEST_SKIP() << "checked in debug builds only (the debug preset; NDEBUG leaves the check out)";
 #else
   const ideal_gas gas{1.4};
   const state inflow = to_conserved(inlet_state(2.0, 0.0, gas), gas);
