@@ -214,21 +214,9 @@ class euler_solver {
     y_nm1_.swap(y_n_);
     x_n_.swap(grid_.x());
     y_n_.swap(grid_.y());
-#ifndef NDEBUG  // a motion that leaves nodes would move them back two levels: caught in debug builds
-    grid_.x().setConstant(std::numeric_limits<double>::quiet_NaN());
-    grid_.y().setConstant(std::numeric_limits<double>::quiet_NaN());
-#endif
+    mark_positions_unwritten();
     motion_.displace(grid_, tau_ + dtau);
-#ifndef NDEBUG
-    for (int j = 0; j < grid_.nj(); ++j)
-      for (int i = 0; i < grid_.ni(); ++i)
-        if (std::isnan(grid_.x()(i, j)) || std::isnan(grid_.y()(i, j))) {
-          std::ostringstream m;
-          m << "euler_solver: the mesh motion left node (" << i << ", " << j << ") unwritten at tau = " << tau_ + dtau
-            << " (displace must write every node: mesh_motion)";
-          throw invalid_input(m.str());
-        }
-#endif
+    check_positions_written(tau_ + dtau);
     // A two-level scheme (a₂ = 0: Euler implicit, BDF2's first step) reads nothing of level
     // n−1: the term it would add is ±0, which changes no sum's value (at most an exact zero's sign).
     const bool two_levels = a.a2 == 0.0;
@@ -286,6 +274,27 @@ class euler_solver {
         acc[k] = -previous / dtau + v[k] / dtau;
       }
     });
+  }
+
+  /// Debug builds only (a pass over the positions): a motion that leaves nodes would move them
+  /// back two levels, so the buffer it gets is NaN first and a node still NaN after is named.
+  void mark_positions_unwritten() {
+#ifndef NDEBUG
+    grid_.x().setConstant(std::numeric_limits<double>::quiet_NaN());
+    grid_.y().setConstant(std::numeric_limits<double>::quiet_NaN());
+#endif
+  }
+  void check_positions_written([[maybe_unused]] double tau) const {
+#ifndef NDEBUG
+    for (int j = 0; j < grid_.nj(); ++j)
+      for (int i = 0; i < grid_.ni(); ++i)
+        if (std::isnan(grid_.x()(i, j)) || std::isnan(grid_.y()(i, j))) {
+          std::ostringstream m;
+          m << "euler_solver: the mesh motion left node (" << i << ", " << j << ") unwritten at tau = " << tau
+            << " (displace must write every node: mesh_motion)";
+          throw invalid_input(m.str());
+        }
+#endif
   }
 
   /// loop(std::true_type) when level n−1 enters (a₂ ≠ 0), else loop(std::false_type): the loops
