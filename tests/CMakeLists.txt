@@ -53,7 +53,7 @@ target_compile_definitions(test_grid PRIVATE TDFLUTTER_SOURCE_DIR="${PROJECT_SOU
 tdflutter_test(test_cascade cascade/test_interblade_phase.cpp cascade/test_steady_cascade.cpp
                cascade/test_loads_and_harmonics.cpp cascade/test_forced_pitching.cpp)
 tdflutter_test(test_aeroelastic cascade/test_aeroelastic.cpp cascade/test_restart.cpp)
-tdflutter_test(test_adi adi/test_line_solvers.cpp adi/test_freestream.cpp core/test_thread_team.cpp)
+tdflutter_test(test_adi adi/test_line_solvers.cpp adi/test_freestream.cpp adi/test_state_update.cpp core/test_thread_team.cpp)
 tdflutter_test(test_structure structure/test_newmark.cpp structure/test_response.cpp structure/test_pk_flutter.cpp
                structure/test_wheel_modes.cpp)
 tdflutter_test(test_theory theory/test_supersonic_cascade.cpp)

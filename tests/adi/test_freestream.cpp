@@ -274,4 +274,33 @@ TEST(diagonal_pentadiagonal, lanes_and_one_line_at_a_time_give_the_same_flow) {
   }
 }
 
+// Both sweeps add Δq to q as their η sweep stores it (solve_and_update, adi/state_update.hpp);
+// the same sweep without that member solves into rhs and the solver updates q in a pass of its
+// own. The flows are equal bit for bit, at sizes with full and partial packs of lines.
+template <class Sweep>
+struct update_apart {
+  template <class Flux>
+  struct solver : Sweep::template solver<Flux> {
+    template <class... A>
+    void solve_and_update(A&&...) = delete;
+  };
+};
+
+template <class Sweep>
+void expect_update_in_the_sweep_changes_nothing(const char* name) {
+  for (const auto& [ni, nj] : {std::pair{41, 31}, std::pair{18, 10}, std::pair{5, 4}, std::pair{9, 17}}) {
+    const auto [worst, moved] = difference(bump_after_steps<flux::euler<2>, flux::limited_dissipation, Sweep>(20, ni, nj),
+                                           bump_after_steps<flux::euler<2>, flux::limited_dissipation, update_apart<Sweep>>(20, ni, nj));
+    std::printf("%d x %d, %s sweep, 20 steps of a pressure bump: largest difference %.3g (flow moved by %.3g)\n", ni, nj, name,
+                worst, moved);
+    EXPECT_EQ(worst, 0.0) << name << ", " << ni << " x " << nj;
+    EXPECT_GT(moved, 1e-3) << name << ", " << ni << " x " << nj;
+  }
+}
+
+TEST(sweeps, the_update_as_the_eta_sweep_stores_gives_the_same_flow_bit_for_bit) {
+  expect_update_in_the_sweep_changes_nothing<adi::block_tridiagonal>("block");
+  expect_update_in_the_sweep_changes_nothing<adi::diagonal_pentadiagonal>("diagonal");
+}
+
 }  // namespace

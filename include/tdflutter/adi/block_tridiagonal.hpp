@@ -9,6 +9,7 @@
 #include "tdflutter/adi/block_thomas.hpp"
 #include "tdflutter/adi/block_thomas_lanes.hpp"
 #include "tdflutter/adi/implicit_system.hpp"
+#include "tdflutter/adi/state_update.hpp"
 
 namespace tdflutter::adi {
 
@@ -40,13 +41,19 @@ struct block_tridiagonal {
     /// Overwrites rhs at the interior nodes with Δq of [ξ factor][η factor] Δq = rhs: the ξ
     /// factor is solved first (for [η factor] Δq), then the η factor.
     void solve(const implicit_system<Flux>& sys, structured_field<state_type>& rhs);
+    /// solve, and q ← q + Δq by `update` as the η sweep stores Δq (rhs is left with the ξ
+    /// sweep's solution): the update's pass over memory is gone.
+    void solve_and_update(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, state_update<Flux>& update);
 
    private:
     /// The `count` lines line_of(0 … count−1), `lanes` at a time (the last group padded with
     /// copies of the last line); a group that meets a tiny pivot is re-solved one line at a time
-    /// (the same arithmetic, pivoting where needed).
-    template <class LineOf>
-    void sweep(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, int count, LineOf&& line_of) {
+    /// (the same arithmetic, pivoting where needed). put(node, stride, lanes in use, Δq) takes a
+    /// row of a group's solution; the lines solved one at a time write theirs into rhs, and
+    /// put_line(line) takes them from there.
+    template <class LineOf, class Put, class PutLine>
+    void sweep(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, int count, LineOf&& line_of, Put&& put,
+               PutLine&& put_line) {
       for (int m = 0; m < count; m += lanes) {
         const int real = std::min(lanes, count - m);
         line group[lanes];
@@ -64,10 +71,12 @@ struct block_tridiagonal {
                                                            lane_rhs_.data());
         }
         if (solved) {
-          for (int r = 0; r < unknowns; ++r)
-            lanes::store_records_strided<lanes, n>(record(rhs, group[0].at(r + 1)), s, lane_rhs_[r].v, real);
+          for (int r = 0; r < unknowns; ++r) put(group[0].at(r + 1), s, real, lane_rhs_[r].v);
         } else {
-          for (int w = 0; w < real; ++w) solve_line(sys, rhs, group[w]);
+          for (int w = 0; w < real; ++w) {
+            solve_line(sys, rhs, group[w]);
+            put_line(group[w]);
+          }
         }
       }
     }
@@ -107,6 +116,13 @@ struct block_tridiagonal {
     }
 
     static double* record(structured_field<state_type>& f, int flat) { return f.data()->data() + std::ptrdiff_t{n} * flat; }
+    /// The puts of solve: a group's rows into f; a line solved alone is there already.
+    static auto store_into(structured_field<state_type>& f) {
+      return [&f](int node, std::ptrdiff_t s, int real, const lanes_t<lanes> (&dq)[n]) {
+        lanes::store_records_strided<lanes, n>(record(f, node), s, dq, real);
+      };
+    }
+    static void stored_already(const line&) {}
     static const double* record(const structured_field<state_type>& f, int flat) {
       return f.data()->data() + std::ptrdiff_t{n} * flat;
     }
@@ -221,8 +237,28 @@ void block_tridiagonal::solver<Flux>::resize(int ni, int nj) {
 template <class Flux>
 void block_tridiagonal::solver<Flux>::solve(const implicit_system<Flux>& sys, structured_field<state_type>& rhs) {
   const int ni = sys.grid.ni(), nj = sys.grid.nj();
-  sweep(sys, rhs, nj - 2, [&](int m) { return line::xi_line(sys.grid, m + 1); });
-  sweep(sys, rhs, ni - 2, [&](int m) { return line::eta_line(sys.grid, m + 1); });
+  sweep(sys, rhs, nj - 2, [&](int m) { return line::xi_line(sys.grid, m + 1); }, store_into(rhs), stored_already);
+  sweep(sys, rhs, ni - 2, [&](int m) { return line::eta_line(sys.grid, m + 1); }, store_into(rhs), stored_already);
+}
+
+template <class Flux>
+void block_tridiagonal::solver<Flux>::solve_and_update(const implicit_system<Flux>& sys, structured_field<state_type>& rhs,
+                                                       state_update<Flux>& update) {
+  if constexpr (state_update<Flux>::on_lanes) {
+    const int ni = sys.grid.ni(), nj = sys.grid.nj();
+    sweep(sys, rhs, nj - 2, [&](int m) { return line::xi_line(sys.grid, m + 1); }, store_into(rhs), stored_already);
+    // The η lines of a group are adjacent (s = 1): their q records are one contiguous run, read
+    // for the Jacobians as the rows were assembled and still in cache when the solution is put.
+    sweep(
+        sys, rhs, ni - 2, [&](int m) { return line::eta_line(sys.grid, m + 1); },
+        [&](int node, std::ptrdiff_t s, int real, const lanes_t<lanes> (&dq)[n]) { update.add_lanes(node, s, real, dq); },
+        [&](const line& l) {
+          for (int k = 1; k < l.length - 1; ++k) update.add_at(l.at(k), rhs[l.at(k)]);
+        });
+  } else {
+    solve(sys, rhs);
+    update.add(rhs);
+  }
 }
 
 }  // namespace tdflutter::adi

@@ -9,6 +9,8 @@
 
 namespace tdflutter {
 
+/// A sweep may also offer solve_and_update(sys, rhs, adi::state_update<Flux>&), the update of q
+/// done as the last sweep stores Δq; euler_solver uses it when it is there (one pass fewer).
 template <class S, class Flux>
 concept sweep_policy = requires(typename S::template solver<Flux> s, const adi::implicit_system<Flux>& sys,
                                 structured_field<typename Flux::state_type>& rhs) {

@@ -13,6 +13,7 @@
 
 #include "tdflutter/adi/implicit_system.hpp"
 #include "tdflutter/adi/pentadiagonal.hpp"
+#include "tdflutter/adi/state_update.hpp"
 #include "tdflutter/core/lanes.hpp"
 
 namespace tdflutter::adi {
@@ -37,7 +38,11 @@ struct diagonal_pentadiagonal {
     using array_type = Eigen::Array<double, n, 1>;
 
     void resize(int ni, int nj);
+    /// Overwrites rhs at the interior nodes with Δq of [ξ factor][η factor] Δq = rhs.
     void solve(const implicit_system<Flux>& sys, structured_field<state_type>& rhs);
+    /// solve, and q ← q + Δq by `update` as the η sweep stores Δq (rhs is left with the ξ
+    /// sweep's solution): the update's pass over memory is gone.
+    void solve_and_update(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, state_update<Flux>& update);
 
    private:
     void solve_one_line_at_a_time(const implicit_system<Flux>& sys, structured_field<state_type>& rhs) {
@@ -152,14 +157,17 @@ struct diagonal_pentadiagonal {
     /// and stores T_η (its solution) with the η frame it kept from the load. Two frames per node
     /// and two passes over rhs, against six frames and five passes when the transforms were node
     /// passes of their own (the same transforms, bit for bit).
-    void solve_on_lanes(const implicit_system<Flux>& sys, structured_field<state_type>& rhs) {
+    /// put(node, stride, lanes in use, Δq) takes the η sweep's solution (the ξ sweep's goes into
+    /// rhs).
+    template <class Put>
+    void solve_on_lanes(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, Put&& put) {
       const int ni = sys.grid.ni(), nj = sys.grid.nj();
       sweep_on_lanes(
           sys, rhs, nj - 2, [&](int m) { return line::xi_line(sys.grid, m + 1); },
           [](int, int, std::ptrdiff_t, int, const lane_frame& xi, const pack (&v)[n], pack (&w)[n]) {
             xi.to_characteristic(v, w);
           },
-          [](int, const pack (&v)[n], pack (&w)[n]) { std::memcpy(w, v, sizeof w); });
+          [](int, const pack (&v)[n], pack (&w)[n]) { std::memcpy(w, v, sizeof w); }, store_into(rhs));
       sweep_on_lanes(
           sys, rhs, ni - 2, [&](int m) { return line::eta_line(sys.grid, m + 1); },
           [&](int k, int flat, std::ptrdiff_t s, int real, const lane_frame& eta, const pack (&v)[n], pack (&w)[n]) {
@@ -168,7 +176,13 @@ struct diagonal_pentadiagonal {
             eta.to_characteristic(u, w);
             kept_frames_[k] = eta;
           },
-          [&](int k, const pack (&v)[n], pack (&w)[n]) { kept_frames_[k].from_characteristic(v, w); });
+          [&](int k, const pack (&v)[n], pack (&w)[n]) { kept_frames_[k].from_characteristic(v, w); }, put);
+    }
+    /// A put that writes the solution into f.
+    static auto store_into(structured_field<state_type>& f) {
+      return [&f](int node, std::ptrdiff_t s, int real, const pack (&w)[n]) {
+        lanes::store_records_strided<lanes, n>(record(f, node), s, w, real);
+      };
     }
 
     /// The ξ frame of the nodes whose η frame is `eta`: turned from it where the flux's frame can
@@ -187,15 +201,15 @@ struct diagonal_pentadiagonal {
 
     /// The `count` lines line_of(0 … count − 1), `lanes` at a time: at each node the frame of the
     /// line's direction gives the eigenvalues, and load(k, node, stride, lanes in use, frame, rhs,
-    /// out) the systems' right-hand sides; rows from row_of; store(k, solution, out) what goes
-    /// back into rhs. Two passes along a pack of lines: forward, each node's frame and load, and
-    /// the row of the node behind it (whose eigenvalues need this node's) built and reduced at
-    /// once; backward, the solution and its store. Only what the back-substitution reads is kept
+    /// out) the systems' right-hand sides; rows from row_of; store(k, solution, out) the node's
+    /// Δq, which put(node, stride, lanes in use, Δq) takes. Two passes along a pack of lines:
+    /// forward, each node's frame and load, and the row of the node behind it (whose eigenvalues
+    /// need this node's) built and reduced at once; backward, the solution, its store and put. Only what the back-substitution reads is kept
     /// per row (reduced_row: 704 bytes, so a 1000-node line's rows fit in the 1 MB L2), where the
     /// rows were assembled whole and then reduced and solved in four passes more.
-    template <class LineOf, class Load, class Store>
+    template <class LineOf, class Load, class Store, class Put>
     void sweep_on_lanes(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, int count, LineOf&& line_of,
-                        Load&& load, Store&& store) {
+                        Load&& load, Store&& store, Put&& put) {
       for (int m = 0; m < count; m += lanes) {
         const int real = std::min(lanes, count - m);
         const line lead = line_of(m);
@@ -246,7 +260,7 @@ struct diagonal_pentadiagonal {
           back_substitute(r, unknowns);
           pack w[n];
           store(r + 1, reduced_rows_[r].r, w);
-          lanes::store_records_strided<lanes, n>(record(rhs, lead.at(r + 1)), s, w, real);
+          put(lead.at(r + 1), s, real, w);
         }
       }
     }
@@ -322,8 +336,23 @@ void diagonal_pentadiagonal::solver<Flux>::resize(int ni, int nj) {
 
 template <class Flux>
 void diagonal_pentadiagonal::solver<Flux>::solve(const implicit_system<Flux>& sys, structured_field<state_type>& rhs) {
-  if constexpr (on_lanes) solve_on_lanes(sys, rhs);
+  if constexpr (on_lanes) solve_on_lanes(sys, rhs, store_into(rhs));
   else solve_one_line_at_a_time(sys, rhs);
+}
+
+template <class Flux>
+void diagonal_pentadiagonal::solver<Flux>::solve_and_update(const implicit_system<Flux>& sys, structured_field<state_type>& rhs,
+                                                            state_update<Flux>& update) {
+  if constexpr (on_lanes && state_update<Flux>::on_lanes) {
+    // The η lines of a pack are adjacent (s = 1): their q records are one contiguous run, read
+    // for the frames in the forward pass and still in cache in the backward one.
+    solve_on_lanes(sys, rhs, [&](int node, std::ptrdiff_t s, int real, const pack (&dq)[n]) {
+      update.add_lanes(node, s, real, dq);
+    });
+  } else {
+    solve(sys, rhs);
+    update.add(rhs);
+  }
 }
 
 }  // namespace tdflutter::adi

@@ -561,24 +561,20 @@ class euler_solver {
   }
 
   /// Sweeps, adds Δq at interior nodes (checking ρ > 0, p > 0), applies boundary conditions.
+  /// A sweep that can adds Δq as it stores it (adi/state_update.hpp): one pass over memory fewer.
   double solve_and_update() {
     const adi::implicit_system<Flux> sys{flux_,      grid_,       q_,          scale_,
                                          second_xi_, fourth_xi_,  second_eta_, fourth_eta_,
                                          numerics_.dissipation.implicit_second};
-    sweep_.solve(sys, rhs_);
-    double change = 0.0;
-    const int ni = grid_.ni(), nj = grid_.nj();
-    const unsigned char* held_nodes = held_mask();
-    state_type* nodes = q_.data();
-    const state_type* dq = rhs_.data();
-    for (int j = 1; j < nj - 1; ++j)
-      for (int k = j * ni + 1; k < (j + 1) * ni - 1; ++k) {
-        if (held_nodes && held_nodes[k]) continue;
-        state_type& q = nodes[k];
-        q += dq[k];
-        change = std::max(change, dq[k].cwiseAbs().maxCoeff());
-        if (!(q[0] > 0.0 && flux_.pressure(q) > 0.0)) unphysical(k % ni, k / ni);
-      }
+    const int ni = grid_.ni();
+    adi::state_update<Flux> update(flux_, q_, held_mask());
+    if constexpr (requires { sweep_.solve_and_update(sys, rhs_, update); }) sweep_.solve_and_update(sys, rhs_, update);
+    else {
+      sweep_.solve(sys, rhs_);
+      update.add(rhs_);
+    }
+    if (update.first_unphysical() != update.no_node) unphysical(update.first_unphysical() % ni, update.first_unphysical() / ni);
+    const double change = update.change();
     conditions_.apply(q_, grid_, flux_);
     return change;
   }

@@ -57,6 +57,13 @@ struct euler : finite_difference_jacobian<euler<Dim>> {
   [[nodiscard]] double pressure(const state_type& q) const {
     return gas.pressure(q[Dim + 1], 0.5 * momentum_squared(q) / q[0]);
   }
+  /// pressure() for any arithmetic type T (double, or a pack of nodes), the same arithmetic.
+  template <class T>
+  [[nodiscard]] T pressure_of(const T* q) const {
+    T m2 = q[1] * q[1];
+    for (int d = 1; d < Dim; ++d) m2 += q[1 + d] * q[1 + d];
+    return gas.pressure(q[Dim + 1], 0.5 * m2 / q[0]);
+  }
   [[nodiscard]] double sound_speed(const state_type& q) const { return gas.sound_speed(q[0], pressure(q)); }
   [[nodiscard]] double contravariant_velocity(const state_type& q, const face_type& f) const {
     return f.speed + normal_momentum(q, f) / q[0];
