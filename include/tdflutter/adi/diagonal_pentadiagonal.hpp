@@ -185,15 +185,18 @@ struct diagonal_pentadiagonal {
       };
     }
 
-    /// The ξ frame of the nodes whose η frame is `eta`: turned from it where the flux's frame can
-    /// be (the state's part, with its square root and divisions, is the same), else formed anew.
+    /// The ξ frame of the nodes whose η frame is `eta`, for from_characteristic (its one use):
+    /// turned from it where the flux's frame can be (the state's part, with its square root and
+    /// divisions, is the same), else formed anew. from_characteristic reads the face's direction
+    /// but not its eigenvalues, so the turned frame's U omits the grid speed ξ_t, and the η
+    /// sweep does not stream that field (1000 × 100: −3.5 %, bench/RESULTS.md).
     static lane_frame xi_frame_like(const implicit_system<Flux>& sys, const lane_frame& eta, int first, std::ptrdiff_t s,
                                     int count) {
       if constexpr (requires(const pack* p, pack t) { eta.facing(p, t); }) {
         const auto& g = sys.grid;
         const pack normal[2] = {lanes::load_strided<lanes>(g.xi_x().data() + first, s, count),
                                 lanes::load_strided<lanes>(g.xi_y().data() + first, s, count)};
-        return eta.facing(normal, lanes::load_strided<lanes>(g.xi_t().data() + first, s, count));
+        return eta.facing(normal, pack{});
       } else {
         return frame_at(sys, direction::xi, first, s, count);
       }
