@@ -63,9 +63,14 @@ void add_by_packs(const fields& f, update& u, bool along_eta) {
 TEST(state_update, by_packs_and_node_by_node_give_the_same_state_and_change) {
   const flux::euler<2> flux{ideal_gas{1.4}};
   for (const auto& [ni, nj] : {std::pair{21, 13}, std::pair{10, 3}, std::pair{3, 12}}) {
-    for (const bool along_eta : {true, false}) {
+    // No node held, and one (as a passage holds its ghost line and fan nodes).
+    structured_field<unsigned char> one_held;
+    one_held.resize(ni, nj, 0);
+    one_held(ni / 2, nj / 2) = 1;
+    for (const auto& [along_eta, held] : {std::pair{true, false}, std::pair{false, false}, std::pair{true, true}}) {
+      const unsigned char* mask = held ? one_held.data() : nullptr;
       fields by_node(ni, nj, 5), by_pack(ni, nj, 5);
-      update node_pass(flux, by_node.q, nullptr), packs(flux, by_pack.q, nullptr);
+      update node_pass(flux, by_node.q, mask), packs(flux, by_pack.q, mask);
       node_pass.add(by_node.dq);
       add_by_packs(by_pack, packs, along_eta);
       for (int k = 0; k < ni * nj; ++k)
@@ -103,7 +108,7 @@ TEST(state_update, reports_the_first_node_left_unphysical_row_by_row_whatever_th
   node_pass.add(f.dq);
   EXPECT_EQ(node_pass.first_unphysical(), later);
   EXPECT_EQ(f.q[first], before);
-  // The same by packs: with a held mask they go node by node.
+  // The same by packs: the pack with the held node goes node by node, the others on lanes.
   fields g(ni, nj, 7);
   g.dq[later][0] = -2.0;
   g.dq[first][3] = -10.0;

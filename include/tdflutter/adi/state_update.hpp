@@ -51,7 +51,7 @@ class state_update {
   void add_lanes(int flat, std::ptrdiff_t s, int count, const pack (&dq)[n])
     requires on_lanes
   {
-    if (held_ || count < W) {  // the held nodes' rare case and the last pack, node by node
+    if (count < W || holds_any(flat, s)) {  // a partial pack, or one with a held node: node by node
       for (int w = 0; w < count; ++w) {
         state_type d;
         for (int a = 0; a < n; ++a) d[a] = dq[a][w];
@@ -66,6 +66,15 @@ class state_update {
     const auto physical = (q[0] > 0.0) & (flux_.pressure_of(q) > 0.0);
     suspect_ = physical ? suspect_ : pack{} + 1.0;
     lanes::store_records_strided<W, n>(records, s, q, W);
+  }
+
+  /// Whether any of the W nodes flat + s·w is held (a cascade passage holds its ghost line and
+  /// fan nodes, so the other packs of its rows must not lose the lane path).
+  [[nodiscard]] bool holds_any(int flat, std::ptrdiff_t s) const {
+    if (!held_) return false;
+    unsigned char any = 0;
+    for (int w = 0; w < W; ++w) any |= held_[flat + s * w];
+    return any != 0;
   }
 
   [[nodiscard]] double change() const {
