@@ -42,20 +42,24 @@ struct block_tridiagonal {
     /// factor is solved first (for [η factor] Δq), then the η factor.
     void solve(const implicit_system<Flux>& sys, structured_field<state_type>& rhs);
     /// solve, and q ← q + Δq by `update` as the η sweep stores Δq (rhs is left with the ξ
-    /// sweep's solution): the update's pass over memory is gone.
-    void solve_and_update(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, state_update<Flux>& update);
+    /// sweep's solution): the update's pass over memory is gone. `rows` forms each group's rows
+    /// of rhs just before the ξ sweep reads them (from the cache, then).
+    void solve_and_update(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, state_update<Flux>& update,
+                          row_former rows = {});
 
    private:
     /// The `count` lines line_of(0 … count−1), `lanes` at a time (the last group padded with
     /// copies of the last line); a group that meets a tiny pivot is re-solved one line at a time
-    /// (the same arithmetic, pivoting where needed). put(node, stride, lanes in use, Δq) takes a
-    /// row of a group's solution; the lines solved one at a time write theirs into rhs, and
-    /// put_line(line) takes them from there.
-    template <class LineOf, class Put, class PutLine>
-    void sweep(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, int count, LineOf&& line_of, Put&& put,
-               PutLine&& put_line) {
+    /// (the same arithmetic, pivoting where needed). before_group(m, lanes in use) runs before a
+    /// group's lines are read; put(node, stride, lanes in use, Δq) takes a row of a group's
+    /// solution; the lines solved one at a time write theirs into rhs, and put_line(line) takes
+    /// them from there.
+    template <class LineOf, class BeforeGroup, class Put, class PutLine>
+    void sweep(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, int count, LineOf&& line_of,
+               BeforeGroup&& before_group, Put&& put, PutLine&& put_line) {
       for (int m = 0; m < count; m += lanes) {
         const int real = std::min(lanes, count - m);
+        before_group(m, real);
         line group[lanes];
         for (int w = 0; w < lanes; ++w) group[w] = line_of(m + std::min(w, real - 1));
         // Node k of lane w is at flat index group[0].at(k) + w·s: the η-lines of a group are
@@ -123,6 +127,7 @@ struct block_tridiagonal {
       };
     }
     static void stored_already(const line&) {}
+    static void nothing_before(int, int) {}
     static const double* record(const structured_field<state_type>& f, int flat) {
       return f.data()->data() + std::ptrdiff_t{n} * flat;
     }
@@ -237,25 +242,29 @@ void block_tridiagonal::solver<Flux>::resize(int ni, int nj) {
 template <class Flux>
 void block_tridiagonal::solver<Flux>::solve(const implicit_system<Flux>& sys, structured_field<state_type>& rhs) {
   const int ni = sys.grid.ni(), nj = sys.grid.nj();
-  sweep(sys, rhs, nj - 2, [&](int m) { return line::xi_line(sys.grid, m + 1); }, store_into(rhs), stored_already);
-  sweep(sys, rhs, ni - 2, [&](int m) { return line::eta_line(sys.grid, m + 1); }, store_into(rhs), stored_already);
+  sweep(sys, rhs, nj - 2, [&](int m) { return line::xi_line(sys.grid, m + 1); }, nothing_before, store_into(rhs), stored_already);
+  sweep(sys, rhs, ni - 2, [&](int m) { return line::eta_line(sys.grid, m + 1); }, nothing_before, store_into(rhs), stored_already);
 }
 
 template <class Flux>
 void block_tridiagonal::solver<Flux>::solve_and_update(const implicit_system<Flux>& sys, structured_field<state_type>& rhs,
-                                                       state_update<Flux>& update) {
+                                                       state_update<Flux>& update, row_former rows) {
   if constexpr (state_update<Flux>::on_lanes) {
     const int ni = sys.grid.ni(), nj = sys.grid.nj();
-    sweep(sys, rhs, nj - 2, [&](int m) { return line::xi_line(sys.grid, m + 1); }, store_into(rhs), stored_already);
+    // Each group's rows of rhs formed just before the group reads them (from the cache, then).
+    sweep(
+        sys, rhs, nj - 2, [&](int m) { return line::xi_line(sys.grid, m + 1); },
+        [&](int m, int real) { rows(m + 1, m + real); }, store_into(rhs), stored_already);
     // The η lines of a group are adjacent (s = 1): their q records are one contiguous run, read
     // for the Jacobians as the rows were assembled and still in cache when the solution is put.
     sweep(
-        sys, rhs, ni - 2, [&](int m) { return line::eta_line(sys.grid, m + 1); },
+        sys, rhs, ni - 2, [&](int m) { return line::eta_line(sys.grid, m + 1); }, nothing_before,
         [&](int node, std::ptrdiff_t s, int real, const lanes_t<lanes> (&dq)[n]) { update.add_lanes(node, s, real, dq); },
         [&](const line& l) {
           for (int k = 1; k < l.length - 1; ++k) update.add_at(l.at(k), rhs[l.at(k)]);
         });
   } else {
+    rows(1, sys.grid.nj() - 2);
     solve(sys, rhs);
     update.add(rhs);
   }

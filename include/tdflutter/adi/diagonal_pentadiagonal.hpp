@@ -41,8 +41,10 @@ struct diagonal_pentadiagonal {
     /// Overwrites rhs at the interior nodes with Δq of [ξ factor][η factor] Δq = rhs.
     void solve(const implicit_system<Flux>& sys, structured_field<state_type>& rhs);
     /// solve, and q ← q + Δq by `update` as the η sweep stores Δq (rhs is left with the ξ
-    /// sweep's solution): the update's pass over memory is gone.
-    void solve_and_update(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, state_update<Flux>& update);
+    /// sweep's solution): the update's pass over memory is gone. `rows` forms each pack's rows of
+    /// rhs just before the ξ sweep reads them (from the cache, then).
+    void solve_and_update(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, state_update<Flux>& update,
+                          row_former rows = {});
 
    private:
     void solve_one_line_at_a_time(const implicit_system<Flux>& sys, structured_field<state_type>& rhs) {
@@ -160,16 +162,17 @@ struct diagonal_pentadiagonal {
     /// put(node, stride, lanes in use, Δq) takes the η sweep's solution (the ξ sweep's goes into
     /// rhs).
     template <class Put>
-    void solve_on_lanes(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, Put&& put) {
+    void solve_on_lanes(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, Put&& put, row_former rows = {}) {
       const int ni = sys.grid.ni(), nj = sys.grid.nj();
       sweep_on_lanes(
           sys, rhs, nj - 2, [&](int m) { return line::xi_line(sys.grid, m + 1); },
+          [&](int m, int real) { rows(m + 1, m + real); },
           [](int, int, std::ptrdiff_t, int, const lane_frame& xi, const pack (&v)[n], pack (&w)[n]) {
             xi.to_characteristic(v, w);
           },
           [](int, const pack (&v)[n], pack (&w)[n]) { std::memcpy(w, v, sizeof w); }, store_into(rhs));
       sweep_on_lanes(
-          sys, rhs, ni - 2, [&](int m) { return line::eta_line(sys.grid, m + 1); },
+          sys, rhs, ni - 2, [&](int m) { return line::eta_line(sys.grid, m + 1); }, [](int, int) {},
           [&](int k, int flat, std::ptrdiff_t s, int real, const lane_frame& eta, const pack (&v)[n], pack (&w)[n]) {
             pack u[n];
             xi_frame_like(sys, eta, flat, s, real).from_characteristic(v, u);
@@ -210,11 +213,12 @@ struct diagonal_pentadiagonal {
     /// need this node's) built and reduced at once; backward, the solution, its store and put. Only what the back-substitution reads is kept
     /// per row (reduced_row: 704 bytes, so a 1000-node line's rows fit in the 1 MB L2), where the
     /// rows were assembled whole and then reduced and solved in four passes more.
-    template <class LineOf, class Load, class Store, class Put>
+    template <class LineOf, class BeforePack, class Load, class Store, class Put>
     void sweep_on_lanes(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, int count, LineOf&& line_of,
-                        Load&& load, Store&& store, Put&& put) {
+                        BeforePack&& before_pack, Load&& load, Store&& store, Put&& put) {
       for (int m = 0; m < count; m += lanes) {
         const int real = std::min(lanes, count - m);
+        before_pack(m, real);
         const line lead = line_of(m);
         const std::ptrdiff_t s = real > 1 ? line_of(m + 1).first - lead.first : 0;
         const auto& second = second_difference(sys, lead);
@@ -345,14 +349,15 @@ void diagonal_pentadiagonal::solver<Flux>::solve(const implicit_system<Flux>& sy
 
 template <class Flux>
 void diagonal_pentadiagonal::solver<Flux>::solve_and_update(const implicit_system<Flux>& sys, structured_field<state_type>& rhs,
-                                                            state_update<Flux>& update) {
+                                                            state_update<Flux>& update, row_former rows) {
   if constexpr (on_lanes && state_update<Flux>::on_lanes) {
     // The η lines of a pack are adjacent (s = 1): their q records are one contiguous run, read
     // for the frames in the forward pass and still in cache in the backward one.
-    solve_on_lanes(sys, rhs, [&](int node, std::ptrdiff_t s, int real, const pack (&dq)[n]) {
-      update.add_lanes(node, s, real, dq);
-    });
+    solve_on_lanes(
+        sys, rhs, [&](int node, std::ptrdiff_t s, int real, const pack (&dq)[n]) { update.add_lanes(node, s, real, dq); },
+        rows);
   } else {
+    rows(1, sys.grid.nj() - 2);
     solve(sys, rhs);
     update.add(rhs);
   }

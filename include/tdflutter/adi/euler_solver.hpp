@@ -561,15 +561,21 @@ class euler_solver {
   }
 
   /// Sweeps, adds Δq at interior nodes (checking ρ > 0, p > 0), applies boundary conditions.
-  /// A sweep that can adds Δq as it stores it (adi/state_update.hpp): one pass over memory fewer.
-  double solve_and_update() {
+  /// A sweep that can adds Δq as it stores it (adi/state_update.hpp): one pass over memory fewer;
+  /// `rows` forms rhs row by row (unsteady sub-iterations), each pack of rows just before the
+  /// ξ sweep reads it where the sweep takes it, else all rows first.
+  double solve_and_update(adi::row_former rows = {}) {
     const adi::implicit_system<Flux> sys{flux_,      grid_,       q_,          scale_,
                                          second_xi_, fourth_xi_,  second_eta_, fourth_eta_,
                                          numerics_.dissipation.implicit_second};
     const int ni = grid_.ni();
     adi::state_update<Flux> update(flux_, q_, held_mask());
-    if constexpr (requires { sweep_.solve_and_update(sys, rhs_, update); }) sweep_.solve_and_update(sys, rhs_, update);
-    else {
+    if constexpr (requires { sweep_.solve_and_update(sys, rhs_, update, rows); }) sweep_.solve_and_update(sys, rhs_, update, rows);
+    else if constexpr (requires { sweep_.solve_and_update(sys, rhs_, update); }) {
+      rows(1, grid_.nj() - 2);
+      sweep_.solve_and_update(sys, rhs_, update);
+    } else {
+      rows(1, grid_.nj() - 2);
       sweep_.solve(sys, rhs_);
       update.add(rhs_);
     }
@@ -578,6 +584,10 @@ class euler_solver {
     conditions_.apply(q_, grid_, flux_);
     return change;
   }
+
+  /// rhs and s of an unsteady sub-iteration (eq. in beam_warming.hpp) at the interior nodes of
+  /// rows first … last: called by the ξ sweep for each pack of rows just before it reads them.
+  void form_rhs_rows(double dtau, const adi::time_coefficients& a, int first, int last);
 
   [[noreturn]] void unphysical(int i, int j) const {
     std::ostringstream m;
@@ -691,8 +701,23 @@ void euler_solver<Flux, Scheme, Conditions, Motion>::begin_step(double dtau) {
 template <class Flux, class Scheme, class Conditions, class Motion>
 double euler_solver<Flux, Scheme, Conditions, Motion>::subiterate(double dtau) {
   const auto a = time_scheme_type::coefficients(step_);
-  const int ni = grid_.ni(), nj = grid_.nj();
   compute_spatial_residual();
+  struct rows_of_this_step {
+    euler_solver* solver;
+    double dtau;
+    adi::time_coefficients a;
+  } const context{this, dtau, a};
+  return solve_and_update({[](const void* c, int first, int last) {
+                             const auto& x = *static_cast<const rows_of_this_step*>(c);
+                             x.solver->form_rhs_rows(x.dtau, x.a, first, last);
+                           },
+                           &context});
+}
+
+template <class Flux, class Scheme, class Conditions, class Motion>
+void euler_solver<Flux, Scheme, Conditions, Motion>::form_rhs_rows(double dtau, const adi::time_coefficients& a, int first,
+                                                                   int last) {
+  const int ni = grid_.ni();
   // The fields as local pointers (Eigen's packet stores may alias anything, so members would be
   // loaded again after every store).
   const unsigned char* held_nodes = held_mask();
@@ -703,7 +728,7 @@ double euler_solver<Flux, Scheme, Conditions, Motion>::subiterate(double dtau) {
   const double a0 = a.a0, a1 = a.a1, a2 = a.a2;
   // A two-level scheme (a₂ = 0) reads nothing of level n−1 (move_grid): 40 bytes per node less.
   by_levels(a2 == 0.0, [&](auto with_level_nm1) {
-    for (int j = 1; j < nj - 1; ++j)
+    for (int j = first; j <= last; ++j)
       for (int k = j * ni + 1; k < (j + 1) * ni - 1; ++k) {  // interior nodes of row j, by flat index
         const double v = v_now[k];
         scale[k] = dtau / (a0 * v);
@@ -713,7 +738,6 @@ double euler_solver<Flux, Scheme, Conditions, Motion>::subiterate(double dtau) {
         else rhs[k] = ((dtau * r[k] + a0 * v * q[k] + a1 * v_n[k] * q_n[k]) / (-a0 * v)).eval();
       }
   });
-  return solve_and_update();
 }
 
 }  // namespace tdflutter

@@ -29,6 +29,17 @@ struct implicit_system {
   double implicit_second;  ///< multiplier of λ̄ε₄ in a tridiagonal implicit operator
 };
 
+/// The right-hand side's rows formed on demand: rows(first, last) fills rhs (and s) at the interior
+/// nodes of grid rows first … last. A ξ sweep that takes one forms each pack's rows just before
+/// it reads them, so they come from the cache; none (form == nullptr) means rhs is formed.
+struct row_former {
+  void (*form)(const void* context, int first, int last) = nullptr;
+  const void* context = nullptr;
+  void operator()(int first, int last) const {
+    if (form) form(context, first, last);
+  }
+};
+
 enum class direction { xi, eta };
 
 /// One grid line, so that one routine serves ξ-lines (stride 1) and η-lines (stride ni).
