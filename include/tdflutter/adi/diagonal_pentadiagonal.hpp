@@ -208,11 +208,13 @@ struct diagonal_pentadiagonal {
     /// The `count` lines line_of(0 … count − 1), `lanes` at a time: at each node the frame of the
     /// line's direction gives the eigenvalues, and load(k, node, stride, lanes in use, frame, rhs,
     /// out) the systems' right-hand sides; rows from row_of; store(k, solution, out) the node's
-    /// Δq, which put(node, stride, lanes in use, Δq) takes. Two passes along a pack of lines:
-    /// forward, each node's frame and load, and the row of the node behind it (whose eigenvalues
-    /// need this node's) built and reduced at once; backward, the solution, its store and put. Only what the back-substitution reads is kept
-    /// per row (reduced_row: 704 bytes, so a 1000-node line's rows fit in the 1 MB L2), where the
-    /// rows were assembled whole and then reduced and solved in four passes more.
+    /// Δq, which put(node, stride, lanes in use, Δq) takes; before_pack(m, lanes in use) runs
+    /// before a pack's lines are read. Two passes along a pack of lines: forward, each node's
+    /// frame and load, and the row of the node behind it (whose eigenvalues need this node's)
+    /// built and reduced at once; backward, the solution, its store and put. Only what the
+    /// back-substitution reads is kept per row (reduced_row: 704 bytes, so a 1000-node line's
+    /// rows fit in the 1 MB L2), where the rows were assembled whole and then reduced and solved
+    /// in four passes more.
     template <class LineOf, class BeforePack, class Load, class Store, class Put>
     void sweep_on_lanes(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, int count, LineOf&& line_of,
                         BeforePack&& before_pack, Load&& load, Store&& store, Put&& put) {
