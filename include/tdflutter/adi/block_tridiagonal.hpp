@@ -43,9 +43,11 @@ struct block_tridiagonal {
     void solve(const implicit_system<Flux>& sys, structured_field<state_type>& rhs);
     /// solve, and q ← q + Δq by `update` as the η sweep stores Δq (rhs is left with the ξ
     /// sweep's solution): the update's pass over memory is gone. `rows` forms each group's rows
-    /// of rhs just before the ξ sweep reads them (from the cache, then).
+    /// of rhs just before the ξ sweep reads them (from the cache, then). Offered where the
+    /// update runs on packs; elsewhere the solver updates in a pass of its own.
     void solve_and_update(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, state_update<Flux>& update,
-                          row_former rows = {});
+                          row_former rows)
+      requires(state_update<Flux>::on_lanes);
 
    private:
     /// The `count` lines line_of(0 … count−1), `lanes` at a time (the last group padded with
@@ -248,26 +250,22 @@ void block_tridiagonal::solver<Flux>::solve(const implicit_system<Flux>& sys, st
 
 template <class Flux>
 void block_tridiagonal::solver<Flux>::solve_and_update(const implicit_system<Flux>& sys, structured_field<state_type>& rhs,
-                                                       state_update<Flux>& update, row_former rows) {
-  if constexpr (state_update<Flux>::on_lanes) {
-    const int ni = sys.grid.ni(), nj = sys.grid.nj();
-    // Each group's rows of rhs formed just before the group reads them (from the cache, then).
-    sweep(
-        sys, rhs, nj - 2, [&](int m) { return line::xi_line(sys.grid, m + 1); },
-        [&](int m, int real) { rows(m + 1, m + real); }, store_into(rhs), stored_already);
-    // The η lines of a group are adjacent (s = 1): their q records are one contiguous run, read
-    // for the Jacobians as the rows were assembled and still in cache when the solution is put.
-    sweep(
-        sys, rhs, ni - 2, [&](int m) { return line::eta_line(sys.grid, m + 1); }, nothing_before,
-        [&](int node, std::ptrdiff_t s, int real, const lanes_t<lanes> (&dq)[n]) { update.add_lanes(node, s, real, dq); },
-        [&](const line& l) {
-          for (int k = 1; k < l.length - 1; ++k) update.add_at(l.at(k), rhs[l.at(k)]);
-        });
-  } else {
-    rows(1, sys.grid.nj() - 2);
-    solve(sys, rhs);
-    update.add(rhs);
-  }
+                                                       state_update<Flux>& update, row_former rows)
+  requires(state_update<Flux>::on_lanes)
+{
+  const int ni = sys.grid.ni(), nj = sys.grid.nj();
+  // Each group's rows of rhs formed just before the group reads them (from the cache, then).
+  sweep(
+      sys, rhs, nj - 2, [&](int m) { return line::xi_line(sys.grid, m + 1); }, [&](int m, int real) { rows(m + 1, m + real); },
+      store_into(rhs), stored_already);
+  // The η lines of a group are adjacent (s = 1): their q records are one contiguous run, read
+  // for the Jacobians as the rows were assembled and still in cache when the solution is put.
+  sweep(
+      sys, rhs, ni - 2, [&](int m) { return line::eta_line(sys.grid, m + 1); }, nothing_before,
+      [&](int node, std::ptrdiff_t s, int real, const lanes_t<lanes> (&dq)[n]) { update.add_lanes(node, s, real, dq); },
+      [&](const line& l) {
+        for (int k = 1; k < l.length - 1; ++k) update.add_at(l.at(k), rhs[l.at(k)]);
+      });
 }
 
 }  // namespace tdflutter::adi

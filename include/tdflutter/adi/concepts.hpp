@@ -9,7 +9,7 @@
 
 namespace tdflutter {
 
-/// A sweep may also offer solve_and_update(sys, rhs, adi::state_update<Flux>&[, adi::row_former]),
+/// A sweep may also offer solve_and_update(sys, rhs, adi::state_update<Flux>&, adi::row_former),
 /// the update of q done as the last sweep stores Δq and the right-hand side's rows formed just
 /// before the ξ sweep reads them; euler_solver uses it when it is there (one pass fewer).
 template <class S, class Flux>

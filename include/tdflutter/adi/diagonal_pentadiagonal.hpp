@@ -32,6 +32,12 @@ struct diagonal_pentadiagonal {
 
   template <class Flux>
   class solver {
+    using pack = lanes_t<lanes>;
+    static constexpr bool on_lanes =
+        flux::has_lane_characteristics<Flux> && Flux::dim == 2 &&
+        requires(const pack* v, pack t, pack* out) { std::declval<const Flux&>().characteristics_of(v, v, t).to_characteristic(v, out); };
+    static constexpr bool updates_on_lanes = on_lanes && state_update<Flux>::on_lanes;
+
    public:
     static constexpr int n = Flux::nvars;
     using state_type = typename Flux::state_type;
@@ -42,9 +48,11 @@ struct diagonal_pentadiagonal {
     void solve(const implicit_system<Flux>& sys, structured_field<state_type>& rhs);
     /// solve, and q ← q + Δq by `update` as the η sweep stores Δq (rhs is left with the ξ
     /// sweep's solution): the update's pass over memory is gone. `rows` forms each pack's rows of
-    /// rhs just before the ξ sweep reads them (from the cache, then).
+    /// rhs just before the ξ sweep reads them (from the cache, then). Offered on the lane path;
+    /// elsewhere the solver updates in a pass of its own.
     void solve_and_update(const implicit_system<Flux>& sys, structured_field<state_type>& rhs, state_update<Flux>& update,
-                          row_former rows = {});
+                          row_former rows)
+      requires(updates_on_lanes);
 
    private:
     void solve_one_line_at_a_time(const implicit_system<Flux>& sys, structured_field<state_type>& rhs) {
@@ -121,11 +129,7 @@ struct diagonal_pentadiagonal {
       return t;
     }
 
-    // ---- The lane path: 8 lines side by side, the frames of 8 nodes at once ----
-    using pack = lanes_t<lanes>;
-    static constexpr bool on_lanes =
-        flux::has_lane_characteristics<Flux> && Flux::dim == 2 &&
-        requires(const pack* v, pack t, pack* out) { std::declval<const Flux&>().characteristics_of(v, v, t).to_characteristic(v, out); };
+    // ---- The lane path: 8 lines side by side, the frames of 8 nodes at once (on_lanes) ----
 
     static double* record(structured_field<state_type>& f, int flat) { return f.data()->data() + std::ptrdiff_t{n} * flat; }
     static const double* record(const structured_field<state_type>& f, int flat) {
@@ -351,18 +355,13 @@ void diagonal_pentadiagonal::solver<Flux>::solve(const implicit_system<Flux>& sy
 
 template <class Flux>
 void diagonal_pentadiagonal::solver<Flux>::solve_and_update(const implicit_system<Flux>& sys, structured_field<state_type>& rhs,
-                                                            state_update<Flux>& update, row_former rows) {
-  if constexpr (on_lanes && state_update<Flux>::on_lanes) {
-    // The η lines of a pack are adjacent (s = 1): their q records are one contiguous run, read
-    // for the frames in the forward pass and still in cache in the backward one.
-    solve_on_lanes(
-        sys, rhs, [&](int node, std::ptrdiff_t s, int real, const pack (&dq)[n]) { update.add_lanes(node, s, real, dq); },
-        rows);
-  } else {
-    rows(1, sys.grid.nj() - 2);
-    solve(sys, rhs);
-    update.add(rhs);
-  }
+                                                            state_update<Flux>& update, row_former rows)
+  requires(updates_on_lanes)
+{
+  // The η lines of a pack are adjacent (s = 1): their q records are one contiguous run, read
+  // for the frames in the forward pass and still in cache in the backward one.
+  solve_on_lanes(
+      sys, rhs, [&](int node, std::ptrdiff_t s, int real, const pack (&dq)[n]) { update.add_lanes(node, s, real, dq); }, rows);
 }
 
 }  // namespace tdflutter::adi

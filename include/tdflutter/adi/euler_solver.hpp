@@ -571,10 +571,7 @@ class euler_solver {
     const int ni = grid_.ni();
     adi::state_update<Flux> update(flux_, q_, held_mask());
     if constexpr (requires { sweep_.solve_and_update(sys, rhs_, update, rows); }) sweep_.solve_and_update(sys, rhs_, update, rows);
-    else if constexpr (requires { sweep_.solve_and_update(sys, rhs_, update); }) {
-      rows(1, grid_.nj() - 2);
-      sweep_.solve_and_update(sys, rhs_, update);
-    } else {
+    else {
       rows(1, grid_.nj() - 2);
       sweep_.solve(sys, rhs_);
       update.add(rhs_);

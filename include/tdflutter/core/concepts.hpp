@@ -17,7 +17,7 @@
 /// |                       |                           |                                       | b.apply(q_field, grid, flux) sets boundary nodes from the interior    |
 /// | mesh_motion           | motion/concepts.hpp       | M::moves (bool, compile time)         | m.attach(reference grid); m.displace(grid, τ) sets the positions      |
 /// | sweep_policy          | adi/concepts.hpp          | S::solver<Flux> with resize(ni, nj)   | solver.solve(system, rhs): rhs ← Δq of the factored operator;         |
-/// |                       |                           |                                       | optional solve_and_update(system, rhs, state_update[, row_former]):   |
+/// |                       |                           |                                       | optional solve_and_update(system, rhs, state_update, row_former):     |
 /// |                       |                           |                                       | q += Δq as the last sweep stores it (adi/state_update.hpp), rhs rows  |
 /// |                       |                           |                                       | formed just before the ξ sweep reads them                             |
 /// | time_scheme           | adi/concepts.hpp          | T::order                              | T::coefficients(step) → a₀, a₁, a₂ of the backward difference         |

@@ -54,10 +54,8 @@ struct euler : finite_difference_jacobian<euler<Dim>> {
     for (int d = 0; d < Dim; ++d) km += f.normal[d] * q[1 + d];
     return km;
   }
-  [[nodiscard]] double pressure(const state_type& q) const {
-    return gas.pressure(q[Dim + 1], 0.5 * momentum_squared(q) / q[0]);
-  }
-  /// pressure() for any arithmetic type T (double, or a pack of nodes), the same arithmetic.
+  [[nodiscard]] double pressure(const state_type& q) const { return pressure_of(q.data()); }
+  /// The pressure for any arithmetic type T (double, or a pack of nodes).
   template <class T>
   [[nodiscard]] T pressure_of(const T* q) const {
     T m2 = q[1] * q[1];
