@@ -44,11 +44,6 @@ struct euler : finite_difference_jacobian<euler<Dim>> {
   // The node kernels below index q component by component: q.segment<Dim>(1) is an unaligned
   // sub-vector that g++ moves through the stack (a store-forwarding stall per use), which made
   // flux() 3× slower than the same arithmetic on raw arrays (bench/RESULTS.md).
-  [[nodiscard]] static double momentum_squared(const state_type& q) {
-    double m2 = 0.0;
-    for (int d = 0; d < Dim; ++d) m2 += q[1 + d] * q[1 + d];
-    return m2;
-  }
   [[nodiscard]] static double normal_momentum(const state_type& q, const face_type& f) {
     double km = 0.0;
     for (int d = 0; d < Dim; ++d) km += f.normal[d] * q[1 + d];
