@@ -192,7 +192,8 @@ class euler_solver {
   [[nodiscard]] structured_field<state_type>& state() { return q_; }
   /// Node volumes Vⁿ⁺¹ used in the time derivative (GCL-advanced on moving grids).
   [[nodiscard]] const structured_field<double>& volume() const { return volume_; }
-  /// The spatial residual R of the last iterate()/advance() at interior nodes.
+  /// The spatial residual R of the last iterate() at interior nodes (an unsteady sub-iteration
+  /// forms R in rhs, where it becomes the right-hand side).
   [[nodiscard]] const structured_field<state_type>& residual() const { return residual_; }
   [[nodiscard]] double pressure(int i, int j) const { return flux_.pressure(q_(i, j)); }
   [[nodiscard]] double tau() const { return tau_; }
@@ -313,28 +314,28 @@ class euler_solver {
     return std::nullopt;
   }
 
-  /// R at interior nodes; also leaves the spectral radii and face dissipation coefficients (and
-  /// p, for the pressure switch of the face-by-face path).
-  void compute_spatial_residual() {
+  /// R at interior nodes, into `out`; also leaves the spectral radii and face dissipation
+  /// coefficients (and p, for the pressure switch of the face-by-face path).
+  void compute_spatial_residual(structured_field<state_type>& out) {
     const int ni = grid_.ni(), nj = grid_.nj();
     if constexpr (on_lanes) node_terms_on_lanes();
     else node_terms_by_node();
     {  // the fields as local pointers: Eigen's packet stores may alias anything, members included
-      state_type* r = residual_.data();
+      state_type* r = out.data();
       const state_type *f = flux_xi_.data(), *g = flux_eta_.data();
       for (int j = 1; j < nj - 1; ++j)
         for (int k = j * ni + 1; k < (j + 1) * ni - 1; ++k) r[k] = 0.5 * (f[k + 1] - f[k - 1] + g[k + ni] - g[k - ni]);
     }
     if constexpr (on_lanes) {
-      for (int j = 1; j < nj - 1; ++j) add_xi_dissipation_on_lanes(j);
-      for (int i = 1; i < ni - 1; i += lanes_per_group) add_eta_dissipation_on_lanes(i, std::min(lanes_per_group, ni - 1 - i));
+      for (int j = 1; j < nj - 1; ++j) add_xi_dissipation_on_lanes(j, out);
+      for (int i = 1; i < ni - 1; i += lanes_per_group) add_eta_dissipation_on_lanes(i, std::min(lanes_per_group, ni - 1 - i), out);
     } else {
-      for (int j = 1; j < nj - 1; ++j) add_line_dissipation(adi::line::xi_line(grid_, j), lambda_xi_, second_xi_, fourth_xi_);
-      for (int i = 1; i < ni - 1; ++i) add_line_dissipation(adi::line::eta_line(grid_, i), lambda_eta_, second_eta_, fourth_eta_);
+      for (int j = 1; j < nj - 1; ++j) add_line_dissipation(adi::line::xi_line(grid_, j), lambda_xi_, second_xi_, fourth_xi_, out);
+      for (int i = 1; i < ni - 1; ++i) add_line_dissipation(adi::line::eta_line(grid_, i), lambda_eta_, second_eta_, fourth_eta_, out);
     }
     if (source_.size() != 0)
       for (int j = 1; j < nj - 1; ++j)
-        for (int i = 1; i < ni - 1; ++i) residual_(i, j) -= volume_(i, j) * source_(i, j);
+        for (int i = 1; i < ni - 1; ++i) out(i, j) -= volume_(i, j) * source_(i, j);
   }
 
   void node_terms_by_node() {
@@ -411,7 +412,7 @@ class euler_solver {
 
   /// −∇_ξ d along ξ-line j, faces in groups of lanes_per_group along the line. Beyond the ends
   /// the state is extrapolated linearly (third difference → second), as in the face-by-face loop.
-  void add_xi_dissipation_on_lanes(int j) {
+  void add_xi_dissipation_on_lanes(int j, structured_field<state_type>& out) {
     constexpr int W = lanes_per_group;
     const auto& g = grid_;
     const int ni = g.ni(), faces = ni - 1, row = j * ni;
@@ -446,31 +447,31 @@ class euler_solver {
       // Node k receives + d_{k−½}, then − d_{k+½} (the order of the face-by-face loop); only
       // interior nodes receive.
       if (f0 >= 1 && f0 + W <= ni - 2) {
-        add_records<true>(row + f0 + 1, r.flux);
-        add_records<false>(row + f0, r.flux);
+        add_records<true>(out, row + f0 + 1, r.flux);
+        add_records<false>(out, row + f0, r.flux);
       } else {
         for (int w = 0; w < count; ++w) {
           const int f = f0 + w;
           if (f + 1 <= ni - 2)
-            for (int a = 0; a < nv; ++a) residual_[row + f + 1][a] += r.flux[a][w];
+            for (int a = 0; a < nv; ++a) out[row + f + 1][a] += r.flux[a][w];
           if (f >= 1)
-            for (int a = 0; a < nv; ++a) residual_[row + f][a] -= r.flux[a][w];
+            for (int a = 0; a < nv; ++a) out[row + f][a] -= r.flux[a][w];
         }
       }
     }
   }
 
-  /// residual_ at the consecutive nodes flat, …, flat + count − 1 += d (Add) or −= d, lane w to
-  /// node flat + w.
+  /// out at the consecutive nodes flat, …, flat + count − 1 += d (Add) or −= d, lane w to node
+  /// flat + w.
   template <bool Add>
-  void add_records(int flat, const pack (&d)[nv], int count = lanes_per_group) {
+  static void add_records(structured_field<state_type>& out, int flat, const pack (&d)[nv], int count = lanes_per_group) {
     if (count < lanes_per_group) {
       for (int w = 0; w < count; ++w)
-        for (int a = 0; a < nv; ++a) residual_[flat + w][a] = Add ? residual_[flat + w][a] + d[a][w] : residual_[flat + w][a] - d[a][w];
+        for (int a = 0; a < nv; ++a) out[flat + w][a] = Add ? out[flat + w][a] + d[a][w] : out[flat + w][a] - d[a][w];
       return;
     }
     pack r[nv];
-    double* p = record(residual_, flat);
+    double* p = record(out, flat);
     lanes::load_records<lanes_per_group, nv>(p, r);
     for (int a = 0; a < nv; ++a) r[a] = Add ? r[a] + d[a] : r[a] - d[a];
     lanes::store_records<lanes_per_group, nv>(p, r);
@@ -478,7 +479,7 @@ class euler_solver {
 
   /// −∇_η d along the η-lines i0 … i0 + count − 1 side by side (lane w = line i0 + w): their nodes
   /// at one j are consecutive in memory, so every stencil is whole-register loads.
-  void add_eta_dissipation_on_lanes(int i0, int count) {
+  void add_eta_dissipation_on_lanes(int i0, int count, structured_field<state_type>& out) {
     constexpr int W = lanes_per_group;
     const auto& g = grid_;
     const int ni = g.ni(), nj = g.nj();
@@ -512,8 +513,8 @@ class euler_solver {
       s.lambda_bar = 0.5 * (load_row(lam, j) + load_row(lam, j + 1));
       const auto r = dissipation_type::apply_lanes(flux_, numerics_.dissipation, s);
       store_face_coefficients(r, second_eta_, fourth_eta_, j * ni + i0, count);
-      if (j + 1 <= nj - 2) add_records<true>((j + 1) * ni + i0, r.flux, count);
-      if (j >= 1) add_records<false>(j * ni + i0, r.flux, count);
+      if (j + 1 <= nj - 2) add_records<true>(out, (j + 1) * ni + i0, r.flux, count);
+      if (j >= 1) add_records<false>(out, j * ni + i0, r.flux, count);
       for (int a = 0; a < nv; ++a) s.q_m[a] = s.q_0[a], s.q_0[a] = s.q_1[a], s.q_1[a] = s.q_2[a];
     }
   }
@@ -521,7 +522,7 @@ class euler_solver {
   /// Adds −∇d along one grid line, interior nodes only, one face at a time (with the pressure
   /// switch of the JST forms); stores λ̄ε₂, λ̄ε₄ per face.
   void add_line_dissipation(const adi::line& l, const structured_field<double>& lambda, structured_field<double>& second,
-                            structured_field<double>& fourth) {
+                            structured_field<double>& fourth, structured_field<state_type>& out) {
     const int n = l.length;
     const auto& d = numerics_.dissipation;
     for (int k = 1; k < n - 1; ++k)
@@ -541,8 +542,8 @@ class euler_solver {
       second[i0] = face_d.implicit_second;
       fourth[i0] = face_d.implicit_fourth;
       const state_type& flux_d = face_d.flux;
-      if (f >= 1) residual_[i0] -= flux_d;
-      if (f + 1 <= n - 2) residual_[i1] += flux_d;
+      if (f >= 1) out[i0] -= flux_d;
+      if (f + 1 <= n - 2) out[i1] += flux_d;
     }
   }
 
@@ -636,6 +637,8 @@ euler_solver<Flux, Scheme, Conditions, Motion>::euler_solver(grid::curvilinear_g
     grid_.check_positive_volume();
   }
   const int ni = grid_.ni(), nj = grid_.nj();
+  // residual_ is steady iterations' only (time steps form R in rhs); made here all the same, so
+  // that no iteration allocates.
   for (auto* f : {&q_, &q_n_, &q_nm1_, &rhs_, &residual_, &flux_xi_, &flux_eta_}) f->resize(ni, nj, state_type::Zero());
   for (auto* f : {&lambda_xi_, &lambda_eta_, &scale_, &second_xi_, &fourth_xi_, &second_eta_, &fourth_eta_, &volume_,
                   &volume_n_, &volume_nm1_})
@@ -672,7 +675,7 @@ euler_solver<Flux, Scheme, Conditions, Motion>::~euler_solver() = default;
 
 template <class Flux, class Scheme, class Conditions, class Motion>
 double euler_solver<Flux, Scheme, Conditions, Motion>::iterate() {
-  compute_spatial_residual();
+  compute_spatial_residual(residual_);
   const double norm = residual_norm();
   const int ni = grid_.ni(), nj = grid_.nj();
   for (int j = 1; j < nj - 1; ++j)
@@ -698,7 +701,9 @@ void euler_solver<Flux, Scheme, Conditions, Motion>::begin_step(double dtau) {
 template <class Flux, class Scheme, class Conditions, class Motion>
 double euler_solver<Flux, Scheme, Conditions, Motion>::subiterate(double dtau) {
   const auto a = time_scheme_type::coefficients(step_);
-  compute_spatial_residual();
+  // R straight into rhs, which form_rhs_rows turns into the right-hand side in place: a field of
+  // 32 bytes per node fewer for a step to stream and to keep in the cache (bench/RESULTS.md).
+  compute_spatial_residual(rhs_);
   struct rows_of_this_step {
     euler_solver* solver;
     double dtau;
@@ -719,9 +724,10 @@ void euler_solver<Flux, Scheme, Conditions, Motion>::form_rhs_rows(double dtau, 
   // loaded again after every store).
   const unsigned char* held_nodes = held_mask();
   const double *v_now = volume_.data(), *v_n = volume_n_.data(), *v_nm1 = volume_nm1_.data();
-  const state_type *r = residual_.data(), *q = q_.data(), *q_n = q_n_.data(), *q_nm1 = q_nm1_.data();
+  const state_type *q = q_.data(), *q_n = q_n_.data(), *q_nm1 = q_nm1_.data();
   double* scale = scale_.data();
   state_type* rhs = rhs_.data();
+  const state_type* r = rhs;  // R (subiterate), replaced node by node
   const double a0 = a.a0, a1 = a.a1, a2 = a.a2;
   // A two-level scheme (a₂ = 0) reads nothing of level n−1 (move_grid): 40 bytes per node less.
   by_levels(a2 == 0.0, [&](auto with_level_nm1) {
