@@ -318,9 +318,17 @@ class euler_solver {
   /// coefficients (and p, for the pressure switch of the face-by-face path).
   void compute_spatial_residual(structured_field<state_type>& out) {
     const int ni = grid_.ni(), nj = grid_.nj();
-    if constexpr (on_lanes) node_terms_on_lanes();
-    else node_terms_by_node();
-    {  // the fields as local pointers: Eigen's packet stores may alias anything, members included
+    if constexpr (on_lanes) {
+      // Row j's central differences take F̂ of row j and Ĝ of rows j ± 1, so the node terms run
+      // one row ahead of them into a ring of three rows: F̂ and Ĝ never reach memory (64 bytes
+      // per node that a step neither streams nor keeps in the cache; bench/RESULTS.md).
+      for (int j = 0; j < nj; ++j) {
+        node_terms_of_row(j);
+        if (j >= 2) central_differences_of_row(j - 1, out);
+      }
+    } else {
+      node_terms_by_node();
+      // the fields as local pointers: Eigen's packet stores may alias anything, members included
       state_type* r = out.data();
       const state_type *f = flux_xi_.data(), *g = flux_eta_.data();
       for (int j = 1; j < nj - 1; ++j)
@@ -371,35 +379,54 @@ class euler_solver {
   [[nodiscard]] const double* node_data(int flat) const { return q_.data()->data() + static_cast<std::ptrdiff_t>(nv) * flat; }
   static double* record(structured_field<state_type>& f, int flat) { return f.data()->data() + static_cast<std::ptrdiff_t>(nv) * flat; }
 
-  /// F̂, Ĝ, λ_ξ, λ_η at every node, lanes_per_group consecutive nodes at a time (the rest one by
-  /// one, with the same code on doubles). p is not kept: the limited policy has no switch.
-  void node_terms_on_lanes() {
+  /// F̂, Ĝ (into row j's slot of the ring) and λ_ξ, λ_η at the nodes of row j, lanes_per_group
+  /// consecutive nodes at a time. A row's last pack runs on into the next row (its F̂, Ĝ land in
+  /// the slot's padding, its λ there are not stored), so only the grid's last nodes go one by
+  /// one, with the same code on doubles. p is not kept: the limited policy has no switch.
+  void node_terms_of_row(int j) {
     constexpr int W = lanes_per_group;
     const auto& g = grid_;
-    const int count = g.size();
+    const int ni = g.ni(), count = g.size(), first = j * ni, end = first + ni;
     const double *xx = g.xi_x().data(), *xy = g.xi_y().data(), *xt = g.xi_t().data();
     const double *ex = g.eta_x().data(), *ey = g.eta_y().data(), *et = g.eta_t().data();
-    int k = 0;
-    for (; k + W <= count; k += W) {
+    double *lambda_xi = lambda_xi_.data(), *lambda_eta = lambda_eta_.data();
+    double* f_row = ring_slot(flux_xi_ring_, j)->data();
+    double* g_row = ring_slot(flux_eta_ring_, j)->data();
+    int k = first;
+    for (; k < end && k + W <= count; k += W) {
       pack q[nv], f[nv];
       lanes::load_records<W, nv>(node_data(k), q);
       const pack xi_normal[2] = {lanes::load<W>(xx + k), lanes::load<W>(xy + k)}, xi_speed = lanes::load<W>(xt + k);
       const pack eta_normal[2] = {lanes::load<W>(ex + k), lanes::load<W>(ey + k)}, eta_speed = lanes::load<W>(et + k);
       flux_.flux_of(q, xi_normal, xi_speed, f);
-      lanes::store_records<W, nv>(record(flux_xi_, k), f);
+      lanes::store_records<W, nv>(f_row + std::ptrdiff_t{nv} * (k - first), f);
       flux_.flux_of(q, eta_normal, eta_speed, f);
-      lanes::store_records<W, nv>(record(flux_eta_, k), f);
-      lanes::store<W>(&lambda_xi_[k], flux_.spectral_radius_of(q, xi_normal, xi_speed));
-      lanes::store<W>(&lambda_eta_[k], flux_.spectral_radius_of(q, eta_normal, eta_speed));
+      lanes::store_records<W, nv>(g_row + std::ptrdiff_t{nv} * (k - first), f);
+      lanes::store_first<W>(lambda_xi + k, flux_.spectral_radius_of(q, xi_normal, xi_speed), end - k);
+      lanes::store_first<W>(lambda_eta + k, flux_.spectral_radius_of(q, eta_normal, eta_speed), end - k);
     }
-    for (; k < count; ++k) {
+    for (; k < end; ++k) {
       const double* q = node_data(k);
       const double xi_normal[2] = {xx[k], xy[k]}, eta_normal[2] = {ex[k], ey[k]};
-      flux_.flux_of(q, xi_normal, xt[k], record(flux_xi_, k));
-      flux_.flux_of(q, eta_normal, et[k], record(flux_eta_, k));
-      lambda_xi_[k] = flux_.spectral_radius_of(q, xi_normal, xt[k]);
-      lambda_eta_[k] = flux_.spectral_radius_of(q, eta_normal, et[k]);
+      flux_.flux_of(q, xi_normal, xt[k], f_row + std::ptrdiff_t{nv} * (k - first));
+      flux_.flux_of(q, eta_normal, et[k], g_row + std::ptrdiff_t{nv} * (k - first));
+      lambda_xi[k] = flux_.spectral_radius_of(q, xi_normal, xt[k]);
+      lambda_eta[k] = flux_.spectral_radius_of(q, eta_normal, et[k]);
     }
+  }
+
+  /// out = ½ (F̂_{i+1} − F̂_{i−1} + Ĝ_{j+1} − Ĝ_{j−1}) at the interior nodes of row j, from the ring.
+  void central_differences_of_row(int j, structured_field<state_type>& out) {
+    const int ni = grid_.ni();
+    const state_type* f = ring_slot(flux_xi_ring_, j);
+    const state_type *g_below = ring_slot(flux_eta_ring_, j - 1), *g_above = ring_slot(flux_eta_ring_, j + 1);
+    state_type* r = out.data() + std::ptrdiff_t{j} * ni;
+    for (int i = 1; i < ni - 1; ++i) r[i] = 0.5 * (f[i + 1] - f[i - 1] + g_above[i] - g_below[i]);
+  }
+
+  /// Row j's slot in a ring of three rows of node fluxes (ni rounded up to whole packs).
+  static state_type* ring_slot(structured_field<state_type>& ring, int j) {
+    return ring.data() + std::ptrdiff_t{j % 3} * ring.ni();
   }
 
   /// The implicit coefficients of `count` faces whose nodes are consecutive from `flat`.
@@ -603,6 +630,7 @@ class euler_solver {
   sweep_solver sweep_;
 
   structured_field<state_type> q_, q_n_, q_nm1_, rhs_, residual_, flux_xi_, flux_eta_, source_;
+  structured_field<state_type> flux_xi_ring_, flux_eta_ring_;  ///< F̂, Ĝ of three rows (lane path; node_terms_of_row)
   structured_field<double> pressure_, lambda_xi_, lambda_eta_, scale_;
   structured_field<double> second_xi_, fourth_xi_, second_eta_, fourth_eta_;
   structured_field<double> volume_, volume_n_, volume_nm1_;
@@ -639,7 +667,13 @@ euler_solver<Flux, Scheme, Conditions, Motion>::euler_solver(grid::curvilinear_g
   const int ni = grid_.ni(), nj = grid_.nj();
   // residual_ is steady iterations' only (time steps form R in rhs); made here all the same, so
   // that no iteration allocates.
-  for (auto* f : {&q_, &q_n_, &q_nm1_, &rhs_, &residual_, &flux_xi_, &flux_eta_}) f->resize(ni, nj, state_type::Zero());
+  for (auto* f : {&q_, &q_n_, &q_nm1_, &rhs_, &residual_}) f->resize(ni, nj, state_type::Zero());
+  // The node fluxes: whole fields for the face-by-face path, a ring of three rows on lanes.
+  if constexpr (on_lanes) {
+    const int padded = (ni + lanes_per_group - 1) / lanes_per_group * lanes_per_group;
+    for (auto* f : {&flux_xi_ring_, &flux_eta_ring_}) f->resize(padded, 3, state_type::Zero());
+  } else
+    for (auto* f : {&flux_xi_, &flux_eta_}) f->resize(ni, nj, state_type::Zero());
   for (auto* f : {&lambda_xi_, &lambda_eta_, &scale_, &second_xi_, &fourth_xi_, &second_eta_, &fourth_eta_, &volume_,
                   &volume_n_, &volume_nm1_})
     f->resize(ni, nj, 0.0);
