@@ -320,8 +320,9 @@ class euler_solver {
     const int ni = grid_.ni(), nj = grid_.nj();
     if constexpr (on_lanes) {
       // Row j's central differences take F̂ of row j and Ĝ of rows j ± 1, so the node terms run
-      // one row ahead of them into a ring of three rows: F̂ and Ĝ never reach memory (64 bytes
-      // per node that a step neither streams nor keeps in the cache; bench/RESULTS.md).
+      // one row ahead of them into a ring of three rows, which stays in the cache: F̂ and Ĝ are
+      // not grid-sized fields (64 bytes per node that a step neither streams nor keeps;
+      // bench/RESULTS.md).
       for (int j = 0; j < nj; ++j) {
         node_terms_of_row(j);
         if (j >= 2) central_differences_of_row(j - 1, out);
