@@ -318,22 +318,13 @@ class euler_solver {
   /// coefficients (and p, for the pressure switch of the face-by-face path).
   void compute_spatial_residual(structured_field<state_type>& out) {
     const int ni = grid_.ni(), nj = grid_.nj();
-    if constexpr (on_lanes) {
-      // Row j's central differences take F̂ of row j and Ĝ of rows j ± 1, so the node terms run
-      // one row ahead of them into a ring of three rows, which stays in the cache: F̂ and Ĝ are
-      // not grid-sized fields (64 bytes per node that a step neither streams nor keeps;
-      // bench/RESULTS.md).
-      for (int j = 0; j < nj; ++j) {
-        node_terms_of_row(j);
-        if (j >= 2) central_differences_of_row(j - 1, out);
-      }
-    } else {
-      node_terms_by_node();
-      // the fields as local pointers: Eigen's packet stores may alias anything, members included
-      state_type* r = out.data();
-      const state_type *f = flux_xi_.data(), *g = flux_eta_.data();
-      for (int j = 1; j < nj - 1; ++j)
-        for (int k = j * ni + 1; k < (j + 1) * ni - 1; ++k) r[k] = 0.5 * (f[k + 1] - f[k - 1] + g[k + ni] - g[k - ni]);
+    // Row j's central differences take F̂ of row j and Ĝ of rows j ± 1, so the node terms run one
+    // row ahead of them into a ring of three rows, which stays in the cache: F̂ and Ĝ are not
+    // grid-sized fields (64 bytes per node that a step neither streams nor keeps; bench/RESULTS.md).
+    for (int j = 0; j < nj; ++j) {
+      if constexpr (on_lanes) node_terms_of_row(j);
+      else node_terms_by_node(j);
+      if (j >= 2) central_differences_of_row(j - 1, out);
     }
     if constexpr (on_lanes) {
       for (int j = 1; j < nj - 1; ++j) add_xi_dissipation_on_lanes(j, out);
@@ -347,20 +338,20 @@ class euler_solver {
         for (int i = 1; i < ni - 1; ++i) out(i, j) -= volume_(i, j) * source_(i, j);
   }
 
-  void node_terms_by_node() {
-    const int ni = grid_.ni(), nj = grid_.nj();
+  /// p, F̂, Ĝ (into row j's slot of the ring), λ_ξ, λ_η at the nodes of row j, one at a time.
+  void node_terms_by_node(int j) {
     const auto& g = grid_;
-    for (int j = 0; j < nj; ++j)
-      for (int i = 0; i < ni; ++i) {
-        const state_type& q = q_(i, j);
-        const auto fx = g.xi_face(i, j);
-        const auto fe = g.eta_face(i, j);
-        pressure_(i, j) = flux_.pressure(q);
-        flux_xi_(i, j) = flux_.flux(q, fx);
-        flux_eta_(i, j) = flux_.flux(q, fe);
-        lambda_xi_(i, j) = flux_.spectral_radius(q, fx);
-        lambda_eta_(i, j) = flux_.spectral_radius(q, fe);
-      }
+    state_type *f_row = ring_slot(flux_xi_ring_, j), *g_row = ring_slot(flux_eta_ring_, j);
+    for (int i = 0; i < g.ni(); ++i) {
+      const state_type& q = q_(i, j);
+      const auto fx = g.xi_face(i, j);
+      const auto fe = g.eta_face(i, j);
+      pressure_(i, j) = flux_.pressure(q);
+      f_row[i] = flux_.flux(q, fx);
+      g_row[i] = flux_.flux(q, fe);
+      lambda_xi_(i, j) = flux_.spectral_radius(q, fx);
+      lambda_eta_(i, j) = flux_.spectral_radius(q, fe);
+    }
   }
 
   // ---- The lane path: the flux and a dissipation policy that evaluate packs of nodes/faces ----
@@ -630,8 +621,8 @@ class euler_solver {
   Motion motion_;
   sweep_solver sweep_;
 
-  structured_field<state_type> q_, q_n_, q_nm1_, rhs_, residual_, flux_xi_, flux_eta_, source_;
-  structured_field<state_type> flux_xi_ring_, flux_eta_ring_;  ///< F̂, Ĝ of three rows (lane path; node_terms_of_row)
+  structured_field<state_type> q_, q_n_, q_nm1_, rhs_, residual_, source_;
+  structured_field<state_type> flux_xi_ring_, flux_eta_ring_;  ///< F̂, Ĝ of three rows (compute_spatial_residual)
   structured_field<double> pressure_, lambda_xi_, lambda_eta_, scale_;
   structured_field<double> second_xi_, fourth_xi_, second_eta_, fourth_eta_;
   structured_field<double> volume_, volume_n_, volume_nm1_;
@@ -669,12 +660,9 @@ euler_solver<Flux, Scheme, Conditions, Motion>::euler_solver(grid::curvilinear_g
   // residual_ is steady iterations' only (time steps form R in rhs); made here all the same, so
   // that no iteration allocates.
   for (auto* f : {&q_, &q_n_, &q_nm1_, &rhs_, &residual_}) f->resize(ni, nj, state_type::Zero());
-  // The node fluxes: whole fields for the face-by-face path, a ring of three rows on lanes.
-  if constexpr (on_lanes) {
-    const int padded = (ni + lanes_per_group - 1) / lanes_per_group * lanes_per_group;
-    for (auto* f : {&flux_xi_ring_, &flux_eta_ring_}) f->resize(padded, 3, state_type::Zero());
-  } else
-    for (auto* f : {&flux_xi_, &flux_eta_}) f->resize(ni, nj, state_type::Zero());
+  // The node fluxes' ring: three rows, padded to whole packs for the lane path's last pack.
+  const int padded = (ni + lanes_per_group - 1) / lanes_per_group * lanes_per_group;
+  for (auto* f : {&flux_xi_ring_, &flux_eta_ring_}) f->resize(padded, 3, state_type::Zero());
   for (auto* f : {&lambda_xi_, &lambda_eta_, &scale_, &second_xi_, &fourth_xi_, &second_eta_, &fourth_eta_, &volume_,
                   &volume_n_, &volume_nm1_})
     f->resize(ni, nj, 0.0);
